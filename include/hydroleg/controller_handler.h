@@ -1,0 +1,62 @@
+// The paper's joint controller running inside Simbody: a PeriodicEventHandler that, at every
+// tick, samples each joint's angle, rate and actuator torque, computes eq. (5) with the gains
+// of its leg's current mode, saturates and holds the valve command until the next tick
+// (zero-order hold through the actuators' discrete variables), and hands the sample to an
+// observer (CSV, statistics, fall detection).
+#pragma once
+
+#include "hydroleg/humanoid.h"
+#include "hydroleg/joint_controller.h"
+#include "hydroleg/motion.h"
+
+#include <Simbody.h>
+
+#include <array>
+
+namespace hydroleg {
+
+/// What the controller saw and did at one tick.
+struct TickSample {
+    double time = 0;
+    std::array<double, kNumJoints> des{}, pos{}, vel{}, tau{}, u{};
+    double l_blend = 0, r_blend = 0;  ///< gain blend per leg, −1 low … +1 high
+    SimTK::Vec3 pelvis{0, 0, 0};      ///< pelvis origin in ground [m]
+};
+
+/// Receives every tick; returning false ends the simulation (e.g. a fall).
+class TickObserver {
+public:
+    virtual ~TickObserver() = default;
+    virtual bool onTick(const TickSample& sample) = 0;
+};
+
+/// Gains of every joint for this run, and how each leg's blend is chosen.
+struct ControlPlan {
+    std::array<GainTable, kNumJoints> gains;
+    GainMode fixed_mode = GainMode::Low;
+};
+
+/// Builds the plan from the model's gain table (Table II on the knees if asked).
+ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains);
+
+class JointControllerHandler : public SimTK::PeriodicEventHandler {
+public:
+    /// The motion starts at `settle_s`; before that the targets hold the start posture.
+    JointControllerHandler(const Humanoid& robot, const Motion& motion, const ControlPlan& plan,
+                           double rate_hz, double settle_s, TickObserver* observer);
+
+    /// One control tick at the state's time: sample, compute, hold. Returns false to stop.
+    bool update(SimTK::State& s) const;
+
+    void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
+
+private:
+    const Humanoid& robot_;
+    const Motion& motion_;
+    ControlPlan plan_;
+    double settle_s_;
+    TickObserver* observer_;
+    mutable double last_tick_ = -1;
+};
+
+}  // namespace hydroleg

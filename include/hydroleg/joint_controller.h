@@ -1,0 +1,43 @@
+// The paper's joint position controller, eq. (5), as pure functions:
+//
+//   u = k1 (theta_d − theta) − k2 theta_dot − k3 tau + k4 theta_d
+//
+// k1..k3 are state-feedback gains, k4 corrects the steady-state error (k_ff = k1 + k4 in the
+// paper's first form). A GainRow is one mode (low, middle or high); a GainTable holds the three
+// modes of one joint, and blendGains() interpolates between them with the scheduler's blend
+// s in [-1, 1] (-1 low, 0 middle, +1 high), each gain linearly, as section III.C describes.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace hydroleg {
+
+/// One gain mode of one joint: {k1 [DA/rad], k2 [DA·s/rad], k3 [DA/(N·m)], k4 [DA/rad]}.
+struct GainRow {
+    double k1 = 0, k2 = 0, k3 = 0, k4 = 0;
+};
+
+enum class GainMode { Low, Middle, High };
+
+/// "low" | "middle" | "high" → GainMode; throws std::invalid_argument otherwise.
+GainMode parseGainMode(const std::string& name);
+const char* gainModeName(GainMode mode);
+/// Blend value of a fixed mode: low −1, middle 0, high +1.
+double blendOf(GainMode mode);
+
+/// The three modes of one joint.
+struct GainTable {
+    GainRow low, middle, high;
+    const GainRow& row(GainMode mode) const;
+};
+
+/// Gains at blend s: s ≥ 0 → middle + s·(high − middle); s < 0 → middle + |s|·(low − middle).
+/// s is clamped to [-1, 1].
+GainRow blendGains(const GainTable& table, double s);
+
+/// Eq. (5): valve command before saturation [D/A units].
+double stateFeedback(const GainRow& k, double theta_desired, double theta, double theta_dot,
+                     double tau);
+
+}  // namespace hydroleg

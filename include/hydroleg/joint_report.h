@@ -1,0 +1,32 @@
+// The model against the paper: each joint's locked inertia and gravity stiffness computed from
+// the Simbody model (`hydroleg joints`), and the LQR design on the paper's five joint models
+// (`hydroleg lqr`).
+#pragma once
+
+#include "hydroleg/lqr.h"
+#include "hydroleg/robot_model.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <string>
+
+namespace hydroleg {
+
+struct JointCalibration {
+    std::string name, paper_model;
+    double inertia = 0, gravity_stiffness = 0;              ///< from Simbody [kg·m²], [N·m/rad]
+    double paper_inertia = 0, paper_gravity_stiffness = 0;  ///< 1/A[1][2], −A[1][0]/A[1][2]
+    double paper_damping = 0;                               ///< −A[1][1]/A[1][2] [N·m·s/rad]
+};
+
+/// Pelvis fixed, all joints at the model's standard posture, every other joint locked.
+std::array<JointCalibration, kNumJoints> calibrateJoints(const RobotModel& model);
+
+/// LQR (model.lqr_Q, model.lqr_R) on one of the paper's joint models.
+LqrResult designLqr(const RobotModel& model, const std::string& paper_model);
+
+nlohmann::json jointsJson(const std::array<JointCalibration, kNumJoints>& joints);
+nlohmann::json lqrJson(const RobotModel& model);
+
+}  // namespace hydroleg

@@ -1,0 +1,50 @@
+// Analytic kinematics of one 7-joint leg, in the pelvis frame (x forward, y left, z up).
+//
+// Chain (DESIGN): hip yaw (z), hip roll (x), hip pitch (y) — three axes through the hip point —
+// then the knee (y) a thigh length below, then ankle yaw (z), ankle pitch (y), ankle roll (x)
+// — three axes through the ankle point — a shank length below the knee. In the zero pose the
+// leg hangs straight down with the foot flat and toes forward.
+//
+// The foot pose has six degrees of freedom and the leg seven, so the inverse keeps the ankle
+// yaw at zero (the hip yaw carries the foot's heading) and solves the remaining six joints in
+// closed form: knee from the law of cosines, ankle roll and pitch from the hip seen in the foot
+// frame, hip yaw/roll/pitch from the remaining rotation (Kajita et al.'s construction, derived
+// here for this chain's signs).
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+
+namespace hydroleg {
+
+/// Leg joint vector in chain order: hip yaw, hip roll, hip pitch, knee, ankle yaw, pitch, roll.
+using LegAngles = std::array<double, 7>;
+
+struct LegGeometry {
+    Eigen::Vector3d hip_in_pelvis{0, 0, 0};  ///< hip joint centre in the pelvis frame [m]
+    double thigh_m = 0.38174;                ///< hip to knee (Table I upper leg) [m]
+    double shank_m = 0.38075;                ///< knee to ankle (Table I lower leg) [m]
+};
+
+/// Pose of the ankle-joint frame (attached to the foot) in the pelvis frame.
+struct FootPose {
+    Eigen::Vector3d ankle{0, 0, 0};
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+};
+
+FootPose legForwardKinematics(const LegGeometry& g, const LegAngles& q);
+
+struct LegIkResult {
+    LegAngles q{};
+    bool reachable = true;  ///< false if the ankle was out of reach and the knee was clamped
+};
+
+/// Inverse of legForwardKinematics with ankle yaw = 0. Out-of-reach targets clamp the knee to
+/// straight (or to fully folded) and report reachable = false.
+LegIkResult legInverseKinematics(const LegGeometry& g, const FootPose& target);
+
+Eigen::Matrix3d rotX(double a);
+Eigen::Matrix3d rotY(double a);
+Eigen::Matrix3d rotZ(double a);
+
+}  // namespace hydroleg

@@ -1,0 +1,59 @@
+// A scenario file: which robot, how it is supported, what it does, how it is controlled and
+// what is written. Loaded strictly (yaml_check.h): unknown, missing, mistyped, non-finite or
+// out-of-range values are InputErrors with file, line and key.
+#pragma once
+
+#include "hydroleg/joint_controller.h"
+#include "hydroleg/motion.h"
+
+#include <string>
+
+namespace hydroleg {
+
+enum class Support { FixedPelvis, Ground };
+
+enum class IntegratorType { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
+
+struct IntegratorConfig {
+    IntegratorType type = IntegratorType::RungeKuttaMerson;
+    double accuracy = 1e-4;     ///< relative local error target of the error-controlled methods
+    double max_step_s = 1e-3;   ///< cap on the internal step [s]
+};
+
+struct ControllerConfig {
+    double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
+    bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode
+    GainMode fixed_mode = GainMode::Low;
+    bool paper_knee_gains = false;  ///< run Table II verbatim on both knees
+};
+
+struct RenderConfig {
+    bool enabled = false;
+    double fps = 30;
+    int width = 640, height = 480;
+};
+
+struct OutputConfig {
+    int log_every = 1;  ///< one CSV row every N control ticks
+    RenderConfig render;
+};
+
+struct Scenario {
+    std::string file;        ///< the scenario YAML
+    std::string name;
+    std::string model_file;  ///< resolved against the scenario's folder
+    double duration_s = 0;   ///< simulated time, settle phase included [s]
+    double settle_s = 0;     ///< hold the start posture before the motion [s]
+    Support support = Support::FixedPelvis;
+    double pelvis_height_m = 1.0;  ///< height of the fixed pelvis origin (hip line) [m]
+    WalkingGaitParams gait;
+    ControllerConfig controller;
+    IntegratorConfig integrator;
+    OutputConfig output;
+    std::string compare_with;  ///< paper table for the report ("table_iii", "table_iv") or ""
+};
+
+/// Loads and validates a scenario YAML (the model file must exist; it is loaded separately).
+Scenario loadScenario(const std::string& path);
+
+}  // namespace hydroleg

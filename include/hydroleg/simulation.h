@@ -1,0 +1,50 @@
+// One run of a scenario: build the robot, start it in its settled posture, integrate with the
+// controller ticking, stream trajectory.csv, and gather what summary.json and the table report.
+#pragma once
+
+#include "hydroleg/robot_model.h"
+#include "hydroleg/scenario.h"
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace hydroleg {
+
+/// Tracking statistics of one joint over the motion phase (t ≥ settle_s).
+struct JointStats {
+    double max_abs_error = 0, sum_abs_error = 0;
+    long samples = 0;
+    double des_min = 0, des_max = 0;  ///< range of the desired angle [rad]
+    double meanAbsError() const { return samples ? sum_abs_error / samples : 0.0; }
+};
+
+struct RunSummary {
+    std::string scenario;
+    double duration_s = 0;  ///< simulated time actually reached
+    bool fell = false;
+    std::optional<double> fall_time_s;
+    std::string fall_reason;
+    double wall_time_s = 0, real_time_factor = 0;
+    std::string integrator;
+    double accuracy = 0;
+    long steps = 0, ticks = 0, rows = 0;
+    std::array<JointStats, kNumJoints> joints{};
+};
+
+struct RunOptions {
+    std::string out_dir;     ///< where trajectory.csv and summary.json go ("" writes nothing)
+    bool progress = true;    ///< progress line on stderr
+    std::optional<double> duration_override;
+};
+
+/// Thrown when the state turns non-finite; rows written so far stay in the CSV.
+class SimulationDiverged : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Runs the scenario. Throws InputError for bad output folders, SimulationDiverged on NaN.
+RunSummary runScenario(const Scenario& scenario, const RobotModel& model, const RunOptions& opts);
+
+}  // namespace hydroleg

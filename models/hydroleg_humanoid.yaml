@@ -1,0 +1,113 @@
+# hydroleg humanoid: everything about the robot except its kinematic tree and inertias, which
+# are in the URDF below. Units: SI, angles in rad, valve commands in D/A units.
+# Sources: the paper (Kim, Atkeson, Hodgins, Bentivegna, Cho), section and equation named per key.
+urdf: hydroleg_humanoid.urdf
+paper_results: paper_results.yaml   # the paper's Tables III/IV, for comparison
+
+gravity_mps2: 9.81
+joint_damping_Nms_per_rad: 4.45   # c of the paper's mass-damper model, III.A eq. (2)
+joint_limit_stop:                 # range limits come from the URDF <limit>; the stop is a stiff
+  stiffness_Nm_per_rad: 20000.0   # spring with Hunt–Crossley damping (Simbody MobilityLinearStop)
+  dissipation_s_per_rad: 1.0
+
+valve_limit: 32000                # servo-valve command range ±32000 D/A units, III.A
+moment_arm:                       # C(θ) = c0 + c1·θ in τ̇ = −C²aθ̇ − bτ + Cc·u (the paper's
+  c0: 1.0                         # future-work form); c0 = 1, c1 = 0 is the paper's constant arm
+  c1_per_rad: 0.0
+
+actuator_classes:                 # τ̇ = −a·θ̇ − b·τ + c·u, III.A eq. (3)-(4)
+  ankle: {a: 3078.9, b: 4.43, c: 1.44}
+  other: {a: 4441.3, b: 14.14, c: 1.97}
+
+paper_joint_models:               # x = [θ, θ̇, τ], ẋ = A x + B u, III.A eq. (1), (4)
+  hip_pitch_roll:
+    A: [[0, 1, 0], [-14.2, -0.98, 0.22], [0, -4441.3, -14.14]]
+    B: [0, 0, 1.97]
+  hip_yaw:
+    A: [[0, 1, 0], [0, -31.44, 7.06], [0, -4441.3, -14.14]]
+    B: [0, 0, 1.97]
+  knee_pitch:
+    A: [[0, 1, 0], [-45.42, -13.833, 3.11], [0, -4441.3, -14.14]]
+    B: [0, 0, 1.97]
+  ankle_pitch_roll:
+    A: [[0, 1, 0], [-98.1, -218.65, 49.14], [0, -3078.9, -4.43]]
+    B: [0, 0, 1.44]
+  ankle_yaw:
+    A: [[0, 1, 0], [0, -64.54, 14.5], [0, -3078.9, -4.43]]
+    B: [0, 0, 1.44]
+
+lqr:                              # III.B eq. (6): the low-gain mode's starting point
+  Q_diag: [1.0e10, 1.0e6, 1.0e4]
+  R: 0.1
+
+feet:                             # Table I foot size; the ankle height is ours (see the URDF)
+  sole_length_m: 0.30
+  sole_width_m: 0.10
+  ankle_height_m: 0.10
+  sole_center_x_m: 0.05
+
+# The paper's Table II: gains of the right knee pitch joint (mirrored to the left), its result for
+# its robot. Kept verbatim as the reference; scenarios/in_air_walking_paper_gains.yaml runs them.
+paper_table_ii_knee_gains:
+  low:    [540840.897, 1882.937, 443.566, -5408.409]
+  middle: [811261.346, 1882.937, 221.783, -8112.614]
+  high:   [1622522.69, 1882.937, 177.4264, -16225.227]
+
+# Gain table of our robot, per joint group (both legs), rows [k1, k2, k3, k4] of eq. (5).
+joint_groups:
+  hip_yaw:
+    actuator: other
+    paper_model: hip_yaw
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"
+  hip_roll:
+    actuator: other
+    paper_model: hip_pitch_roll
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"
+  hip_pitch:
+    actuator: other
+    paper_model: hip_pitch_roll
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"
+  knee_pitch:
+    actuator: other
+    paper_model: knee_pitch
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"
+  ankle_yaw:
+    actuator: ankle
+    paper_model: ankle_yaw
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"
+  ankle_pitch:
+    actuator: ankle
+    paper_model: ankle_pitch_roll
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"
+  ankle_roll:
+    actuator: ankle
+    paper_model: ankle_pitch_roll
+    gains:
+      low:    [540840.897, 1882.937, 443.566, 0]
+      middle: [811261.346, 1882.937, 221.783, 0]
+      high:   [1622522.69, 1882.937, 177.4264, 0]
+      source: "placeholder"

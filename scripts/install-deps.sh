@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hydroleg builds and runs with. Idempotent: packages already
+# present are skipped, so `make build` stays fast once a machine is set up.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config
+  libsimbody-dev        # multibody dynamics
+  libeigen3-dev         # linear algebra for the pure math (LQR, IK, scheduler)
+  libyaml-cpp-dev       # scenario and model files
+  liburdfdom-dev        # robot description (URDF)
+  libcli11-dev          # command line
+  doctest-dev           # unit tests
+  libosmesa6-dev        # off-screen software rendering
+  libpng-dev            # PNG frames
+  nlohmann-json3-dev    # JSON output (summary, --json)
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,149 @@
+// hydroleg command line: parse → load → build → simulate → write. Exit codes: 0 success,
+// 2 bad input (scenario, model, arguments, unwritable output), 1 anything else.
+#include "hydroleg/joint_report.h"
+#include "hydroleg/robot_model.h"
+#include "hydroleg/scenario.h"
+#include "hydroleg/simulation.h"
+#include "hydroleg/summary.h"
+#include "hydroleg/yaml_check.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace hydroleg;
+
+namespace {
+
+const char* kDefaultModel = "models/hydroleg_humanoid.yaml";
+
+int runCommand(const std::string& scenario_path, std::string out_dir, bool no_render,
+               std::optional<double> duration, bool quiet) {
+    Scenario sc = loadScenario(scenario_path);
+    if (no_render) sc.output.render.enabled = false;
+    if (duration && *duration <= sc.settle_s)
+        throw InputError("--duration " + std::to_string(*duration) + " must exceed settle_s = " +
+                         std::to_string(sc.settle_s));
+    const RobotModel model = loadRobotModel(sc.model_file);
+    std::optional<PaperTable> paper;
+    if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
+
+    if (out_dir.empty()) out_dir = (fs::path("renders") / sc.name).string();
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec || !fs::is_directory(out_dir))
+        throw InputError(out_dir + ": cannot create output directory (" + ec.message() + ")");
+    const fs::path probe = fs::path(out_dir) / ".hydroleg_write_test";
+    if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
+        std::fclose(f);
+        fs::remove(probe, ec);
+    } else {
+        throw InputError(out_dir + ": output directory is not writable");
+    }
+
+    if (!quiet) std::cerr << "hydroleg: running " << sc.name << " → " << out_dir << "\n";
+    RunOptions opts;
+    opts.out_dir = out_dir;
+    opts.progress = !quiet;
+    opts.duration_override = duration;
+    const RunSummary summary = runScenario(sc, model, opts);
+    writeSummaryJson((fs::path(out_dir) / "summary.json").string(), summary);
+    printTrackingTable(std::cout, summary, paper);
+    std::cout << "  wrote " << (fs::path(out_dir) / "trajectory.csv").string() << " ("
+              << summary.rows << " rows) and summary.json\n";
+    return 0;
+}
+
+int jointsCommand(const std::string& model_path, bool json) {
+    const RobotModel model = loadRobotModel(model_path);
+    const auto joints = calibrateJoints(model);
+    if (json) {
+        std::cout << jointsJson(joints).dump(2) << "\n";
+        return 0;
+    }
+    std::printf("Joint models: pelvis fixed, other joints locked, standard posture\n");
+    std::printf("  %-14s %-17s %10s %10s %7s %11s %11s %7s\n", "joint", "paper model", "I",
+                "paper I", "dI", "m*g*l", "paper mgl", "dK");
+    for (const auto& c : joints) {
+        const double dk = c.paper_gravity_stiffness != 0
+                              ? 100 * (c.gravity_stiffness / c.paper_gravity_stiffness - 1)
+                              : 0;
+        std::printf("  %-14s %-17s %10.4f %10.4f %+6.0f%% %11.3f %11.3f %+6.0f%%\n",
+                    c.name.c_str(), c.paper_model.c_str(), c.inertia, c.paper_inertia,
+                    100 * (c.inertia / c.paper_inertia - 1), c.gravity_stiffness,
+                    c.paper_gravity_stiffness, dk);
+    }
+    return 0;
+}
+
+int lqrCommand(const std::string& model_path, bool json) {
+    const RobotModel model = loadRobotModel(model_path);
+    const nlohmann::json j = lqrJson(model);
+    if (json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::printf("LQR on the paper's joint models, Q = diag(%g, %g, %g), R = %g\n",
+                model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2), model.lqr_R);
+    for (const auto& [name, r] : j.items()) {
+        std::printf("  %-17s K = [%12.3f %10.3f %8.4f]  residual %.1e  poles:", name.c_str(),
+                    r["K"][0].get<double>(), r["K"][1].get<double>(), r["K"][2].get<double>(),
+                    r["riccati_relative_residual"].get<double>());
+        for (const auto& p : r["poles"])
+            std::printf(" %.1f%+.1fi", p[0].get<double>(), p[1].get<double>());
+        std::printf("\n");
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"hydroleg: joint position control of a hydraulic humanoid's legs (Simbody)"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", HYDROLEG_VERSION);
+
+    std::string scenario_path, out_dir, model_path = kDefaultModel;
+    bool no_render = false, quiet = false, json = false;
+    double duration = 0;
+    auto* run = app.add_subcommand("run", "Run a scenario: trajectory.csv, summary.json, table");
+    run->add_option("scenario", scenario_path, "scenario YAML")->required();
+    run->add_option("--out", out_dir, "output folder (default renders/<name>/)");
+    run->add_flag("--no-render", no_render, "do not render frames");
+    auto* dur = run->add_option("--duration", duration, "simulated seconds (overrides the file)")
+                    ->check(CLI::PositiveNumber);
+    run->add_flag("--quiet", quiet, "no progress on stderr");
+
+    auto* joints = app.add_subcommand("joints", "Each joint's inertia and gravity stiffness vs the paper");
+    joints->add_option("--model", model_path, "model YAML")->capture_default_str();
+    joints->add_flag("--json", json, "print JSON");
+
+    auto* lqr = app.add_subcommand("lqr", "LQR gains on the paper's five joint models");
+    lqr->add_option("--model", model_path, "model YAML")->capture_default_str();
+    lqr->add_flag("--json", json, "print JSON");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
+
+    try {
+        if (*run)
+            return runCommand(scenario_path, out_dir, no_render,
+                              dur->count() ? std::optional<double>(duration) : std::nullopt, quiet);
+        if (*joints) return jointsCommand(model_path, json);
+        if (*lqr) return lqrCommand(model_path, json);
+    } catch (const InputError& e) {
+        std::cerr << "hydroleg: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "hydroleg: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 1;
+}

@@ -1,0 +1,203 @@
+#include "hydroleg/simulation.h"
+
+#include "hydroleg/controller_handler.h"
+#include "hydroleg/csv_writer.h"
+#include "hydroleg/humanoid.h"
+#include "hydroleg/yaml_check.h"
+
+#include <Simbody.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+namespace hydroleg {
+
+using namespace SimTK;
+
+namespace {
+
+/// DESIGN's fall rule for tracking: any joint error beyond this ends the trial [rad].
+constexpr double kFallTrackingErrorRad = 0.3;
+
+class Recorder final : public TickObserver {
+public:
+    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary)
+        : settle_s_(sc.settle_s), log_every_(sc.output.log_every), csv_(csv), summary_(summary) {
+        for (auto& j : summary_.joints) {
+            j.des_min = std::numeric_limits<double>::infinity();
+            j.des_max = -std::numeric_limits<double>::infinity();
+        }
+        row_.reserve(1 + 5 * kNumJoints + 5);
+    }
+
+    bool onTick(const TickSample& s) override {
+        bool finite = std::isfinite(s.time);
+        for (int i = 0; i < kNumJoints; ++i)
+            finite = finite && std::isfinite(s.pos[i]) && std::isfinite(s.vel[i]) &&
+                     std::isfinite(s.tau[i]);
+        if (!finite) {
+            if (csv_) csv_->flush();
+            char msg[160];
+            std::snprintf(msg, sizeof msg,
+                          "simulation diverged at t = %.6f s (non-finite joint state)", s.time);
+            throw SimulationDiverged(msg);
+        }
+        if (csv_ && summary_.ticks % log_every_ == 0) writeRow(s);
+        ++summary_.ticks;
+        bool keep_going = true;
+        if (s.time >= settle_s_ - 1e-9) {
+            for (int i = 0; i < kNumJoints; ++i) {
+                JointStats& j = summary_.joints[i];
+                const double e = std::abs(s.des[i] - s.pos[i]);
+                j.max_abs_error = std::max(j.max_abs_error, e);
+                j.sum_abs_error += e;
+                ++j.samples;
+                j.des_min = std::min(j.des_min, s.des[i]);
+                j.des_max = std::max(j.des_max, s.des[i]);
+                if (e > kFallTrackingErrorRad && !summary_.fell) {
+                    summary_.fell = true;
+                    summary_.fall_time_s = s.time;
+                    summary_.fall_reason = "tracking error of joint " + jointNames()[i] +
+                                           " passed 0.3 rad";
+                    keep_going = false;
+                }
+            }
+        }
+        return keep_going;
+    }
+
+private:
+    void writeRow(const TickSample& s) {
+        row_.clear();
+        row_.push_back(s.time);
+        for (int i = 0; i < kNumJoints; ++i) {
+            row_.push_back(s.des[i]);
+            row_.push_back(s.pos[i]);
+            row_.push_back(s.vel[i]);
+            row_.push_back(s.tau[i]);
+            row_.push_back(s.u[i]);
+        }
+        row_.push_back(s.l_blend);
+        row_.push_back(s.r_blend);
+        row_.push_back(s.pelvis[0]);
+        row_.push_back(s.pelvis[1]);
+        row_.push_back(s.pelvis[2]);
+        csv_->writeRow(row_);
+        ++summary_.rows;
+    }
+
+    double settle_s_;
+    long log_every_;
+    CsvWriter* csv_;
+    RunSummary& summary_;
+    std::vector<double> row_;
+};
+
+/// Progress on stderr: one rewritten line on a terminal, a line per 10% otherwise.
+class Progress {
+public:
+    Progress(bool enabled, double total_s) : enabled_(enabled), total_(total_s),
+        tty_(enabled && isatty(STDERR_FILENO)) {}
+    void update(double t, double wall) {
+        if (!enabled_) return;
+        const int pct = static_cast<int>(100.0 * t / total_ + 1e-9);
+        const double rtf = wall > 0 ? t / wall : 0;
+        if (tty_) {
+            std::fprintf(stderr, "\r  %3d%%  t = %6.2f / %.2f s  %6.1fx real time", pct, t, total_, rtf);
+        } else if (pct / 10 > last_decile_) {
+            last_decile_ = pct / 10;
+            std::fprintf(stderr, "  %3d%%  t = %.2f / %.2f s  %.1fx real time\n", pct, t, total_, rtf);
+        }
+    }
+    void done() {
+        if (tty_) std::fputc('\n', stderr);
+    }
+
+private:
+    bool enabled_;
+    double total_;
+    bool tty_;
+    int last_decile_ = 0;
+};
+
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const MultibodySystem& sys,
+                                           std::string& name) {
+    std::unique_ptr<Integrator> integ;
+    switch (c.type) {
+        case IntegratorType::RungeKuttaMerson:
+            integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
+            name = "runge_kutta_merson";
+            break;
+        case IntegratorType::RungeKutta3:
+            integ = std::make_unique<RungeKutta3Integrator>(sys);
+            name = "runge_kutta_3";
+            break;
+        case IntegratorType::SemiExplicitEuler2:
+            integ = std::make_unique<SemiExplicitEuler2Integrator>(sys);
+            name = "semi_explicit_euler_2";
+            break;
+        case IntegratorType::Verlet:
+            integ = std::make_unique<VerletIntegrator>(sys);
+            name = "verlet";
+            break;
+    }
+    integ->setAccuracy(c.accuracy);
+    integ->setMaximumStepSize(c.max_step_s);
+    return integ;
+}
+
+}  // namespace
+
+RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOptions& opts) {
+    RunSummary summary;
+    summary.scenario = sc.name;
+    const double duration = opts.duration_override.value_or(sc.duration_s);
+
+    Humanoid robot(model, sc.support, sc.pelvis_height_m);
+    WalkingGaitMotion motion(sc.gait, model.legGeometry(true), model.legGeometry(false));
+    const ControlPlan plan =
+        makeControlPlan(model, sc.controller.fixed_mode, sc.controller.paper_knee_gains);
+
+    std::unique_ptr<CsvWriter> csv;
+    if (!opts.out_dir.empty())
+        csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv", trajectoryHeader());
+    Recorder recorder(sc, csv.get(), summary);
+
+    auto* handler = new JointControllerHandler(robot, motion, plan, sc.controller.rate_hz,
+                                               sc.settle_s, &recorder);
+    robot.system().addEventHandler(handler);  // the system owns the handler
+    robot.system().realizeTopology();
+
+    State state = robot.makeState(motion.targets(0).q);
+    auto integ = makeIntegrator(sc.integrator, robot.system(), summary.integrator);
+    summary.accuracy = sc.integrator.accuracy;
+    handler->update(state);  // first tick at t = 0, before any integration
+
+    TimeStepper stepper(robot.system(), *integ);
+    stepper.initialize(state);
+    Progress progress(opts.progress, duration);
+    const auto start = std::chrono::steady_clock::now();
+    auto wall = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const double chunk = 0.05;  // progress granularity [s]
+    double t = 0;
+    while (t < duration - 1e-12 && !integ->isSimulationOver()) {
+        t = std::min(duration, t + chunk);
+        stepper.stepTo(t);
+        progress.update(integ->getTime(), wall());
+    }
+    progress.done();
+    summary.wall_time_s = wall();
+    summary.duration_s = integ->getTime();
+    summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
+    summary.steps = integ->getNumStepsTaken();
+    if (csv) csv->flush();
+    return summary;
+}
+
+}  // namespace hydroleg

@@ -1,0 +1,100 @@
+#include "hydroleg/summary.h"
+
+#include "hydroleg/yaml_check.h"
+
+#include <cstdio>
+#include <fstream>
+
+namespace hydroleg {
+
+PaperTable loadPaperTable(const std::string& file, const std::string& table) {
+    YamlMap top(YamlField(loadYamlFile(file), file, ""));
+    PaperTable out;
+    for (const auto& key : top.keys()) {
+        if (key != table) continue;
+        YamlMap t(YamlField(top.field().node()[key], file, key));
+        out.title = t.required("title").asString();
+        const YamlField joints_field = t.required("joints");
+        YamlMap joints(joints_field);
+        for (const auto& j : joints.keys()) {
+            YamlMap row(YamlField(joints_field.node()[j], file, key + ".joints." + j));
+            out.joints[j] = {row.required("max").asDouble(0, 10), row.required("mean").asDouble(0, 10)};
+            row.finish();
+        }
+        t.finish();
+        return out;
+    }
+    throw InputError(file + ": no table '" + table + "'");
+}
+
+nlohmann::json summaryJson(const RunSummary& s) {
+    nlohmann::json j;
+    j["scenario"] = s.scenario;
+    j["duration_s"] = s.duration_s;
+    j["fell"] = s.fell;
+    j["fall_time_s"] = s.fall_time_s ? nlohmann::json(*s.fall_time_s) : nlohmann::json(nullptr);
+    if (s.fell) j["fall_reason"] = s.fall_reason;
+    j["wall_time_s"] = s.wall_time_s;
+    j["real_time_factor"] = s.real_time_factor;
+    j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"steps", s.steps}};
+    j["control_ticks"] = s.ticks;
+    j["csv_rows"] = s.rows;
+    j["zmp_y_range_m"] = nullptr;  // no ground contact in this trial
+    nlohmann::json joints = nlohmann::json::object();
+    double worst_max = 0, worst_mean = 0;
+    for (int i = 0; i < kNumJoints; ++i) {
+        const JointStats& st = s.joints[i];
+        joints[jointNames()[i]] = {{"max_abs_error_rad", st.max_abs_error},
+                                   {"mean_abs_error_rad", st.meanAbsError()},
+                                   {"desired_range_rad", {st.des_min, st.des_max}}};
+        worst_max = std::max(worst_max, st.max_abs_error);
+        worst_mean = std::max(worst_mean, st.meanAbsError());
+    }
+    j["joints"] = joints;
+    j["worst_max_abs_error_rad"] = worst_max;
+    j["worst_mean_abs_error_rad"] = worst_mean;
+    return j;
+}
+
+void writeSummaryJson(const std::string& path, const RunSummary& summary) {
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot write");
+    out << summaryJson(summary).dump(2) << "\n";
+}
+
+void printTrackingTable(std::ostream& out, const RunSummary& s,
+                        const std::optional<PaperTable>& paper) {
+    char line[200];
+    out << "\nTracking error over the motion phase [rad]";
+    if (paper) out << " — paper: " << paper->title;
+    out << "\n";
+    std::snprintf(line, sizeof line, "  %-15s %10s %10s %11s %11s\n", "joint", "max", "mean",
+                  paper ? "paper max" : "", paper ? "paper mean" : "");
+    out << line;
+    for (int i = 0; i < kNumJoints; ++i) {
+        const JointStats& st = s.joints[i];
+        const std::string& name = jointNames()[i];
+        std::string pmax, pmean;
+        if (paper) {
+            const auto it = paper->joints.find(name);
+            if (it != paper->joints.end()) {
+                char a[32], b[32];
+                std::snprintf(a, sizeof a, "%.4f", it->second.first);
+                std::snprintf(b, sizeof b, "%.4f", it->second.second);
+                pmax = a;
+                pmean = b;
+            }
+        }
+        std::snprintf(line, sizeof line, "  %-15s %10.4f %10.4f %11s %11s\n", name.c_str(),
+                      st.max_abs_error, st.meanAbsError(), pmax.c_str(), pmean.c_str());
+        out << line;
+    }
+    std::snprintf(line, sizeof line,
+                  "  simulated %.2f s in %.2f s wall: %.1fx real time (%s, accuracy %g, %ld steps)\n",
+                  s.duration_s, s.wall_time_s, s.real_time_factor, s.integrator.c_str(), s.accuracy,
+                  s.steps);
+    out << line;
+    if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";
+}
+
+}  // namespace hydroleg

@@ -17,6 +17,7 @@ find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
@@ -37,10 +38,11 @@ add_library(hydroleg_core STATIC
   src/csv_writer.cpp
   src/summary.cpp
   src/joint_report.cpp
+  src/tune.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
-  yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM)
+  yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM Threads::Threads)
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
 
 add_executable(hydroleg src/main.cpp)

@@ -59,55 +59,76 @@ joint_groups:
     actuator: other
     paper_model: hip_yaw
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.73925e+06, 97.8012, 344.131, -5322.85]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 3260.04, 344.131] x [5.5, 0.03, 1]"
+        middle: "placeholder"
+        high: "placeholder"
   hip_roll:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.62734e+06, 786.69, 318.258, 4526.68]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.03, 1]"
+        middle: "placeholder"
+        high: "placeholder"
   hip_pitch:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.62734e+06, 1573.38, 318.258, 10541.3]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
+        middle: "placeholder"
+        high: "placeholder"
   knee_pitch:
     actuator: other
     paper_model: knee_pitch
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.71189e+06, 166.974, 335.787, 2078.49]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [311253, 5565.79, 335.787] x [5.5, 0.03, 1]"
+        middle: "placeholder"
+        high: "placeholder"
   ankle_yaw:
     actuator: ankle
     paper_model: ankle_yaw
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.73925e+06, 1050.3, 374.168, 0]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 2100.59, 374.168] x [5.5, 0.5, 1]"
+        middle: "placeholder"
+        high: "placeholder"
   ankle_pitch:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.73481e+06, 28.0534, 401.684, 0]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
+        middle: "placeholder"
+        high: "placeholder"
   ankle_roll:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
-      low:    [540840.897, 1882.937, 443.566, 0]
+      low:    [1.73481e+06, 28.0534, 401.684, 882.613]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
-      source: "placeholder"
+      source:
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
+        middle: "placeholder"
+        high: "placeholder"

@@ -12,11 +12,11 @@ motion:
   step_period_s: 1.0
   step_length_m: 0.25
   foot_lift_m: 0.04
-  double_support_fraction: 0.2
-  leg_height_m: 0.70
+  double_support_fraction: 0.1
+  leg_height_m: 0.68
   lateral_sway_m: 0.03
   pelvis_yaw_rad: 0.04
-  ramp_s: 0.5
+  ramp_s: 1.0
 controller:
   rate_hz: 1000
   gain_switching: false

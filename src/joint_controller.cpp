@@ -40,6 +40,10 @@ const GainRow& GainTable::row(GainMode mode) const {
     return middle;
 }
 
+GainRow& GainTable::row(GainMode mode) {
+    return const_cast<GainRow&>(static_cast<const GainTable&>(*this).row(mode));
+}
+
 GainRow blendGains(const GainTable& table, double s) {
     s = std::clamp(s, -1.0, 1.0);
     const GainRow& other = s >= 0 ? table.high : table.low;

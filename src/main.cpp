@@ -5,6 +5,7 @@
 #include "hydroleg/scenario.h"
 #include "hydroleg/simulation.h"
 #include "hydroleg/summary.h"
+#include "hydroleg/tune.h"
 #include "hydroleg/yaml_check.h"
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace hydroleg;
@@ -99,6 +102,43 @@ int lqrCommand(const std::string& model_path, bool json) {
     return 0;
 }
 
+int tuneCommand(const std::string& scenario_path, bool write, double duration, int threads) {
+    const Scenario sc = loadScenario(scenario_path);
+    const RobotModel model = loadRobotModel(sc.model_file);
+    TuneOptions opts;
+    opts.duration_s = duration > 0 ? duration : sc.duration_s;
+    opts.threads = threads;
+    std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s (%.1f s per run)\n",
+                 gainModeName(sc.controller.fixed_mode), sc.name.c_str(), opts.duration_s);
+    const TuneResult r = tuneGains(sc, model, opts);
+    std::printf("Gain refinement (%s mode) on %s, %d simulation runs\n",
+                gainModeName(r.mode), sc.name.c_str(), r.runs);
+    std::printf("  %-12s %12s %10s %9s %11s   %-15s %9s %9s\n", "group", "k1", "k2", "k3", "k4",
+                "scales k1/k2/k3", "max err", "mean err");
+    std::map<std::string, GainRow> rows;
+    for (const auto& [g, gr] : r.groups) {
+        std::printf("  %-12s %12.1f %10.2f %9.3f %11.2f   %4.2f/%4.2f/%4.2f %9.4f %9.4f\n",
+                    g.c_str(), gr.chosen.k1, gr.chosen.k2, gr.chosen.k3, gr.chosen.k4,
+                    gr.k1_scale, gr.k2_scale, gr.k3_scale, gr.worst_max_error,
+                    gr.worst_mean_error);
+        rows[g] = gr.chosen;
+    }
+    if (write) {
+        std::ostringstream src;
+        src << "hydroleg tune " << scenario_path << " --write: LQR (eq. 6) on the paper model, "
+            << "k1/k2/k3 scaled by simulation, k4 fitted (see tune.h)";
+        for (const auto& [g, gr] : r.groups) {
+            std::map<std::string, GainRow> one{{g, gr.chosen}};
+            char scales[160];
+            std::snprintf(scales, sizeof scales, "; LQR [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g]",
+                          gr.lqr.k1, gr.lqr.k2, gr.lqr.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
+            writeGainRows(model.file, r.mode, one, src.str() + scales);
+        }
+        std::printf("  wrote the '%s' rows into %s\n", gainModeName(r.mode), model.file.c_str());
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,6 +165,17 @@ int main(int argc, char** argv) {
     lqr->add_option("--model", model_path, "model YAML")->capture_default_str();
     lqr->add_flag("--json", json, "print JSON");
 
+    bool write = false;
+    int threads = 2;
+    double tune_duration = 0;
+    auto* tune = app.add_subcommand("tune", "Refine the scenario's gain row by simulation (III.B)");
+    tune->add_option("scenario", scenario_path, "scenario YAML whose fixed_mode row is tuned")->required();
+    tune->add_flag("--write", write, "write the result into the model YAML");
+    tune->add_option("--duration", tune_duration, "simulated seconds per run (default: the scenario's)")
+        ->check(CLI::PositiveNumber);
+    tune->add_option("--threads", threads, "parallel runs")->check(CLI::Range(1, 64))
+        ->capture_default_str();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -138,6 +189,7 @@ int main(int argc, char** argv) {
                               dur->count() ? std::optional<double>(duration) : std::nullopt, quiet);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
+        if (*tune) return tuneCommand(scenario_path, write, tune_duration, threads);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

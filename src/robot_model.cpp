@@ -302,7 +302,13 @@ RobotModel loadRobotModel(const std::string& path) {
                 pm.fail("unknown paper joint model '" + cfg.paper_model + "'");
             YamlMap gains(g.required("gains"));
             cfg.gains = readGainTable(gains);
-            cfg.gains_source = gains.required("source").asString();
+            {
+                YamlMap src(gains.required("source"));
+                cfg.gains_source[0] = src.required("low").asString();
+                cfg.gains_source[1] = src.required("middle").asString();
+                cfg.gains_source[2] = src.required("high").asString();
+                src.finish();
+            }
             gains.finish();
             g.finish();
             m.groups[name] = cfg;

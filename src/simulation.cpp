@@ -52,12 +52,19 @@ public:
         if (s.time >= settle_s_ - 1e-9) {
             for (int i = 0; i < kNumJoints; ++i) {
                 JointStats& j = summary_.joints[i];
-                const double e = std::abs(s.des[i] - s.pos[i]);
+                const double signed_e = s.des[i] - s.pos[i];
+                const double e = std::abs(signed_e);
+                j.sum_error_des += signed_e * s.des[i];
+                j.sum_des_sq += s.des[i] * s.des[i];
                 j.max_abs_error = std::max(j.max_abs_error, e);
                 j.sum_abs_error += e;
                 ++j.samples;
                 j.des_min = std::min(j.des_min, s.des[i]);
                 j.des_max = std::max(j.des_max, s.des[i]);
+                if (j.samples >= 2) j.sum_du += std::abs(s.u[i] - j.u_prev);
+                if (j.samples >= 3) j.sum_d2u += std::abs(s.u[i] - 2 * j.u_prev + j.u_prev2);
+                j.u_prev2 = j.u_prev;
+                j.u_prev = s.u[i];
                 if (e > kFallTrackingErrorRad && !summary_.fell) {
                     summary_.fell = true;
                     summary_.fall_time_s = s.time;

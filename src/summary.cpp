@@ -46,7 +46,8 @@ nlohmann::json summaryJson(const RunSummary& s) {
         const JointStats& st = s.joints[i];
         joints[jointNames()[i]] = {{"max_abs_error_rad", st.max_abs_error},
                                    {"mean_abs_error_rad", st.meanAbsError()},
-                                   {"desired_range_rad", {st.des_min, st.des_max}}};
+                                   {"desired_range_rad", {st.des_min, st.des_max}},
+                                   {"valve_roughness", st.valveRoughness()}};
         worst_max = std::max(worst_max, st.max_abs_error);
         worst_mean = std::max(worst_mean, st.meanAbsError());
     }

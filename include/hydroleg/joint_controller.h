@@ -30,6 +30,7 @@ double blendOf(GainMode mode);
 struct GainTable {
     GainRow low, middle, high;
     const GainRow& row(GainMode mode) const;
+    GainRow& row(GainMode mode);
 };
 
 /// Gains at blend s: s ≥ 0 → middle + s·(high − middle); s < 0 → middle + |s|·(low − middle).

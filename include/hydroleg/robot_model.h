@@ -66,7 +66,7 @@ struct JointGroupConfig {
     std::string actuator_class;  ///< key of RobotModel::actuator_classes
     std::string paper_model;     ///< key of RobotModel::paper_models
     GainTable gains;
-    std::string gains_source;    ///< provenance of the gain table, quoted in reports
+    std::array<std::string, 3> gains_source;  ///< provenance of the low, middle, high rows
 };
 
 struct FeetConfig {

@@ -16,7 +16,12 @@ struct JointStats {
     double max_abs_error = 0, sum_abs_error = 0;
     long samples = 0;
     double des_min = 0, des_max = 0;  ///< range of the desired angle [rad]
+    double sum_error_des = 0, sum_des_sq = 0;  ///< Σ e·θd and Σ θd², e = θd − θ (k4 fit)
+    double sum_du = 0, sum_d2u = 0;  ///< Σ|Δu|, Σ|Δ²u| over ticks (valve chatter measure)
+    double u_prev = 0, u_prev2 = 0;
     double meanAbsError() const { return samples ? sum_abs_error / samples : 0.0; }
+    /// Σ|Δ²u| / Σ|Δu|: ≈ 0 for a smooth valve command, → 2 for tick-to-tick chatter.
+    double valveRoughness() const { return sum_du > 0 ? sum_d2u / sum_du : 0.0; }
 };
 
 struct RunSummary {

@@ -1,0 +1,52 @@
+// Reproducible gain refinement by simulation — the paper's section III.B recipe, automated.
+//
+// Start: LQR on the paper's joint model with eq. (6)'s weights gives (k1, k2, k3), k4 = 0.
+// Refine: every joint group is tried over a grid of scales of those gains — k1 raised (tighter
+// tracking), k2 lowered from LQR's large value (the flow term (a/c + k2)θ̇/k1 dominates the
+// error), k3 scaled (torque feedback against fast torque changes; it costs stiffness under
+// load) — by simulating the scenario. All groups move together in one run per grid point,
+// and each group keeps the point where its own joints' worst max error is smallest (runs that
+// fall or diverge are discarded). Last, k4 is fitted to the remaining steady-state error
+// (e ≈ −Δk4·θd/k1, least squares over the run) and kept if a check run confirms it.
+#pragma once
+
+#include "hydroleg/robot_model.h"
+#include "hydroleg/scenario.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hydroleg {
+
+struct TuneOptions {
+    std::vector<double> k1_scales{2, 3, 4, 5.5, 7.5, 10};
+    std::vector<double> k2_scales{0.5, 0.25, 0.12, 0.06, 0.03};
+    std::vector<double> k3_scales{1, 0.75, 0.55, 0.4};
+    double duration_s = 8.0;  ///< simulated time per trial run [s]
+    int threads = 2;
+    bool progress = true;
+};
+
+struct GroupTuneResult {
+    GainRow lqr;      ///< the LQR start (k4 = 0)
+    GainRow chosen;   ///< after refinement
+    double k1_scale = 1, k2_scale = 1, k3_scale = 1;
+    double worst_max_error = 0, worst_mean_error = 0;  ///< of the check run [rad]
+};
+
+struct TuneResult {
+    GainMode mode = GainMode::Low;
+    std::map<std::string, GroupTuneResult> groups;
+    int runs = 0;
+};
+
+/// Refines the scenario's fixed-mode row of every joint group.
+TuneResult tuneGains(const Scenario& scenario, const RobotModel& model, const TuneOptions& opts);
+
+/// Rewrites, in the model YAML text, each group's row for `mode` and its `source:` line,
+/// leaving every other line (comments included) as it was.
+void writeGainRows(const std::string& model_file, GainMode mode,
+                   const std::map<std::string, GainRow>& rows, const std::string& source);
+
+}  // namespace hydroleg

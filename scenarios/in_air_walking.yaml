@@ -23,8 +23,8 @@ controller:
   fixed_mode: low
   knee_gains: model
 integrator:
-  type: runge_kutta_merson
-  accuracy: 1.0e-4
+  type: runge_kutta_3
+  accuracy: 1.0e-3
 output:
   log_every: 1
   render: {enabled: false}

@@ -14,17 +14,23 @@ double HydraulicActuatorForce::getTorque(const State& s) const { return matter_.
 
 void HydraulicActuatorForce::setTorque(State& s, double tau) const { matter_.updZ(s)[tau_ix_] = tau; }
 
+// The variable was allocated as a Value<Real> in realizeTopology, so a static cast is exact.
 double HydraulicActuatorForce::getValve(const State& s) const {
-    return Value<Real>::downcast(matter_.getDiscreteVariable(s, valve_ix_));
+    return static_cast<const Value<Real>&>(matter_.getDiscreteVariable(s, valve_ix_)).get();
 }
 
 void HydraulicActuatorForce::setValve(State& s, double u) const {
-    Value<Real>::updDowncast(matter_.updDiscreteVariable(s, valve_ix_)) = saturateValve(params_, u);
+    static_cast<Value<Real>&>(matter_.updDiscreteVariable(s, valve_ix_)).upd() =
+        saturateValve(params_, u);
 }
 
-double HydraulicActuatorForce::getAngle(const State& s) const { return mobod_.getOneQ(s, 0); }
+double HydraulicActuatorForce::getAngle(const State& s) const {
+    return q_ix_ >= 0 ? s.getQ()[q_ix_] : mobod_.getOneQ(s, 0);
+}
 
-double HydraulicActuatorForce::getRate(const State& s) const { return mobod_.getOneU(s, 0); }
+double HydraulicActuatorForce::getRate(const State& s) const {
+    return u_ix_ >= 0 ? s.getU()[u_ix_] : mobod_.getOneU(s, 0);
+}
 
 void HydraulicActuatorForce::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
                                        Vector& mobilityForces) const {
@@ -34,6 +40,11 @@ void HydraulicActuatorForce::calcForce(const State& s, Vector_<SpatialVec>&, Vec
 void HydraulicActuatorForce::realizeTopology(State& s) const {
     tau_ix_ = matter_.allocateZ(s, Vector(1, Real(0)));
     valve_ix_ = matter_.allocateDiscreteVariable(s, Stage::Acceleration, new Value<Real>(0));
+}
+
+void HydraulicActuatorForce::realizeModel(State& s) const {
+    q_ix_ = mobod_.getFirstQIndex(s);
+    u_ix_ = mobod_.getFirstUIndex(s);
 }
 
 void HydraulicActuatorForce::realizeAcceleration(const State& s) const {

@@ -2,6 +2,7 @@
 
 #include "hydroleg/robot_model.h"
 
+#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -22,10 +23,17 @@ CsvWriter::~CsvWriter() {
     if (file_) std::fclose(file_);
 }
 
+namespace {
+// Shortest-exact is not needed, nine significant digits are: std::to_chars gives them
+// locale-free and several times faster than snprintf. NaN and infinities read as nan/inf.
+char* formatInto(char* first, char* last, double v) {
+    return std::to_chars(first, last, v, std::chars_format::general, 9).ptr;
+}
+}  // namespace
+
 std::string CsvWriter::format(double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
+    return std::string(buf, formatInto(buf, buf + sizeof buf, v));
 }
 
 void CsvWriter::writeRow(const std::vector<double>& row) {
@@ -36,8 +44,7 @@ void CsvWriter::writeRow(const std::vector<double>& row) {
     char buf[32];
     for (std::size_t i = 0; i < row.size(); ++i) {
         if (i) line_ += ',';
-        std::snprintf(buf, sizeof buf, "%.9g", row[i]);
-        line_ += buf;
+        line_.append(buf, formatInto(buf, buf + sizeof buf, row[i]));
     }
     line_ += '\n';
     std::fputs(line_.c_str(), file_);

@@ -27,6 +27,7 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
     void realizeTopology(SimTK::State& s) const override;
+    void realizeModel(SimTK::State& s) const override;
     void realizeAcceleration(const SimTK::State& s) const override;
 
 private:
@@ -36,6 +37,10 @@ private:
     // Topology cache, written once by realizeTopology().
     mutable SimTK::ZIndex tau_ix_;
     mutable SimTK::DiscreteVariableIndex valve_ix_;
+    // Model cache: where this mobility's q and u sit in the state (the matter subsystem is the
+    // only one with q and u). Reading them directly skips Simbody's handle downcasts, which
+    // Debian's debug-flavoured build makes dynamic_casts — a tenth of the run time otherwise.
+    mutable int q_ix_ = -1, u_ix_ = -1;
 };
 
 }  // namespace hydroleg

@@ -59,7 +59,7 @@ joint_groups:
     actuator: other
     paper_model: hip_yaw
     gains:
-      low:    [1.73925e+06, 97.8012, 344.131, -5322.85]
+      low:    [1.73925e+06, 97.8012, 344.131, -5318.8]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
       source:
@@ -70,11 +70,11 @@ joint_groups:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
-      low:    [1.62734e+06, 786.69, 318.258, 4526.68]
+      low:    [1.62734e+06, 1573.38, 318.258, 4690.98]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
       source:
-        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.03, 1]"
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
         middle: "placeholder"
         high: "placeholder"
   hip_pitch:
@@ -125,7 +125,7 @@ joint_groups:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
-      low:    [1.73481e+06, 28.0534, 401.684, 882.613]
+      low:    [1.73481e+06, 28.0534, 401.684, 882.667]
       middle: [811261.346, 1882.937, 221.783, 0]
       high:   [1622522.69, 1882.937, 177.4264, 0]
       source:

@@ -2,6 +2,9 @@
 
 #include "hydroleg/humanoid.h"
 
+#include <algorithm>
+#include <complex>
+
 namespace hydroleg {
 
 std::array<JointCalibration, kNumJoints> calibrateJoints(const RobotModel& model) {
@@ -20,10 +23,32 @@ std::array<JointCalibration, kNumJoints> calibrateJoints(const RobotModel& model
         c.inertia = inertia[i];
         c.gravity_stiffness = stiffness[i];
         c.paper_inertia = 1.0 / jm.A(1, 2);
-        c.paper_gravity_stiffness = -jm.A(1, 0) / jm.A(1, 2);
+        c.paper_gravity_stiffness = jm.A(1, 0) == 0 ? 0.0 : -jm.A(1, 0) / jm.A(1, 2);
         c.paper_damping = -jm.A(1, 1) / jm.A(1, 2);
     }
     return out;
+}
+
+JointModel ownJointModel(const JointCalibration& c, double damping, const ActuatorParams& act) {
+    JointModel m;
+    m.A << 0, 1, 0, -c.gravity_stiffness / c.inertia, -damping / c.inertia, 1 / c.inertia, 0,
+        -act.a, -act.b;
+    m.B << 0, 0, act.c;
+    return m;
+}
+
+Eigen::VectorXcd closedLoopPoles(const JointModel& m, const GainRow& k) {
+    const Eigen::RowVector3d K(k.k1, k.k2, k.k3);
+    return Eigen::ComplexEigenSolver<Eigen::Matrix3d>(m.A - m.B * K).eigenvalues();
+}
+
+double minDampingRatio(const Eigen::VectorXcd& poles) {
+    double zeta = 1.0;
+    for (Eigen::Index i = 0; i < poles.size(); ++i) {
+        const double r = std::abs(poles(i));
+        if (r > 0) zeta = std::min(zeta, -poles(i).real() / r);
+    }
+    return zeta;
 }
 
 LqrResult designLqr(const RobotModel& model, const std::string& paper_model) {

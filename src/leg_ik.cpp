@@ -40,9 +40,14 @@ LegIkResult legInverseKinematics(const LegGeometry& g, const FootPose& target) {
     // The hip seen from the ankle in the shank frame is v; the ankle pitch turns v into w, the
     // ankle roll turns w into r.
     const double vx = -L1 * std::sin(knee), vz = L1 * std::cos(knee) + L2;
-    const double ankle_roll = std::atan2(r.y(), r.z());
-    const double wz = std::hypot(r.y(), r.z());
-    const double ankle_pitch = std::atan2(vx, vz) - std::atan2(r.x(), wz);
+    // r_y = w_z·sin(roll), r_z = w_z·cos(roll): take the branch |roll| ≤ π/2 (a real ankle's),
+    // which leaves w_z negative when the foot is pitched so far that the hip is "below" it.
+    double ankle_roll = std::atan2(r.y(), r.z());
+    if (ankle_roll > M_PI / 2) ankle_roll -= M_PI;
+    if (ankle_roll < -M_PI / 2) ankle_roll += M_PI;
+    const double wz = r.y() * std::sin(ankle_roll) + r.z() * std::cos(ankle_roll);
+    double ankle_pitch = std::atan2(vx, vz) - std::atan2(r.x(), wz);
+    ankle_pitch = std::remainder(ankle_pitch, 2 * M_PI);  // back into (−π, π]
     // Remaining rotation is the hip's: R_hip = R_foot · Rx(−roll) · Ry(−pitch − knee).
     const Eigen::Matrix3d R_hip = target.R * rotX(-ankle_roll) * rotY(-ankle_pitch - knee);
     const double hip_roll = std::asin(std::clamp(R_hip(2, 1), -1.0, 1.0));

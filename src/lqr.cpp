@@ -76,7 +76,10 @@ LqrResult solveLqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, cons
     Eigen::MatrixXcd U(2 * n, n);
     for (Eigen::Index k = 0; k < n; ++k) U.col(k) = ces.eigenvectors().col(stable[k]);
     const Eigen::MatrixXcd U1 = U.topRows(n), U2 = U.bottomRows(n);
-    MatrixXd P = (U2 * U1.fullPivLu().inverse()).real();
+    Eigen::FullPivLU<Eigen::MatrixXcd> U1_lu(U1);
+    if (!U1_lu.isInvertible())
+        throw std::runtime_error("LQR: no stabilising solution ((A, B) not stabilisable)");
+    MatrixXd P = (U2 * U1_lu.inverse()).real();
     P = 0.5 * (P + P.transpose());
 
     // Newton–Kleinman: P_{k+1} solves (A−GP_k)'P + P(A−GP_k) + Q + P_k G P_k = 0.
@@ -97,7 +100,8 @@ LqrResult solveLqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, cons
     out.K = Rinv_Bt * P;
     out.poles = Eigen::ComplexEigenSolver<MatrixXd>(A - B * out.K).eigenvalues();
     out.relative_residual = best;
-    if (out.poles.real().maxCoeff() >= 0) throw std::runtime_error("LQR: closed loop not stable");
+    if (!out.P.allFinite() || !(out.poles.real().maxCoeff() < 0))
+        throw std::runtime_error("LQR: no stabilising solution (closed loop not stable)");
     return out;
 }
 

@@ -102,25 +102,27 @@ int lqrCommand(const std::string& model_path, bool json) {
     return 0;
 }
 
-int tuneCommand(const std::string& scenario_path, bool write, double duration, int threads) {
+int tuneCommand(const std::string& scenario_path, bool write, double duration, int threads,
+                double min_damping) {
     const Scenario sc = loadScenario(scenario_path);
     const RobotModel model = loadRobotModel(sc.model_file);
     TuneOptions opts;
     opts.duration_s = duration > 0 ? duration : sc.duration_s;
     opts.threads = threads;
+    opts.min_damping_ratio = min_damping;
     std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s (%.1f s per run)\n",
                  gainModeName(sc.controller.fixed_mode), sc.name.c_str(), opts.duration_s);
     const TuneResult r = tuneGains(sc, model, opts);
     std::printf("Gain refinement (%s mode) on %s, %d simulation runs\n",
                 gainModeName(r.mode), sc.name.c_str(), r.runs);
-    std::printf("  %-12s %12s %10s %9s %11s   %-15s %9s %9s\n", "group", "k1", "k2", "k3", "k4",
-                "scales k1/k2/k3", "max err", "mean err");
+    std::printf("  %-12s %12s %10s %9s %11s   %-15s %9s %9s %6s\n", "group", "k1", "k2", "k3",
+                "k4", "scales k1/k2/k3", "max err", "mean err", "zeta");
     std::map<std::string, GainRow> rows;
     for (const auto& [g, gr] : r.groups) {
-        std::printf("  %-12s %12.1f %10.2f %9.3f %11.2f   %4.2f/%4.2f/%4.2f %9.4f %9.4f\n",
+        std::printf("  %-12s %12.1f %10.2f %9.3f %11.2f   %4.2f/%4.2f/%4.2f %9.4f %9.4f %6.3f\n",
                     g.c_str(), gr.chosen.k1, gr.chosen.k2, gr.chosen.k3, gr.chosen.k4,
                     gr.k1_scale, gr.k2_scale, gr.k3_scale, gr.worst_max_error,
-                    gr.worst_mean_error);
+                    gr.worst_mean_error, gr.damping_ratio);
         rows[g] = gr.chosen;
     }
     if (write) {
@@ -167,12 +169,15 @@ int main(int argc, char** argv) {
 
     bool write = false;
     int threads = 2;
-    double tune_duration = 0;
+    double tune_duration = 0, min_damping = 0.025;
     auto* tune = app.add_subcommand("tune", "Refine the scenario's gain row by simulation (III.B)");
     tune->add_option("scenario", scenario_path, "scenario YAML whose fixed_mode row is tuned")->required();
     tune->add_flag("--write", write, "write the result into the model YAML");
     tune->add_option("--duration", tune_duration, "simulated seconds per run (default: the scenario's)")
         ->check(CLI::PositiveNumber);
+    tune->add_option("--min-damping", min_damping,
+                     "least closed-loop damping ratio on the joint's own linear model")
+        ->check(CLI::Range(0.0, 1.0))->capture_default_str();
     tune->add_option("--threads", threads, "parallel runs")->check(CLI::Range(1, 64))
         ->capture_default_str();
 
@@ -189,7 +194,7 @@ int main(int argc, char** argv) {
                               dur->count() ? std::optional<double>(duration) : std::nullopt, quiet);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
-        if (*tune) return tuneCommand(scenario_path, write, tune_duration, threads);
+        if (*tune) return tuneCommand(scenario_path, write, tune_duration, threads, min_damping);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

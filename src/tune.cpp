@@ -90,11 +90,19 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
     TuneResult result;
     result.mode = sc.controller.fixed_mode;
     std::vector<std::string> groups;
+    std::map<std::string, JointModel> own;  // each group's linear model, from its left joint
+    const auto calibration = calibrateJoints(model);
     for (const auto& [name, cfg] : model.groups) {
         const LqrResult lqr = designLqr(model, cfg.paper_model);
         result.groups[name].lqr = {lqr.K(0, 0), lqr.K(0, 1), lqr.K(0, 2), 0.0};
         groups.push_back(name);
+        for (const auto& c : calibration)
+            if (c.name == "l_" + name)
+                own[name] = ownJointModel(c, model.joint_damping, model.actuator(c.name));
     }
+    auto damped = [&](const std::string& g, const GainRow& row) {
+        return minDampingRatio(closedLoopPoles(own.at(g), row)) >= opts.min_damping_ratio;
+    };
 
     // Pass 1: the grid, all groups scaled alike in each run.
     std::vector<Trial> grid;
@@ -123,6 +131,7 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
         const Trial& raised = grid[2 * p + 1];
         if (!nominal.ok) continue;
         for (const auto& g : groups) {
+            if (!damped(g, nominal.rows.at(g))) continue;
             if (!groupSmooth(nominal.summary, g) || !groupSmooth(raised.summary, g)) continue;
             const auto [mx, mean] = groupError(nominal.summary, g);
             if (groupError(raised.summary, g).first > 2 * mx) continue;
@@ -214,6 +223,8 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
         r.worst_max_error = before.first;
         r.worst_mean_error = before.second;
     }
+    for (const auto& g : groups)
+        result.groups[g].damping_ratio = minDampingRatio(closedLoopPoles(own.at(g), result.groups[g].chosen));
     return result;
 }
 

@@ -23,6 +23,16 @@ struct JointCalibration {
 /// Pelvis fixed, all joints at the model's standard posture, every other joint locked.
 std::array<JointCalibration, kNumJoints> calibrateJoints(const RobotModel& model);
 
+/// Linear model ẋ = A x + B u of one joint of our robot (x = [θ, θ̇, τ]): the calibrated inertia
+/// and gravity stiffness, the joint damping, and the joint's actuator — eq. (2)'s form.
+JointModel ownJointModel(const JointCalibration& c, double damping, const ActuatorParams& act);
+
+/// Poles of the continuous closed loop A − B·[k1, k2, k3] (k4 only shifts the set point).
+Eigen::VectorXcd closedLoopPoles(const JointModel& m, const GainRow& k);
+
+/// Smallest damping ratio −Re(p)/|p| over the poles (1 for real poles, < 0 if unstable).
+double minDampingRatio(const Eigen::VectorXcd& poles);
+
 /// LQR (model.lqr_Q, model.lqr_R) on one of the paper's joint models.
 LqrResult designLqr(const RobotModel& model, const std::string& paper_model);
 

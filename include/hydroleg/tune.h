@@ -24,6 +24,10 @@ struct TuneOptions {
     std::vector<double> k2_scales{0.5, 0.25, 0.12, 0.06, 0.03};
     std::vector<double> k3_scales{1, 0.75, 0.55, 0.4};
     double duration_s = 8.0;  ///< simulated time per trial run [s]
+    /// Least damping ratio a row may give its joint's own linear model (ownJointModel): the
+    /// paper's "k2 against vibration", made a number. Low k2 tracks tighter but leaves the
+    /// oil-column resonance (√(a/I), ≈ 5 Hz at the hip) ringing.
+    double min_damping_ratio = 0.025;
     int threads = 2;
     bool progress = true;
 };
@@ -33,6 +37,7 @@ struct GroupTuneResult {
     GainRow chosen;   ///< after refinement
     double k1_scale = 1, k2_scale = 1, k3_scale = 1;
     double worst_max_error = 0, worst_mean_error = 0;  ///< of the check run [rad]
+    double damping_ratio = 0;  ///< least damping ratio of the chosen row on the joint's own model
 };
 
 struct TuneResult {

@@ -1,0 +1,32 @@
+# Paper IV.B with the paper's own Table II knee gains (low row) run verbatim on both knees;
+# every other joint keeps our low row. Compare with in_air_walking.yaml.
+# legs follow a walking gait (1 s per step, 0.25 m steps) through the leg IK, low gains on every
+# joint, eq. (5) at 1 kHz.
+name: in_air_walking_paper_gains
+model: ../models/hydroleg_humanoid.yaml
+duration_s: 8.0
+settle_s: 1.0                  # hold the start posture first
+support: fixed_pelvis
+pelvis_height_m: 1.0
+motion:
+  type: walking_gait
+  step_period_s: 1.0
+  step_length_m: 0.25
+  foot_lift_m: 0.04
+  double_support_fraction: 0.1
+  leg_height_m: 0.68
+  lateral_sway_m: 0.03
+  pelvis_yaw_rad: 0.04
+  ramp_s: 1.0
+controller:
+  rate_hz: 1000
+  gain_switching: false
+  fixed_mode: low
+  knee_gains: paper_table_ii   # Table II verbatim on both knees
+integrator:
+  type: runge_kutta_3
+  accuracy: 1.0e-3
+output:
+  log_every: 1
+  render: {enabled: false}
+compare_with: table_iii

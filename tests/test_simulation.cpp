@@ -1,0 +1,224 @@
+// Whole runs: determinism, the settled hold, the fall rule, the in-air result against Table III,
+// the writers, the tuner's file rewrite and the CLI's exit codes.
+#include "hydroleg/csv_writer.h"
+#include "hydroleg/simulation.h"
+#include "hydroleg/summary.h"
+#include "hydroleg/tune.h"
+#include "hydroleg/yaml_check.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+using namespace hydroleg;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kSource = HYDROLEG_SOURCE_DIR;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("hydroleg_sim_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+struct Loaded {
+    Scenario sc;
+    RobotModel model;
+};
+Loaded inAir() {
+    Loaded l{loadScenario(kSource + "/scenarios/in_air_walking.yaml"), {}};
+    l.model = loadRobotModel(l.sc.model_file);
+    return l;
+}
+}  // namespace
+
+TEST_CASE("the same short run twice gives a byte-identical trajectory.csv") {
+    const Loaded l = inAir();
+    const fs::path a = scratch("a"), b = scratch("b");
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = 1.3;
+    o.out_dir = a.string();
+    runScenario(l.sc, l.model, o);
+    o.out_dir = b.string();
+    runScenario(l.sc, l.model, o);
+    const std::string ca = slurp(a / "trajectory.csv");
+    CHECK(ca.size() > 100000);
+    CHECK(ca == slurp(b / "trajectory.csv"));
+    fs::remove_all(a);
+    fs::remove_all(b);
+}
+
+TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
+    const Loaded l = inAir();
+    const fs::path d = scratch("csv");
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = 0.2;
+    o.out_dir = d.string();
+    const RunSummary s = runScenario(l.sc, l.model, o);
+    std::ifstream in(d / "trajectory.csv");
+    std::string header;
+    std::getline(in, header);
+    CHECK(header.rfind("time,l_hip_yaw_des,l_hip_yaw_pos,l_hip_yaw_vel,l_hip_yaw_tau,l_hip_yaw_u,", 0) == 0);
+    CHECK(header.find(",l_blend,r_blend,pelvis_x,pelvis_y,pelvis_z") != std::string::npos);
+    long rows = 0;
+    double last = -1;
+    for (std::string line; std::getline(in, line); ++rows) {
+        const double t = std::stod(line.substr(0, line.find(',')));
+        CHECK(t > last);
+        last = t;
+    }
+    CHECK(rows == s.rows);
+    CHECK(rows == 200);  // 1 kHz over 0.2 s, log_every 1
+    fs::remove_all(d);
+}
+
+TEST_CASE("holding a posture: each joint settles at eq. (5)'s static error under its gravity load") {
+    // At rest θ̇ = τ̇ = 0, so the valve holds u = b·τ/c and eq. (5) gives
+    // k1·e = (b/c + k3)·τ − k4·θd  (e = θd − θ): the load term the gain modes exist for.
+    // The start transient rings down slowly (the low rows leave the hip's ≈5 Hz oil-column
+    // resonance at ζ ≈ 0.03), so e and τ are averaged over the last second of a 5 s hold.
+    Loaded l = inAir();
+    l.sc.settle_s = 4.99;  // the whole run is the settle phase
+    const fs::path d = scratch("hold");
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = 5.0;
+    o.out_dir = d.string();
+    const RunSummary s = runScenario(l.sc, l.model, o);
+    CHECK_FALSE(s.fell);
+    std::ifstream in(d / "trajectory.csv");
+    std::string line;
+    std::getline(in, line);
+    std::array<double, kNumJoints> e{}, tau{}, des{};
+    int n = 0;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+        if (v[0] < 4.0) continue;
+        for (int i = 0; i < kNumJoints; ++i) {
+            e[i] += v[1 + 5 * i] - v[2 + 5 * i];
+            tau[i] += v[4 + 5 * i];
+            des[i] = v[1 + 5 * i];
+        }
+        ++n;
+    }
+    REQUIRE(n > 900);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        const ActuatorParams& a = l.model.actuator(jointNames()[i]);
+        const GainRow& k = l.model.group(jointNames()[i]).gains.low;
+        const double predicted = ((a.b / a.c + k.k3) * tau[i] / n - k.k4 * des[i]) / k.k1;
+        CHECK(e[i] / n == doctest::Approx(predicted).epsilon(0.03).scale(1e-5));
+    }
+    fs::remove_all(d);
+}
+
+TEST_CASE("zero gains cannot hold the legs: the fall rule ends the trial with a verdict") {
+    Loaded l = inAir();
+    for (auto& [name, g] : l.model.groups) g.gains.low = GainRow{0, 0, 0, 0};
+    l.sc.settle_s = 0.0;
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = 3.0;
+    const RunSummary s = runScenario(l.sc, l.model, o);
+    CHECK(s.fell);
+    REQUIRE(s.fall_time_s.has_value());
+    CHECK(*s.fall_time_s < 3.0);
+    CHECK(s.duration_s == doctest::Approx(*s.fall_time_s).epsilon(1e-3));
+    CHECK(s.fall_reason.find("passed 0.3 rad") != std::string::npos);
+}
+
+TEST_CASE("in-air walking meets the paper's Table III on every joint (the headline result)") {
+    const Loaded l = inAir();
+    RunOptions o;
+    o.progress = false;
+    const RunSummary s = runScenario(l.sc, l.model, o);
+    CHECK_FALSE(s.fell);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(s.joints[i].max_abs_error <= 0.0101);
+        CHECK(s.joints[i].meanAbsError() <= 0.0026);
+        CHECK(s.joints[i].valveRoughness() < 0.25);  // no valve chatter
+    }
+    // ... on a real gait: hip pitch spans ≥ 0.25 rad, knee ≥ 0.3 rad, at least four steps.
+    CHECK(s.joints[2].des_max - s.joints[2].des_min >= 0.25);
+    CHECK(s.joints[3].des_max - s.joints[3].des_min >= 0.3);
+    CHECK(s.duration_s - l.sc.settle_s >= 4 * l.sc.gait.step_period_s);
+}
+
+TEST_CASE("summary.json has DESIGN's keys") {
+    RunSummary s;
+    s.scenario = "x";
+    s.duration_s = 2;
+    s.fell = true;
+    s.fall_time_s = 1.5;
+    const nlohmann::json j = summaryJson(s);
+    for (const char* k : {"scenario", "duration_s", "fell", "fall_time_s", "wall_time_s",
+                          "real_time_factor", "joints", "zmp_y_range_m"})
+        CHECK(j.contains(k));
+    CHECK(j["fall_time_s"].get<double>() == 1.5);
+    CHECK(j["joints"]["l_knee_pitch"].contains("max_abs_error_rad"));
+    CHECK(j["joints"]["r_ankle_roll"].contains("mean_abs_error_rad"));
+}
+
+TEST_CASE("CSV writer formats nine significant digits and checks row width") {
+    const fs::path d = scratch("w");
+    {
+        CsvWriter w((d / "t.csv").string(), {"a", "b"});
+        w.writeRow({0.1, 1.0 / 3.0});
+        CHECK_THROWS_AS(w.writeRow({1.0}), std::invalid_argument);
+    }
+    CHECK(slurp(d / "t.csv") == "a,b\n0.1,0.333333333\n");
+    CHECK(CsvWriter::format(-2.5e-7) == "-2.5e-07");
+    CHECK_THROWS_AS(CsvWriter((d / "no/such/dir/t.csv").string(), {"a"}), std::runtime_error);
+    fs::remove_all(d);
+}
+
+TEST_CASE("tune --write rewrites only the mode's rows and sources, keeping comments") {
+    const fs::path d = scratch("tune");
+    const fs::path model = d / "m.yaml";
+    fs::copy_file(kSource + "/models/hydroleg_humanoid.yaml", model);
+    const std::string before = slurp(model);
+    writeGainRows(model.string(), GainMode::Middle, {{"knee_pitch", GainRow{1, 2, 3, 4}}}, "unit test");
+    const std::string after = slurp(model);
+    CHECK(after.find("      middle: [1, 2, 3, 4]") != std::string::npos);
+    CHECK(after.find("        middle: \"unit test\"") != std::string::npos);
+    // The paper's reference table is untouched, and so is every comment line.
+    CHECK(after.find("  middle: [811261.346, 1882.937, 221.783, -8112.614]") != std::string::npos);
+    std::istringstream a(before), b(after);
+    int changed = 0;
+    for (std::string la, lb; std::getline(a, la) && std::getline(b, lb);) changed += la != lb;
+    CHECK(changed == 2);
+    fs::remove_all(d);
+}
+
+TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
+    const std::string exe = HYDROLEG_BINARY;
+    auto rc = [](const std::string& cmd) {
+        const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    CHECK(rc(exe + " --help") == 0);
+    CHECK(rc(exe + " run --help") == 0);
+    CHECK(rc(exe + " lqr --json --model " + kSource + "/models/hydroleg_humanoid.yaml") == 0);
+    CHECK(rc(exe + " run /nonexistent.yaml") == 2);
+    CHECK(rc(exe + " frobnicate") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration -1") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --out /proc/hydroleg") == 2);
+}

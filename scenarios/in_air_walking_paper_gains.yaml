@@ -1,7 +1,6 @@
 # Paper IV.B with the paper's own Table II knee gains (low row) run verbatim on both knees;
 # every other joint keeps our low row. Compare with in_air_walking.yaml.
-# legs follow a walking gait (1 s per step, 0.25 m steps) through the leg IK, low gains on every
-# joint, eq. (5) at 1 kHz.
+# Table II's rows carry k4 = -k1/100, a set-point bias of 1% of the knee angle (DESIGN).
 name: in_air_walking_paper_gains
 model: ../models/hydroleg_humanoid.yaml
 duration_s: 8.0

@@ -1,5 +1,7 @@
 #include "hydroleg/hydraulic_actuator.h"
 
+#include "hydroleg/validation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -7,16 +9,10 @@
 
 namespace hydroleg {
 
-namespace {
-void require(bool ok, const char* field, double value, const char* rule) {
-    if (ok) return;
-    std::ostringstream msg;
-    msg << "actuator parameter " << field << " = " << value << ": " << rule;
-    throw std::invalid_argument(msg.str());
-}
-}  // namespace
-
 void validate(const ActuatorParams& p) {
+    const auto require = [](bool ok, const char* field, double v, const char* rule) {
+        requireParam(ok, "actuator parameter", field, v, rule);
+    };
     require(std::isfinite(p.a) && p.a >= 0, "a", p.a, "must be finite and >= 0");
     require(std::isfinite(p.b) && p.b >= 0, "b", p.b, "must be finite and >= 0");
     require(std::isfinite(p.c) && p.c > 0, "c", p.c, "must be finite and > 0");

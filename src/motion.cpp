@@ -1,21 +1,17 @@
 #include "hydroleg/motion.h"
 
+#include "hydroleg/validation.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace hydroleg {
 
-namespace {
-void require(bool ok, const char* field, double v, const char* rule) {
-    if (ok) return;
-    std::ostringstream msg;
-    msg << "walking gait " << field << " = " << v << ": " << rule;
-    throw std::invalid_argument(msg.str());
-}
-}  // namespace
-
 void validate(const WalkingGaitParams& p) {
+    const auto require = [](bool ok, const char* field, double v, const char* rule) {
+        requireParam(ok, "walking gait", field, v, rule);
+    };
     require(std::isfinite(p.step_period_s) && p.step_period_s > 0, "step_period_s", p.step_period_s,
             "must be > 0");
     require(std::isfinite(p.step_length_m) && p.step_length_m >= 0 && p.step_length_m <= 0.6,

@@ -43,18 +43,22 @@ Loaded inAir() {
     l.model = loadRobotModel(l.sc.model_file);
     return l;
 }
+
+/// Runs without progress output, for `duration` simulated seconds, writing into `out` if given.
+RunSummary runQuiet(const Loaded& l, double duration, const fs::path& out = {}) {
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = duration;
+    o.out_dir = out.string();
+    return runScenario(l.sc, l.model, o);
+}
 }  // namespace
 
 TEST_CASE("the same short run twice gives a byte-identical trajectory.csv") {
     const Loaded l = inAir();
     const fs::path a = scratch("a"), b = scratch("b");
-    RunOptions o;
-    o.progress = false;
-    o.duration_override = 1.3;
-    o.out_dir = a.string();
-    runScenario(l.sc, l.model, o);
-    o.out_dir = b.string();
-    runScenario(l.sc, l.model, o);
+    runQuiet(l, 1.3, a);
+    runQuiet(l, 1.3, b);
     const std::string ca = slurp(a / "trajectory.csv");
     CHECK(ca.size() > 100000);
     CHECK(ca == slurp(b / "trajectory.csv"));
@@ -65,11 +69,7 @@ TEST_CASE("the same short run twice gives a byte-identical trajectory.csv") {
 TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
     const Loaded l = inAir();
     const fs::path d = scratch("csv");
-    RunOptions o;
-    o.progress = false;
-    o.duration_override = 0.2;
-    o.out_dir = d.string();
-    const RunSummary s = runScenario(l.sc, l.model, o);
+    const RunSummary s = runQuiet(l, 0.2, d);
     std::ifstream in(d / "trajectory.csv");
     std::string header;
     std::getline(in, header);
@@ -95,11 +95,7 @@ TEST_CASE("holding a posture: each joint settles at eq. (5)'s static error under
     Loaded l = inAir();
     l.sc.settle_s = 4.99;  // the whole run is the settle phase
     const fs::path d = scratch("hold");
-    RunOptions o;
-    o.progress = false;
-    o.duration_override = 5.0;
-    o.out_dir = d.string();
-    const RunSummary s = runScenario(l.sc, l.model, o);
+    const RunSummary s = runQuiet(l, 5.0, d);
     CHECK_FALSE(s.fell);
     std::ifstream in(d / "trajectory.csv");
     std::string line;
@@ -133,10 +129,7 @@ TEST_CASE("zero gains cannot hold the legs: the fall rule ends the trial with a 
     Loaded l = inAir();
     for (auto& [name, g] : l.model.groups) g.gains.low = GainRow{0, 0, 0, 0};
     l.sc.settle_s = 0.0;
-    RunOptions o;
-    o.progress = false;
-    o.duration_override = 3.0;
-    const RunSummary s = runScenario(l.sc, l.model, o);
+    const RunSummary s = runQuiet(l, 3.0);
     CHECK(s.fell);
     REQUIRE(s.fall_time_s.has_value());
     CHECK(*s.fall_time_s < 3.0);
@@ -146,9 +139,7 @@ TEST_CASE("zero gains cannot hold the legs: the fall rule ends the trial with a 
 
 TEST_CASE("in-air walking meets the paper's Table III on every joint (the headline result)") {
     const Loaded l = inAir();
-    RunOptions o;
-    o.progress = false;
-    const RunSummary s = runScenario(l.sc, l.model, o);
+    const RunSummary s = runQuiet(l, l.sc.duration_s);
     CHECK_FALSE(s.fell);
     for (int i = 0; i < kNumJoints; ++i) {
         CAPTURE(jointNames()[i]);

@@ -53,82 +53,85 @@ paper_table_ii_knee_gains:
   middle: [811261.346, 1882.937, 221.783, -8112.614]
   high:   [1622522.69, 1882.937, 177.4264, -16225.227]
 
-# Gain table of our robot, per joint group (both legs), rows [k1, k2, k3, k4] of eq. (5).
+# Gain table of our robot, per joint group (both legs), rows [k1, k2, k3, k4] of eq. (5):
+# u = k1 (θd − θ) − k2 θ̇ − k3 τ + k4 θd. Each row says where it came from. The low rows are
+# written by `hydroleg tune scenarios/in_air_walking.yaml --write` (III.B automated: LQR start,
+# simulation-refined scales, k4 fit, a gain-margin and a damping floor; see include/hydroleg/tune.h).
 joint_groups:
   hip_yaw:
     actuator: other
     paper_model: hip_yaw
     gains:
-      low:    [1.73925e+06, 97.8012, 344.131, -5318.8]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      low:    [1.73925e+06, 195.602, 344.131, -8527.49]
+      middle: [2.60888e+06, 195.602, 172.065, -12791.2]
+      high:   [5.21775e+06, 195.602, 137.652, -25582.5]
       source:
-        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 3260.04, 344.131] x [5.5, 0.03, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 3260.04, 344.131] x [5.5, 0.06, 1]"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
   hip_roll:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
-      low:    [1.62734e+06, 1573.38, 318.258, 4690.98]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      low:    [1.62734e+06, 1573.38, 318.258, 5771.34]
+      middle: [2.44101e+06, 1573.38, 159.129, 8657.01]
+      high:   [4.88202e+06, 1573.38, 127.303, 17314]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
   hip_pitch:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
-      low:    [1.62734e+06, 1573.38, 318.258, 10541.3]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      low:    [1.62734e+06, 1573.38, 318.258, 10545.5]
+      middle: [2.44101e+06, 1573.38, 159.129, 15818.2]
+      high:   [4.88202e+06, 1573.38, 127.303, 31636.5]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
   knee_pitch:
     actuator: other
     paper_model: knee_pitch
     gains:
-      low:    [1.71189e+06, 166.974, 335.787, 2078.49]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      low:    [1.71189e+06, 166.974, 335.787, 2078.93]
+      middle: [2.56784e+06, 166.974, 167.893, 3118.39]
+      high:   [5.13567e+06, 166.974, 134.315, 6236.79]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [311253, 5565.79, 335.787] x [5.5, 0.03, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
   ankle_yaw:
     actuator: ankle
     paper_model: ankle_yaw
     gains:
-      low:    [1.73925e+06, 1050.3, 374.168, 0]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      low:    [1.73925e+06, 63.0178, 374.168, 0]
+      middle: [2.60888e+06, 63.0178, 187.084, 0]
+      high:   [5.21775e+06, 63.0178, 149.667, 0]
       source:
-        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 2100.59, 374.168] x [5.5, 0.5, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 2100.59, 374.168] x [5.5, 0.03, 1]"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
   ankle_pitch:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
       low:    [1.73481e+06, 28.0534, 401.684, 0]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      middle: [2.60222e+06, 28.0534, 200.842, 0]
+      high:   [5.20443e+06, 28.0534, 160.674, 0]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
   ankle_roll:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
-      low:    [1.73481e+06, 28.0534, 401.684, 882.667]
-      middle: [811261.346, 1882.937, 221.783, 0]
-      high:   [1622522.69, 1882.937, 177.4264, 0]
+      low:    [1.73481e+06, 28.0534, 401.684, 857.521]
+      middle: [2.60222e+06, 28.0534, 200.842, 1286.28]
+      high:   [5.20443e+06, 28.0534, 160.674, 2572.56]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
-        middle: "placeholder"
-        high: "placeholder"
+        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
+        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"

@@ -17,6 +17,7 @@ motion:
   lateral_sway_m: 0.03
   pelvis_yaw_rad: 0.04
   ramp_s: 1.0
+  ankle_yaw_share: 0.5          # the feet's heading is turned half at the ankle, half at the hip
 controller:
   rate_hz: 1000
   gain_switching: false

@@ -28,6 +28,8 @@ void validate(const WalkingGaitParams& p) {
     require(std::isfinite(p.pelvis_yaw_rad) && std::abs(p.pelvis_yaw_rad) <= 0.3,
             "pelvis_yaw_rad", p.pelvis_yaw_rad, "must be in [-0.3, 0.3]");
     require(std::isfinite(p.ramp_s) && p.ramp_s >= 0, "ramp_s", p.ramp_s, "must be >= 0");
+    require(std::isfinite(p.ankle_yaw_share) && p.ankle_yaw_share >= 0 && p.ankle_yaw_share <= 1,
+            "ankle_yaw_share", p.ankle_yaw_share, "must be in [0, 1]");
 }
 
 double rampedPhaseTime(double t, double ramp_s) {
@@ -99,8 +101,11 @@ JointTargets WalkingGaitMotion::anglesAt(double t) const {
     FootPose l = f.left, r = f.right;
     l.ankle += Eigen::Vector3d(left_.hip_in_pelvis.x(), 0, left_.hip_in_pelvis.z());
     r.ankle += Eigen::Vector3d(right_.hip_in_pelvis.x(), 0, right_.hip_in_pelvis.z());
-    const LegIkResult ql = legInverseKinematics(left_, l);
-    const LegIkResult qr = legInverseKinematics(right_, r);
+    // The foot's heading relative to the pelvis is shared between ankle and hip yaw.
+    const double share = gait_.params().ankle_yaw_share;
+    const auto heading = [](const FootPose& f) { return std::atan2(f.R(1, 0), f.R(0, 0)); };
+    const LegIkResult ql = legInverseKinematics(left_, l, share * heading(l));
+    const LegIkResult qr = legInverseKinematics(right_, r, share * heading(r));
     JointTargets out;
     for (int i = 0; i < kJointsPerLeg; ++i) {
         out.q[i] = ql.q[i];

@@ -19,6 +19,7 @@ void readGait(YamlMap& m, WalkingGaitParams& g) {
     if (auto f = m.optional("lateral_sway_m")) g.lateral_sway_m = f->asDouble(-0.1, 0.1);
     if (auto f = m.optional("pelvis_yaw_rad")) g.pelvis_yaw_rad = f->asDouble(-0.3, 0.3);
     if (auto f = m.optional("ramp_s")) g.ramp_s = f->asDouble(0, 10);
+    if (auto f = m.optional("ankle_yaw_share")) g.ankle_yaw_share = f->asDouble(0, 1);
 }
 
 }  // namespace

@@ -32,22 +32,28 @@ TEST_CASE("sign conventions: positive hip pitch swings the foot back, positive k
     CHECK(bent.ankle.x() == doctest::Approx(-0.38075 * std::sin(0.5)));
 }
 
-TEST_CASE("IK inverts FK over the workspace (500 random poses, 1e-9)") {
+TEST_CASE("IK inverts FK over the workspace (500 random poses with ankle yaw, 1e-9)") {
     const LegGeometry g = leftLeg();
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> yaw(-0.5, 0.5), roll(-0.4, 0.4), pitch(-1.2, 0.4),
-        knee(0.05, 2.0), apitch(-0.8, 0.8), aroll(-0.4, 0.4);
+        knee(0.05, 2.0), ayaw(-0.4, 0.4), apitch(-0.8, 0.8), aroll(-0.4, 0.4);
     double worst_q = 0, worst_pose = 0;
+    int tested = 0;
     for (int n = 0; n < 500; ++n) {
-        const LegAngles q = {yaw(rng), roll(rng), pitch(rng), knee(rng), 0.0, apitch(rng), aroll(rng)};
+        const LegAngles q = {yaw(rng), roll(rng), pitch(rng), knee(rng), ayaw(rng), apitch(rng), aroll(rng)};
+        // The IK keeps the branch with the hip above the ankle in the ankle-pitch frame.
+        const Eigen::Vector3d v(-g.thigh_m * std::sin(q[3]), 0, g.thigh_m * std::cos(q[3]) + g.shank_m);
+        if ((rotY(-q[5]) * rotZ(-q[4]) * v).z() < 0) continue;
+        ++tested;
         const FootPose target = legForwardKinematics(g, q);
-        const LegIkResult ik = legInverseKinematics(g, target);
+        const LegIkResult ik = legInverseKinematics(g, target, q[4]);
         REQUIRE(ik.reachable);
         const FootPose back = legForwardKinematics(g, ik.q);
         worst_pose = std::max({worst_pose, (back.ankle - target.ankle).norm(),
                                (back.R - target.R).norm()});
         for (int i = 0; i < 7; ++i) worst_q = std::max(worst_q, std::abs(ik.q[i] - q[i]));
     }
+    CHECK(tested > 450);
     CHECK(worst_pose < 1e-9);
     CHECK(worst_q < 1e-9);
 }

@@ -5,11 +5,12 @@
 // — three axes through the ankle point — a shank length below the knee. In the zero pose the
 // leg hangs straight down with the foot flat and toes forward.
 //
-// The foot pose has six degrees of freedom and the leg seven, so the inverse keeps the ankle
-// yaw at zero (the hip yaw carries the foot's heading) and solves the remaining six joints in
-// closed form: knee from the law of cosines, ankle roll and pitch from the hip seen in the foot
-// frame, hip yaw/roll/pitch from the remaining rotation (Kajita et al.'s construction, derived
-// here for this chain's signs).
+// The foot pose has six degrees of freedom and the leg seven, so the inverse takes the ankle
+// yaw as given (the caller decides how the foot's heading is shared between hip and ankle yaw)
+// and solves the remaining six joints in closed form: knee from the law of cosines, ankle roll
+// and pitch from the hip seen in the foot frame, hip yaw/roll/pitch from the remaining
+// rotation (Kajita et al.'s construction, extended by the ankle yaw and derived here for this
+// chain's signs).
 #pragma once
 
 #include <Eigen/Dense>
@@ -39,9 +40,10 @@ struct LegIkResult {
     bool reachable = true;  ///< false if the ankle was out of reach and the knee was clamped
 };
 
-/// Inverse of legForwardKinematics with ankle yaw = 0. Out-of-reach targets clamp the knee to
-/// straight (or to fully folded) and report reachable = false.
-LegIkResult legInverseKinematics(const LegGeometry& g, const FootPose& target);
+/// Inverse of legForwardKinematics for a given ankle yaw [rad]. Out-of-reach targets clamp the
+/// knee to straight (or to fully folded) and report reachable = false.
+LegIkResult legInverseKinematics(const LegGeometry& g, const FootPose& target,
+                                 double ankle_yaw = 0.0);
 
 Eigen::Matrix3d rotX(double a);
 Eigen::Matrix3d rotY(double a);

@@ -40,6 +40,7 @@ struct WalkingGaitParams {
     double lateral_sway_m = 0.03;          ///< amplitude of the pelvis sway over the feet [m]
     double pelvis_yaw_rad = 0.04;          ///< amplitude of the pelvis turn about z [rad]
     double ramp_s = 0.5;                   ///< duration of the start-up phase ramp [s]
+    double ankle_yaw_share = 0.5;  ///< share of each foot's heading taken by the ankle yaw [-]
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

@@ -193,8 +193,8 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOpt
     };
     const double chunk = 0.05;  // progress granularity [s]
     double t = 0;
-    while (t < duration - 1e-12 && !integ->isSimulationOver()) {
-        t = std::min(duration, t + chunk);
+    for (long k = 1; t < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
+        t = std::min(duration, k * chunk);  // k·chunk, not a running sum: no drift
         stepper.stepTo(t);
         progress.update(integ->getTime(), wall());
     }

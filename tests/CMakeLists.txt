@@ -10,6 +10,8 @@ add_executable(hydroleg_tests
   test_pendulum.cpp
   test_humanoid.cpp
   test_simulation.cpp
+  test_zmp.cpp
+  test_gain_scheduler.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

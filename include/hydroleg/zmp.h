@@ -1,0 +1,42 @@
+// Zero Moment Point from the two 6-axis sole sensors, as pure functions (paper III.C).
+//
+// Each sensor reports the net ground wrench on its foot: force f and moment m about the sensor
+// origin p, all in the world frame. The ZMP is the point P on the ground plane z = z_g where the
+// horizontal moment of the total ground reaction vanishes (its centre of pressure):
+//   P_x = Σ(p_x f_z − (p_z − z_g) f_x − m_y) / Σ f_z,
+//   P_y = Σ(p_y f_z − (p_z − z_g) f_y + m_x) / Σ f_z.
+// With (almost) no vertical load there is no ZMP; the functions say so instead of dividing by 0.
+// The ZMP frame (DESIGN) has its origin midway between the projected ankle joints and its y axis
+// along the right-to-left ankle line; D is the lateral distance from that origin to an ankle.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <optional>
+
+namespace hydroleg {
+
+/// One sole sensor's reading, world frame: force [N] and moment [N·m] about `origin` [m].
+struct FootWrench {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+};
+
+/// Centre of pressure of the total reaction on z = ground_z, or nullopt if Σ f_z < min_load_N.
+std::optional<Eigen::Vector2d> zmpFromWrenches(const FootWrench& left, const FootWrench& right,
+                                               double ground_z = 0.0, double min_load_N = 1.0);
+
+/// A point of the ground expressed in the ZMP frame, and the frame's D.
+struct ZmpFrame {
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< midway between the projected ankles
+    Eigen::Vector2d y_axis = Eigen::Vector2d::UnitY();  ///< unit, right ankle → left ankle
+    double D = 0;                                        ///< origin to either ankle [m]
+    /// World ground point → (x forward, y left) in this frame.
+    Eigen::Vector2d toFrame(const Eigen::Vector2d& p) const;
+};
+
+/// The frame from the two ankle joint positions (world); throws if they coincide in plan.
+ZmpFrame makeZmpFrame(const Eigen::Vector3d& left_ankle, const Eigen::Vector3d& right_ankle);
+
+}  // namespace hydroleg

@@ -42,6 +42,7 @@ add_library(hydroleg_core STATIC
   src/zmp.cpp
   src/gain_scheduler.cpp
   src/ground_contact.cpp
+  src/contact_force.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen

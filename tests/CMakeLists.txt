@@ -13,6 +13,7 @@ add_executable(hydroleg_tests
   test_zmp.cpp
   test_gain_scheduler.cpp
   test_ground_contact.cpp
+  test_contact_force.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

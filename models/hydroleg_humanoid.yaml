@@ -45,6 +45,22 @@ feet:                             # Table I foot size; the ankle height is ours 
   sole_width_m: 0.10
   ankle_height_m: 0.10
   sole_center_x_m: 0.05
+  contact_points_x: 4             # contact points on a 4 x 2 grid over the sole, corners included
+  contact_points_y: 2
+  sensor_height_m: 0.03           # 6-axis sole sensor origin, above the sole centre
+
+# Ground contact (support: ground), per contact point; see include/hydroleg/ground_contact.h.
+# Stiff sole: with 8 points at y = ±0.05 m one foot's roll stiffness is 8·k·0.05² = 4000 N·m/rad,
+# six times m·g·h ≈ 640 N·m/rad of the 80 kg robot at 0.82 m — the design brief measured that a
+# sole below m·g·h falls in the side-to-side trial whatever the gains. Static sinkage on one foot
+# is m·g/(8k) ≈ 0.5 mm.
+contact:
+  stiffness_N_per_m: 2.0e5
+  dissipation_s_per_m: 2.0        # Hunt–Crossley: ~ restitution 0.9 at 0.05 m/s touch-down
+  friction_coefficient: 0.8
+  tangential_stiffness_N_per_m: 1.0e5   # stick spring per point (no creep under sideways load)
+  tangential_damping_Ns_per_m: 300.0
+  min_zmp_load_N: 20.0            # below this total sole load there is no ZMP
 
 # The paper's Table II: gains of the right knee pitch joint (mirrored to the left), its result for
 # its robot. Kept verbatim as the reference; scenarios/in_air_walking_paper_gains.yaml runs them.
@@ -63,75 +79,75 @@ joint_groups:
     paper_model: hip_yaw
     gains:
       low:    [1.73925e+06, 195.602, 344.131, -8527.49]
-      middle: [2.60888e+06, 195.602, 172.065, -12791.2]
-      high:   [5.21775e+06, 195.602, 137.652, -25582.5]
+      middle: [1.73925e+06, 195.602, 344.131, -8527.49]
+      high:   [1.73925e+06, 195.602, 344.131, -8527.49]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 3260.04, 344.131] x [5.5, 0.06, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "the low row: up-down does not move this joint, so it cannot tune it"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"
   hip_roll:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
       low:    [1.62734e+06, 1573.38, 318.258, 5771.34]
-      middle: [2.44101e+06, 1573.38, 159.129, 8657.01]
-      high:   [4.88202e+06, 1573.38, 127.303, 17314]
+      middle: [1.62734e+06, 1573.38, 318.258, 5771.34]
+      high:   [1.62734e+06, 1573.38, 318.258, 5771.34]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "the low row: up-down does not move this joint, so it cannot tune it"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"
   hip_pitch:
     actuator: other
     paper_model: hip_pitch_roll
     gains:
       low:    [1.62734e+06, 1573.38, 318.258, 10545.5]
-      middle: [2.44101e+06, 1573.38, 159.129, 15818.2]
-      high:   [4.88202e+06, 1573.38, 127.303, 31636.5]
+      middle: [2.21911e+06, 3146.76, 318.258, -126.198]
+      high:   [1.62734e+06, 1573.38, 318.258, 10545.5]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "hydroleg tune scenarios/up_down.yaml --write: LQR (eq. 6) [295881, 26223, 318.258] x [7.5, 0.12, 1] by simulation, k4 fitted (tune.h)"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"
   knee_pitch:
     actuator: other
     paper_model: knee_pitch
     gains:
       low:    [1.71189e+06, 166.974, 335.787, 2078.93]
-      middle: [2.56784e+06, 166.974, 167.893, 3118.39]
-      high:   [5.13567e+06, 166.974, 134.315, 6236.79]
+      middle: [3.11253e+06, 2782.89, 335.787, -17330.9]
+      high:   [1.71189e+06, 166.974, 335.787, 2078.93]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [311253, 5565.79, 335.787] x [5.5, 0.03, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "hydroleg tune scenarios/up_down.yaml --write: LQR (eq. 6) [311253, 5565.79, 335.787] x [10, 0.5, 1] by simulation, k4 fitted (tune.h)"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"
   ankle_yaw:
     actuator: ankle
     paper_model: ankle_yaw
     gains:
       low:    [1.73925e+06, 63.0178, 374.168, 0]
-      middle: [2.60888e+06, 63.0178, 187.084, 0]
-      high:   [5.21775e+06, 63.0178, 149.667, 0]
+      middle: [1.73925e+06, 63.0178, 374.168, 0]
+      high:   [1.73925e+06, 63.0178, 374.168, 0]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [316228, 2100.59, 374.168] x [5.5, 0.03, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "the low row: up-down does not move this joint, so it cannot tune it"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"
   ankle_pitch:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
       low:    [1.73481e+06, 28.0534, 401.684, 0]
-      middle: [2.60222e+06, 28.0534, 200.842, 0]
-      high:   [5.20443e+06, 28.0534, 160.674, 0]
+      middle: [3.1542e+06, 467.557, 401.684, -14131.7]
+      high:   [1.73481e+06, 28.0534, 401.684, 0]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "hydroleg tune scenarios/up_down.yaml --write: LQR (eq. 6) [315420, 935.114, 401.684] x [10, 0.5, 1] by simulation, k4 fitted (tune.h)"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"
   ankle_roll:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
       low:    [1.73481e+06, 28.0534, 401.684, 857.521]
-      middle: [2.60222e+06, 28.0534, 200.842, 1286.28]
-      high:   [5.20443e+06, 28.0534, 160.674, 2572.56]
+      middle: [1.73481e+06, 28.0534, 401.684, 857.521]
+      high:   [1.73481e+06, 28.0534, 401.684, 857.521]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
-        middle: "low row x Table II middle/low ratios (k1 1.5, k2 1, k3 0.5, k4 1.5): a starting point, not yet refined on a ground trial"
-        high: "low row x Table II high/low ratios (k1 3, k2 1, k3 0.4, k4 3): a starting point, not yet refined on a ground trial"
+        middle: "the low row: up-down does not move this joint, so it cannot tune it"
+        high: "the low row, as the start for hydroleg tune (not yet refined)"

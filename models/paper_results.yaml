@@ -19,3 +19,13 @@ table_iv:    # IV.C, on the ground, side to side 0.12 m p-p at 0.5 Hz, with gain
     l_ankle_yaw:   {max: 0.0021, mean: 0.0008}
     l_ankle_pitch: {max: 0.0015, mean: 0.0005}
     l_ankle_roll:  {max: 0.0069, mean: 0.0012}
+up_down:     # IV.C, on the ground, up-down 0.08 m p-p at 0.5 Hz, middle gains; the paper gives
+  title: "IV.C up-down (bounds: max 0.0069, mean < 0.0036)"   # only the worst max and mean
+  joints:
+    l_hip_roll:    {max: 0.0069, mean: 0.0036}
+    l_hip_pitch:   {max: 0.0069, mean: 0.0036}
+    l_hip_yaw:     {max: 0.0069, mean: 0.0036}
+    l_knee_pitch:  {max: 0.0069, mean: 0.0036}
+    l_ankle_yaw:   {max: 0.0069, mean: 0.0036}
+    l_ankle_pitch: {max: 0.0069, mean: 0.0036}
+    l_ankle_roll:  {max: 0.0069, mean: 0.0036}

@@ -1,14 +1,24 @@
 #include "hydroleg/controller_handler.h"
 
+#include "hydroleg/gain_scheduler.h"
+#include "hydroleg/zmp.h"
+
 #include <cmath>
+#include <limits>
 
 namespace hydroleg {
 
 using namespace SimTK;
 
-ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains) {
+namespace {
+Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+}  // namespace
+
+ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
+                            bool gain_switching) {
     ControlPlan plan;
     plan.fixed_mode = fixed_mode;
+    plan.gain_switching = gain_switching;
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
         plan.gains[i] = (paper_knee_gains && jointGroup(name) == "knee_pitch")
@@ -26,7 +36,9 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Moti
       motion_(motion),
       plan_(plan),
       settle_s_(settle_s),
-      observer_(observer) {}
+      observer_(observer),
+      l_blend_(blendOf(plan.fixed_mode)),
+      r_blend_(blendOf(plan.fixed_mode)) {}
 
 bool JointControllerHandler::update(State& s) const {
     const double t = s.getTime();
@@ -37,8 +49,14 @@ bool JointControllerHandler::update(State& s) const {
     TickSample sample;
     sample.time = t;
     const JointTargets target = motion_.targets(t - settle_s_);
-    const double blend = blendOf(plan_.fixed_mode);
-    sample.l_blend = sample.r_blend = blend;
+    sense(s, sample);
+    if (plan_.gain_switching && sample.zmp_valid) {
+        const LegBlends b = scheduleGains(sample.zmp_y, zmp_D_, plan_.boundary_fraction);
+        l_blend_ = b.left;
+        r_blend_ = b.right;
+    }
+    sample.l_blend = l_blend_;
+    sample.r_blend = r_blend_;
     for (int i = 0; i < kNumJoints; ++i) {
         const HydraulicActuatorForce& act = robot_.actuator(i);
         const double theta = act.getAngle(s), rate = act.getRate(s), tau = act.getTorque(s);
@@ -51,8 +69,32 @@ bool JointControllerHandler::update(State& s) const {
         sample.tau[i] = tau;
         sample.u[i] = act.getValve(s);
     }
-    sample.pelvis = robot_.pelvis().getBodyOriginLocation(s);
     return observer_ ? observer_->onTick(sample) : true;
+}
+
+void JointControllerHandler::sense(const State& s, TickSample& sample) const {
+    sample.pelvis = robot_.pelvis().getBodyOriginLocation(s);
+    sample.lowest_non_foot_z = robot_.lowestNonFootHeight(s);
+    sample.zmp_x = sample.zmp_y = std::numeric_limits<double>::quiet_NaN();
+    const GroundContactForce* contact = robot_.contact();
+    if (!contact) return;
+    // The sole sensors: the net ground wrench on each foot about its sensor origin.
+    const Vec3 sensor = toVec3(robot_.model().soleSensor());
+    const FootWrench wl = contact->sensorWrench(s, 0, sensor);
+    const FootWrench wr = contact->sensorWrench(s, 1, sensor);
+    sample.l_foot_fz = wl.force.z();
+    sample.r_foot_fz = wr.force.z();
+    const auto zmp = zmpFromWrenches(wl, wr, 0.0, robot_.model().min_zmp_load_N);
+    if (!zmp) return;
+    const Vec3 la = robot_.foot(true).getBodyOriginLocation(s);
+    const Vec3 ra = robot_.foot(false).getBodyOriginLocation(s);
+    const ZmpFrame frame = makeZmpFrame(Eigen::Vector3d(la[0], la[1], la[2]),
+                                        Eigen::Vector3d(ra[0], ra[1], ra[2]));
+    const Eigen::Vector2d p = frame.toFrame(*zmp);
+    sample.zmp_valid = true;
+    sample.zmp_x = p.x();
+    sample.zmp_y = p.y();
+    zmp_D_ = frame.D;
 }
 
 void JointControllerHandler::handleEvent(State& s, Real, bool& shouldTerminate) const {

@@ -56,7 +56,9 @@ std::vector<std::string> trajectoryHeader() {
     std::vector<std::string> h = {"time"};
     for (const auto& j : jointNames())
         for (const char* suffix : {"_des", "_pos", "_vel", "_tau", "_u"}) h.push_back(j + suffix);
-    for (const char* c : {"l_blend", "r_blend", "pelvis_x", "pelvis_y", "pelvis_z"}) h.push_back(c);
+    for (const char* c : {"l_blend", "r_blend", "zmp_x", "zmp_y", "l_foot_fz", "r_foot_fz",
+                          "pelvis_x", "pelvis_y", "pelvis_z"})
+        h.push_back(c);
     return h;
 }
 

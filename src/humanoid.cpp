@@ -28,16 +28,18 @@ Body::Rigid makeBody(const UrdfLink& link) {
 
 }  // namespace
 
-Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m)
-    : model_(model), matter_(system_), forces_(system_) {
-    if (support == Support::Ground)
-        throw InputError("support 'ground' is not available in this build yet");
+Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m,
+                   double control_rate_hz)
+    : model_(model), support_(support), matter_(system_), forces_(system_) {
     const UrdfTree& tree = model.tree;
     Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
 
     const UrdfLink& root = tree.link(tree.root);
-    bodies_[root.name] = MobilizedBody::Weld(
-        matter_.Ground(), Transform(Vec3(0, 0, pelvis_height_m)), makeBody(root), Transform());
+    if (support == Support::FixedPelvis)
+        bodies_[root.name] = MobilizedBody::Weld(
+            matter_.Ground(), Transform(Vec3(0, 0, pelvis_height_m)), makeBody(root), Transform());
+    else
+        bodies_[root.name] = MobilizedBody::Free(matter_.Ground(), Transform(), makeBody(root), Transform());
     for (const UrdfJoint& j : tree.joints) {
         const UrdfLink& child = tree.link(j.child);
         MobilizedBody& parent = bodies_.at(j.parent);
@@ -63,6 +65,16 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
         Force::MobilityLinearStop(forces_, mb, MobilizerQIndex(0), model.limit_stiffness,
                                   model.limit_dissipation, j.lower, j.upper);
     }
+    if (support == Support::Ground) {
+        std::vector<Vec3> points;
+        for (const Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
+        auto* contact = new GroundContactForce({{bodies_.at("l_foot"), points},
+                                                {bodies_.at("r_foot"), points}},
+                                               model.contact);
+        Force::Custom(forces_, contact);
+        contact_ = contact;
+        system_.addEventHandler(new ContactAnchorHandler(*contact, 1.0 / control_rate_hz));
+    }
     system_.realizeTopology();
 }
 
@@ -81,11 +93,44 @@ State Humanoid::makeState(const std::array<double, kNumJoints>& q) const {
     return s;
 }
 
+State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const {
+    if (!contact_) throw std::logic_error("makeStandingState needs support: ground");
+    State s = system_.getDefaultState();
+    for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
+    // Where the sole points sit relative to the pelvis with the pelvis at the origin.
+    pelvis().setQToFitTransform(s, Transform());
+    system_.realize(s, Stage::Position);
+    double lowest = 1e9;
+    const auto pts = model_.solePoints();
+    for (bool left : {true, false})
+        for (const auto& p : pts)
+            lowest = std::min(lowest, foot(left).findStationLocationInGround(s, toVec3(p))[2]);
+    // Both soles at the depth where 2·N points carry the weight: m·g / (2·N·k).
+    const double depth = model_.tree.totalMass() * model_.gravity_mps2 /
+                         (2.0 * pts.size() * model_.contact.stiffness_N_per_m);
+    pelvis().setQToFitTransform(s, Transform(Vec3(0, 0, -lowest - depth)));
+    system_.realize(s, Stage::Velocity);
+    contact_->resetAnchors(s);
+    const auto hold = holdingTorques(s);
+    for (int i = 0; i < kNumJoints; ++i) actuators_[i]->setTorque(s, hold[i]);
+    system_.realize(s, Stage::Model);
+    return s;
+}
+
+double Humanoid::lowestNonFootHeight(const State& s) const {
+    double lowest = 1e9;
+    for (const auto& [name, mb] : bodies_) {
+        if (name == "l_foot" || name == "r_foot" || name.find("ankle") != std::string::npos) continue;
+        lowest = std::min(lowest, mb.getBodyOriginLocation(s)[2]);
+    }
+    return lowest;
+}
+
 std::array<double, kNumJoints> Humanoid::holdingTorques(const State& s_in) const {
     State s = s_in;
     s.updU() = 0;
     system_.realize(s, Stage::Dynamics);
-    // Gravity is the only force that acts on bodies (the others are mobility forces).
+    // Gravity and the ground contact act on bodies; the other forces are mobility forces.
     const Vector_<SpatialVec>& body_forces = system_.getRigidBodyForces(s, Stage::Dynamics);
     Vector residual;
     matter_.calcResidualForceIgnoringConstraints(s, Vector(s.getNU(), Real(0)), body_forces,

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace hydroleg;
@@ -102,41 +103,56 @@ int lqrCommand(const std::string& model_path, bool json) {
     return 0;
 }
 
-int tuneCommand(const std::string& scenario_path, bool write, double duration, int threads,
-                double min_damping) {
-    const Scenario sc = loadScenario(scenario_path);
-    const RobotModel model = loadRobotModel(sc.model_file);
+int tuneCommand(const std::vector<std::string>& scenario_paths, const std::string& mode,
+                bool write, double duration, int threads, double min_damping) {
+    std::vector<Scenario> scenarios;
+    for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
+    for (const auto& sc : scenarios)
+        if (sc.model_file != scenarios.front().model_file)
+            throw InputError(sc.file + ": all tuned scenarios must use the same model file");
+    const RobotModel model = loadRobotModel(scenarios.front().model_file);
     TuneOptions opts;
-    opts.duration_s = duration > 0 ? duration : sc.duration_s;
+    opts.duration_s = duration;
     opts.threads = threads;
     opts.min_damping_ratio = min_damping;
-    std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s (%.1f s per run)\n",
-                 gainModeName(sc.controller.fixed_mode), sc.name.c_str(), opts.duration_s);
-    const TuneResult r = tuneGains(sc, model, opts);
-    std::printf("Gain refinement (%s mode) on %s, %d simulation runs\n",
-                gainModeName(r.mode), sc.name.c_str(), r.runs);
+    if (!mode.empty()) opts.mode = parseGainMode(mode);
+    std::string names, cmd = "hydroleg tune";
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+        names += (i ? " + " : "") + scenarios[i].name;
+        cmd += " " + scenario_paths[i];
+    }
+    if (!mode.empty()) cmd += " --mode " + mode;
+    const GainMode m = opts.mode.value_or(scenarios.front().controller.fixed_mode);
+    std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s\n", gainModeName(m),
+                 names.c_str());
+    const TuneResult r = tuneGains(scenarios, model, opts);
+    std::printf("Gain refinement (%s mode) on %s, %d simulation runs\n", gainModeName(r.mode),
+                names.c_str(), r.runs);
     std::printf("  %-12s %12s %10s %9s %11s   %-15s %9s %9s %6s\n", "group", "k1", "k2", "k3",
                 "k4", "scales k1/k2/k3", "max err", "mean err", "zeta");
-    std::map<std::string, GainRow> rows;
     for (const auto& [g, gr] : r.groups) {
-        std::printf("  %-12s %12.1f %10.2f %9.3f %11.2f   %4.2f/%4.2f/%4.2f %9.4f %9.4f %6.3f\n",
-                    g.c_str(), gr.chosen.k1, gr.chosen.k2, gr.chosen.k3, gr.chosen.k4,
-                    gr.k1_scale, gr.k2_scale, gr.k3_scale, gr.worst_max_error,
-                    gr.worst_mean_error, gr.damping_ratio);
-        rows[g] = gr.chosen;
+        char scales[32] = "not exercised";
+        if (gr.exercised)
+            std::snprintf(scales, sizeof scales, "%4.2f/%4.2f/%4.2f", gr.k1_scale, gr.k2_scale,
+                          gr.k3_scale);
+        std::printf("  %-12s %12.1f %10.2f %9.3f %11.2f   %-15s %9.4f %9.4f %6.3f\n", g.c_str(),
+                    gr.chosen.k1, gr.chosen.k2, gr.chosen.k3, gr.chosen.k4, scales,
+                    gr.worst_max_error, gr.worst_mean_error, gr.damping_ratio);
     }
     if (write) {
-        std::ostringstream src;
-        src << "hydroleg tune " << scenario_path << " --write: LQR (eq. 6) on the paper model, "
-            << "k1/k2/k3 scaled by simulation, k4 fitted (see tune.h)";
+        int written = 0;
         for (const auto& [g, gr] : r.groups) {
-            std::map<std::string, GainRow> one{{g, gr.chosen}};
-            char scales[160];
-            std::snprintf(scales, sizeof scales, "; LQR [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g]",
+            if (!gr.exercised) continue;  // its row and provenance stay as they were
+            char scales[200];
+            std::snprintf(scales, sizeof scales,
+                          " --write: LQR (eq. 6) [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g] by "
+                          "simulation, k4 fitted (tune.h)",
                           gr.lqr.k1, gr.lqr.k2, gr.lqr.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
-            writeGainRows(model.file, r.mode, one, src.str() + scales);
+            writeGainRows(model.file, r.mode, {{g, gr.chosen}}, cmd + scales);
+            ++written;
         }
-        std::printf("  wrote the '%s' rows into %s\n", gainModeName(r.mode), model.file.c_str());
+        std::printf("  wrote %d '%s' rows into %s\n", written, gainModeName(r.mode),
+                    model.file.c_str());
     }
     return 0;
 }
@@ -171,7 +187,12 @@ int main(int argc, char** argv) {
     int threads = 2;
     double tune_duration = 0, min_damping = 0.025;
     auto* tune = app.add_subcommand("tune", "Refine the scenario's gain row by simulation (III.B)");
-    tune->add_option("scenario", scenario_path, "scenario YAML whose fixed_mode row is tuned")->required();
+    std::vector<std::string> tune_paths;
+    std::string tune_mode;
+    tune->add_option("scenarios", tune_paths, "scenario YAMLs to tune on (worst case over all)")
+        ->required();
+    tune->add_option("--mode", tune_mode, "row to refine (default: the first scenario's fixed_mode)")
+        ->check(CLI::IsMember({"low", "middle", "high"}));
     tune->add_flag("--write", write, "write the result into the model YAML");
     tune->add_option("--duration", tune_duration, "simulated seconds per run (default: the scenario's)")
         ->check(CLI::PositiveNumber);
@@ -194,7 +215,8 @@ int main(int argc, char** argv) {
                               dur->count() ? std::optional<double>(duration) : std::nullopt, quiet);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
-        if (*tune) return tuneCommand(scenario_path, write, tune_duration, threads, min_damping);
+        if (*tune)
+            return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

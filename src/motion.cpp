@@ -50,6 +50,22 @@ double quinticHermite(double s, double p0, double v0, double p1, double v1) {
     return h0 * p0 + h1 * v0 + h4 * v1 + h5 * p1;
 }
 
+namespace {
+/// Angles at t (t < 0 holds the start) with rates by central differences, h = 1e-5 s
+/// (one-sided at the start).
+template <class AnglesAt>
+JointTargets withRates(const AnglesAt& anglesAt, double t) {
+    if (t < 0) t = 0;
+    JointTargets out = anglesAt(t);
+    constexpr double h = 1e-5;
+    const JointTargets a = anglesAt(t + h);
+    const JointTargets b = t >= h ? anglesAt(t - h) : out;
+    const double span = t >= h ? 2 * h : h;
+    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / span;
+    return out;
+}
+}  // namespace
+
 WalkingGait::WalkingGait(const WalkingGaitParams& params, double hip_half_width_m)
     : p_(params), half_width_(hip_half_width_m) {
     validate(p_);
@@ -116,14 +132,60 @@ JointTargets WalkingGaitMotion::anglesAt(double t) const {
 }
 
 JointTargets WalkingGaitMotion::targets(double t) const {
-    if (t < 0) t = 0;
-    JointTargets out = anglesAt(t);
-    constexpr double h = 1e-5;
-    const JointTargets a = anglesAt(t + h);
-    const JointTargets b = t >= h ? anglesAt(t - h) : out;
-    const double span = t >= h ? 2 * h : h;
-    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / span;
+    return withRates([this](double x) { return anglesAt(x); }, t);
+}
+
+void validate(const PelvisMotionParams& p) {
+    const auto require = [](bool ok, const char* field, double v, const char* rule) {
+        requireParam(ok, "pelvis motion", field, v, rule);
+    };
+    require(std::isfinite(p.peak_to_peak_m) && p.peak_to_peak_m >= 0 && p.peak_to_peak_m <= 0.3,
+            "peak_to_peak_m", p.peak_to_peak_m, "must be in [0, 0.3]");
+    require(std::isfinite(p.frequency_hz) && p.frequency_hz > 0 && p.frequency_hz <= 5,
+            "frequency_hz", p.frequency_hz, "must be in (0, 5]");
+    require(std::isfinite(p.leg_height_m) && p.leg_height_m > 0.4 && p.leg_height_m < 0.76,
+            "leg_height_m", p.leg_height_m, "must be in (0.4, 0.76)");
+    require(std::isfinite(p.ramp_s) && p.ramp_s >= 0, "ramp_s", p.ramp_s, "must be >= 0");
+}
+
+double smoothstep5(double x) {
+    if (x <= 0) return 0.0;
+    if (x >= 1) return 1.0;
+    return x * x * x * (10 - 15 * x + 6 * x * x);
+}
+
+PelvisMotion::PelvisMotion(const PelvisMotionParams& params, const LegGeometry& left,
+                           const LegGeometry& right)
+    : p_(params), left_(left), right_(right) {
+    validate(p_);
+}
+
+Eigen::Vector3d PelvisMotion::pelvisOffset(double t) const {
+    if (t <= 0) return Eigen::Vector3d::Zero();
+    const double envelope = p_.ramp_s > 0 ? smoothstep5(t / p_.ramp_s) : 1.0;
+    const double a = envelope * 0.5 * p_.peak_to_peak_m * std::sin(2 * M_PI * p_.frequency_hz * t);
+    return p_.type == PelvisMotionType::UpDown ? Eigen::Vector3d(0, 0, a) : Eigen::Vector3d(0, a, 0);
+}
+
+JointTargets PelvisMotion::anglesAt(double t) const {
+    // Each ankle stays below its hip's start position, leg_height_m down; the pelvis keeps its
+    // orientation, so seen from the pelvis the feet move by −offset.
+    const Eigen::Vector3d d = pelvisOffset(t);
+    JointTargets out;
+    int base = 0;
+    for (const LegGeometry* g : {&left_, &right_}) {
+        FootPose f;
+        f.ankle = g->hip_in_pelvis + Eigen::Vector3d(0, 0, -p_.leg_height_m) - d;
+        const LegIkResult ik = legInverseKinematics(*g, f);
+        for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
+        out.reachable = out.reachable && ik.reachable;
+        base += kJointsPerLeg;
+    }
     return out;
+}
+
+JointTargets PelvisMotion::targets(double t) const {
+    return withRates([this](double x) { return anglesAt(x); }, t);
 }
 
 }  // namespace hydroleg

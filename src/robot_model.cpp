@@ -141,6 +141,22 @@ double RobotModel::standardAngle(const std::string& joint_name) const {
     return it == standard_posture.end() ? 0.0 : it->second;
 }
 
+std::vector<Eigen::Vector3d> RobotModel::solePoints() const {
+    std::vector<Eigen::Vector3d> pts;
+    const int nx = feet.contact_points_x, ny = feet.contact_points_y;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            const double x = feet.sole_center_x_m + feet.sole_length_m * (double(i) / (nx - 1) - 0.5);
+            const double y = feet.sole_width_m * (double(j) / (ny - 1) - 0.5);
+            pts.emplace_back(x, y, -feet.ankle_height_m);
+        }
+    return pts;
+}
+
+Eigen::Vector3d RobotModel::soleSensor() const {
+    return {feet.sole_center_x_m, 0.0, -feet.ankle_height_m + feet.sensor_height_m};
+}
+
 LegGeometry RobotModel::legGeometry(bool left) const {
     const std::string s = left ? "l_" : "r_";
     LegGeometry g;
@@ -273,7 +289,22 @@ RobotModel loadRobotModel(const std::string& path) {
         m.feet.sole_width_m = feet.required("sole_width_m").asDouble(0.02, 0.5);
         m.feet.ankle_height_m = feet.required("ankle_height_m").asDouble(0.0, 0.5);
         m.feet.sole_center_x_m = feet.required("sole_center_x_m").asDouble(-0.5, 0.5);
+        m.feet.contact_points_x = static_cast<int>(feet.required("contact_points_x").asInt(2, 20));
+        m.feet.contact_points_y = static_cast<int>(feet.required("contact_points_y").asInt(2, 20));
+        m.feet.sensor_height_m = feet.required("sensor_height_m").asDouble(0.0, 0.5);
         feet.finish();
+    }
+    {
+        YamlMap c(top.required("contact"));
+        m.contact.stiffness_N_per_m = c.required("stiffness_N_per_m").asDouble(1, 1e10);
+        m.contact.dissipation_s_per_m = c.required("dissipation_s_per_m").asDouble(0, 1e3);
+        m.contact.friction_coefficient = c.required("friction_coefficient").asDouble(0, 10);
+        m.contact.tangential_stiffness_N_per_m =
+            c.required("tangential_stiffness_N_per_m").asDouble(1, 1e10);
+        m.contact.tangential_damping_Ns_per_m =
+            c.required("tangential_damping_Ns_per_m").asDouble(0, 1e6);
+        m.min_zmp_load_N = c.required("min_zmp_load_N").asDouble(0, 1e4);
+        c.finish();
     }
     if (auto sp = top.optional("standard_posture_rad")) {
         YamlMap posture(*sp);

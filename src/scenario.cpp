@@ -22,6 +22,13 @@ void readGait(YamlMap& m, WalkingGaitParams& g) {
     if (auto f = m.optional("ankle_yaw_share")) g.ankle_yaw_share = f->asDouble(0, 1);
 }
 
+void readPelvisMotion(YamlMap& m, PelvisMotionParams& p) {
+    p.peak_to_peak_m = m.required("peak_to_peak_m").asDouble(0, 0.3);
+    p.frequency_hz = m.required("frequency_hz").asDouble(0.01, 5);
+    if (auto f = m.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
+    if (auto f = m.optional("ramp_s")) p.ramp_s = f->asDouble(0, 10);
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
@@ -44,15 +51,24 @@ Scenario loadScenario(const std::string& path) {
     const YamlField support = top.required("support");
     s.support = support.asChoice({"fixed_pelvis", "ground"}) == "ground" ? Support::Ground
                                                                          : Support::FixedPelvis;
-    if (s.support == Support::Ground)
-        support.fail("support 'ground' (compliant contact) is not available in this build yet");
     if (auto h = top.optional("pelvis_height_m")) s.pelvis_height_m = h->asDouble(0.2, 5);
 
     {
         YamlMap motion(top.required("motion"));
         const YamlField type = motion.required("type");
-        type.asChoice({"walking_gait"});
-        readGait(motion, s.gait);
+        const std::string t = type.asChoice({"walking_gait", "up_down", "side_to_side"});
+        if (t == "walking_gait") {
+            if (s.support != Support::FixedPelvis)
+                type.fail("walking_gait is an in-air trial: it needs support: fixed_pelvis");
+            s.motion = MotionKind::WalkingGait;
+            readGait(motion, s.gait);
+        } else {
+            if (s.support != Support::Ground)
+                type.fail(t + " moves the pelvis over the feet: it needs support: ground");
+            s.motion = MotionKind::PelvisMotion;
+            s.pelvis.type = t == "up_down" ? PelvisMotionType::UpDown : PelvisMotionType::SideToSide;
+            readPelvisMotion(motion, s.pelvis);
+        }
         motion.finish();
     }
     {
@@ -60,7 +76,7 @@ Scenario loadScenario(const std::string& path) {
         s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
         const YamlField sw = c.required("gain_switching");
         s.controller.gain_switching = sw.asBool();
-        if (s.controller.gain_switching)
+        if (s.controller.gain_switching && s.support != Support::Ground)
             sw.fail("gain switching needs the ZMP of a robot on the ground (support: ground)");
         s.controller.fixed_mode =
             parseGainMode(c.required("fixed_mode").asChoice({"low", "middle", "high"}));
@@ -94,7 +110,7 @@ Scenario loadScenario(const std::string& path) {
         if (s.output.render.enabled)
             en.fail("rendering is not available in this build yet; set enabled: false");
     }
-    if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv"});
+    if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
     top.finish();
     return s;
 }

@@ -20,13 +20,17 @@ using namespace SimTK;
 
 namespace {
 
-/// DESIGN's fall rule for tracking: any joint error beyond this ends the trial [rad].
+// DESIGN's fall rule: a trial ends with the verdict "fell" when any tracking error passes
+// 0.3 rad, the pelvis drops more than 0.15 m below its start, or a body other than a foot
+// touches the ground (its origin below the ground plane).
 constexpr double kFallTrackingErrorRad = 0.3;
+constexpr double kFallPelvisDropM = 0.15;
 
 class Recorder final : public TickObserver {
 public:
-    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary)
-        : settle_s_(sc.settle_s), log_every_(sc.output.log_every), csv_(csv), summary_(summary) {
+    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground)
+        : settle_s_(sc.settle_s), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
+          ground_(ground) {
         for (auto& j : summary_.joints) {
             j.des_min = std::numeric_limits<double>::infinity();
             j.des_max = -std::numeric_limits<double>::infinity();
@@ -47,9 +51,30 @@ public:
             throw SimulationDiverged(msg);
         }
         if (csv_ && summary_.ticks % log_every_ == 0) writeRow(s);
+        if (summary_.ticks == 0) pelvis_start_z_ = s.pelvis[2];
         ++summary_.ticks;
         bool keep_going = true;
+        const auto fall = [&](const std::string& why) {
+            if (summary_.fell) return;
+            summary_.fell = true;
+            summary_.fall_time_s = s.time;
+            summary_.fall_reason = why;
+            keep_going = false;
+        };
+        if (ground_ && s.pelvis[2] < pelvis_start_z_ - kFallPelvisDropM)
+            fall("the pelvis dropped more than 0.15 m");
+        if (ground_ && s.lowest_non_foot_z < 0.0) fall("a body other than a foot touched the ground");
         if (s.time >= settle_s_ - 1e-9) {
+            if (s.zmp_valid) {
+                summary_.zmp_y_min = summary_.zmp_seen ? std::min(summary_.zmp_y_min, s.zmp_y) : s.zmp_y;
+                summary_.zmp_y_max = summary_.zmp_seen ? std::max(summary_.zmp_y_max, s.zmp_y) : s.zmp_y;
+                summary_.zmp_seen = true;
+            }
+            if (motion_ticks_++ == 0) summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
+            for (int k = 0; k < 3; ++k) {
+                summary_.pelvis_min[k] = std::min(summary_.pelvis_min[k], s.pelvis[k]);
+                summary_.pelvis_max[k] = std::max(summary_.pelvis_max[k], s.pelvis[k]);
+            }
             for (int i = 0; i < kNumJoints; ++i) {
                 JointStats& j = summary_.joints[i];
                 const double signed_e = s.des[i] - s.pos[i];
@@ -65,13 +90,8 @@ public:
                 if (j.samples >= 3) j.sum_d2u += std::abs(s.u[i] - 2 * j.u_prev + j.u_prev2);
                 j.u_prev2 = j.u_prev;
                 j.u_prev = s.u[i];
-                if (e > kFallTrackingErrorRad && !summary_.fell) {
-                    summary_.fell = true;
-                    summary_.fall_time_s = s.time;
-                    summary_.fall_reason = "tracking error of joint " + jointNames()[i] +
-                                           " passed 0.3 rad";
-                    keep_going = false;
-                }
+                if (e > kFallTrackingErrorRad)
+                    fall("tracking error of joint " + jointNames()[i] + " passed 0.3 rad");
             }
         }
         return keep_going;
@@ -90,6 +110,10 @@ private:
         }
         row_.push_back(s.l_blend);
         row_.push_back(s.r_blend);
+        row_.push_back(s.zmp_x);
+        row_.push_back(s.zmp_y);
+        row_.push_back(s.l_foot_fz);
+        row_.push_back(s.r_foot_fz);
         row_.push_back(s.pelvis[0]);
         row_.push_back(s.pelvis[1]);
         row_.push_back(s.pelvis[2]);
@@ -101,6 +125,9 @@ private:
     long log_every_;
     CsvWriter* csv_;
     RunSummary& summary_;
+    bool ground_;
+    double pelvis_start_z_ = 0;
+    long motion_ticks_ = 0;
     std::vector<double> row_;
 };
 
@@ -164,22 +191,30 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOpt
     summary.scenario = sc.name;
     const double duration = opts.duration_override.value_or(sc.duration_s);
 
-    Humanoid robot(model, sc.support, sc.pelvis_height_m);
-    WalkingGaitMotion motion(sc.gait, model.legGeometry(true), model.legGeometry(false));
-    const ControlPlan plan =
-        makeControlPlan(model, sc.controller.fixed_mode, sc.controller.paper_knee_gains);
+    Humanoid robot(model, sc.support, sc.pelvis_height_m, sc.controller.rate_hz);
+    std::unique_ptr<Motion> motion;
+    if (sc.motion == MotionKind::WalkingGait)
+        motion = std::make_unique<WalkingGaitMotion>(sc.gait, model.legGeometry(true),
+                                                     model.legGeometry(false));
+    else
+        motion = std::make_unique<PelvisMotion>(sc.pelvis, model.legGeometry(true),
+                                                model.legGeometry(false));
+    const ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
+                                             sc.controller.paper_knee_gains,
+                                             sc.controller.gain_switching);
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())
         csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv", trajectoryHeader());
-    Recorder recorder(sc, csv.get(), summary);
+    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground);
 
-    auto* handler = new JointControllerHandler(robot, motion, plan, sc.controller.rate_hz,
+    auto* handler = new JointControllerHandler(robot, *motion, plan, sc.controller.rate_hz,
                                                sc.settle_s, &recorder);
     robot.system().addEventHandler(handler);  // the system owns the handler
     robot.system().realizeTopology();
 
-    State state = robot.makeState(motion.targets(0).q);
+    const auto q0 = motion->targets(0).q;
+    State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
     auto integ = makeIntegrator(sc.integrator, robot.system(), summary.integrator);
     summary.accuracy = sc.integrator.accuracy;
     handler->update(state);  // first tick at t = 0, before any integration

@@ -39,7 +39,10 @@ nlohmann::json summaryJson(const RunSummary& s) {
     j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"steps", s.steps}};
     j["control_ticks"] = s.ticks;
     j["csv_rows"] = s.rows;
-    j["zmp_y_range_m"] = nullptr;  // no ground contact in this trial
+    j["zmp_y_range_m"] = s.zmp_seen ? nlohmann::json({s.zmp_y_min, s.zmp_y_max}) : nlohmann::json(nullptr);
+    j["pelvis_range_m"] = {{"x", {s.pelvis_min[0], s.pelvis_max[0]}},
+                           {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
+                           {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     nlohmann::json joints = nlohmann::json::object();
     double worst_max = 0, worst_mean = 0;
     for (int i = 0; i < kNumJoints; ++i) {
@@ -95,6 +98,13 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                   s.duration_s, s.wall_time_s, s.real_time_factor, s.integrator.c_str(), s.accuracy,
                   s.steps);
     out << line;
+    if (s.zmp_seen) {
+        std::snprintf(line, sizeof line,
+                      "  ZMP y in [%.4f, %.4f] m (%.4f p-p); pelvis moved %.4f m (y) / %.4f m (z) p-p\n",
+                      s.zmp_y_min, s.zmp_y_max, s.zmp_y_max - s.zmp_y_min,
+                      s.pelvis_max[1] - s.pelvis_min[1], s.pelvis_max[2] - s.pelvis_min[2]);
+        out << line;
+    }
     if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";
 }
 

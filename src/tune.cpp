@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <limits>
 #include <regex>
 #include <sstream>
@@ -19,82 +20,110 @@ namespace hydroleg {
 
 namespace {
 
+/// One gain combination under test, run on every tuning scenario.
 struct Trial {
     std::map<std::string, GainRow> rows;  ///< group → row under test
-    RunSummary summary;
-    bool ok = false;
+    std::vector<RunSummary> runs;         ///< one per scenario
+    bool ok = false;                      ///< stood (and did not diverge) in every scenario
 };
 
 GainRow scaled(const GainRow& lqr, double s1, double s2, double s3) {
     return {lqr.k1 * s1, lqr.k2 * s2, lqr.k3 * s3, 0.0};
 }
 
-void runTrials(const Scenario& sc, const RobotModel& model, GainMode mode, double duration,
-               int threads, std::vector<Trial>& trials, bool progress) {
+void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, GainMode mode,
+               double duration, int threads, std::vector<Trial>& trials, bool progress) {
+    const std::size_t per = scenarios.size(), jobs = trials.size() * per;
+    for (auto& t : trials) {
+        t.runs.assign(per, RunSummary{});
+        t.ok = true;
+    }
+    std::vector<char> stood(jobs, 0);
     std::atomic<std::size_t> next{0}, done{0};
     auto worker = [&] {
-        for (std::size_t i = next++; i < trials.size(); i = next++) {
+        for (std::size_t job = next++; job < jobs; job = next++) {
+            Trial& t = trials[job / per];
+            const Scenario& sc = scenarios[job % per];
             RobotModel m = model;
-            for (const auto& [g, row] : trials[i].rows) m.groups[g].gains.row(mode) = row;
+            for (const auto& [g, row] : t.rows) m.groups[g].gains.row(mode) = row;
             RunOptions opts;
             opts.progress = false;
-            opts.duration_override = duration;
+            if (duration > 0) opts.duration_override = duration;
             try {
-                trials[i].summary = runScenario(sc, m, opts);
-                trials[i].ok = !trials[i].summary.fell;
+                t.runs[job % per] = runScenario(sc, m, opts);
+                stood[job] = !t.runs[job % per].fell;
             } catch (const SimulationDiverged&) {
-                trials[i].ok = false;
+                stood[job] = 0;
             }
             const std::size_t d = ++done;
-            if (progress && (isatty(STDERR_FILENO) || d % 10 == 0 || d == trials.size()))
+            if (progress && (isatty(STDERR_FILENO) || d % 20 == 0 || d == jobs))
                 std::fprintf(stderr, isatty(STDERR_FILENO) ? "\r  tune: %zu / %zu runs"
                                                            : "  tune: %zu / %zu runs\n",
-                             d, trials.size());
+                             d, jobs);
         }
     };
     std::vector<std::thread> pool;
     for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
     if (progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
+    for (std::size_t job = 0; job < jobs; ++job)
+        if (!stood[job]) trials[job / per].ok = false;
 }
 
-/// Worst max and mean |error| over the group's joints (both legs).
-std::pair<double, double> groupError(const RunSummary& s, const std::string& group) {
+/// Worst max and mean |error| over the group's joints (both legs), over every scenario.
+std::pair<double, double> groupError(const Trial& t, const std::string& group) {
     double worst_max = 0, worst_mean = 0;
-    for (int i = 0; i < kNumJoints; ++i) {
-        if (jointGroup(jointNames()[i]) != group) continue;
-        worst_max = std::max(worst_max, s.joints[i].max_abs_error);
-        worst_mean = std::max(worst_mean, s.joints[i].meanAbsError());
-    }
+    for (const RunSummary& s : t.runs)
+        for (int i = 0; i < kNumJoints; ++i) {
+            if (jointGroup(jointNames()[i]) != group) continue;
+            worst_max = std::max(worst_max, s.joints[i].max_abs_error);
+            worst_mean = std::max(worst_mean, s.joints[i].meanAbsError());
+        }
     return {worst_max, worst_mean};
 }
-
-/// A valve command whose tick-to-tick second difference is a sizeable share of its first is
-/// ringing near the sampling rate: the paper's "vibration", to be cured by k2, not kept.
-constexpr double kMaxValveRoughness = 0.25;
 
 /// Every accepted row must survive its k1 raised by this factor (a gain margin).
 constexpr double kGainMargin = 1.3;
 
-bool groupSmooth(const RunSummary& s, const std::string& group) {
-    for (int i = 0; i < kNumJoints; ++i)
-        if (jointGroup(jointNames()[i]) == group &&
-            s.joints[i].valveRoughness() > kMaxValveRoughness)
-            return false;
+/// A group is exercised if some scenario moves its desired angle by more than this [rad];
+/// a group the scenarios hold still cannot be tuned by them and keeps its row.
+constexpr double kExercisedRad = 1e-3;
+
+double desiredSpan(const Trial& t, const std::string& group) {
+    double span = 0;
+    for (const RunSummary& s : t.runs)
+        for (int i = 0; i < kNumJoints; ++i)
+            if (jointGroup(jointNames()[i]) == group && s.joints[i].samples > 0)
+                span = std::max(span, s.joints[i].des_max - s.joints[i].des_min);
+    return span;
+}
+
+// A valve command whose tick-to-tick second difference is a sizeable share of its first is
+// ringing near the sampling rate: the paper's "vibration", to be cured by k2, not kept
+// (JointStats::valveChatters).
+bool groupSmooth(const Trial& t, const std::string& group) {
+    for (const RunSummary& s : t.runs)
+        for (int i = 0; i < kNumJoints; ++i)
+            if (jointGroup(jointNames()[i]) == group && s.joints[i].valveChatters()) return false;
     return true;
 }
 
+double score(const std::pair<double, double>& e) { return e.first + 1e-3 * e.second; }
+
 }  // namespace
 
-TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOptions& opts) {
+TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
+                     const TuneOptions& opts) {
+    if (scenarios.empty()) throw std::invalid_argument("tune: no scenario");
     TuneResult result;
-    result.mode = sc.controller.fixed_mode;
+    result.mode = opts.mode.value_or(scenarios.front().controller.fixed_mode);
     std::vector<std::string> groups;
     std::map<std::string, JointModel> own;  // each group's linear model, from its left joint
     const auto calibration = calibrateJoints(model);
     for (const auto& [name, cfg] : model.groups) {
         const LqrResult lqr = designLqr(model, cfg.paper_model);
         result.groups[name].lqr = {lqr.K(0, 0), lqr.K(0, 1), lqr.K(0, 2), 0.0};
+        result.groups[name].chosen = cfg.gains.row(result.mode);
         groups.push_back(name);
         for (const auto& c : calibration)
             if (c.name == "l_" + name)
@@ -103,8 +132,13 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
     auto damped = [&](const std::string& g, const GainRow& row) {
         return minDampingRatio(closedLoopPoles(own.at(g), row)) >= opts.min_damping_ratio;
     };
+    auto admissible = [&](const Trial& nominal, const Trial& raised, const std::string& g) {
+        if (!nominal.ok || !damped(g, nominal.rows.at(g))) return false;
+        if (!groupSmooth(nominal, g) || !groupSmooth(raised, g)) return false;
+        return groupError(raised, g).first <= 2 * groupError(nominal, g).first;
+    };
 
-    // Pass 1: the grid, all groups scaled alike in each run.
+    // Pass 1: the grid, all groups scaled alike in each run, each point with its gain-margin twin.
     std::vector<Trial> grid;
     std::vector<std::array<double, 3>> points;
     for (double s1 : opts.k1_scales)
@@ -119,43 +153,42 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
                 grid.push_back(raised);
                 points.push_back({s1, s2, s3});
             }
-    runTrials(sc, model, result.mode, opts.duration_s, opts.threads, grid, opts.progress);
-    result.runs += static_cast<int>(grid.size());
+    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, grid, opts.progress);
+    result.runs += static_cast<int>(grid.size() * scenarios.size());
 
-    // Each group's usable grid points, best first.
-    // A point counts for a group if its nominal run stands and is smooth, and the run with every
-    // k1 raised by kGainMargin keeps that group smooth and within twice its nominal error.
+    // A point counts for a group if its nominal run stands and is smooth and damped, and the
+    // run with every k1 raised by kGainMargin keeps the group smooth and within twice its error.
     std::map<std::string, std::vector<std::pair<double, std::size_t>>> ranked;
+    std::map<std::string, double> largest;
     for (std::size_t p = 0; p < points.size(); ++p) {
-        const Trial& nominal = grid[2 * p];
-        const Trial& raised = grid[2 * p + 1];
-        if (!nominal.ok) continue;
         for (const auto& g : groups) {
-            if (!damped(g, nominal.rows.at(g))) continue;
-            if (!groupSmooth(nominal.summary, g) || !groupSmooth(raised.summary, g)) continue;
-            const auto [mx, mean] = groupError(nominal.summary, g);
-            if (groupError(raised.summary, g).first > 2 * mx) continue;
-            ranked[g].push_back({mx + 1e-3 * mean, 2 * p});  // max error first, mean breaks ties
+            largest[g] = std::max(largest[g], desiredSpan(grid[2 * p], g));
+            if (admissible(grid[2 * p], grid[2 * p + 1], g))
+                ranked[g].push_back({score(groupError(grid[2 * p], g)), 2 * p});
         }
     }
-    for (auto& [g, list] : ranked) std::sort(list.begin(), list.end());
-    auto choose = [&](const std::string& g) {
-        if (ranked[g].empty())
+    std::vector<std::string> exercised;
+    for (const auto& g : groups) {
+        if (largest[g] < kExercisedRad) continue;  // keeps its current row
+        result.groups[g].exercised = true;
+        exercised.push_back(g);
+        auto& list = ranked[g];
+        if (list.empty())
             throw std::runtime_error("tune: no grid point keeps group " + g +
-                                     " smooth and standing; widen the grid");
-        const std::size_t i = ranked[g].front().second;
+                                     " smooth, damped and standing; widen the grid");
+        std::sort(list.begin(), list.end());
         auto& r = result.groups[g];
+        const std::size_t i = list.front().second;
         r.chosen = grid[i].rows[g];
         r.k1_scale = points[i / 2][0];
         r.k2_scale = points[i / 2][1];
         r.k3_scale = points[i / 2][2];
-    };
-    for (const auto& g : groups) choose(g);
+    }
 
     // Pass 2: coordinate refinement. The groups couple through the dynamics, so each group's
     // best few candidates are re-run with the other groups at their current choices.
     constexpr std::size_t kCandidates = 6;
-    for (const auto& g : groups) {
+    for (const auto& g : exercised) {
         std::vector<Trial> trials;
         std::vector<std::size_t> cands;
         for (std::size_t c = 0; c < std::min(kCandidates, ranked[g].size()); ++c) {
@@ -168,20 +201,16 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
             trials.push_back(raised);
             cands.push_back(ranked[g][c].second);
         }
-        runTrials(sc, model, result.mode, opts.duration_s, opts.threads, trials, false);
-        result.runs += static_cast<int>(trials.size());
+        runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, trials, false);
+        result.runs += static_cast<int>(trials.size() * scenarios.size());
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t c = 0; c < cands.size(); ++c) {
-            const Trial& nominal = trials[2 * c];
-            const Trial& raised = trials[2 * c + 1];
-            if (!nominal.ok || !groupSmooth(nominal.summary, g) || !groupSmooth(raised.summary, g))
-                continue;
-            const auto [mx, mean] = groupError(nominal.summary, g);
-            if (groupError(raised.summary, g).first > 2 * mx) continue;
-            if (mx + 1e-3 * mean < best) {
-                best = mx + 1e-3 * mean;
+            if (!admissible(trials[2 * c], trials[2 * c + 1], g)) continue;
+            const double sc = score(groupError(trials[2 * c], g));
+            if (sc < best) {
+                best = sc;
                 auto& r = result.groups[g];
-                r.chosen = nominal.rows.at(g);
+                r.chosen = trials[2 * c].rows.at(g);
                 r.k1_scale = points[cands[c] / 2][0];
                 r.k2_scale = points[cands[c] / 2][1];
                 r.k3_scale = points[cands[c] / 2][2];
@@ -192,28 +221,29 @@ TuneResult tuneGains(const Scenario& sc, const RobotModel& model, const TuneOpti
     // Pass 3: the combination, then k4 from its steady-state error.
     std::vector<Trial> check(1);
     for (const auto& g : groups) check[0].rows[g] = result.groups[g].chosen;
-    runTrials(sc, model, result.mode, opts.duration_s, 1, check, false);
+    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, check, false);
     if (!check[0].ok) throw std::runtime_error("tune: the combined gains fell; refine the grid");
     std::vector<Trial> with_k4(1);
     with_k4[0].rows = check[0].rows;
-    for (const auto& g : groups) {
+    for (const auto& g : exercised) {
         double num = 0, den = 0;
-        for (int i = 0; i < kNumJoints; ++i) {
-            if (jointGroup(jointNames()[i]) != g) continue;
-            num += check[0].summary.joints[i].sum_error_des;
-            den += check[0].summary.joints[i].sum_des_sq;
-        }
+        for (const RunSummary& s : check[0].runs)
+            for (int i = 0; i < kNumJoints; ++i) {
+                if (jointGroup(jointNames()[i]) != g) continue;
+                num += s.joints[i].sum_error_des;
+                den += s.joints[i].sum_des_sq;
+            }
         // e ≈ e0 − Δk4·θd/k1 → least-squares Δk4 = k1·Σeθd/Σθd².
         if (den > 0) with_k4[0].rows[g].k4 = with_k4[0].rows[g].k1 * num / den;
     }
-    runTrials(sc, model, result.mode, opts.duration_s, 1, with_k4, false);
-    result.runs += 2;
+    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false);
+    result.runs += static_cast<int>(2 * scenarios.size());
     for (const auto& g : groups) {
         auto& r = result.groups[g];
-        const auto before = groupError(check[0].summary, g);
-        if (with_k4[0].ok) {
-            const auto after = groupError(with_k4[0].summary, g);
-            if (after.first + 1e-3 * after.second < before.first + 1e-3 * before.second) {
+        const auto before = groupError(check[0], g);
+        if (r.exercised && with_k4[0].ok) {
+            const auto after = groupError(with_k4[0], g);
+            if (score(after) < score(before)) {
                 r.chosen = with_k4[0].rows[g];
                 r.worst_max_error = after.first;
                 r.worst_mean_error = after.second;

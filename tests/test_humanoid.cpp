@@ -1,7 +1,9 @@
 // The assembled robot: mass, the joint-model calibration against the paper, and static torques
 // from Simbody's inverse dynamics against closed forms from the URDF numbers.
 #include "hydroleg/humanoid.h"
+#include "hydroleg/controller_handler.h"
 #include "hydroleg/joint_report.h"
+#include "hydroleg/motion.h"
 
 #include <doctest/doctest.h>
 
@@ -117,4 +119,37 @@ TEST_CASE("makeState starts every actuator at its holding torque") {
     const auto hold = robot.holdingTorques(s);
     for (int i = 0; i < kNumJoints; ++i) CHECK(robot.actuator(i).getTorque(s) == doctest::Approx(hold[i]));
     CHECK(std::abs(hold[jointIndex("r_knee_pitch")]) > 1.0);
+}
+
+TEST_CASE("standing at rest on the ground: actuator torques equal Simbody's inverse dynamics") {
+    // Stand under eq. (5) for 2 s, then compare each actuator's torque with the torque that
+    // holds that very state still (M·0 + c − g − contact forces), from Simbody itself.
+    Humanoid robot(model(), Support::Ground, 0, 1000);
+    PelvisMotionParams still;
+    still.peak_to_peak_m = 0;
+    const PelvisMotion motion(still, model().legGeometry(true), model().legGeometry(false));
+    const ControlPlan plan = makeControlPlan(model(), GainMode::Middle, false);
+    auto* handler = new JointControllerHandler(robot, motion, plan, 1000, 0, nullptr);
+    robot.system().addEventHandler(handler);
+    robot.system().realizeTopology();
+    SimTK::State s = robot.makeStandingState(motion.targets(0).q);
+    handler->update(s);
+    SimTK::RungeKutta3Integrator integ(robot.system());
+    integ.setAccuracy(1e-4);
+    integ.setMaximumStepSize(1e-3);
+    SimTK::TimeStepper ts(robot.system(), integ);
+    ts.initialize(s);
+    ts.stepTo(2.0);
+    SimTK::State end = integ.getState();
+    robot.system().realize(end, SimTK::Stage::Velocity);
+    const auto hold = robot.holdingTorques(end);
+    double worst_rate = 0;
+    for (int i = 0; i < kNumJoints; ++i) worst_rate = std::max(worst_rate, std::abs(robot.actuator(i).getRate(end)));
+    CHECK(worst_rate < 2e-3);  // at rest
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(robot.actuator(i).getTorque(end) == doctest::Approx(hold[i]).epsilon(0.02).scale(1.0));
+    }
+    const double knee = robot.actuator(jointIndex("l_knee_pitch")).getTorque(end);
+    CHECK(std::abs(knee) > 10);  // the knees really carry the body
 }

@@ -101,3 +101,32 @@ TEST_CASE("gait motion: IK targets reproduce the feet, rates are the angles' der
     // Before the motion starts the targets hold the start posture.
     CHECK(motion.targets(-0.5).q[3] == doctest::Approx(motion.targets(0).q[3]));
 }
+
+TEST_CASE("pelvis motions: smooth start, amplitude, direction, and feet that stay put") {
+    PelvisMotionParams p;
+    p.type = PelvisMotionType::SideToSide;
+    p.peak_to_peak_m = 0.12;
+    p.frequency_hz = 0.5;
+    p.ramp_s = 2.0;
+    const LegGeometry L = leg(0.0889), R = leg(-0.0889);
+    const PelvisMotion m(p, L, R);
+    const double h = 1e-6;
+    CHECK(m.pelvisOffset(0).norm() == 0);
+    CHECK((m.pelvisOffset(h) - m.pelvisOffset(0)).norm() / h < 1e-6);  // starts at rest
+    // After the ramp: sin at full amplitude, lateral only.
+    CHECK(m.pelvisOffset(2.5).y() == doctest::Approx(0.06 * std::sin(2 * M_PI * 0.5 * 2.5)));
+    CHECK(m.pelvisOffset(2.5).z() == 0);
+    // The joints put each ankle back at its stance place: FK(q) + pelvis offset is constant.
+    for (double t : {0.0, 1.3, 2.5, 3.7}) {
+        const JointTargets q = m.targets(t);
+        LegAngles l{};
+        for (int i = 0; i < 7; ++i) l[i] = q.q[i];
+        const Eigen::Vector3d world = legForwardKinematics(L, l).ankle + m.pelvisOffset(t);
+        CHECK((world - Eigen::Vector3d(0, 0.0889, -p.leg_height_m)).norm() < 1e-9);
+    }
+    PelvisMotionParams ud = p;
+    ud.type = PelvisMotionType::UpDown;
+    CHECK(PelvisMotion(ud, L, R).pelvisOffset(2.5).z() == doctest::Approx(0.06 * std::sin(2 * M_PI * 0.5 * 2.5)));
+    ud.frequency_hz = 0;
+    CHECK_THROWS_AS(PelvisMotion(ud, L, R), std::invalid_argument);
+}

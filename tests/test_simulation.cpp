@@ -1,6 +1,7 @@
 // Whole runs: determinism, the settled hold, the fall rule, the in-air result against Table III,
 // the writers, the tuner's file rewrite and the CLI's exit codes.
 #include "hydroleg/csv_writer.h"
+#include "hydroleg/humanoid.h"
 #include "hydroleg/simulation.h"
 #include "hydroleg/summary.h"
 #include "hydroleg/tune.h"
@@ -74,7 +75,8 @@ TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
     std::string header;
     std::getline(in, header);
     CHECK(header.rfind("time,l_hip_yaw_des,l_hip_yaw_pos,l_hip_yaw_vel,l_hip_yaw_tau,l_hip_yaw_u,", 0) == 0);
-    CHECK(header.find(",l_blend,r_blend,pelvis_x,pelvis_y,pelvis_z") != std::string::npos);
+    CHECK(header.find(",l_blend,r_blend,zmp_x,zmp_y,l_foot_fz,r_foot_fz,pelvis_x,pelvis_y,pelvis_z") !=
+          std::string::npos);
     long rows = 0;
     double last = -1;
     for (std::string line; std::getline(in, line); ++rows) {
@@ -145,7 +147,7 @@ TEST_CASE("in-air walking meets the paper's Table III on every joint (the headli
         CAPTURE(jointNames()[i]);
         CHECK(s.joints[i].max_abs_error <= 0.0101);
         CHECK(s.joints[i].meanAbsError() <= 0.0026);
-        CHECK(s.joints[i].valveRoughness() < 0.25);  // no valve chatter
+        CHECK_FALSE(s.joints[i].valveChatters());
     }
     // ... on a real gait: hip pitch spans ≥ 0.25 rad, knee ≥ 0.3 rad, at least four steps.
     CHECK(s.joints[2].des_max - s.joints[2].des_min >= 0.25);
@@ -212,4 +214,55 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
     CHECK(rc(exe + " frobnicate") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration -1") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --out /proc/hydroleg") == 2);
+}
+
+namespace {
+Loaded onGround(const std::string& file) {
+    Loaded l{loadScenario(kSource + "/scenarios/" + file), {}};
+    l.model = loadRobotModel(l.sc.model_file);
+    return l;
+}
+}  // namespace
+
+TEST_CASE("standing on the ground: the soles carry the weight evenly, the ZMP sits between them") {
+    Loaded l = onGround("up_down.yaml");
+    l.sc.settle_s = 2.9;  // stand still for the whole run
+    const fs::path d = scratch("stand");
+    const RunSummary s = runQuiet(l, 3.0, d);
+    CHECK_FALSE(s.fell);
+    std::ifstream in(d / "trajectory.csv");
+    std::string header, line, last;
+    std::getline(in, header);
+    while (std::getline(in, line)) last = line;
+    std::vector<std::string> names;
+    {
+        std::stringstream hs(header);
+        for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+    }
+    std::vector<double> v;
+    std::stringstream ss(last);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    auto col = [&](const std::string& n) {
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == n) return v[i];
+        FAIL("no column " << n);
+        return 0.0;
+    };
+    const double weight = l.model.tree.totalMass() * l.model.gravity_mps2;
+    CHECK(col("l_foot_fz") + col("r_foot_fz") == doctest::Approx(weight).epsilon(0.01));
+    CHECK(col("l_foot_fz") == doctest::Approx(col("r_foot_fz")).epsilon(0.01));  // symmetric stance
+    CHECK(std::abs(col("zmp_y")) < 1e-3);
+}
+
+TEST_CASE("a robot with no gains on the ground falls, and the verdict says how") {
+    Loaded l = onGround("up_down.yaml");
+    for (auto& [name, g] : l.model.groups) g.gains.middle = GainRow{0, 0, 0, 0};
+    l.sc.settle_s = 0.5;
+    const RunSummary s = runQuiet(l, 4.0);
+    CHECK(s.fell);
+    REQUIRE(s.fall_time_s.has_value());
+    CHECK(*s.fall_time_s < 4.0);
+    CHECK((s.fall_reason.find("pelvis dropped") != std::string::npos ||
+           s.fall_reason.find("touched the ground") != std::string::npos ||
+           s.fall_reason.find("passed 0.3 rad") != std::string::npos));
 }

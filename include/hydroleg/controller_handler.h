@@ -21,6 +21,10 @@ struct TickSample {
     std::array<double, kNumJoints> des{}, pos{}, vel{}, tau{}, u{};
     double l_blend = 0, r_blend = 0;  ///< gain blend per leg, −1 low … +1 high
     SimTK::Vec3 pelvis{0, 0, 0};      ///< pelvis origin in ground [m]
+    bool zmp_valid = false;           ///< false in the air or with (almost) no sole load
+    double zmp_x = 0, zmp_y = 0;      ///< ZMP in the ZMP frame [m] (NaN when not valid)
+    double l_foot_fz = 0, r_foot_fz = 0;  ///< vertical force on each sole [N]
+    double lowest_non_foot_z = 1e9;   ///< lowest body origin that is not a foot [m]
 };
 
 /// Receives every tick; returning false ends the simulation (e.g. a fall).
@@ -34,10 +38,13 @@ public:
 struct ControlPlan {
     std::array<GainTable, kNumJoints> gains;
     GainMode fixed_mode = GainMode::Low;
+    bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
+    double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
 };
 
 /// Builds the plan from the model's gain table (Table II on the knees if asked).
-ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains);
+ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
+                            bool gain_switching = false);
 
 class JointControllerHandler : public SimTK::PeriodicEventHandler {
 public:
@@ -51,12 +58,17 @@ public:
     void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
 private:
+    /// Pelvis, lowest body, sole forces and the ZMP (in the ZMP frame) at this tick.
+    void sense(const SimTK::State& s, TickSample& sample) const;
+
     const Humanoid& robot_;
     const Motion& motion_;
     ControlPlan plan_;
     double settle_s_;
     TickObserver* observer_;
     mutable double last_tick_ = -1;
+    mutable double l_blend_ = 0, r_blend_ = 0;  ///< last scheduled blends, held without a ZMP
+    mutable double zmp_D_ = 0;                  ///< ZMP frame's D at this tick [m]
 };
 
 }  // namespace hydroleg

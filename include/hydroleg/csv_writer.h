@@ -31,7 +31,8 @@ private:
     std::string line_;
 };
 
-/// The trajectory.csv column names: time, per joint _des/_pos/_vel/_tau/_u, blends, pelvis.
+/// The trajectory.csv column names: time, per joint _des/_pos/_vel/_tau/_u, the blends, the
+/// ZMP (in the ZMP frame; nan without ground load), the sole forces and the pelvis position.
 std::vector<std::string> trajectoryHeader();
 
 }  // namespace hydroleg

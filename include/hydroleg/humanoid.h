@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hydroleg/actuator_force.h"
+#include "hydroleg/contact_force.h"
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
 
@@ -17,8 +18,11 @@ namespace hydroleg {
 
 class Humanoid {
 public:
-    /// Builds the system; `pelvis_height_m` places the fixed pelvis origin above the ground.
-    Humanoid(const RobotModel& model, Support support, double pelvis_height_m);
+    /// Builds the system. FixedPelvis welds the pelvis origin `pelvis_height_m` above the
+    /// ground; Ground gives the pelvis a free joint and the soles compliant contact.
+    /// `control_rate_hz` is the rate at which the contact anchors are moved (the tick rate).
+    Humanoid(const RobotModel& model, Support support, double pelvis_height_m,
+             double control_rate_hz = 1000);
     Humanoid(const Humanoid&) = delete;
     Humanoid& operator=(const Humanoid&) = delete;
 
@@ -32,11 +36,23 @@ public:
     const HydraulicActuatorForce& actuator(int i) const { return *actuators_[i]; }
     const SimTK::MobilizedBody& body(const std::string& link) const;
     const SimTK::MobilizedBody& pelvis() const { return body(model_.tree.root); }
+    Support support() const { return support_; }
+    /// The soles' contact (Ground support only, else nullptr); patch 0 left, 1 right.
+    const GroundContactForce* contact() const { return contact_; }
+    const SimTK::MobilizedBody& foot(bool left) const { return body(left ? "l_foot" : "r_foot"); }
+    /// Lowest origin of a body that is not a foot (the fall rule's "touches the ground") [m].
+    double lowestNonFootHeight(const SimTK::State& s) const;
 
     /// A realized-to-Model state with the given joint angles, zero rates, valve commands zero and
     /// each actuator torque equal to what holds the posture against gravity (so a run starts in
     /// equilibrium rather than dropping while the torques build up).
     SimTK::State makeState(const std::array<double, kNumJoints>& q) const;
+
+    /// Ground support: the joints at q, the pelvis upright at plan position (x, y) and at the
+    /// height that puts both soles flat at the depth carrying the robot's weight, anchors seated,
+    /// and the actuators at the torques that hold that stance (Simbody's inverse dynamics with
+    /// the contact forces of that state).
+    SimTK::State makeStandingState(const std::array<double, kNumJoints>& q) const;
 
     /// Joint torques that hold the state's posture still against gravity [N·m]: the inverse
     /// dynamics M·0 + c(q, 0) − g(q) from Simbody, for the 14 actuated mobilities.
@@ -50,12 +66,14 @@ public:
 
 private:
     const RobotModel& model_;
+    Support support_;
     SimTK::MultibodySystem system_;
     SimTK::SimbodyMatterSubsystem matter_;
     SimTK::GeneralForceSubsystem forces_;
     std::map<std::string, SimTK::MobilizedBody> bodies_;
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
     std::array<const HydraulicActuatorForce*, kNumJoints> actuators_{};
+    const GroundContactForce* contact_ = nullptr;
 };
 
 }  // namespace hydroleg

@@ -89,4 +89,35 @@ private:
     LegGeometry left_, right_;
 };
 
+/// Pelvis motions over feet that stay put (paper IV.C): the pelvis moves in task space, the
+/// feet keep their place on the ground, the joints follow from the leg IK.
+enum class PelvisMotionType { UpDown, SideToSide };
+
+struct PelvisMotionParams {
+    PelvisMotionType type = PelvisMotionType::UpDown;
+    double peak_to_peak_m = 0.08;  ///< amplitude, peak to peak [m]
+    double frequency_hz = 0.5;     ///< [Hz]
+    double leg_height_m = 0.70;    ///< hip-to-ankle height of the stance [m]
+    double ramp_s = 1.0;           ///< the amplitude rises 0 → 1 as a quintic smoothstep [s]
+};
+
+void validate(const PelvisMotionParams& p);
+
+/// Quintic smoothstep 10x³ − 15x⁴ + 6x⁵ on [0, 1], 0 before and 1 after.
+double smoothstep5(double x);
+
+class PelvisMotion final : public Motion {
+public:
+    PelvisMotion(const PelvisMotionParams& params, const LegGeometry& left, const LegGeometry& right);
+    /// Desired pelvis displacement from its start at motion time t [m].
+    Eigen::Vector3d pelvisOffset(double t) const;
+    JointTargets targets(double t) const override;
+    const PelvisMotionParams& params() const { return p_; }
+
+private:
+    JointTargets anglesAt(double t) const;
+    PelvisMotionParams p_;
+    LegGeometry left_, right_;
+};
+
 }  // namespace hydroleg

@@ -3,6 +3,7 @@
 // YAML that names the URDF. Nothing here depends on Simbody; humanoid.h turns it into a system.
 #pragma once
 
+#include "hydroleg/ground_contact.h"
 #include "hydroleg/hydraulic_actuator.h"
 #include "hydroleg/joint_controller.h"
 #include "hydroleg/leg_ik.h"
@@ -73,6 +74,8 @@ struct FeetConfig {
     double sole_length_m = 0.30, sole_width_m = 0.10;  ///< Table I foot size
     double ankle_height_m = 0.10;   ///< ankle joint above the sole [m]
     double sole_center_x_m = 0.05;  ///< sole centre ahead of the ankle [m]
+    int contact_points_x = 4, contact_points_y = 2;  ///< grid of contact points over the sole
+    double sensor_height_m = 0.03;  ///< 6-axis sensor origin above the sole centre [m]
 };
 
 struct RobotModel {
@@ -91,12 +94,18 @@ struct RobotModel {
     std::map<std::string, JointGroupConfig> groups;
     GainTable paper_knee_gains;  ///< Table II, the paper's result for its robot
     FeetConfig feet;
+    ContactParams contact;
+    double min_zmp_load_N = 20;  ///< below this total load the ZMP is undefined [N]
     std::map<std::string, double> standard_posture;  ///< joint → angle, default 0 [rad]
 
     const JointGroupConfig& group(const std::string& joint_name) const;
     const ActuatorParams& actuator(const std::string& joint_name) const;
     LegGeometry legGeometry(bool left) const;
     double standardAngle(const std::string& joint_name) const;
+    /// Contact points of one sole in the foot (ankle) frame: a grid over the sole's corners.
+    std::vector<Eigen::Vector3d> solePoints() const;
+    /// The sole sensor's origin in the foot (ankle) frame.
+    Eigen::Vector3d soleSensor() const;
 };
 
 /// Loads and validates a model YAML and the URDF it names (relative to the YAML's folder).

@@ -12,6 +12,8 @@ namespace hydroleg {
 
 enum class Support { FixedPelvis, Ground };
 
+enum class MotionKind { WalkingGait, PelvisMotion };
+
 enum class IntegratorType { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
 
 struct IntegratorConfig {
@@ -46,7 +48,9 @@ struct Scenario {
     double settle_s = 0;     ///< hold the start posture before the motion [s]
     Support support = Support::FixedPelvis;
     double pelvis_height_m = 1.0;  ///< height of the fixed pelvis origin (hip line) [m]
-    WalkingGaitParams gait;
+    MotionKind motion = MotionKind::WalkingGait;
+    WalkingGaitParams gait;      ///< motion: walking_gait
+    PelvisMotionParams pelvis;   ///< motion: up_down | side_to_side
     ControllerConfig controller;
     IntegratorConfig integrator;
     OutputConfig output;

@@ -5,6 +5,8 @@
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
 
+#include <Simbody.h>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -22,6 +24,11 @@ struct JointStats {
     double meanAbsError() const { return samples ? sum_abs_error / samples : 0.0; }
     /// Σ|Δ²u| / Σ|Δu|: ≈ 0 for a smooth valve command, → 2 for tick-to-tick chatter.
     double valveRoughness() const { return sum_du > 0 ? sum_d2u / sum_du : 0.0; }
+    /// Chatter: rough (> 0.25) and not negligible (mean |Δ²u| above one D/A unit per tick) —
+    /// a valve command that hardly moves is "rough" only in its rounding noise.
+    bool valveChatters() const {
+        return valveRoughness() > 0.25 && samples > 0 && sum_d2u / samples > 1.0;
+    }
 };
 
 struct RunSummary {
@@ -35,6 +42,10 @@ struct RunSummary {
     double accuracy = 0;
     long steps = 0, ticks = 0, rows = 0;
     std::array<JointStats, kNumJoints> joints{};
+    // Over the motion phase (t ≥ settle_s):
+    bool zmp_seen = false;
+    double zmp_y_min = 0, zmp_y_max = 0;  ///< measured ZMP y in the ZMP frame [m]
+    SimTK::Vec3 pelvis_min{0, 0, 0}, pelvis_max{0, 0, 0};  ///< measured pelvis range [m]
 };
 
 struct RunOptions {

@@ -7,13 +7,16 @@
 // load) — by simulating the scenario. All groups move together in one run per grid point,
 // and each group keeps the point where its own joints' worst max error is smallest (runs that
 // fall or diverge are discarded). Last, k4 is fitted to the remaining steady-state error
-// (e ≈ −Δk4·θd/k1, least squares over the run) and kept if a check run confirms it.
+// (e ≈ −Δk4·θd/k1, least squares over the run) and kept if a check run confirms it. Several
+// scenarios can be tuned for at once (the middle rows on up-down and side-to-side), and the row
+// can be any mode (the high rows come from a switching trial, where the scheduler uses them).
 #pragma once
 
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +26,8 @@ struct TuneOptions {
     std::vector<double> k1_scales{2, 3, 4, 5.5, 7.5, 10};
     std::vector<double> k2_scales{0.5, 0.25, 0.12, 0.06, 0.03};
     std::vector<double> k3_scales{1, 0.75, 0.55, 0.4};
-    double duration_s = 8.0;  ///< simulated time per trial run [s]
+    double duration_s = 0;  ///< simulated time per trial run, 0: each scenario's own [s]
+    std::optional<GainMode> mode;  ///< row to refine; default the first scenario's fixed_mode
     /// Least damping ratio a row may give its joint's own linear model (ownJointModel): the
     /// paper's "k2 against vibration", made a number. Low k2 tracks tighter but leaves the
     /// oil-column resonance (√(a/I), ≈ 5 Hz at the hip) ringing.
@@ -38,6 +42,7 @@ struct GroupTuneResult {
     double k1_scale = 1, k2_scale = 1, k3_scale = 1;
     double worst_max_error = 0, worst_mean_error = 0;  ///< of the check run [rad]
     double damping_ratio = 0;  ///< least damping ratio of the chosen row on the joint's own model
+    bool exercised = false;    ///< false: the scenarios never move this group; its row is kept
 };
 
 struct TuneResult {
@@ -46,8 +51,10 @@ struct TuneResult {
     int runs = 0;
 };
 
-/// Refines the scenario's fixed-mode row of every joint group.
-TuneResult tuneGains(const Scenario& scenario, const RobotModel& model, const TuneOptions& opts);
+/// Refines one row (opts.mode) of every joint group that the scenarios exercise; a group's score
+/// is its worst error over all the scenarios, and a point must stand in every one of them.
+TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
+                     const TuneOptions& opts);
 
 /// Rewrites, in the model YAML text, each group's row for `mode` and its `source:` line,
 /// leaving every other line (comments included) as it was.

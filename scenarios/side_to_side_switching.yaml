@@ -1,0 +1,25 @@
+# Paper IV.C / Fig. 9 / Table IV: on the ground, the pelvis moves side to side 0.12 m peak to
+# peak at 0.5 Hz over feet that stay put. Gain switching on: each leg's gains follow the
+# measured ZMP (low / middle / high).
+name: side_to_side_switching
+model: ../models/hydroleg_humanoid.yaml
+duration_s: 10.0
+settle_s: 1.5                  # settle the double-support stance first
+support: ground
+motion:
+  type: side_to_side
+  peak_to_peak_m: 0.12
+  frequency_hz: 0.5
+  leg_height_m: 0.70
+  ramp_s: 2.0
+controller:
+  rate_hz: 1000
+  gain_switching: true
+  fixed_mode: middle
+integrator:
+  type: runge_kutta_3
+  accuracy: 1.0e-3
+output:
+  log_every: 1
+  render: {enabled: false}
+compare_with: table_iv

@@ -1,0 +1,24 @@
+# Paper IV.C / Fig. 8: on the ground, the pelvis moves up and down 0.08 m peak to peak at
+# 0.5 Hz over feet that stay put, both legs in the middle gain mode.
+name: up_down
+model: ../models/hydroleg_humanoid.yaml
+duration_s: 10.0
+settle_s: 1.5                  # settle the double-support stance first
+support: ground
+motion:
+  type: up_down
+  peak_to_peak_m: 0.08
+  frequency_hz: 0.5
+  leg_height_m: 0.70
+  ramp_s: 2.0
+controller:
+  rate_hz: 1000
+  gain_switching: false
+  fixed_mode: middle
+integrator:
+  type: runge_kutta_3
+  accuracy: 1.0e-3
+output:
+  log_every: 1
+  render: {enabled: false}
+compare_with: up_down

@@ -104,7 +104,7 @@ int lqrCommand(const std::string& model_path, bool json) {
 }
 
 int tuneCommand(const std::vector<std::string>& scenario_paths, const std::string& mode,
-                bool write, double duration, int threads, double min_damping) {
+                bool write, double duration, int threads, double min_damping, bool around) {
     std::vector<Scenario> scenarios;
     for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios)
@@ -116,12 +116,19 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     opts.threads = threads;
     opts.min_damping_ratio = min_damping;
     if (!mode.empty()) opts.mode = parseGainMode(mode);
+    opts.around_current = around;
+    if (around) {  // a local grid around a row that already works
+        opts.k1_scales = {1.0, 1.25, 1.6, 2.0};
+        opts.k2_scales = {2.0, 1.0, 0.5};
+        opts.k3_scales = {1.0, 0.75, 0.5};
+    }
     std::string names, cmd = "hydroleg tune";
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
         names += (i ? " + " : "") + scenarios[i].name;
         cmd += " " + scenario_paths[i];
     }
     if (!mode.empty()) cmd += " --mode " + mode;
+    if (around) cmd += " --around-current";
     const GainMode m = opts.mode.value_or(scenarios.front().controller.fixed_mode);
     std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s\n", gainModeName(m),
                  names.c_str());
@@ -145,9 +152,10 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
             if (!gr.exercised) continue;  // its row and provenance stay as they were
             char scales[200];
             std::snprintf(scales, sizeof scales,
-                          " --write: LQR (eq. 6) [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g] by "
+                          " --write: %s [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g] by "
                           "simulation, k4 fitted (tune.h)",
-                          gr.lqr.k1, gr.lqr.k2, gr.lqr.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
+                          around ? "previous row" : "LQR (eq. 6)", gr.base.k1, gr.base.k2,
+                          gr.base.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
             writeGainRows(model.file, r.mode, {{g, gr.chosen}}, cmd + scales);
             ++written;
         }
@@ -191,6 +199,9 @@ int main(int argc, char** argv) {
     std::string tune_mode;
     tune->add_option("scenarios", tune_paths, "scenario YAMLs to tune on (worst case over all)")
         ->required();
+    bool around = false;
+    tune->add_flag("--around-current", around,
+                   "scale the row's current gains (a local refinement) instead of the LQR design");
     tune->add_option("--mode", tune_mode, "row to refine (default: the first scenario's fixed_mode)")
         ->check(CLI::IsMember({"low", "middle", "high"}));
     tune->add_flag("--write", write, "write the result into the model YAML");
@@ -216,7 +227,8 @@ int main(int argc, char** argv) {
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
         if (*tune)
-            return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping);
+            return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
+                               around);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

@@ -27,8 +27,8 @@ struct Trial {
     bool ok = false;                      ///< stood (and did not diverge) in every scenario
 };
 
-GainRow scaled(const GainRow& lqr, double s1, double s2, double s3) {
-    return {lqr.k1 * s1, lqr.k2 * s2, lqr.k3 * s3, 0.0};
+GainRow scaled(const GainRow& base, double s1, double s2, double s3) {
+    return {base.k1 * s1, base.k2 * s2, base.k3 * s3, base.k4 * s1};
 }
 
 void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, GainMode mode,
@@ -124,6 +124,8 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
         const LqrResult lqr = designLqr(model, cfg.paper_model);
         result.groups[name].lqr = {lqr.K(0, 0), lqr.K(0, 1), lqr.K(0, 2), 0.0};
         result.groups[name].chosen = cfg.gains.row(result.mode);
+        result.groups[name].base = opts.around_current ? cfg.gains.row(result.mode)
+                                                       : result.groups[name].lqr;
         groups.push_back(name);
         for (const auto& c : calibration)
             if (c.name == "l_" + name)
@@ -146,8 +148,8 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
             for (double s3 : opts.k3_scales) {
                 Trial t, raised;
                 for (const auto& g : groups) {
-                    t.rows[g] = scaled(result.groups[g].lqr, s1, s2, s3);
-                    raised.rows[g] = scaled(result.groups[g].lqr, s1 * kGainMargin, s2, s3);
+                    t.rows[g] = scaled(result.groups[g].base, s1, s2, s3);
+                    raised.rows[g] = scaled(result.groups[g].base, s1 * kGainMargin, s2, s3);
                 }
                 grid.push_back(t);
                 grid.push_back(raised);

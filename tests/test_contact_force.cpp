@@ -7,19 +7,8 @@
 
 #include <cmath>
 
-using SimTK::Body;
-using SimTK::Force;
-using SimTK::GeneralForceSubsystem;
-using SimTK::Inertia;
-using SimTK::MassProperties;
-using SimTK::MobilizedBody;
-using SimTK::MultibodySystem;
-using SimTK::RungeKutta3Integrator;
-using SimTK::SimbodyMatterSubsystem;
-using SimTK::State;
-using SimTK::TimeStepper;
-using SimTK::Transform;
-using SimTK::Vec3;
+#include "simtk_names.h"
+
 using namespace hydroleg;
 
 namespace {

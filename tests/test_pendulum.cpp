@@ -9,24 +9,8 @@
 
 #include <cmath>
 
-// Using-declarations, not the directive: SimTK's generic operators would capture Eigen's.
-using SimTK::Body;
-using SimTK::Force;
-using SimTK::GeneralForceSubsystem;
-using SimTK::Inertia;
-using SimTK::MassProperties;
-using SimTK::MobilizedBody;
-using SimTK::MobilizerUIndex;
-using SimTK::MultibodySystem;
-using SimTK::Rotation;
-using SimTK::RungeKuttaMersonIntegrator;
-using SimTK::SimbodyMatterSubsystem;
-using SimTK::State;
-using SimTK::TimeStepper;
-using SimTK::Transform;
-using SimTK::UnitVec3;
-using SimTK::Vec3;
-using SimTK::ZAxis;
+#include "simtk_names.h"
+
 using namespace hydroleg;
 
 namespace {

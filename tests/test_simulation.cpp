@@ -266,3 +266,15 @@ TEST_CASE("a robot with no gains on the ground falls, and the verdict says how")
            s.fall_reason.find("touched the ground") != std::string::npos ||
            s.fall_reason.find("passed 0.3 rad") != std::string::npos));
 }
+
+TEST_CASE("up-down on the ground meets the paper's bounds with the middle rows (IV.C)") {
+    const Loaded l = onGround("up_down.yaml");
+    const RunSummary s = runQuiet(l, l.sc.duration_s);
+    CHECK_FALSE(s.fell);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(s.joints[i].max_abs_error <= 0.0069);
+        CHECK(s.joints[i].meanAbsError() <= 0.0036);
+    }
+    CHECK(s.pelvis_max[2] - s.pelvis_min[2] >= 0.06);  // the measured pelvis really moves
+}

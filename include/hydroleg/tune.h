@@ -28,6 +28,9 @@ struct TuneOptions {
     std::vector<double> k3_scales{1, 0.75, 0.55, 0.4};
     double duration_s = 0;  ///< simulated time per trial run, 0: each scenario's own [s]
     std::optional<GainMode> mode;  ///< row to refine; default the first scenario's fixed_mode
+    /// Scale the row's current gains instead of the LQR design (k4 scales with k1): a second,
+    /// local refinement of a row that already stands, as the paper refined by hand.
+    bool around_current = false;
     /// Least damping ratio a row may give its joint's own linear model (ownJointModel): the
     /// paper's "k2 against vibration", made a number. Low k2 tracks tighter but leaves the
     /// oil-column resonance (√(a/I), ≈ 5 Hz at the hip) ringing.
@@ -37,7 +40,8 @@ struct TuneOptions {
 };
 
 struct GroupTuneResult {
-    GainRow lqr;      ///< the LQR start (k4 = 0)
+    GainRow lqr;      ///< the LQR design (k4 = 0)
+    GainRow base;     ///< what the grid scales: the LQR design, or the current row
     GainRow chosen;   ///< after refinement
     double k1_scale = 1, k2_scale = 1, k3_scale = 1;
     double worst_max_error = 0, worst_mean_error = 0;  ///< of the check run [rad]

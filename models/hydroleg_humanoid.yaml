@@ -101,22 +101,22 @@ joint_groups:
     paper_model: hip_pitch_roll
     gains:
       low:    [1.62734e+06, 1573.38, 318.258, 10545.5]
-      middle: [2.21911e+06, 3146.76, 318.258, -126.198]
+      middle: [591761, 786.69, 127.303, -88.661]
       high:   [2.21911e+06, 3146.76, 318.258, -126.198]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
-        middle: "hydroleg tune scenarios/up_down.yaml --write: LQR (eq. 6) [295881, 26223, 318.258] x [7.5, 0.12, 1] by simulation, k4 fitted (tune.h)"
+        middle: "hydroleg tune scenarios/up_down.yaml --target-max 0.0069 --target-mean 0.0036 --write: LQR (eq. 6) [295881, 26223, 318.258] x [2, 0.03, 0.4] by simulation, k4 fitted (tune.h)"
         high: "hand-set: the middle row; not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
   knee_pitch:
     actuator: other
     paper_model: knee_pitch
     gains:
       low:    [1.71189e+06, 166.974, 335.787, 2078.93]
-      middle: [3.11253e+06, 2782.89, 335.787, -17330.9]
+      middle: [3.11253e+06, 2782.89, 335.787, -17291.5]
       high:   [3.11253e+06, 2782.89, 335.787, -17330.9]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [311253, 5565.79, 335.787] x [5.5, 0.03, 1]"
-        middle: "hydroleg tune scenarios/up_down.yaml --write: LQR (eq. 6) [311253, 5565.79, 335.787] x [10, 0.5, 1] by simulation, k4 fitted (tune.h)"
+        middle: "hydroleg tune scenarios/up_down.yaml --target-max 0.0069 --target-mean 0.0036 --write: LQR (eq. 6) [311253, 5565.79, 335.787] x [10, 0.5, 1] by simulation, k4 fitted (tune.h)"
         high: "hand-set: the middle row; not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
   ankle_yaw:
     actuator: ankle
@@ -134,11 +134,11 @@ joint_groups:
     paper_model: ankle_pitch_roll
     gains:
       low:    [1.73481e+06, 28.0534, 401.684, 0]
-      middle: [3.1542e+06, 467.557, 401.684, -14131.7]
+      middle: [946261, 112.214, 160.674, -5829.17]
       high:   [3.1542e+06, 467.557, 401.684, -14131.7]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
-        middle: "hydroleg tune scenarios/up_down.yaml --write: LQR (eq. 6) [315420, 935.114, 401.684] x [10, 0.5, 1] by simulation, k4 fitted (tune.h)"
+        middle: "hydroleg tune scenarios/up_down.yaml --target-max 0.0069 --target-mean 0.0036 --write: LQR (eq. 6) [315420, 935.114, 401.684] x [3, 0.12, 0.4] by simulation, k4 fitted (tune.h)"
         high: "hand-set: the middle row; not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
   ankle_roll:
     actuator: ankle

@@ -104,7 +104,8 @@ int lqrCommand(const std::string& model_path, bool json) {
 }
 
 int tuneCommand(const std::vector<std::string>& scenario_paths, const std::string& mode,
-                bool write, double duration, int threads, double min_damping, bool around) {
+                bool write, double duration, int threads, double min_damping, bool around,
+                double target_max, double target_mean) {
     std::vector<Scenario> scenarios;
     for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios)
@@ -117,6 +118,12 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     opts.min_damping_ratio = min_damping;
     if (!mode.empty()) opts.mode = parseGainMode(mode);
     opts.around_current = around;
+    if (target_max > 0 && target_mean > 0) {
+        opts.target_max_rad = target_max;
+        opts.target_mean_rad = target_mean;
+    } else if (target_max > 0 || target_mean > 0) {
+        throw InputError("--target-max and --target-mean go together");
+    }
     if (around) {  // a local grid around a row that already works
         opts.k1_scales = {1.0, 1.25, 1.6, 2.0};
         opts.k2_scales = {2.0, 1.0, 0.5};
@@ -129,6 +136,11 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     }
     if (!mode.empty()) cmd += " --mode " + mode;
     if (around) cmd += " --around-current";
+    if (opts.target_max_rad) {
+        char t[96];
+        std::snprintf(t, sizeof t, " --target-max %g --target-mean %g", target_max, target_mean);
+        cmd += t;
+    }
     const GainMode m = opts.mode.value_or(scenarios.front().controller.fixed_mode);
     std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s\n", gainModeName(m),
                  names.c_str());
@@ -200,6 +212,11 @@ int main(int argc, char** argv) {
     tune->add_option("scenarios", tune_paths, "scenario YAMLs to tune on (worst case over all)")
         ->required();
     bool around = false;
+    double target_max = 0, target_mean = 0;
+    tune->add_option("--target-max", target_max, "tracking target, worst max [rad]: least k1 meeting it")
+        ->check(CLI::PositiveNumber);
+    tune->add_option("--target-mean", target_mean, "tracking target, worst mean [rad]")
+        ->check(CLI::PositiveNumber);
     tune->add_flag("--around-current", around,
                    "scale the row's current gains (a local refinement) instead of the LQR design");
     tune->add_option("--mode", tune_mode, "row to refine (default: the first scenario's fixed_mode)")
@@ -228,7 +245,7 @@ int main(int argc, char** argv) {
         if (*lqr) return lqrCommand(model_path, json);
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
-                               around);
+                               around, target_max, target_mean);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

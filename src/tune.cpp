@@ -110,6 +110,15 @@ bool groupSmooth(const Trial& t, const std::string& group) {
 
 double score(const std::pair<double, double>& e) { return e.first + 1e-3 * e.second; }
 
+/// Rank of a candidate: with a target, the paper's "increase k1 until the tracking error is
+/// small" — the least k1 that meets the target wins, then the smaller error; without one (or
+/// when nothing meets it) the smallest error wins.
+double rank(const std::pair<double, double>& e, double k1_scale, const TuneOptions& o) {
+    const bool met = o.target_max_rad && o.target_mean_rad && e.first <= *o.target_max_rad &&
+                     e.second <= *o.target_mean_rad;
+    return met ? -1e6 + 1e3 * k1_scale + score(e) : score(e);
+}
+
 }  // namespace
 
 TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
@@ -166,7 +175,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
         for (const auto& g : groups) {
             largest[g] = std::max(largest[g], desiredSpan(grid[2 * p], g));
             if (admissible(grid[2 * p], grid[2 * p + 1], g))
-                ranked[g].push_back({score(groupError(grid[2 * p], g)), 2 * p});
+                ranked[g].push_back({rank(groupError(grid[2 * p], g), points[p][0], opts), 2 * p});
         }
     }
     std::vector<std::string> exercised;
@@ -208,7 +217,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t c = 0; c < cands.size(); ++c) {
             if (!admissible(trials[2 * c], trials[2 * c + 1], g)) continue;
-            const double sc = score(groupError(trials[2 * c], g));
+            const double sc = rank(groupError(trials[2 * c], g), points[cands[c] / 2][0], opts);
             if (sc < best) {
                 best = sc;
                 auto& r = result.groups[g];

@@ -31,6 +31,10 @@ struct TuneOptions {
     /// Scale the row's current gains instead of the LQR design (k4 scales with k1): a second,
     /// local refinement of a row that already stands, as the paper refined by hand.
     bool around_current = false;
+    /// Optional tracking target (worst max and mean over the tuned groups' joints) [rad]: when
+    /// set, the least k1 that meets it is chosen rather than the least error — more margin, and
+    /// the paper's own stopping rule.
+    std::optional<double> target_max_rad, target_mean_rad;
     /// Least damping ratio a row may give its joint's own linear model (ownJointModel): the
     /// paper's "k2 against vibration", made a number. Low k2 tracks tighter but leaves the
     /// oil-column resonance (√(a/I), ≈ 5 Hz at the hip) ringing.

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <vector>
 
 namespace hydroleg {
 
@@ -109,8 +111,32 @@ YamlMap::YamlMap(const YamlField& field) : field_(field) {
     if (!field_.node_.IsMap()) field_.fail("expected a mapping of keys");
 }
 
+namespace {
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+}  // namespace
+
 YamlField YamlMap::required(const std::string& key) {
-    if (!has(key)) field_.fail("missing required key '" + key + "'");
+    if (!has(key)) {
+        // A near miss among the keys present is most likely the misspelling of this one.
+        for (const auto& kv : field_.node_) {
+            const std::string k = kv.first.Scalar();
+            if (k != key && editDistance(k, key) <= 2) {
+                YamlField where(kv.first, field_.file_, field_.path_.empty() ? k : field_.path_ + "." + k);
+                where.fail("unknown key '" + k + "' (did you mean '" + key + "'?)");
+            }
+        }
+        field_.fail("missing required key '" + key + "'");
+    }
     used_.insert(key);
     return YamlField(field_.node_[key], field_.file_,
                      field_.path_.empty() ? key : field_.path_ + "." + key);

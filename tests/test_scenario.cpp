@@ -92,7 +92,7 @@ TEST_CASE("misspelt nested key") {
     Scratch sc;
     const std::string p = sc.write(
         "bad.yaml", replaceLine(validScenarioText(), "fixed_mode: low", "fixed_mod: low"));
-    CHECK(errorOf(p) == p + ":7:13: controller: missing required key 'fixed_mode'");
+    CHECK(errorOf(p) == p + ":7:52: controller.fixed_mod: unknown key 'fixed_mod' (did you mean 'fixed_mode'?)");
 }
 
 TEST_CASE("wrong type") {

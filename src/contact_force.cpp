@@ -48,25 +48,13 @@ void GroundContactForce::pointKinematics(const State& s, int patch, std::vector<
 
 void GroundContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                                    Vector&) const {
-    const Vector& a = anchors(s);
-    std::vector<Eigen::Vector3d> p, v;
+    // The wrench on each sole about its body origin is what Simbody applies; the sensors read
+    // the same sum about their own origin, so there is one definition of the contact force.
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
-        pointKinematics(s, i, p, v);
-        const Patch& pa = patches_[i];
-        const Vec3& body_origin = pa.body.getBodyTransform(s).p();
-        SpatialVec total(Vec3(0), Vec3(0));
-        for (std::size_t k = 0; k < p.size(); ++k) {
-            const int j = first_point_[i] + static_cast<int>(k);
-            const Eigen::Vector3d f =
-                pointContactForce(params_, p[k], v[k], Eigen::Vector2d(a[2 * j], a[2 * j + 1]));
-            if (f.z() <= 0) continue;
-            const Vec3 F(f.x(), f.y(), f.z());
-            const Vec3 r(p[k].x() - body_origin[0], p[k].y() - body_origin[1],
-                         p[k].z() - body_origin[2]);
-            total[0] += r % F;
-            total[1] += F;
-        }
-        bodyForces[pa.body.getMobilizedBodyIndex()] += total;
+        const FootWrench w = sensorWrench(s, i, Vec3(0));
+        bodyForces[patches_[i].body.getMobilizedBodyIndex()] +=
+            SpatialVec(Vec3(w.moment.x(), w.moment.y(), w.moment.z()),
+                       Vec3(w.force.x(), w.force.y(), w.force.z()));
     }
 }
 
@@ -86,9 +74,9 @@ void GroundContactForce::updateAnchors(State& s) const {
 
 void GroundContactForce::resetAnchors(State& s) const {
     std::vector<Eigen::Vector3d> p, v;
+    Vector& a = updAnchors(s);
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
-        Vector& a = updAnchors(s);
         for (std::size_t k = 0; k < p.size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
             a[2 * j] = p[k].x();

@@ -74,10 +74,10 @@ bool JointControllerHandler::update(State& s) const {
 
 void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.pelvis = robot_.pelvis().getBodyOriginLocation(s);
-    sample.lowest_non_foot_z = robot_.lowestNonFootHeight(s);
     sample.zmp_x = sample.zmp_y = std::numeric_limits<double>::quiet_NaN();
     const GroundContactForce* contact = robot_.contact();
-    if (!contact) return;
+    if (!contact) return;  // in the air: no ground to touch, no sole load
+    sample.lowest_non_foot_z = robot_.lowestNonFootHeight(s);
     // The sole sensors: the net ground wrench on each foot about its sensor origin.
     const Vec3 sensor = toVec3(robot_.model().soleSensor());
     const FootWrench wl = contact->sensorWrench(s, 0, sensor);

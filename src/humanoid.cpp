@@ -52,6 +52,11 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
             bodies_[child.name] = MobilizedBody::Weld(parent, X_PF, makeBody(child), X_BM);
     }
 
+    // The bodies whose touching the ground is a fall: all but the feet and the ankle links.
+    for (const auto& [name, mb] : bodies_)
+        if (name != "l_foot" && name != "r_foot" && name.find("ankle") == std::string::npos)
+            fall_bodies_.push_back(mb);
+
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
         const UrdfJoint& j = tree.joint(name);
@@ -119,10 +124,7 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
 
 double Humanoid::lowestNonFootHeight(const State& s) const {
     double lowest = 1e9;
-    for (const auto& [name, mb] : bodies_) {
-        if (name == "l_foot" || name == "r_foot" || name.find("ankle") != std::string::npos) continue;
-        lowest = std::min(lowest, mb.getBodyOriginLocation(s)[2]);
-    }
+    for (const MobilizedBody& mb : fall_bodies_) lowest = std::min(lowest, mb.getBodyOriginLocation(s)[2]);
     return lowest;
 }
 

@@ -241,10 +241,9 @@ RobotModel loadRobotModel(const std::string& path) {
         arm.finish();
     }
     {
-        YamlField classes_field = top.required("actuator_classes");
-        YamlMap classes(classes_field);
+        YamlMap classes(top.required("actuator_classes"));
         for (const auto& name : classes.keys()) {
-            YamlMap c(YamlField(classes_field.node()[name], path, "actuator_classes." + name));
+            YamlMap c(classes.required(name));
             ActuatorParams p;
             p.a = c.required("a").asDouble(0, 1e9);
             p.b = c.required("b").asDouble(0, 1e6);
@@ -257,10 +256,9 @@ RobotModel loadRobotModel(const std::string& path) {
         }
     }
     {
-        YamlField models_field = top.required("paper_joint_models");
-        YamlMap models(models_field);
+        YamlMap models(top.required("paper_joint_models"));
         for (const auto& name : models.keys()) {
-            YamlMap jm(YamlField(models_field.node()[name], path, "paper_joint_models." + name));
+            YamlMap jm(models.required(name));
             JointModel model;
             const YamlField A = jm.required("A");
             if (!A.isSequence() || A.size() != 3) A.fail("expected 3 rows of 3 numbers");
@@ -311,17 +309,15 @@ RobotModel loadRobotModel(const std::string& path) {
         for (const auto& name : posture.keys()) {
             bool known = false;
             for (const auto& j : jointNames()) known = known || j == name;
-            const YamlField v(sp->node()[name], path, "standard_posture_rad." + name);
+            const YamlField v = posture.required(name);
             if (!known) v.fail("unknown joint '" + name + "'");
             m.standard_posture[name] = v.asDouble(-3.2, 3.2);
         }
     }
     {
-        YamlField groups_field = top.required("joint_groups");
-        YamlMap groups(groups_field);
+        YamlMap groups(top.required("joint_groups"));
         for (const auto& name : groups.keys()) {
-            const std::string where = "joint_groups." + name;
-            YamlMap g(YamlField(groups_field.node()[name], path, where));
+            YamlMap g(groups.required(name));
             JointGroupConfig cfg;
             const YamlField act = g.required("actuator");
             cfg.actuator_class = act.asString();
@@ -346,7 +342,7 @@ RobotModel loadRobotModel(const std::string& path) {
         }
         for (const auto& j : jointNames())
             if (!m.groups.count(jointGroup(j)))
-                groups_field.fail("missing joint group '" + jointGroup(j) + "'");
+                groups.field().fail("missing joint group '" + jointGroup(j) + "'");
     }
     {
         YamlMap ref(top.required("paper_table_ii_knee_gains"));

@@ -9,22 +9,18 @@ namespace hydroleg {
 
 PaperTable loadPaperTable(const std::string& file, const std::string& table) {
     YamlMap top(YamlField(loadYamlFile(file), file, ""));
+    if (!top.has(table)) throw InputError(file + ": no table '" + table + "'");
+    YamlMap t(top.required(table));
     PaperTable out;
-    for (const auto& key : top.keys()) {
-        if (key != table) continue;
-        YamlMap t(YamlField(top.field().node()[key], file, key));
-        out.title = t.required("title").asString();
-        const YamlField joints_field = t.required("joints");
-        YamlMap joints(joints_field);
-        for (const auto& j : joints.keys()) {
-            YamlMap row(YamlField(joints_field.node()[j], file, key + ".joints." + j));
-            out.joints[j] = {row.required("max").asDouble(0, 10), row.required("mean").asDouble(0, 10)};
-            row.finish();
-        }
-        t.finish();
-        return out;
+    out.title = t.required("title").asString();
+    YamlMap joints(t.required("joints"));
+    for (const auto& j : joints.keys()) {
+        YamlMap row(joints.required(j));
+        out.joints[j] = {row.required("max").asDouble(0, 10), row.required("mean").asDouble(0, 10)};
+        row.finish();
     }
-    throw InputError(file + ": no table '" + table + "'");
+    t.finish();
+    return out;
 }
 
 nlohmann::json summaryJson(const RunSummary& s) {

@@ -13,6 +13,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace hydroleg {
 
@@ -71,6 +72,7 @@ private:
     SimTK::SimbodyMatterSubsystem matter_;
     SimTK::GeneralForceSubsystem forces_;
     std::map<std::string, SimTK::MobilizedBody> bodies_;
+    std::vector<SimTK::MobilizedBody> fall_bodies_;  ///< see lowestNonFootHeight()
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
     std::array<const HydraulicActuatorForce*, kNumJoints> actuators_{};
     const GroundContactForce* contact_ = nullptr;

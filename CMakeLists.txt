@@ -20,6 +20,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
 
 # The library holds everything but main, so tests link the same code the CLI runs.
 add_library(hydroleg_core STATIC
@@ -43,10 +45,16 @@ add_library(hydroleg_core STATIC
   src/gain_scheduler.cpp
   src/ground_contact.cpp
   src/contact_force.cpp
+  src/scene.cpp
+  src/image.cpp
+  src/offscreen_renderer.cpp
+  src/robot_scene.cpp
+  src/frame_recorder.cpp
+  src/external_tool.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
-  yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM Threads::Threads)
+  yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PkgConfig::OSMESA PNG::PNG Threads::Threads)
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
 
 add_executable(hydroleg src/main.cpp)

@@ -69,6 +69,7 @@ bool JointControllerHandler::update(State& s) const {
         sample.tau[i] = tau;
         sample.u[i] = act.getValve(s);
     }
+    sample.state = &s;
     return observer_ ? observer_->onTick(sample) : true;
 }
 
@@ -82,6 +83,7 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     const Vec3 sensor = toVec3(robot_.model().soleSensor());
     const FootWrench wl = contact->sensorWrench(s, 0, sensor);
     const FootWrench wr = contact->sensorWrench(s, 1, sensor);
+    sample.soles = {wl, wr};
     sample.l_foot_fz = wl.force.z();
     sample.r_foot_fz = wr.force.z();
     const auto zmp = zmpFromWrenches(wl, wr, 0.0, robot_.model().min_zmp_load_N);
@@ -94,6 +96,8 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.zmp_valid = true;
     sample.zmp_x = p.x();
     sample.zmp_y = p.y();
+    sample.zmp_world = *zmp;
+    sample.zmp_D = frame.D;
     zmp_D_ = frame.D;
 }
 

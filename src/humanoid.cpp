@@ -23,7 +23,15 @@ Body::Rigid makeBody(const UrdfLink& link) {
     // URDF gives the inertia about the mass centre; Simbody wants it about the body origin.
     const Vec3 com = toVec3(link.com);
     const Inertia I_com(toMat33(0.5 * (link.inertia_com + link.inertia_com.transpose())));
-    return Body::Rigid(MassProperties(link.mass, com, I_com.shiftFromMassCenter(com, link.mass)));
+    Body::Rigid body(MassProperties(link.mass, com, I_com.shiftFromMassCenter(com, link.mass)));
+    // What the renderer draws (robot_scene.h): the URDF's visual box, or a joint housing for
+    // the small links between the axes of a hip or an ankle.
+    if (link.has_box)
+        body.addDecoration(Transform(toVec3(link.box_center)),
+                           DecorativeBrick(toVec3(0.5 * link.box_size)).setColor(Vec3(0.62, 0.64, 0.68)));
+    else
+        body.addDecoration(Transform(), DecorativeSphere(0.045).setColor(Vec3(0.45, 0.46, 0.50)));
+    return body;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // hydroleg command line: parse → load → build → simulate → write. Exit codes: 0 success,
 // 2 bad input (scenario, model, arguments, unwritable output), 1 anything else.
+#include "hydroleg/external_tool.h"
 #include "hydroleg/joint_report.h"
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
@@ -25,9 +26,12 @@ namespace {
 const char* kDefaultModel = "models/hydroleg_humanoid.yaml";
 
 int runCommand(const std::string& scenario_path, std::string out_dir, bool no_render,
-               std::optional<double> duration, bool quiet) {
+               std::optional<double> duration, bool quiet, bool video) {
     Scenario sc = loadScenario(scenario_path);
     if (no_render) sc.output.render.enabled = false;
+    if (video && !sc.output.render.enabled)
+        throw InputError("--video needs rendered frames: this run has none (" +
+                         std::string(no_render ? "--no-render" : "output.render.enabled is false") + ")");
     if (duration && *duration <= sc.settle_s)
         throw InputError("--duration " + std::to_string(*duration) + " must exceed settle_s = " +
                          std::to_string(sc.settle_s));
@@ -54,10 +58,17 @@ int runCommand(const std::string& scenario_path, std::string out_dir, bool no_re
     opts.progress = !quiet;
     opts.duration_override = duration;
     const RunSummary summary = runScenario(sc, model, opts);
-    writeSummaryJson((fs::path(out_dir) / "summary.json").string(), summary);
+    writeSummaryJson((fs::path(out_dir) / "summary.json").string(), summary, paper);
     printTrackingTable(std::cout, summary, paper);
     std::cout << "  wrote " << (fs::path(out_dir) / "trajectory.csv").string() << " ("
               << summary.rows << " rows) and summary.json\n";
+    if (summary.frames > 0) {
+        std::printf("  rendered %d frames (%d x %d) in %.2f s: %.1f frames/s\n", summary.frames,
+                    sc.output.render.width, sc.output.render.height, summary.render_wall_s,
+                    summary.frames / std::max(summary.render_wall_s, 1e-9));
+        std::fflush(stdout);
+    }
+    if (video) std::cout << "  wrote " << assembleVideo(out_dir, sc.output.render.fps) << "\n";
     return 0;
 }
 
@@ -185,7 +196,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", HYDROLEG_VERSION);
 
     std::string scenario_path, out_dir, model_path = kDefaultModel;
-    bool no_render = false, quiet = false, json = false;
+    bool no_render = false, quiet = false, json = false, video = false;
     double duration = 0;
     auto* run = app.add_subcommand("run", "Run a scenario: trajectory.csv, summary.json, table");
     run->add_option("scenario", scenario_path, "scenario YAML")->required();
@@ -194,6 +205,7 @@ int main(int argc, char** argv) {
     auto* dur = run->add_option("--duration", duration, "simulated seconds (overrides the file)")
                     ->check(CLI::PositiveNumber);
     run->add_flag("--quiet", quiet, "no progress on stderr");
+    run->add_flag("--video", video, "also assemble the frames into run.mp4 (needs ffmpeg)");
 
     auto* joints = app.add_subcommand("joints", "Each joint's inertia and gravity stiffness vs the paper");
     joints->add_option("--model", model_path, "model YAML")->capture_default_str();
@@ -240,7 +252,8 @@ int main(int argc, char** argv) {
     try {
         if (*run)
             return runCommand(scenario_path, out_dir, no_render,
-                              dur->count() ? std::optional<double>(duration) : std::nullopt, quiet);
+                              dur->count() ? std::optional<double>(duration) : std::nullopt, quiet,
+                              video);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
         if (*tune)

@@ -100,15 +100,28 @@ Scenario loadScenario(const std::string& path) {
         YamlMap out(top.required("output"));
         s.output.log_every = static_cast<int>(out.required("log_every").asInt(1, 1000000));
         YamlMap render(out.required("render"));
-        const YamlField en = render.required("enabled");
-        s.output.render.enabled = en.asBool();
-        if (auto f = render.optional("fps")) s.output.render.fps = f->asDouble(1, 1000);
-        if (auto f = render.optional("width")) s.output.render.width = static_cast<int>(f->asInt(16, 8192));
-        if (auto f = render.optional("height")) s.output.render.height = static_cast<int>(f->asInt(16, 8192));
+        RenderConfig& r = s.output.render;
+        r.enabled = render.required("enabled").asBool();
+        if (auto f = render.optional("fps")) {
+            r.fps = f->asDouble(0.1, 1000);
+            if (r.fps > s.controller.rate_hz)
+                f->fail("must not exceed controller.rate_hz (frames are drawn at control ticks)");
+        }
+        if (auto f = render.optional("width")) r.width = static_cast<int>(f->asInt(16, 4096));
+        if (auto f = render.optional("height")) r.height = static_cast<int>(f->asInt(16, 4096));
+        if (auto f = render.optional("supersample")) r.supersample = static_cast<int>(f->asInt(1, 4));
+        if (auto cam = render.optional("camera")) {
+            YamlMap c(*cam);
+            if (auto f = c.optional("azimuth_deg")) r.camera.azimuth_deg = f->asDouble(-360, 360);
+            if (auto f = c.optional("elevation_deg")) r.camera.elevation_deg = f->asDouble(-80, 85);
+            if (auto f = c.optional("distance_m")) r.camera.distance_m = f->asDouble(0.3, 50);
+            if (auto f = c.optional("fov_deg")) r.camera.fov_y_deg = f->asDouble(5, 120);
+            if (auto f = c.optional("target_below_pelvis_m"))
+                r.camera.target_below_pelvis_m = f->asDouble(-2, 2);
+            c.finish();
+        }
         render.finish();
         out.finish();
-        if (s.output.render.enabled)
-            en.fail("rendering is not available in this build yet; set enabled: false");
     }
     if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
     top.finish();

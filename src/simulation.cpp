@@ -2,6 +2,7 @@
 
 #include "hydroleg/controller_handler.h"
 #include "hydroleg/csv_writer.h"
+#include "hydroleg/frame_recorder.h"
 #include "hydroleg/humanoid.h"
 #include "hydroleg/yaml_check.h"
 
@@ -28,8 +29,9 @@ constexpr double kFallPelvisDropM = 0.15;
 
 class Recorder final : public TickObserver {
 public:
-    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground)
-        : settle_s_(sc.settle_s), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
+    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
+             double boundary_fraction)
+        : settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
           ground_(ground) {
         for (auto& j : summary_.joints) {
             j.des_min = std::numeric_limits<double>::infinity();
@@ -66,6 +68,7 @@ public:
         if (ground_ && s.lowest_non_foot_z < 0.0) fall("a body other than a foot touched the ground");
         if (s.time >= settle_s_ - 1e-9) {
             if (s.zmp_valid) {
+                summary_.zmp_boundary_m = boundary_fraction_ * s.zmp_D;
                 summary_.zmp_y_min = summary_.zmp_seen ? std::min(summary_.zmp_y_min, s.zmp_y) : s.zmp_y;
                 summary_.zmp_y_max = summary_.zmp_seen ? std::max(summary_.zmp_y_max, s.zmp_y) : s.zmp_y;
                 summary_.zmp_seen = true;
@@ -122,6 +125,7 @@ private:
     }
 
     double settle_s_;
+    double boundary_fraction_;
     long log_every_;
     CsvWriter* csv_;
     RunSummary& summary_;
@@ -206,12 +210,20 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOpt
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())
         csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv", trajectoryHeader());
-    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground);
+    summary.settle_s = sc.settle_s;
+    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction);
+    TickFanout observers;
+    observers.add(&recorder);
 
     auto* handler = new JointControllerHandler(robot, *motion, plan, sc.controller.rate_hz,
-                                               sc.settle_s, &recorder);
+                                               sc.settle_s, &observers);
     robot.system().addEventHandler(handler);  // the system owns the handler
     robot.system().realizeTopology();
+    std::unique_ptr<FrameRecorder> frames;
+    if (sc.output.render.enabled && !opts.out_dir.empty()) {
+        frames = std::make_unique<FrameRecorder>(robot, sc.output.render, opts.out_dir);
+        observers.add(frames.get());
+    }
 
     const auto q0 = motion->targets(0).q;
     State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
@@ -238,6 +250,10 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOpt
     summary.duration_s = integ->getTime();
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
     summary.steps = integ->getNumStepsTaken();
+    if (frames) {
+        summary.frames = frames->frames();
+        summary.render_wall_s = frames->renderSeconds();
+    }
     if (csv) csv->flush();
     return summary;
 }

@@ -23,7 +23,7 @@ PaperTable loadPaperTable(const std::string& file, const std::string& table) {
     return out;
 }
 
-nlohmann::json summaryJson(const RunSummary& s) {
+nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>& paper) {
     nlohmann::json j;
     j["scenario"] = s.scenario;
     j["duration_s"] = s.duration_s;
@@ -53,13 +53,24 @@ nlohmann::json summaryJson(const RunSummary& s) {
     j["joints"] = joints;
     j["worst_max_abs_error_rad"] = worst_max;
     j["worst_mean_abs_error_rad"] = worst_mean;
+    j["settle_s"] = s.settle_s;
+    j["zmp_boundaries_m"] = s.zmp_seen ? nlohmann::json({-s.zmp_boundary_m, 0.0, s.zmp_boundary_m})
+                                       : nlohmann::json(nullptr);
+    j["frames"] = s.frames;
+    if (paper) {
+        nlohmann::json pj = nlohmann::json::object();
+        for (const auto& [name, mm] : paper->joints)
+            pj[name] = {{"max_abs_error_rad", mm.first}, {"mean_abs_error_rad", mm.second}};
+        j["paper"] = {{"title", paper->title}, {"joints", pj}};
+    }
     return j;
 }
 
-void writeSummaryJson(const std::string& path, const RunSummary& summary) {
+void writeSummaryJson(const std::string& path, const RunSummary& summary,
+                      const std::optional<PaperTable>& paper) {
     std::ofstream out(path);
     if (!out) throw InputError(path + ": cannot write");
-    out << summaryJson(summary).dump(2) << "\n";
+    out << summaryJson(summary, paper).dump(2) << "\n";
 }
 
 void printTrackingTable(std::ostream& out, const RunSummary& s,

@@ -14,6 +14,7 @@ add_executable(hydroleg_tests
   test_gain_scheduler.cpp
   test_ground_contact.cpp
   test_contact_force.cpp
+  test_render.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

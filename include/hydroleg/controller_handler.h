@@ -8,10 +8,12 @@
 #include "hydroleg/humanoid.h"
 #include "hydroleg/joint_controller.h"
 #include "hydroleg/motion.h"
+#include "hydroleg/zmp.h"
 
 #include <Simbody.h>
 
 #include <array>
+#include <vector>
 
 namespace hydroleg {
 
@@ -25,6 +27,11 @@ struct TickSample {
     double zmp_x = 0, zmp_y = 0;      ///< ZMP in the ZMP frame [m] (NaN when not valid)
     double l_foot_fz = 0, r_foot_fz = 0;  ///< vertical force on each sole [N]
     double lowest_non_foot_z = 1e9;   ///< lowest body origin that is not a foot [m]
+    std::array<FootWrench, 2> soles{};  ///< sole sensor wrenches, world frame (left, right)
+    Eigen::Vector2d zmp_world{0, 0};  ///< the ZMP on the ground in world x, y [m] (if valid)
+    double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)
+    /// The state at this tick, realized to Velocity; valid only during onTick (renderers read it).
+    const SimTK::State* state = nullptr;
 };
 
 /// Receives every tick; returning false ends the simulation (e.g. a fall).
@@ -32,6 +39,21 @@ class TickObserver {
 public:
     virtual ~TickObserver() = default;
     virtual bool onTick(const TickSample& sample) = 0;
+};
+
+/// Hands every tick to several observers in order; all see every tick, and the run goes on
+/// only while all of them agree.
+class TickFanout final : public TickObserver {
+public:
+    void add(TickObserver* o) { observers_.push_back(o); }
+    bool onTick(const TickSample& sample) override {
+        bool go = true;
+        for (TickObserver* o : observers_) go = o->onTick(sample) && go;
+        return go;
+    }
+
+private:
+    std::vector<TickObserver*> observers_;
 };
 
 /// Gains of every joint for this run, and how each leg's blend is chosen.

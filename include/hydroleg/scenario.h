@@ -5,6 +5,7 @@
 
 #include "hydroleg/joint_controller.h"
 #include "hydroleg/motion.h"
+#include "hydroleg/scene.h"
 
 #include <string>
 
@@ -33,6 +34,8 @@ struct RenderConfig {
     bool enabled = false;
     double fps = 30;
     int width = 640, height = 480;
+    int supersample = 2;  ///< drawn this many times larger and averaged down (smooth edges)
+    CameraConfig camera;
 };
 
 struct OutputConfig {

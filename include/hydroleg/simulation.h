@@ -41,6 +41,10 @@ struct RunSummary {
     std::string integrator;
     double accuracy = 0;
     long steps = 0, ticks = 0, rows = 0;
+    double settle_s = 0;       ///< the motion phase starts here [s]
+    double zmp_boundary_m = 0; ///< the scheduler's outer boundaries sit at ±this (0.8·D) [m]
+    int frames = 0;            ///< PNG frames rendered (output.render)
+    double render_wall_s = 0;  ///< wall time spent drawing and writing them
     std::array<JointStats, kNumJoints> joints{};
     // Over the motion phase (t ≥ settle_s):
     bool zmp_seen = false;

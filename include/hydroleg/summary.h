@@ -21,10 +21,14 @@ struct PaperTable {
 /// Reads one table ("table_iii", "table_iv") of the paper's result file; InputError otherwise.
 PaperTable loadPaperTable(const std::string& file, const std::string& table);
 
-nlohmann::json summaryJson(const RunSummary& summary);
+/// DESIGN's summary keys, plus the paper's table for this trial when given (`paper`), which
+/// `hydroleg plot` draws next to the measured errors.
+nlohmann::json summaryJson(const RunSummary& summary,
+                           const std::optional<PaperTable>& paper = std::nullopt);
 
 /// Writes summary.json atomically enough for our use (whole file, then close).
-void writeSummaryJson(const std::string& path, const RunSummary& summary);
+void writeSummaryJson(const std::string& path, const RunSummary& summary,
+                      const std::optional<PaperTable>& paper = std::nullopt);
 
 /// The Table III/IV-like report: joint, max and mean |error|, and the paper's if given.
 void printTrackingTable(std::ostream& out, const RunSummary& summary,

@@ -51,6 +51,8 @@ add_library(hydroleg_core STATIC
   src/robot_scene.cpp
   src/frame_recorder.cpp
   src/external_tool.cpp
+  src/csv_table.cpp
+  src/plot.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen

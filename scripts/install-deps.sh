@@ -14,6 +14,8 @@ PACKAGES=(
   libosmesa6-dev        # off-screen software rendering
   libpng-dev            # PNG frames
   nlohmann-json3-dev    # JSON output (summary, --json)
+  gnuplot-nox           # hydroleg plot (pngcairo terminal)
+  fonts-dejavu-core     # the plots' font
 )
 
 missing=()

@@ -2,6 +2,7 @@
 // 2 bad input (scenario, model, arguments, unwritable output), 1 anything else.
 #include "hydroleg/external_tool.h"
 #include "hydroleg/joint_report.h"
+#include "hydroleg/plot.h"
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
 #include "hydroleg/simulation.h"
@@ -242,6 +243,10 @@ int main(int argc, char** argv) {
     tune->add_option("--threads", threads, "parallel runs")->check(CLI::Range(1, 64))
         ->capture_default_str();
 
+    std::string plot_dir;
+    auto* plot = app.add_subcommand("plot", "Draw the paper's figures from a run's trajectory.csv (gnuplot)");
+    plot->add_option("run_dir", plot_dir, "a run's output folder (holds trajectory.csv)")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -254,6 +259,10 @@ int main(int argc, char** argv) {
             return runCommand(scenario_path, out_dir, no_render,
                               dur->count() ? std::optional<double>(duration) : std::nullopt, quiet,
                               video);
+        if (*plot) {
+            for (const std::string& png : plotRun(plot_dir)) std::cout << "  wrote " << png << "\n";
+            return 0;
+        }
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
         if (*tune)

@@ -15,6 +15,7 @@ add_executable(hydroleg_tests
   test_ground_contact.cpp
   test_contact_force.cpp
   test_render.cpp
+  test_plot.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

@@ -212,6 +212,8 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
     CHECK(rc(exe + " lqr --json --model " + kSource + "/models/hydroleg_humanoid.yaml") == 0);
     CHECK(rc(exe + " run /nonexistent.yaml") == 2);
     CHECK(rc(exe + " frobnicate") == 2);
+    CHECK(rc(exe + " plot /nonexistent/run") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --video --duration 0.01") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration -1") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --out /proc/hydroleg") == 2);
 }

@@ -1,9 +1,9 @@
-# Thin wrapper: `make build`, `make demo`, `make test`. CMake does the real work in build/.
+# Thin wrapper: `make build`, `make demo`, `make test`, `make gallery`. CMake does the real work in build/.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
 
-.PHONY: deps build demo test clean
+.PHONY: deps build demo test gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -17,6 +17,9 @@ demo: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+gallery: build
+	bash scripts/gallery.sh $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -28,5 +28,10 @@ integrator:
   accuracy: 1.0e-3
 output:
   log_every: 1
-  render: {enabled: false}
+  render:                      # frames frame_00001.png … (off with --no-render)
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -60, elevation_deg: 12, distance_m: 2.8}   # a three-quarter view from the front right
 compare_with: table_iii

@@ -21,5 +21,10 @@ integrator:
   accuracy: 1.0e-3
 output:
   log_every: 1
-  render: {enabled: false}
+  render:                      # frames frame_00001.png … (off with --no-render)
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -20, elevation_deg: 14, distance_m: 2.8}   # from the front, where the lateral sway shows
 compare_with: table_iv

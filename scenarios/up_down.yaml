@@ -20,5 +20,10 @@ integrator:
   accuracy: 1.0e-3
 output:
   log_every: 1
-  render: {enabled: false}
+  render:                      # frames frame_00001.png … (off with --no-render)
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -75, elevation_deg: 10, distance_m: 2.8}   # from the right side, where the knees bend
 compare_with: up_down

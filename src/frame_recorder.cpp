@@ -18,6 +18,18 @@ std::string FrameRecorder::frameName(int n) {
     return name;
 }
 
+void FrameRecorder::removeOldFrames(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 &&
+                           name.compare(11, 4, ".png") == 0 &&
+                           name.find_first_not_of("0123456789", 6) == 11;
+        if (frame || name == "run.mp4") fs::remove(entry.path(), ec);
+    }
+}
+
 bool FrameRecorder::onTick(const TickSample& sample) {
     // Frame k (0-based) belongs to time k / fps; the tick that reaches it draws it.
     if (!sample.state || sample.time < frames_ / fps_ - 1e-9) return true;

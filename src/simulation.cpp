@@ -220,6 +220,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOpt
     robot.system().addEventHandler(handler);  // the system owns the handler
     robot.system().realizeTopology();
     std::unique_ptr<FrameRecorder> frames;
+    if (!opts.out_dir.empty()) FrameRecorder::removeOldFrames(opts.out_dir);
     if (sc.output.render.enabled && !opts.out_dir.empty()) {
         frames = std::make_unique<FrameRecorder>(robot, sc.output.render, opts.out_dir);
         observers.add(frames.get());

@@ -41,6 +41,7 @@ struct Loaded {
 };
 Loaded inAir() {
     Loaded l{loadScenario(kSource + "/scenarios/in_air_walking.yaml"), {}};
+    l.sc.output.render.enabled = false;  // frames have their own tests (test_render.cpp)
     l.model = loadRobotModel(l.sc.model_file);
     return l;
 }
@@ -213,7 +214,7 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
     CHECK(rc(exe + " run /nonexistent.yaml") == 2);
     CHECK(rc(exe + " frobnicate") == 2);
     CHECK(rc(exe + " plot /nonexistent/run") == 2);
-    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --video --duration 0.01") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --video --no-render") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration -1") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --out /proc/hydroleg") == 2);
 }
@@ -221,6 +222,7 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
 namespace {
 Loaded onGround(const std::string& file) {
     Loaded l{loadScenario(kSource + "/scenarios/" + file), {}};
+    l.sc.output.render.enabled = false;
     l.model = loadRobotModel(l.sc.model_file);
     return l;
 }

@@ -23,6 +23,9 @@ public:
 
     /// The file name of frame n (1-based): frame_00001.png.
     static std::string frameName(int n);
+    /// Removes a previous run's frame_NNNNN.png and run.mp4 from `dir` (nothing else), so a
+    /// folder never mixes two runs' frames.
+    static void removeOldFrames(const std::string& dir);
 
 private:
     RobotSceneBuilder builder_;

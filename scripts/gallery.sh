@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Regenerates renders/gallery/: one frame of each trial and the main plots, from fresh runs.
+# Usage: make gallery  (or: bash scripts/gallery.sh [build-dir])
+set -euo pipefail
+BIN="${1:-build}/hydroleg"
+OUT=renders/gallery
+mkdir -p "$OUT"
+
+# trial  frame-time [s]  what the frame shows
+shots=(
+  "in_air_walking 4.30 mid-swing of the left leg, pelvis fixed in the air"
+  "up_down 4.00 the low point of the up-down motion"
+  "side_to_side_switching 5.00 the load on the right foot: right leg high (red), left low (blue)"
+  "side_to_side_fixed 5.00 the same moment with middle gains fixed on both legs"
+)
+for shot in "${shots[@]}"; do
+  read -r name t _ <<<"$shot"
+  "$BIN" run "scenarios/$name.yaml" --out "renders/$name" --quiet > /dev/null
+  n=$(python3 -c "print(round($t * 30) + 1)")  # the scenarios render at 30 frames/s
+  cp "renders/$name/$(printf 'frame_%05d.png' "$n")" "$OUT/$name.png"
+  "$BIN" plot "renders/$name" > /dev/null
+  echo "gallery: $OUT/$name.png (t = $t s)"
+done
+cp renders/in_air_walking/fig_joints_left.png "$OUT/in_air_walking_joints_left.png"
+cp renders/in_air_walking/fig_errors.png "$OUT/in_air_walking_errors.png"
+cp renders/side_to_side_switching/fig_zmp.png "$OUT/side_to_side_switching_zmp.png"
+cp renders/side_to_side_switching/fig_errors.png "$OUT/side_to_side_switching_errors.png"
+cp renders/side_to_side_fixed/fig_zmp.png "$OUT/side_to_side_fixed_zmp.png"
+echo "gallery: plots copied into $OUT"

@@ -53,6 +53,8 @@ add_library(hydroleg_core STATIC
   src/external_tool.cpp
   src/csv_table.cpp
   src/plot.cpp
+  src/frequency_response.cpp
+  src/bode.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen

@@ -1,6 +1,8 @@
 // hydroleg command line: parse → load → build → simulate → write. Exit codes: 0 success,
 // 2 bad input (scenario, model, arguments, unwritable output), 1 anything else.
+#include "hydroleg/bode.h"
 #include "hydroleg/external_tool.h"
+#include "hydroleg/frequency_response.h"
 #include "hydroleg/joint_report.h"
 #include "hydroleg/plot.h"
 #include "hydroleg/robot_model.h"
@@ -70,6 +72,30 @@ int runCommand(const std::string& scenario_path, std::string out_dir, bool no_re
         std::fflush(stdout);
     }
     if (video) std::cout << "  wrote " << assembleVideo(out_dir, sc.output.render.fps) << "\n";
+    return 0;
+}
+
+int bodeCommand(const std::string& model_path, const BodeOptions& opts, std::string out_dir, bool json) {
+    const RobotModel model = loadRobotModel(model_path);
+    const BodeResult r = runBode(model, opts);
+    if (out_dir.empty()) out_dir = (fs::path("renders") / ("bode_" + opts.joint)).string();
+    const auto files = writeBodeOutputs(r, out_dir);
+    if (json) {
+        std::cout << bodeJson(r).dump(2) << "\n";
+        return 0;
+    }
+    const Bode m = toBode(r.measured), p = toBode(r.paper), w = toBode(r.own);
+    std::printf("Torque per valve command of %s (pelvis fixed, other joints held), vs the paper's %s model\n",
+                r.joint.c_str(), r.paper_model.c_str());
+    std::printf("  %9s  %9s %9s  %9s %9s  %7s %7s  %9s %9s  %9s\n", "f [Hz]", "sim dB", "sim deg",
+                "paper dB", "paper deg", "d dB", "d deg", "own dB", "own deg", "|dθ| rad");
+    for (size_t i = 0; i < r.frequency_hz.size(); ++i)
+        std::printf("  %9.3f  %9.2f %9.1f  %9.2f %9.1f  %+7.2f %+7.1f  %9.2f %9.1f  %9.4f\n",
+                    r.frequency_hz[i], m.magnitude_db[i], m.phase_deg[i], p.magnitude_db[i],
+                    p.phase_deg[i], m.magnitude_db[i] - p.magnitude_db[i],
+                    phaseDifferenceDeg(m.phase_deg[i], p.phase_deg[i]), w.magnitude_db[i],
+                    w.phase_deg[i], r.excursion_rad[i]);
+    for (const auto& f : files) std::printf("  wrote %s\n", f.c_str());
     return 0;
 }
 
@@ -243,6 +269,21 @@ int main(int argc, char** argv) {
     tune->add_option("--threads", threads, "parallel runs")->check(CLI::Range(1, 64))
         ->capture_default_str();
 
+    BodeOptions bode_opts;
+    std::string bode_out;
+    auto* bode = app.add_subcommand("bode", "The paper's Fig. 2: a joint's torque response to a sine valve command");
+    bode->add_option("--joint", bode_opts.joint, "joint name, e.g. l_hip_pitch")->required();
+    bode->add_option("--model", model_path, "model YAML")->capture_default_str();
+    bode->add_option("--frequencies", bode_opts.frequencies_hz, "frequencies [Hz] (default: 24 from 0.2 to 60, log-spaced)")
+        ->check(CLI::PositiveNumber);
+    bode->add_option("--amplitude", bode_opts.amplitude, "valve sine amplitude [D/A units]")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    bode->add_option("--rate", bode_opts.rate_hz, "valve update rate [Hz]")->check(CLI::Range(100.0, 100000.0))
+        ->capture_default_str();
+    bode->add_option("--threads", bode_opts.threads, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
+    bode->add_option("--out", bode_out, "folder for bode.json and fig_bode.png (default renders/bode_<joint>/)");
+    bode->add_flag("--json", json, "print JSON instead of the table");
+
     std::string plot_dir;
     auto* plot = app.add_subcommand("plot", "Draw the paper's figures from a run's trajectory.csv (gnuplot)");
     plot->add_option("run_dir", plot_dir, "a run's output folder (holds trajectory.csv)")->required();
@@ -263,6 +304,7 @@ int main(int argc, char** argv) {
             for (const std::string& png : plotRun(plot_dir)) std::cout << "  wrote " << png << "\n";
             return 0;
         }
+        if (*bode) return bodeCommand(model_path, bode_opts, bode_out, json);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
         if (*tune)

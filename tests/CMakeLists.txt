@@ -17,6 +17,7 @@ add_executable(hydroleg_tests
   test_render.cpp
   test_plot.cpp
   test_bode.cpp
+  test_zmp_pendulum.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

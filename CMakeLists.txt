@@ -56,6 +56,8 @@ add_library(hydroleg_core STATIC
   src/frequency_response.cpp
   src/bode.cpp
   src/zmp_pendulum.cpp
+  src/zmp_motion.cpp
+  src/zmp_identify.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen

@@ -151,3 +151,13 @@ joint_groups:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
         middle: "the low row: up-down does not move this joint, so it cannot tune it"
         high: "hand-set: the middle row with k1 and k4 doubled (a stance leg carries the robot); not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
+
+# The lateral inverted pendulum of the ZMP controller (IV.D): mass, mass-centre height,
+# the flexible joint's spring and damper, and the share of the mass moving with the pelvis.
+zmp_pendulum:
+  mass_kg: 80
+  com_height_m: 0.79086
+  stiffness_Nm_per_rad: 7235.18
+  damping_Nms_per_rad: 3.69975
+  pelvis_share: 0.909917
+  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.00375 m, lean mode 1.830 Hz, damping ratio 0.003"

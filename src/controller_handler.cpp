@@ -48,8 +48,12 @@ bool JointControllerHandler::update(State& s) const {
 
     TickSample sample;
     sample.time = t;
-    const JointTargets target = motion_.targets(t - settle_s_);
     sense(s, sample);
+    MotionFeedback feedback;
+    feedback.zmp_valid = sample.zmp_valid;
+    feedback.zmp_y = sample.zmp_y;
+    motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
+    const JointTargets target = motion_.targets(t - settle_s_);
     if (plan_.gain_switching && sample.zmp_valid) {
         const LegBlends b = scheduleGains(sample.zmp_y, zmp_D_, plan_.boundary_fraction);
         l_blend_ = b.left;

@@ -10,6 +10,7 @@
 #include "hydroleg/simulation.h"
 #include "hydroleg/summary.h"
 #include "hydroleg/tune.h"
+#include "hydroleg/zmp_identify.h"
 #include "hydroleg/yaml_check.h"
 
 #include <CLI/CLI.hpp>
@@ -72,6 +73,31 @@ int runCommand(const std::string& scenario_path, std::string out_dir, bool no_re
         std::fflush(stdout);
     }
     if (video) std::cout << "  wrote " << assembleVideo(out_dir, sc.output.render.fps) << "\n";
+    return 0;
+}
+
+int zmpIdentifyCommand(const std::string& scenario_path, bool write) {
+    const Scenario sc = loadScenario(scenario_path);
+    const RobotModel model = loadRobotModel(sc.model_file);
+    const std::string out = (fs::path("renders") / sc.name).string();
+    fs::create_directories(out);
+    const ZmpIdentification id = identifyZmpPendulum(sc, model, out);
+    const PendulumParams& p = id.fit.params;
+    std::printf("Pendulum of the ZMP controller, fitted to the ZMP's response to a %.3f m pelvis step\n",
+                sc.pelvis_step.step_y_m);
+    std::printf("  mass %.3f kg, mass-centre height %.4f m (Simbody, standing)\n", p.mass_kg, p.com_height_m);
+    std::printf("  spring K = %.6g N·m/rad (m·g·h = %.1f), damper c = %.4g N·m·s/rad, pelvis share α = %.4f\n",
+                p.stiffness_Nm_per_rad, p.mass_kg * p.gravity_mps2 * p.com_height_m, p.damping_Nms_per_rad,
+                p.pelvis_share);
+    std::printf("  lean mode %.3f Hz, damping ratio %.3f; fit rms %.3g m over %d samples (%s/trajectory.csv)\n",
+                id.natural_frequency_hz, id.damping_ratio, id.fit.rms_error_m, id.samples, out.c_str());
+    if (write) {
+        char src[256];
+        std::snprintf(src, sizeof src, "hydroleg zmp-identify %s --write: fit rms %.3g m, lean mode %.3f Hz, damping ratio %.3f",
+                      scenario_path.c_str(), id.fit.rms_error_m, id.natural_frequency_hz, id.damping_ratio);
+        writeZmpPendulum(model.file, p, src);
+        std::printf("  wrote zmp_pendulum into %s\n", model.file.c_str());
+    }
     return 0;
 }
 
@@ -284,6 +310,12 @@ int main(int argc, char** argv) {
     bode->add_option("--out", bode_out, "folder for bode.json and fig_bode.png (default renders/bode_<joint>/)");
     bode->add_flag("--json", json, "print JSON instead of the table");
 
+    std::string ident_path;
+    bool ident_write = false;
+    auto* ident = app.add_subcommand("zmp-identify", "Identify the ZMP controller's pendulum from a pelvis_step scenario");
+    ident->add_option("scenario", ident_path, "a scenario with motion type pelvis_step")->required();
+    ident->add_flag("--write", ident_write, "write the zmp_pendulum block into the model YAML");
+
     std::string plot_dir;
     auto* plot = app.add_subcommand("plot", "Draw the paper's figures from a run's trajectory.csv (gnuplot)");
     plot->add_option("run_dir", plot_dir, "a run's output folder (holds trajectory.csv)")->required();
@@ -304,6 +336,7 @@ int main(int argc, char** argv) {
             for (const std::string& png : plotRun(plot_dir)) std::cout << "  wrote " << png << "\n";
             return 0;
         }
+        if (*ident) return zmpIdentifyCommand(ident_path, ident_write);
         if (*bode) return bodeCommand(model_path, bode_opts, bode_out, json);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);

@@ -167,21 +167,25 @@ Eigen::Vector3d PelvisMotion::pelvisOffset(double t) const {
     return p_.type == PelvisMotionType::UpDown ? Eigen::Vector3d(0, 0, a) : Eigen::Vector3d(0, a, 0);
 }
 
-JointTargets PelvisMotion::anglesAt(double t) const {
+JointTargets pelvisOffsetAngles(const LegGeometry& left, const LegGeometry& right,
+                                double leg_height_m, const Eigen::Vector3d& offset) {
     // Each ankle stays below its hip's start position, leg_height_m down; the pelvis keeps its
     // orientation, so seen from the pelvis the feet move by −offset.
-    const Eigen::Vector3d d = pelvisOffset(t);
     JointTargets out;
     int base = 0;
-    for (const LegGeometry* g : {&left_, &right_}) {
+    for (const LegGeometry* g : {&left, &right}) {
         FootPose f;
-        f.ankle = g->hip_in_pelvis + Eigen::Vector3d(0, 0, -p_.leg_height_m) - d;
+        f.ankle = g->hip_in_pelvis + Eigen::Vector3d(0, 0, -leg_height_m) - offset;
         const LegIkResult ik = legInverseKinematics(*g, f);
         for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
         out.reachable = out.reachable && ik.reachable;
         base += kJointsPerLeg;
     }
     return out;
+}
+
+JointTargets PelvisMotion::anglesAt(double t) const {
+    return pelvisOffsetAngles(left_, right_, p_.leg_height_m, pelvisOffset(t));
 }
 
 JointTargets PelvisMotion::targets(double t) const {

@@ -217,6 +217,42 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
            << "unset multiplot\nset yrange [*:*]\nset ytics autofreq\nunset xlabel\n";
     }
 
+    // Fig. 10: ZMP control in double support — reference and measured ZMP, the pelvis command.
+    if (csv.column("zmp_y_ref") >= 0 && have_zmp) {
+        const auto& t = csv.at("time");
+        const auto& z = csv.at("zmp_y");
+        // A centred moving average over 0.4 s shows the ZMP beneath fast sway.
+        const fs::path dat = work / "zmp_average.dat";
+        {
+            std::ofstream out(dat);
+            const double dt = (t.back() - t.front()) / std::max<size_t>(1, t.size() - 1);
+            const long half = std::max(1L, static_cast<long>(std::lround(0.2 / dt)));
+            for (size_t k = 0; k < t.size(); ++k) {
+                double sum = 0;
+                long n = 0;
+                for (long j = static_cast<long>(k) - half; j <= static_cast<long>(k) + half; ++j)
+                    if (j >= 0 && j < static_cast<long>(t.size()) && std::isfinite(z[j])) {
+                        sum += z[j];
+                        ++n;
+                    }
+                out << fmt(t[k]) << "," << (n ? fmt(sum / n) : std::string("nan")) << "\n";
+            }
+        }
+        const std::string png = (dir / "fig_zmp_control.png").string();
+        pngs.push_back(png);
+        gp << "\nset terminal pngcairo noenhanced size 1000,650 font 'DejaVu Sans,9'\nset output " << quoted(png) << "\n"
+           << settle_line << "set multiplot layout 2,1 title "
+           << quoted(info.scenario + ": ZMP control in double support (Fig. 10 analog)") << "\n"
+           << "set lmargin 12\nset ylabel 'ZMP y [m]'\nunset xlabel\n"
+           << "plot " << data << " using 1:" << zy + 1 << " with lines lw 0.8 lc rgb '#c5b0d5' title 'measured', \\\n"
+           << "     " << quoted(dat.string()) << " using 1:2 with lines lw 2 lc rgb '#7b2d8e' title 'measured, 0.4 s moving average', \\\n"
+           << "     " << data << " using 1:" << gpColumn(csv, "zmp_y_ref") << " with lines lw 2 dt 2 lc rgb 'black' title 'reference'\n"
+           << "set ylabel 'pelvis y [m]'\nset xlabel 'time [s]'\n"
+           << "plot " << data << " using 1:" << gpColumn(csv, "pelvis_cmd_y") << " with lines lw 1.5 lc rgb '#1f77b4' title 'commanded offset', \\\n"
+           << "     '' using 1:" << gpColumn(csv, "pelvis_y") << " with lines lw 1 lc rgb '#d62728' title 'measured pelvis y'\n"
+           << "unset multiplot\nunset xlabel\n";
+    }
+
     // Table III/IV next to ours: a bar per joint, max and mean.
     {
         const std::vector<JointError> errs = trackingErrors(csv, info.settle_s);

@@ -304,6 +304,22 @@ RobotModel loadRobotModel(const std::string& path) {
         m.min_zmp_load_N = c.required("min_zmp_load_N").asDouble(0, 1e4);
         c.finish();
     }
+    if (auto zp = top.optional("zmp_pendulum")) {
+        YamlMap z(*zp);
+        PendulumParams p;
+        p.gravity_mps2 = m.gravity_mps2;
+        p.mass_kg = z.required("mass_kg").asDouble(1, 1e4);
+        p.com_height_m = z.required("com_height_m").asDouble(0.05, 5);
+        const YamlField k = z.required("stiffness_Nm_per_rad");
+        p.stiffness_Nm_per_rad = k.asDouble(1, 1e9);
+        if (p.stiffness_Nm_per_rad <= p.mass_kg * p.gravity_mps2 * p.com_height_m)
+            k.fail("must exceed m·g·h (the pendulum would fall)");
+        p.damping_Nms_per_rad = z.required("damping_Nms_per_rad").asDouble(0, 1e7);
+        p.pelvis_share = z.required("pelvis_share").asDouble(0.05, 2);
+        m.zmp_pendulum_source = z.required("source").asString();
+        z.finish();
+        m.zmp_pendulum = p;
+    }
     if (auto sp = top.optional("standard_posture_rad")) {
         YamlMap posture(*sp);
         for (const auto& name : posture.keys()) {

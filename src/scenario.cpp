@@ -2,6 +2,7 @@
 
 #include "hydroleg/yaml_check.h"
 
+#include <complex>
 #include <filesystem>
 
 namespace hydroleg {
@@ -29,6 +30,55 @@ void readPelvisMotion(YamlMap& m, PelvisMotionParams& p) {
     if (auto f = m.optional("ramp_s")) p.ramp_s = f->asDouble(0, 10);
 }
 
+std::complex<double> readPole(const YamlField& f) {
+    const std::vector<double> v = f.asDoubles(2);
+    if (v[0] >= 0) f.fail("a pole's real part must be negative (a stable design)");
+    return {v[0], v[1]};
+}
+
+std::vector<std::complex<double>> readPoles(const YamlField& f, std::size_t n) {
+    if (!f.isSequence() || f.size() != n)
+        f.fail("must be a list of " + std::to_string(n) + " poles, each [real, imaginary]");
+    std::vector<std::complex<double>> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(readPole(f.at(i)));
+    return out;
+}
+
+void readZmpControl(YamlMap& m, ZmpControlParams& z) {
+    if (auto f = m.optional("leg_height_m")) z.leg_height_m = f->asDouble(0.45, 0.75);
+    if (auto f = m.optional("transition_s")) z.transition_s = f->asDouble(0, 10);
+    if (auto f = m.optional("max_pelvis_offset_m")) z.max_pelvis_offset_m = f->asDouble(0.005, 0.15);
+    const YamlField ref = m.required("reference");
+    if (!ref.isSequence() || ref.size() == 0) ref.fail("must be a list of {time_s, zmp_y_m}");
+    double last = -1;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        YamlMap step(ref.at(i));
+        ZmpReferenceStep s;
+        const YamlField t = step.required("time_s");
+        s.time_s = t.asDouble(0, 3600);
+        if (s.time_s <= last) t.fail("reference steps must be in increasing time order");
+        last = s.time_s;
+        s.zmp_y_m = step.required("zmp_y_m").asDouble(-0.12, 0.12);
+        step.finish();
+        z.reference.push_back(s);
+    }
+    YamlMap d(m.required("design"));
+    const std::string method = d.required("method").asChoice({"lqr", "pole_placement"});
+    if (method == "lqr") {
+        z.design.method = ZmpControllerDesign::Method::Lqr;
+        if (auto f = d.optional("q_zmp")) z.design.q_zmp = f->asDouble(0, 1e12);
+        if (auto f = d.optional("q_pelvis")) z.design.q_pelvis = f->asDouble(1e-9, 1e12);
+        if (auto f = d.optional("q_integral")) z.design.q_integral = f->asDouble(1e-9, 1e12);
+        if (auto f = d.optional("r_velocity")) z.design.r_velocity = f->asDouble(1e-9, 1e12);
+        if (auto f = d.optional("q_lean_rate")) z.design.q_lean_rate = f->asDouble(0, 1e12);
+    } else {
+        z.design.method = ZmpControllerDesign::Method::PolePlacement;
+        z.design.poles = readPoles(d.required("poles"), 4);
+    }
+    if (auto f = d.optional("observer_poles")) z.design.observer_poles = readPoles(*f, 2);
+    d.finish();
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
@@ -52,19 +102,38 @@ Scenario loadScenario(const std::string& path) {
     s.support = support.asChoice({"fixed_pelvis", "ground"}) == "ground" ? Support::Ground
                                                                          : Support::FixedPelvis;
     if (auto h = top.optional("pelvis_height_m")) s.pelvis_height_m = h->asDouble(0.2, 5);
+    if (auto g = top.optional("ground")) {
+        if (s.support != Support::Ground) g->fail("a ground block needs support: ground");
+        YamlMap m(*g);
+        if (auto f = m.optional("stiffness_N_per_m")) s.ground.stiffness_N_per_m = f->asDouble(1, 1e10);
+        if (auto f = m.optional("dissipation_s_per_m")) s.ground.dissipation_s_per_m = f->asDouble(0, 1e3);
+        if (auto f = m.optional("friction_coefficient")) s.ground.friction_coefficient = f->asDouble(0, 10);
+        m.finish();
+    }
 
     {
         YamlMap motion(top.required("motion"));
         const YamlField type = motion.required("type");
-        const std::string t = type.asChoice({"walking_gait", "up_down", "side_to_side"});
-        if (t == "walking_gait") {
+        const std::string t =
+            type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control"});
+        if (t != "walking_gait" && s.support != Support::Ground)
+            type.fail(t + " moves the pelvis over the feet: it needs support: ground");
+        if (t == "pelvis_step") {
+            s.motion = MotionKind::PelvisStep;
+            PelvisStepParams& p = s.pelvis_step;
+            p.step_y_m = motion.required("step_y_m").asDouble(-0.1, 0.1);
+            if (auto f = motion.optional("start_s")) p.start_s = f->asDouble(0, 3600);
+            if (auto f = motion.optional("transition_s")) p.transition_s = f->asDouble(1e-3, 10);
+            if (auto f = motion.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
+        } else if (t == "zmp_control") {
+            s.motion = MotionKind::ZmpControl;
+            readZmpControl(motion, s.zmp);
+        } else if (t == "walking_gait") {
             if (s.support != Support::FixedPelvis)
                 type.fail("walking_gait is an in-air trial: it needs support: fixed_pelvis");
             s.motion = MotionKind::WalkingGait;
             readGait(motion, s.gait);
         } else {
-            if (s.support != Support::Ground)
-                type.fail(t + " moves the pelvis over the feet: it needs support: ground");
             s.motion = MotionKind::PelvisMotion;
             s.pelvis.type = t == "up_down" ? PelvisMotionType::UpDown : PelvisMotionType::SideToSide;
             readPelvisMotion(motion, s.pelvis);

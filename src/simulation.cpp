@@ -30,8 +30,8 @@ constexpr double kFallPelvisDropM = 0.15;
 class Recorder final : public TickObserver {
 public:
     Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
-             double boundary_fraction)
-        : settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
+             double boundary_fraction, bool annotated)
+        : settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), annotated_(annotated), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
           ground_(ground) {
         for (auto& j : summary_.joints) {
             j.des_min = std::numeric_limits<double>::infinity();
@@ -53,6 +53,10 @@ public:
             throw SimulationDiverged(msg);
         }
         if (csv_ && summary_.ticks % log_every_ == 0) writeRow(s);
+        if (annotated_ && s.time >= settle_s_ - 1e-9) {
+            zmp_t.push_back(s.time - settle_s_);
+            zmp.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
+        }
         if (summary_.ticks == 0) pelvis_start_z_ = s.pelvis[2];
         ++summary_.ticks;
         bool keep_going = true;
@@ -100,6 +104,8 @@ public:
         return keep_going;
     }
 
+    std::vector<double> zmp_t, zmp;  ///< motion time and measured ZMP y (annotated motions)
+
 private:
     void writeRow(const TickSample& s) {
         row_.clear();
@@ -120,12 +126,19 @@ private:
         row_.push_back(s.pelvis[0]);
         row_.push_back(s.pelvis[1]);
         row_.push_back(s.pelvis[2]);
+        if (annotated_) {
+            row_.push_back(s.annotation.pelvis_cmd_y);
+            row_.push_back(s.annotation.zmp_y_ref);
+            row_.push_back(s.annotation.est_lean);
+            row_.push_back(s.annotation.est_lean_rate);
+        }
         csv_->writeRow(row_);
         ++summary_.rows;
     }
 
     double settle_s_;
     double boundary_fraction_;
+    bool annotated_;
     long log_every_;
     CsvWriter* csv_;
     RunSummary& summary_;
@@ -190,28 +203,53 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const Mult
 
 }  // namespace
 
-RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOptions& opts) {
+RobotModel withGround(const RobotModel& model, const Scenario& sc) {
+    RobotModel m = model;
+    if (sc.ground.stiffness_N_per_m) m.contact.stiffness_N_per_m = *sc.ground.stiffness_N_per_m;
+    if (sc.ground.dissipation_s_per_m) m.contact.dissipation_s_per_m = *sc.ground.dissipation_s_per_m;
+    if (sc.ground.friction_coefficient) m.contact.friction_coefficient = *sc.ground.friction_coefficient;
+    return m;
+}
+
+RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
+    const RobotModel grounded = sc.ground.any() ? withGround(base_model, sc) : RobotModel{};
+    const RobotModel& model = sc.ground.any() ? grounded : base_model;
     RunSummary summary;
     summary.scenario = sc.name;
     const double duration = opts.duration_override.value_or(sc.duration_s);
 
     Humanoid robot(model, sc.support, sc.pelvis_height_m, sc.controller.rate_hz);
     std::unique_ptr<Motion> motion;
-    if (sc.motion == MotionKind::WalkingGait)
-        motion = std::make_unique<WalkingGaitMotion>(sc.gait, model.legGeometry(true),
-                                                     model.legGeometry(false));
-    else
-        motion = std::make_unique<PelvisMotion>(sc.pelvis, model.legGeometry(true),
-                                                model.legGeometry(false));
+    const LegGeometry left = model.legGeometry(true), right = model.legGeometry(false);
+    switch (sc.motion) {
+        case MotionKind::WalkingGait:
+            motion = std::make_unique<WalkingGaitMotion>(sc.gait, left, right);
+            break;
+        case MotionKind::PelvisMotion:
+            motion = std::make_unique<PelvisMotion>(sc.pelvis, left, right);
+            break;
+        case MotionKind::PelvisStep:
+            motion = std::make_unique<PelvisStepMotion>(sc.pelvis_step, left, right);
+            break;
+        case MotionKind::ZmpControl:
+            if (!model.zmp_pendulum)
+                throw InputError(model.file + ": zmp_control needs the model's zmp_pendulum block "
+                                 "(identify it: hydroleg zmp-identify scenarios/zmp_identify.yaml --write)");
+            motion = std::make_unique<ZmpControlMotion>(sc.zmp, *model.zmp_pendulum,
+                                                        1.0 / sc.controller.rate_hz, left, right);
+            break;
+    }
     const ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
                                              sc.controller.paper_knee_gains,
                                              sc.controller.gain_switching);
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())
-        csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv", trajectoryHeader());
+        csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
+                                          trajectoryHeader(motion->annotates()));
     summary.settle_s = sc.settle_s;
-    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction);
+    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
+                      motion->annotates());
     TickFanout observers;
     observers.add(&recorder);
 
@@ -251,6 +289,8 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& model, const RunOpt
     summary.duration_s = integ->getTime();
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
     summary.steps = integ->getNumStepsTaken();
+    if (sc.motion == MotionKind::ZmpControl)
+        summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmp_t, recorder.zmp, summary.duration_s - sc.settle_s);
     if (frames) {
         summary.frames = frames->frames();
         summary.render_wall_s = frames->renderSeconds();

@@ -57,6 +57,15 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     j["zmp_boundaries_m"] = s.zmp_seen ? nlohmann::json({-s.zmp_boundary_m, 0.0, s.zmp_boundary_m})
                                        : nlohmann::json(nullptr);
     j["frames"] = s.frames;
+    if (!s.zmp_steps.empty()) {
+        nlohmann::json steps = nlohmann::json::array();
+        for (const ZmpStepStats& z : s.zmp_steps)
+            steps.push_back({{"time_s", z.time_s}, {"from_m", z.from_m}, {"to_m", z.to_m},
+                             {"mean_abs_error_last_1s_m", z.mean_abs_error_m},
+                             {"bias_last_1s_m", z.bias_m}, {"peak_to_peak_last_1s_m", z.peak_to_peak_m},
+                             {"opposite_swing_m", z.opposite_swing_m}});
+        j["zmp_steps"] = steps;
+    }
     if (paper) {
         nlohmann::json pj = nlohmann::json::object();
         for (const auto& [name, mm] : paper->joints)
@@ -76,6 +85,17 @@ void writeSummaryJson(const std::string& path, const RunSummary& summary,
 void printTrackingTable(std::ostream& out, const RunSummary& s,
                         const std::optional<PaperTable>& paper) {
     char line[200];
+    if (!s.zmp_steps.empty()) {
+        out << "\nZMP control: the measured ZMP against each reference step [m] (motion time)\n";
+        std::snprintf(line, sizeof line, "  %7s %7s %7s  %14s %10s %10s %15s\n", "step s", "from", "to",
+                      "mean |e| 1 s", "bias 1 s", "p-p 1 s", "opposite swing");
+        out << line;
+        for (const ZmpStepStats& z : s.zmp_steps) {
+            std::snprintf(line, sizeof line, "  %7.2f %+7.3f %+7.3f  %14.4f %+10.4f %10.4f %15.4f\n", z.time_s,
+                          z.from_m, z.to_m, z.mean_abs_error_m, z.bias_m, z.peak_to_peak_m, z.opposite_swing_m);
+            out << line;
+        }
+    }
     out << "\nTracking error over the motion phase [rad]";
     if (paper) out << " — paper: " << paper->title;
     out << "\n";

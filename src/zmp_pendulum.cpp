@@ -181,7 +181,7 @@ ZmpController::ZmpController(const PendulumParams& plant, const ZmpControllerDes
         Eigen::RowVector4d Cz;
         Cz << m_.C, 0;
         Eigen::Matrix4d Q = d.q_zmp * Cz.transpose() * Cz;
-        Q.diagonal() += Eigen::Vector4d(1e-9, 1e-9, d.q_pelvis, d.q_integral);
+        Q.diagonal() += Eigen::Vector4d(1e-9, 1e-9 + d.q_lean_rate, d.q_pelvis, d.q_integral);
         const LqrResult r = solveLqr(Aa_, Ba_, Q, Eigen::MatrixXd::Constant(1, 1, d.r_velocity));
         K_ = r.K.row(0);
     } else {

@@ -18,6 +18,7 @@ add_executable(hydroleg_tests
   test_plot.cpp
   test_bode.cpp
   test_zmp_pendulum.cpp
+  test_zmp_control.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

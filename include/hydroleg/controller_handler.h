@@ -30,6 +30,7 @@ struct TickSample {
     std::array<FootWrench, 2> soles{};  ///< sole sensor wrenches, world frame (left, right)
     Eigen::Vector2d zmp_world{0, 0};  ///< the ZMP on the ground in world x, y [m] (if valid)
     double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)
+    MotionAnnotation annotation;      ///< what a feedback motion reported (NaN otherwise)
     /// The state at this tick, realized to Velocity; valid only during onTick (renderers read it).
     const SimTK::State* state = nullptr;
 };

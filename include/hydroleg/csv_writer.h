@@ -32,7 +32,9 @@ private:
 };
 
 /// The trajectory.csv column names: time, per joint _des/_pos/_vel/_tau/_u, the blends, the
-/// ZMP (in the ZMP frame; nan without ground load), the sole forces and the pelvis position.
-std::vector<std::string> trajectoryHeader();
+/// ZMP (in the ZMP frame; nan without ground load), the sole forces and the pelvis position;
+/// `annotated` (feedback and identification motions) adds the commanded pelvis offset, the
+/// reference ZMP and the ZMP observer's lean estimates.
+std::vector<std::string> trajectoryHeader(bool annotated = false);
 
 }  // namespace hydroleg

@@ -12,6 +12,7 @@
 #include "hydroleg/leg_ik.h"
 
 #include <array>
+#include <limits>
 #include <memory>
 
 namespace hydroleg {
@@ -67,12 +68,36 @@ private:
 };
 
 /// Anything that gives desired joint targets over time.
+/// What a feedback motion sees of the robot at a tick (the controller samples it first).
+struct MotionFeedback {
+    bool zmp_valid = false;
+    double zmp_y = 0;  ///< measured ZMP y in the ZMP frame [m]
+};
+
+/// What a feedback motion reports back for the log (NaN where it has nothing to say).
+struct MotionAnnotation {
+    double pelvis_cmd_y = std::numeric_limits<double>::quiet_NaN();   ///< commanded pelvis offset [m]
+    double zmp_y_ref = std::numeric_limits<double>::quiet_NaN();      ///< reference ZMP y [m]
+    double est_lean = std::numeric_limits<double>::quiet_NaN();       ///< observer's lean φ̂ [rad]
+    double est_lean_rate = std::numeric_limits<double>::quiet_NaN();  ///< observer's φ̂̇ [rad/s]
+};
+
 class Motion {
 public:
     virtual ~Motion() = default;
     /// Targets at motion time t (t ≤ 0 holds the start posture).
     virtual JointTargets targets(double t) const = 0;
+    /// Called at every tick before targets(t) with what was measured; feedback motions (ZMP
+    /// control) update their state here. The default motion is open loop.
+    virtual void observe(double /*t*/, const MotionFeedback& /*in*/, MotionAnnotation& /*out*/) const {}
+    /// Whether observe() annotates (the CSV then gains pelvis_cmd_y, zmp_y_ref, est_lean_*).
+    virtual bool annotates() const { return false; }
 };
+
+/// Joint angles (no rates) that put the pelvis at `offset` from its start, level, over ankles
+/// that stay `leg_height_m` below the hips' start positions.
+JointTargets pelvisOffsetAngles(const LegGeometry& left, const LegGeometry& right,
+                                double leg_height_m, const Eigen::Vector3d& offset);
 
 /// A feet trajectory through the leg IK; rates by central differences of the IK (h = 1e-5 s,
 /// truncation error ~1e-10 rad/s on these smooth trajectories).

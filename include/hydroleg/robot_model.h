@@ -8,10 +8,12 @@
 #include "hydroleg/joint_controller.h"
 #include "hydroleg/leg_ik.h"
 #include "hydroleg/motion.h"
+#include "hydroleg/zmp_pendulum.h"
 
 #include <Eigen/Dense>
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,6 +99,10 @@ struct RobotModel {
     ContactParams contact;
     double min_zmp_load_N = 20;  ///< below this total load the ZMP is undefined [N]
     std::map<std::string, double> standard_posture;  ///< joint → angle, default 0 [rad]
+    /// The lateral inverted pendulum of the ZMP controller (IV.D), if identified
+    /// (`hydroleg zmp-identify --write`), with where its numbers came from.
+    std::optional<PendulumParams> zmp_pendulum;
+    std::string zmp_pendulum_source;
 
     const JointGroupConfig& group(const std::string& joint_name) const;
     const ActuatorParams& actuator(const std::string& joint_name) const;

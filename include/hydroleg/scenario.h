@@ -6,14 +6,16 @@
 #include "hydroleg/joint_controller.h"
 #include "hydroleg/motion.h"
 #include "hydroleg/scene.h"
+#include "hydroleg/zmp_motion.h"
 
+#include <optional>
 #include <string>
 
 namespace hydroleg {
 
 enum class Support { FixedPelvis, Ground };
 
-enum class MotionKind { WalkingGait, PelvisMotion };
+enum class MotionKind { WalkingGait, PelvisMotion, PelvisStep, ZmpControl };
 
 enum class IntegratorType { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
 
@@ -43,6 +45,13 @@ struct OutputConfig {
     RenderConfig render;
 };
 
+/// The ground of a trial, where it differs from the model's contact block (the floor and the
+/// soles' pads are a property of the experiment as much as of the robot).
+struct GroundOverride {
+    std::optional<double> stiffness_N_per_m, dissipation_s_per_m, friction_coefficient;
+    bool any() const { return stiffness_N_per_m || dissipation_s_per_m || friction_coefficient; }
+};
+
 struct Scenario {
     std::string file;        ///< the scenario YAML
     std::string name;
@@ -50,10 +59,13 @@ struct Scenario {
     double duration_s = 0;   ///< simulated time, settle phase included [s]
     double settle_s = 0;     ///< hold the start posture before the motion [s]
     Support support = Support::FixedPelvis;
+    GroundOverride ground;   ///< support: ground only
     double pelvis_height_m = 1.0;  ///< height of the fixed pelvis origin (hip line) [m]
     MotionKind motion = MotionKind::WalkingGait;
     WalkingGaitParams gait;      ///< motion: walking_gait
     PelvisMotionParams pelvis;   ///< motion: up_down | side_to_side
+    PelvisStepParams pelvis_step;  ///< motion: pelvis_step
+    ZmpControlParams zmp;        ///< motion: zmp_control
     ControllerConfig controller;
     IntegratorConfig integrator;
     OutputConfig output;

@@ -4,12 +4,14 @@
 
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
+#include "hydroleg/zmp_motion.h"
 
 #include <Simbody.h>
 
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hydroleg {
 
@@ -43,6 +45,7 @@ struct RunSummary {
     long steps = 0, ticks = 0, rows = 0;
     double settle_s = 0;       ///< the motion phase starts here [s]
     double zmp_boundary_m = 0; ///< the scheduler's outer boundaries sit at ±this (0.8·D) [m]
+    std::vector<ZmpStepStats> zmp_steps;  ///< zmp_control: how the ZMP followed each step
     int frames = 0;            ///< PNG frames rendered (output.render)
     double render_wall_s = 0;  ///< wall time spent drawing and writing them
     std::array<JointStats, kNumJoints> joints{};
@@ -63,6 +66,9 @@ class SimulationDiverged : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// The model with the scenario's ground block applied (a copy only when there is one).
+RobotModel withGround(const RobotModel& model, const Scenario& scenario);
 
 /// Runs the scenario. Throws InputError for bad output folders, SimulationDiverged on NaN.
 RunSummary runScenario(const Scenario& scenario, const RobotModel& model, const RunOptions& opts);

@@ -73,6 +73,7 @@ struct ZmpControllerDesign {
     // LQR on the augmented state [φ, φ̇, y_p, ∫(p − p_ref)]: weights on the ZMP (through C),
     // the pelvis offset, the integral, and the pelvis velocity (R).
     double q_zmp = 1e3, q_pelvis = 1.0, q_integral = 3e4, r_velocity = 100.0;
+    double q_lean_rate = 0;  ///< on the lean rate φ̇: damps the lean mode
     std::vector<std::complex<double>> poles;          ///< PolePlacement: 4 poles
     std::vector<std::complex<double>> observer_poles; ///< empty: real, 3× the fastest controller pole (≤ 0.3/dt)
 };

@@ -157,7 +157,7 @@ joint_groups:
 zmp_pendulum:
   mass_kg: 80
   com_height_m: 0.79086
-  stiffness_Nm_per_rad: 7235.18
-  damping_Nms_per_rad: 3.69975
-  pelvis_share: 0.909917
-  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.00375 m, lean mode 1.830 Hz, damping ratio 0.003"
+  stiffness_Nm_per_rad: 14121.9
+  damping_Nms_per_rad: 4.04905
+  pelvis_share: 0.941175
+  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.0107 m, lean mode 2.614 Hz, damping ratio 0.002"

@@ -15,7 +15,7 @@ motion:
   leg_height_m: 0.70
 controller:
   rate_hz: 1000
-  gain_switching: false        # middle gains: the stance the pendulum describes
+  gain_switching: true         # as in the ZMP control trial
   fixed_mode: middle
 integrator:
   type: runge_kutta_3

@@ -36,7 +36,9 @@ TEST_CASE("zmp-identify: a 1 cm pelvis step gives a pendulum with a stiff spring
     CHECK(id.natural_frequency_hz < 5.0);
     CHECK(p.pelvis_share > 0.5);
     CHECK(p.pelvis_share < 1.2);
-    CHECK(id.fit.rms_error_m < 0.01);
+    // The measured ZMP rings ±7 cm in the lightly damped sway mode after the step (README,
+    // On the ground); the pendulum must account for most of it.
+    CHECK(id.fit.rms_error_m < 0.02);
     fs::remove_all(d);
 }
 

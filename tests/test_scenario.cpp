@@ -170,3 +170,43 @@ TEST_CASE("model file: unknown key inside an actuator class is rejected") {
                                 std::regex(":[0-9]+:[0-9]+: actuator_classes\\.ankle\\.d: unknown key 'd'$")));
     }
 }
+
+namespace {
+std::string groundScenario(const std::string& motion, const std::string& extra = "") {
+    return "name: probe\n"
+           "model: models/hydroleg_humanoid.yaml\n"
+           "duration_s: 3.0\n"
+           "settle_s: 1.0\n"
+           "support: ground\n" + extra +
+           "motion: " + motion + "\n"
+           "controller: {rate_hz: 1000, gain_switching: true, fixed_mode: middle}\n"
+           "output: {log_every: 1, render: {enabled: false}}\n";
+}
+}  // namespace
+
+TEST_CASE("zmp_control, pelvis_step and ground blocks load strictly") {
+    Scratch sc;
+    const std::string ok =
+        "{type: zmp_control, reference: [{time_s: 0.5, zmp_y_m: 0.03}, {time_s: 2.0, zmp_y_m: 0}],"
+        " design: {method: pole_placement, poles: [[-4, 3], [-4, -3], [-6, 0], [-7, 0]]}}";
+    const Scenario s = loadScenario(sc.write("z.yaml", groundScenario(ok, "ground: {stiffness_N_per_m: 9.0e4}\n")));
+    CHECK(s.motion == MotionKind::ZmpControl);
+    CHECK(s.zmp.reference.size() == 2);
+    CHECK(s.zmp.design.method == ZmpControllerDesign::Method::PolePlacement);
+    CHECK(s.zmp.design.poles[1] == std::complex<double>(-4, -3));
+    REQUIRE(s.ground.stiffness_N_per_m.has_value());
+    CHECK(*s.ground.stiffness_N_per_m == 9.0e4);
+    // An unstable pole, steps out of order, a misspelt design key, a ground block in the air.
+    CHECK(errorOf(sc.write("a.yaml", groundScenario(replaceLine(ok, "[-7, 0]", "[7, 0]")))).find("negative") !=
+          std::string::npos);
+    CHECK(errorOf(sc.write("b.yaml", groundScenario(replaceLine(ok, "time_s: 2.0", "time_s: 0.2")))).find("increasing") !=
+          std::string::npos);
+    CHECK(errorOf(sc.write("c.yaml", groundScenario(replaceLine(ok, "method: pole_placement, poles", "method: pole_placement, pols"))))
+              .find("pols") != std::string::npos);
+    CHECK(errorOf(sc.write("d.yaml", replaceLine(validScenarioText(), "support: fixed_pelvis\n",
+                                                 "support: fixed_pelvis\nground: {stiffness_N_per_m: 1e5}\n")))
+              .find("support: ground") != std::string::npos);
+    const Scenario p = loadScenario(sc.write("p.yaml", groundScenario("{type: pelvis_step, step_y_m: 0.01}")));
+    CHECK(p.motion == MotionKind::PelvisStep);
+    CHECK(errorOf(sc.write("q.yaml", groundScenario("{type: pelvis_step}"))).find("step_y_m") != std::string::npos);
+}

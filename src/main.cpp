@@ -39,6 +39,9 @@ int runCommand(const std::string& scenario_path, std::string out_dir, bool no_re
     if (duration && *duration <= sc.settle_s)
         throw InputError("--duration " + std::to_string(*duration) + " must exceed settle_s = " +
                          std::to_string(sc.settle_s));
+    if (video && !findExecutable("ffmpeg"))  // say so before the run, not after it
+        throw std::runtime_error("--video needs ffmpeg, which is not on PATH: install it with "
+                                 "`sudo apt-get install ffmpeg`, or run without --video");
     const RobotModel model = loadRobotModel(sc.model_file);
     std::optional<PaperTable> paper;
     if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
@@ -72,7 +75,10 @@ int runCommand(const std::string& scenario_path, std::string out_dir, bool no_re
                     summary.frames / std::max(summary.render_wall_s, 1e-9));
         std::fflush(stdout);
     }
-    if (video) std::cout << "  wrote " << assembleVideo(out_dir, sc.output.render.fps) << "\n";
+    if (video) {
+        const std::string mp4 = assembleVideo(out_dir, sc.output.render.fps);
+        std::cout << "  wrote " << mp4 << "\n";
+    }
     return 0;
 }
 

@@ -27,6 +27,7 @@ controller:
   rate_hz: 1000
   gain_switching: true
   fixed_mode: middle
+  scheduler_filter_s: 0.02     # low-pass on the ZMP the scheduler reads (README: ZMP control)
 integrator:
   type: runge_kutta_3
   accuracy: 1.0e-3

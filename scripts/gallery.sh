@@ -13,7 +13,7 @@ shots=(
   "side_to_side_switching 5.00 the load on the right foot: right leg high (red), left low (blue)"
   "side_to_side_fixed 5.00 the same moment with middle gains fixed on both legs"
   "side_to_side_fixed_soft_ground 9.75 on the softer ground, middle gains fixed: falling"
-  "zmp_control_fixed_gains 4.00 ZMP control holding the ZMP 4 cm left"
+  "zmp_control 4.00 ZMP control holding the ZMP 4 cm left, gain switching on"
 )
 for shot in "${shots[@]}"; do
   read -r name t _ <<<"$shot"
@@ -28,7 +28,7 @@ cp renders/in_air_walking/fig_errors.png "$OUT/in_air_walking_errors.png"
 cp renders/side_to_side_switching/fig_zmp.png "$OUT/side_to_side_switching_zmp.png"
 cp renders/side_to_side_switching/fig_errors.png "$OUT/side_to_side_switching_errors.png"
 cp renders/side_to_side_fixed/fig_zmp.png "$OUT/side_to_side_fixed_zmp.png"
-cp renders/zmp_control_fixed_gains/fig_zmp_control.png "$OUT/zmp_control_fixed_gains_fig10.png"
+cp renders/zmp_control/fig_zmp_control.png "$OUT/zmp_control_fig10.png"
 "$BIN" bode --joint l_hip_pitch --out renders/bode_l_hip_pitch > /dev/null
 cp renders/bode_l_hip_pitch/fig_bode.png "$OUT/bode_l_hip_pitch.png"
 echo "gallery: plots copied into $OUT"

@@ -38,7 +38,8 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Moti
       settle_s_(settle_s),
       observer_(observer),
       l_blend_(blendOf(plan.fixed_mode)),
-      r_blend_(blendOf(plan.fixed_mode)) {}
+      r_blend_(blendOf(plan.fixed_mode)),
+      tick_s_(1.0 / rate_hz) {}
 
 bool JointControllerHandler::update(State& s) const {
     const double t = s.getTime();
@@ -55,7 +56,10 @@ bool JointControllerHandler::update(State& s) const {
     motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(t - settle_s_);
     if (plan_.gain_switching && sample.zmp_valid) {
-        const LegBlends b = scheduleGains(sample.zmp_y, zmp_D_, plan_.boundary_fraction);
+        const double tf = plan_.scheduler_filter_s;  // exact first-order step over one tick
+        zmp_filtered_ = tf > 0 ? zmp_filtered_ + (1 - std::exp(-tick_s_ / tf)) * (sample.zmp_y - zmp_filtered_)
+                               : sample.zmp_y;
+        const LegBlends b = scheduleGains(zmp_filtered_, zmp_D_, plan_.boundary_fraction);
         l_blend_ = b.left;
         r_blend_ = b.right;
     }

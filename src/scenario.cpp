@@ -151,6 +151,7 @@ Scenario loadScenario(const std::string& path) {
             parseGainMode(c.required("fixed_mode").asChoice({"low", "middle", "high"}));
         if (auto k = c.optional("knee_gains"))
             s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
+        if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
         c.finish();
     }
     if (auto integ = top.optional("integrator")) {

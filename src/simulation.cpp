@@ -239,9 +239,10 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                                         1.0 / sc.controller.rate_hz, left, right);
             break;
     }
-    const ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
+    ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
                                              sc.controller.paper_knee_gains,
                                              sc.controller.gain_switching);
+    plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())

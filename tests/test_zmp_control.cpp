@@ -42,27 +42,31 @@ TEST_CASE("zmp-identify: a 1 cm pelvis step gives a pendulum with a stiff spring
     fs::remove_all(d);
 }
 
-TEST_CASE("ZMP control with middle gains: the ZMP follows a 4 cm step within 10 mm, swinging away first") {
-    Scenario sc = loadScenario(kSource + "/scenarios/zmp_control_fixed_gains.yaml");
-    sc.output.render.enabled = false;
-    sc.zmp.reference.resize(1);  // the first step only: +4 cm at motion time 0.5 s
-    const RobotModel model = loadRobotModel(sc.model_file);
-    REQUIRE(model.zmp_pendulum.has_value());
-    RunOptions o;
-    o.progress = false;
-    o.duration_override = sc.settle_s + 4.0;
-    const fs::path d = scratch("ctl");
-    o.out_dir = d.string();
-    const RunSummary s = runScenario(sc, model, o);
-    CHECK_FALSE(s.fell);
-    REQUIRE(s.zmp_steps.size() == 1);
-    const ZmpStepStats& z = s.zmp_steps[0];
-    CAPTURE(z.mean_abs_error_m);
-    CHECK(z.mean_abs_error_m <= 0.010);  // the issue's bound, over the last second
-    CHECK(z.opposite_swing_m > 0.005);   // Fig. 10's non-minimum-phase initial swing
-    const CsvTable csv = readCsv((d / "trajectory.csv").string());
-    CHECK(csv.column("zmp_y_ref") >= 0);
-    CHECK(csv.column("est_lean_rad") >= 0);
-    CHECK(csv.at("pelvis_cmd_y").back() > 0.02);  // the pelvis moved left to carry the ZMP there
-    fs::remove_all(d);
+TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away first, fixed or switching") {
+    for (const char* file : {"zmp_control_fixed_gains.yaml", "zmp_control.yaml"}) {
+        CAPTURE(file);
+        Scenario sc = loadScenario(kSource + "/scenarios/" + file);
+        sc.output.render.enabled = false;
+        sc.zmp.reference.resize(1);  // the first step only: +4 cm at motion time 0.5 s
+        const RobotModel model = loadRobotModel(sc.model_file);
+        REQUIRE(model.zmp_pendulum.has_value());
+        RunOptions o;
+        o.progress = false;
+        o.duration_override = sc.settle_s + 4.0;
+        const fs::path d = scratch("ctl");
+        o.out_dir = d.string();
+        const RunSummary s = runScenario(sc, model, o);
+        CHECK_FALSE(s.fell);
+        REQUIRE(s.zmp_steps.size() == 1);
+        const ZmpStepStats& z = s.zmp_steps[0];
+        CAPTURE(z.mean_abs_error_m);
+        CHECK(z.mean_abs_error_m <= 0.010);  // the issue's bound, over the last second
+        CHECK(z.opposite_swing_m > 0.005);   // Fig. 10's non-minimum-phase initial swing
+        const CsvTable csv = readCsv((d / "trajectory.csv").string());
+        CHECK(csv.column("zmp_y_ref") >= 0);
+        CHECK(csv.column("est_lean_rad") >= 0);
+        CHECK(csv.at("pelvis_cmd_y").back() > 0.02);  // the pelvis moved left to carry the ZMP there
+        if (sc.controller.gain_switching) CHECK(csv.at("l_blend").back() > 0.2);  // the left leg stiffened
+        fs::remove_all(d);
+    }
 }

@@ -63,6 +63,9 @@ struct ControlPlan {
     GainMode fixed_mode = GainMode::Low;
     bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
     double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
+    /// First-order low-pass on the ZMP the scheduler reads (0: the raw ZMP) [s]; the CSV keeps
+    /// the raw ZMP.
+    double scheduler_filter_s = 0;
 };
 
 /// Builds the plan from the model's gain table (Table II on the knees if asked).
@@ -92,6 +95,8 @@ private:
     mutable double last_tick_ = -1;
     mutable double l_blend_ = 0, r_blend_ = 0;  ///< last scheduled blends, held without a ZMP
     mutable double zmp_D_ = 0;                  ///< ZMP frame's D at this tick [m]
+    mutable double zmp_filtered_ = 0;           ///< the scheduler's low-passed ZMP y [m]
+    double tick_s_;
 };
 
 }  // namespace hydroleg

@@ -30,6 +30,7 @@ struct ControllerConfig {
     bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode
     GainMode fixed_mode = GainMode::Low;
     bool paper_knee_gains = false;  ///< run Table II verbatim on both knees
+    double scheduler_filter_s = 0;  ///< time constant of the low-pass on the scheduler's ZMP [s]
 };
 
 struct RenderConfig {

@@ -32,6 +32,8 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     if (s.fell) j["fall_reason"] = s.fall_reason;
     j["wall_time_s"] = s.wall_time_s;
     j["real_time_factor"] = s.real_time_factor;
+    j["simulation_real_time_factor"] = s.simulationRealTimeFactor();  // without drawing frames
+    j["render_wall_time_s"] = s.render_wall_s;
     j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"steps", s.steps}};
     j["control_ticks"] = s.ticks;
     j["csv_rows"] = s.rows;
@@ -125,6 +127,12 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                   s.duration_s, s.wall_time_s, s.real_time_factor, s.integrator.c_str(), s.accuracy,
                   s.steps);
     out << line;
+    if (s.frames > 0) {
+        std::snprintf(line, sizeof line,
+                      "  of which %.2f s drawing %d frames: the simulation alone ran at %.1fx real time\n",
+                      s.render_wall_s, s.frames, s.simulationRealTimeFactor());
+        out << line;
+    }
     if (s.zmp_seen) {
         std::snprintf(line, sizeof line,
                       "  ZMP y in [%.4f, %.4f] m (%.4f p-p); pelvis moved %.4f m (y) / %.4f m (z) p-p\n",

@@ -48,6 +48,11 @@ struct RunSummary {
     std::vector<ZmpStepStats> zmp_steps;  ///< zmp_control: how the ZMP followed each step
     int frames = 0;            ///< PNG frames rendered (output.render)
     double render_wall_s = 0;  ///< wall time spent drawing and writing them
+    /// Simulated seconds per wall second, the frames' drawing time taken out.
+    double simulationRealTimeFactor() const {
+        const double w = wall_time_s - render_wall_s;
+        return w > 0 ? duration_s / w : 0;
+    }
     std::array<JointStats, kNumJoints> joints{};
     // Over the motion phase (t ≥ settle_s):
     bool zmp_seen = false;

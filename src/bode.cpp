@@ -35,12 +35,15 @@ int jointIndexOf(const std::string& name) {
 /// and the tested joint's samples once the measurement window has begun.
 class SineValveHandler : public SimTK::PeriodicEventHandler {
 public:
-    SineValveHandler(const Humanoid& robot, int joint, double f_hz, double amplitude, double u_hold,
+    SineValveHandler(const Humanoid& robot, int joint, double f_hz, double amplitude,
                      double rate_hz, const std::array<double, kNumJoints>& q0,
                      const std::array<GainRow, kNumJoints>& hold_gains, double t_measure)
         : PeriodicEventHandler(1.0 / rate_hz), robot_(robot), joint_(joint), f_hz_(f_hz),
-          amplitude_(amplitude), u_hold_(u_hold), rate_hz_(rate_hz), q0_(q0),
+          amplitude_(amplitude), rate_hz_(rate_hz), q0_(q0),
           gains_(hold_gains), t_measure_(t_measure) {}
+
+    /// The valve offset the sine rides on (it holds the joint's start torque).
+    void setHoldValve(double u) { u_hold_ = u; }
 
     void update(SimTK::State& s) const {
         const double t = s.getTime();
@@ -69,7 +72,7 @@ public:
 private:
     const Humanoid& robot_;
     int joint_;
-    double f_hz_, amplitude_, u_hold_, rate_hz_;
+    double f_hz_, amplitude_, u_hold_ = 0, rate_hz_;
     std::array<double, kNumJoints> q0_;
     std::array<GainRow, kNumJoints> gains_;
     double t_measure_;
@@ -95,16 +98,14 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     std::array<GainRow, kNumJoints> hold{};
     for (int i = 0; i < kNumJoints; ++i) hold[i] = plan.gains[i].row(GainMode::Low);
 
-    SimTK::State probe = robot.makeState(q0);  // holding torques at the standard posture
-    const HydraulicActuatorForce& act = robot.actuator(joint);
-    const double tau0 = act.getTorque(probe);
-    const ActuatorParams& p = act.params();
-    const double u_hold = p.b * tau0 / p.c;  // the valve that keeps τ₀ against the leak
-
-    auto* handler = new SineValveHandler(robot, joint, f, o.amplitude, u_hold, o.rate_hz, q0, hold, t_measure);
+    auto* handler = new SineValveHandler(robot, joint, f, o.amplitude, o.rate_hz, q0, hold, t_measure);
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
-    SimTK::State s = robot.makeState(q0);
+    SimTK::State s = robot.makeState(q0);  // actuators at the standard posture's holding torques
+    const HydraulicActuatorForce& act = robot.actuator(joint);
+    const double tau0 = act.getTorque(s);
+    const ActuatorParams& p = act.params();
+    handler->setHoldValve(p.b * tau0 / p.c);  // the valve that keeps τ₀ against the leak
     // Start on the own linear model's steady-state orbit: x(0) = Im(A·(jωI − A)⁻¹B).
     const std::complex<double> jw(0, 2 * M_PI * f);
     const Eigen::Matrix3cd M = jw * Eigen::Matrix3cd::Identity() - own.A.cast<std::complex<double>>();

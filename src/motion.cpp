@@ -50,21 +50,6 @@ double quinticHermite(double s, double p0, double v0, double p1, double v1) {
     return h0 * p0 + h1 * v0 + h4 * v1 + h5 * p1;
 }
 
-namespace {
-/// Angles at t (t < 0 holds the start) with rates by central differences, h = 1e-5 s
-/// (one-sided at the start).
-template <class AnglesAt>
-JointTargets withRates(const AnglesAt& anglesAt, double t) {
-    if (t < 0) t = 0;
-    JointTargets out = anglesAt(t);
-    constexpr double h = 1e-5;
-    const JointTargets a = anglesAt(t + h);
-    const JointTargets b = t >= h ? anglesAt(t - h) : out;
-    const double span = t >= h ? 2 * h : h;
-    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / span;
-    return out;
-}
-}  // namespace
 
 WalkingGait::WalkingGait(const WalkingGaitParams& params, double hip_half_width_m)
     : p_(params), half_width_(hip_half_width_m) {

@@ -212,8 +212,9 @@ RobotModel withGround(const RobotModel& model, const Scenario& sc) {
 }
 
 RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
-    const RobotModel grounded = sc.ground.any() ? withGround(base_model, sc) : RobotModel{};
-    const RobotModel& model = sc.ground.any() ? grounded : base_model;
+    std::optional<RobotModel> grounded;  // a copy only when the scenario changes the ground
+    if (sc.ground.any()) grounded = withGround(base_model, sc);
+    const RobotModel& model = grounded ? *grounded : base_model;
     RunSummary summary;
     summary.scenario = sc.name;
     const double duration = opts.duration_override.value_or(sc.duration_s);

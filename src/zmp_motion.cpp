@@ -19,12 +19,8 @@ double PelvisStepMotion::pelvisY(double t) const {
 }
 
 JointTargets PelvisStepMotion::targets(double t) const {
-    constexpr double h = 1e-5;
-    JointTargets out = pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, pelvisY(t), 0});
-    const JointTargets a = pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, pelvisY(t + h), 0});
-    const JointTargets b = pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, pelvisY(t - h), 0});
-    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / (2 * h);
-    return out;
+    return withRates(
+        [this](double x) { return pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, pelvisY(x), 0}); }, t);
 }
 
 double zmpReference(const ZmpControlParams& p, double t) {

@@ -9,6 +9,8 @@
 #include "hydroleg/scene.h"
 #include "hydroleg/simulation.h"
 
+#include "test_files.h"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -19,22 +21,12 @@
 using namespace hydroleg;
 namespace fs = std::filesystem;
 
+using test::slurp;
+
 namespace {
 const std::string kSource = HYDROLEG_SOURCE_DIR;
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hydroleg_render_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("render_" + name); }
 
 bool isColor(const std::uint8_t* p, const Rgb& c, int tol) {
     return std::abs(p[0] - c.r * 255) <= tol && std::abs(p[1] - c.g * 255) <= tol &&

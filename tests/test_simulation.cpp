@@ -7,6 +7,8 @@
 #include "hydroleg/tune.h"
 #include "hydroleg/yaml_check.h"
 
+#include "test_files.h"
+
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -18,22 +20,12 @@
 using namespace hydroleg;
 namespace fs = std::filesystem;
 
+using test::slurp;
+
 namespace {
 const std::string kSource = HYDROLEG_SOURCE_DIR;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hydroleg_sim_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("sim_" + name); }
 
 struct Loaded {
     Scenario sc;

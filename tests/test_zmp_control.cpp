@@ -4,6 +4,8 @@
 #include "hydroleg/simulation.h"
 #include "hydroleg/zmp_identify.h"
 
+#include "test_files.h"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -14,12 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 const std::string kSource = HYDROLEG_SOURCE_DIR;
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hydroleg_zmpc_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("zmpc_" + name); }
 }  // namespace
 
 TEST_CASE("zmp-identify: a 1 cm pelvis step gives a pendulum with a stiff spring and a lean mode") {

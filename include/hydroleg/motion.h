@@ -94,6 +94,20 @@ public:
     virtual bool annotates() const { return false; }
 };
 
+/// Angles at t (t < 0 holds the start) with rates by central differences, h = 1e-5 s
+/// (one-sided at the start). `anglesAt(t)` gives JointTargets with the angles only.
+template <class AnglesAt>
+JointTargets withRates(const AnglesAt& anglesAt, double t) {
+    if (t < 0) t = 0;
+    JointTargets out = anglesAt(t);
+    constexpr double h = 1e-5;
+    const JointTargets a = anglesAt(t + h);
+    const JointTargets b = t >= h ? anglesAt(t - h) : out;
+    const double span = t >= h ? 2 * h : h;
+    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / span;
+    return out;
+}
+
 /// Joint angles (no rates) that put the pelvis at `offset` from its start, level, over ankles
 /// that stay `leg_height_m` below the hips' start positions.
 JointTargets pelvisOffsetAngles(const LegGeometry& left, const LegGeometry& right,

@@ -76,6 +76,7 @@ bool JointControllerHandler::update(State& s) const {
         sample.vel[i] = rate;
         sample.tau[i] = tau;
         sample.u[i] = act.getValve(s);
+        sample.k1[i] = k.k1;
     }
     sample.state = &s;
     return observer_ ? observer_->onTick(sample) : true;

@@ -53,6 +53,16 @@ GainRow blendGains(const GainTable& table, double s) {
             m.k3 + w * (other.k3 - m.k3), m.k4 + w * (other.k4 - m.k4)};
 }
 
+double modeWeight(GainMode mode, double s) {
+    s = std::clamp(s, -1.0, 1.0);
+    switch (mode) {
+        case GainMode::Low: return std::max(0.0, -s);
+        case GainMode::High: return std::max(0.0, s);
+        case GainMode::Middle: break;
+    }
+    return 1.0 - std::abs(s);
+}
+
 double stateFeedback(const GainRow& k, double theta_desired, double theta, double theta_dot,
                      double tau) {
     return k.k1 * (theta_desired - theta) - k.k2 * theta_dot - k.k3 * tau + k.k4 * theta_desired;

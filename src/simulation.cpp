@@ -86,8 +86,13 @@ public:
                 JointStats& j = summary_.joints[i];
                 const double signed_e = s.des[i] - s.pos[i];
                 const double e = std::abs(signed_e);
-                j.sum_error_des += signed_e * s.des[i];
-                j.sum_des_sq += s.des[i] * s.des[i];
+                const double blend = i < kJointsPerLeg ? s.l_blend : s.r_blend;
+                for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High}) {
+                    if (!(s.k1[i] > 0)) break;
+                    const double x = modeWeight(m, blend) * s.des[i] / s.k1[i];
+                    j.k4_fit_ex[static_cast<int>(m)] += signed_e * x;
+                    j.k4_fit_xx[static_cast<int>(m)] += x * x;
+                }
                 j.max_abs_error = std::max(j.max_abs_error, e);
                 j.sum_abs_error += e;
                 ++j.samples;

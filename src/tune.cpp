@@ -121,6 +121,19 @@ double rank(const std::pair<double, double>& e, double k1_scale, const TuneOptio
 
 }  // namespace
 
+double k4Correction(const std::vector<RunSummary>& runs, const std::string& group, GainMode mode) {
+    double ex = 0, xx = 0;
+    const int m = static_cast<int>(mode);
+    for (const RunSummary& s : runs)
+        for (int i = 0; i < kNumJoints; ++i) {
+            if (jointGroup(jointNames()[i]) != group) continue;
+            ex += s.joints[i].k4_fit_ex[m];
+            xx += s.joints[i].k4_fit_xx[m];
+        }
+    // e ≈ e0 − x·Δk4 with x = w·θd/k1 (JointStats) → least squares Δk4 = Σe·x / Σx².
+    return xx > 0 ? ex / xx : 0.0;
+}
+
 TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
                      const TuneOptions& opts) {
     if (scenarios.empty()) throw std::invalid_argument("tune: no scenario");
@@ -237,15 +250,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     std::vector<Trial> with_k4(1);
     with_k4[0].rows = check[0].rows;
     for (const auto& g : exercised) {
-        double num = 0, den = 0;
-        for (const RunSummary& s : check[0].runs)
-            for (int i = 0; i < kNumJoints; ++i) {
-                if (jointGroup(jointNames()[i]) != g) continue;
-                num += s.joints[i].sum_error_des;
-                den += s.joints[i].sum_des_sq;
-            }
-        // e ≈ e0 − Δk4·θd/k1 → least-squares Δk4 = k1·Σeθd/Σθd².
-        if (den > 0) with_k4[0].rows[g].k4 = with_k4[0].rows[g].k1 * num / den;
+        with_k4[0].rows[g].k4 += k4Correction(check[0].runs, g, result.mode);
     }
     runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false);
     result.runs += static_cast<int>(2 * scenarios.size());

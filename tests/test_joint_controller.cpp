@@ -49,6 +49,26 @@ TEST_CASE("blend interpolates every gain linearly and clamps outside [-1, 1]") {
     CHECK(blendGains(t, -3).k1 == doctest::Approx(t.low.k1));
 }
 
+TEST_CASE("mode weights are the blend's shares: they sum to one and rebuild blendGains") {
+    const GainTable t = tableII();
+    CHECK(modeWeight(GainMode::Low, -1) == 1.0);
+    CHECK(modeWeight(GainMode::Middle, 0) == 1.0);
+    CHECK(modeWeight(GainMode::High, 0.25) == doctest::Approx(0.25));
+    CHECK(modeWeight(GainMode::Middle, 0.25) == doctest::Approx(0.75));
+    CHECK(modeWeight(GainMode::Low, 0.25) == 0.0);
+    CHECK(modeWeight(GainMode::High, 4) == 1.0);  // clamped like the blend
+    for (double s : {-1.0, -0.6, -0.1, 0.0, 0.3, 0.9}) {
+        CAPTURE(s);
+        double sum = 0, k2 = 0;
+        for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High}) {
+            sum += modeWeight(m, s);
+            k2 += modeWeight(m, s) * t.row(m).k3;
+        }
+        CHECK(sum == doctest::Approx(1.0));
+        CHECK(k2 == doctest::Approx(blendGains(t, s).k3));
+    }
+}
+
 TEST_CASE("gain modes parse by name and reject others") {
     CHECK(parseGainMode("middle") == GainMode::Middle);
     CHECK(blendOf(GainMode::Low) == -1.0);

@@ -176,6 +176,31 @@ TEST_CASE("CSV writer formats nine significant digits and checks row width") {
     fs::remove_all(d);
 }
 
+TEST_CASE("the k4 fit cancels the steady error it was fitted to, and only in the mode that acted") {
+    // e ≈ e0 − x·Δk4 (x = w·θd/k1): applying the least-squares Δk4 leaves a residual whose own
+    // fit is small, unless the joint's motion breaks the quasi-static split.
+    Loaded l = inAir();  // fixed low gains: the middle and high rows never act
+    const RunSummary before = runQuiet(l, 3.0);
+    int corrected = 0;
+    for (const auto& [g, cfg] : l.model.groups) {
+        CAPTURE(g);
+        CHECK(k4Correction({before}, g, GainMode::Middle) == 0.0);
+        CHECK(k4Correction({before}, g, GainMode::High) == 0.0);
+        const double d = k4Correction({before}, g, GainMode::Low);
+        if (std::abs(d) < 1e-4 * cfg.gains.low.k1) continue;  // nothing worth fixing
+        l.model.groups[g].gains.low.k4 += d;
+        ++corrected;
+    }
+    REQUIRE(corrected >= 2);
+    const RunSummary after = runQuiet(l, 3.0);
+    for (const auto& [g, cfg] : l.model.groups) {
+        CAPTURE(g);
+        const double d0 = k4Correction({before}, g, GainMode::Low);
+        if (std::abs(d0) < 1e-4 * cfg.gains.low.k1) continue;
+        CHECK(std::abs(k4Correction({after}, g, GainMode::Low)) < 0.05 * std::abs(d0));
+    }
+}
+
 TEST_CASE("tune --write rewrites only the mode's rows and sources, keeping comments") {
     const fs::path d = scratch("tune");
     const fs::path model = d / "m.yaml";

@@ -21,6 +21,7 @@ namespace hydroleg {
 struct TickSample {
     double time = 0;
     std::array<double, kNumJoints> des{}, pos{}, vel{}, tau{}, u{};
+    std::array<double, kNumJoints> k1{};  ///< the blended k1 applied at this tick
     double l_blend = 0, r_blend = 0;  ///< gain blend per leg, −1 low … +1 high
     SimTK::Vec3 pelvis{0, 0, 0};      ///< pelvis origin in ground [m]
     bool zmp_valid = false;           ///< false in the air or with (almost) no sole load

@@ -37,6 +37,10 @@ struct GainTable {
 /// s is clamped to [-1, 1].
 GainRow blendGains(const GainTable& table, double s);
 
+/// Share of `mode` in the blend s (clamped to [-1, 1]): blendGains(t, s) = Σ_mode w·t.row(mode).
+/// Low max(0, −s), middle 1 − |s|, high max(0, s); the three sum to 1.
+double modeWeight(GainMode mode, double s);
+
 /// Eq. (5): valve command before saturation [D/A units].
 double stateFeedback(const GainRow& k, double theta_desired, double theta, double theta_dot,
                      double tau);

@@ -20,7 +20,10 @@ struct JointStats {
     double max_abs_error = 0, sum_abs_error = 0;
     long samples = 0;
     double des_min = 0, des_max = 0;  ///< range of the desired angle [rad]
-    double sum_error_des = 0, sum_des_sq = 0;  ///< Σ e·θd and Σ θd², e = θd − θ (k4 fit)
+    /// k4 fit per mode (low, middle, high): with x = w·θd/k1 — w the mode's share of the
+    /// leg's blend, k1 the blended k1 applied — e ≈ e0 − x·Δk4 (DESIGN's quasi-static split),
+    /// so the least-squares correction of that mode's k4 is Σe·x / Σx² (e = θd − θ).
+    std::array<double, 3> k4_fit_ex{}, k4_fit_xx{};
     double sum_du = 0, sum_d2u = 0;  ///< Σ|Δu|, Σ|Δ²u| over ticks (valve chatter measure)
     double u_prev = 0, u_prev2 = 0;
     double meanAbsError() const { return samples ? sum_abs_error / samples : 0.0; }

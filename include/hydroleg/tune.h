@@ -7,13 +7,15 @@
 // load) — by simulating the scenario. All groups move together in one run per grid point,
 // and each group keeps the point where its own joints' worst max error is smallest (runs that
 // fall or diverge are discarded). Last, k4 is fitted to the remaining steady-state error
-// (e ≈ −Δk4·θd/k1, least squares over the run) and kept if a check run confirms it. Several
+// (e ≈ −w·Δk4·θd/k1, least squares over the ticks, w the mode's share of the leg's blend) and
+// kept if a check run confirms it. Several
 // scenarios can be tuned for at once (the middle rows on up-down and side-to-side), and the row
 // can be any mode (the high rows come from a switching trial, where the scheduler uses them).
 #pragma once
 
 #include "hydroleg/robot_model.h"
 #include "hydroleg/scenario.h"
+#include "hydroleg/simulation.h"
 
 #include <map>
 #include <optional>
@@ -63,6 +65,11 @@ struct TuneResult {
 /// is its worst error over all the scenarios, and a point must stand in every one of them.
 TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
                      const TuneOptions& opts);
+
+/// Least-squares change of `mode`'s k4 for `group` (both legs) that cancels the runs' remaining
+/// steady-state error, each tick weighted by that mode's share of the leg's blend — so a switching
+/// trial corrects the high row only where the high row acted (JointStats::k4_fit_ex).
+double k4Correction(const std::vector<RunSummary>& runs, const std::string& group, GainMode mode);
 
 /// Rewrites, in the model YAML text, each group's row for `mode` and its `source:` line,
 /// leaving every other line (comments included) as it was.

@@ -100,12 +100,21 @@ double desiredSpan(const Trial& t, const std::string& group) {
 
 // A valve command whose tick-to-tick second difference is a sizeable share of its first is
 // ringing near the sampling rate: the paper's "vibration", to be cured by k2, not kept
-// (JointStats::valveChatters).
-bool groupSmooth(const Trial& t, const std::string& group) {
+// (JointStats::valveChatters). The group's roughness is its worst chattering joint's (0 if none).
+double groupChatter(const Trial& t, const std::string& group) {
+    double worst = 0;
     for (const RunSummary& s : t.runs)
         for (int i = 0; i < kNumJoints; ++i)
-            if (jointGroup(jointNames()[i]) == group && s.joints[i].valveChatters()) return false;
-    return true;
+            if (jointGroup(jointNames()[i]) == group && s.joints[i].valveChatters())
+                worst = std::max(worst, s.joints[i].valveRoughness());
+    return worst;
+}
+
+/// Smooth: no chatter, or (where the rows the tuner starts from already chatter — a switching
+/// trial whose load moves from sole edge to sole edge) no more than those rows.
+bool groupSmooth(const Trial& t, const Trial& start, const std::string& group) {
+    const double c = groupChatter(t, group);
+    return c == 0 || c <= 1.05 * groupChatter(start, group);
 }
 
 double score(const std::pair<double, double>& e) { return e.first + 1e-3 * e.second; }
@@ -156,10 +165,23 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     auto damped = [&](const std::string& g, const GainRow& row) {
         return minDampingRatio(closedLoopPoles(own.at(g), row)) >= opts.min_damping_ratio;
     };
+    // The rows the tuner starts from, run once: the smoothness a candidate must keep.
+    std::vector<Trial> start(1);
+    for (const auto& g : groups) start[0].rows[g] = result.groups[g].chosen;
+    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, start, false);
+    result.runs += static_cast<int>(scenarios.size());
+    // Why a point is rejected for a group (nullptr: admissible).
+    auto rejection = [&](const Trial& nominal, const Trial& raised, const std::string& g) -> const char* {
+        if (!nominal.ok) return "fell";
+        if (!damped(g, nominal.rows.at(g))) return "under-damped on its own model";
+        if (!groupSmooth(nominal, start[0], g)) return "valve chatter";
+        if (!groupSmooth(raised, start[0], g)) return "chatter with k1 raised 30%";
+        if (groupError(raised, g).first > 2 * groupError(nominal, g).first)
+            return "error doubled with k1 raised 30%";
+        return nullptr;
+    };
     auto admissible = [&](const Trial& nominal, const Trial& raised, const std::string& g) {
-        if (!nominal.ok || !damped(g, nominal.rows.at(g))) return false;
-        if (!groupSmooth(nominal, g) || !groupSmooth(raised, g)) return false;
-        return groupError(raised, g).first <= 2 * groupError(nominal, g).first;
+        return rejection(nominal, raised, g) == nullptr;
     };
 
     // Pass 1: the grid, all groups scaled alike in each run, each point with its gain-margin twin.
@@ -197,9 +219,16 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
         result.groups[g].exercised = true;
         exercised.push_back(g);
         auto& list = ranked[g];
-        if (list.empty())
+        if (list.empty()) {
+            std::map<std::string, int> why;
+            for (std::size_t p = 0; p < points.size(); ++p)
+                ++why[rejection(grid[2 * p], grid[2 * p + 1], g)];
+            std::string reasons;
+            for (const auto& [r, n] : why)
+                reasons += (reasons.empty() ? "" : ", ") + std::to_string(n) + " " + r;
             throw std::runtime_error("tune: no grid point keeps group " + g +
-                                     " smooth, damped and standing; widen the grid");
+                                     " smooth, damped and standing (" + reasons + "); widen the grid");
+        }
         std::sort(list.begin(), list.end());
         auto& r = result.groups[g];
         const std::size_t i = list.front().second;

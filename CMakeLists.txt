@@ -55,6 +55,7 @@ add_library(hydroleg_core STATIC
   src/plot.cpp
   src/frequency_response.cpp
   src/bode.cpp
+  src/servo_analysis.cpp
   src/zmp_pendulum.cpp
   src/zmp_motion.cpp
   src/zmp_identify.cpp

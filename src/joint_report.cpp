@@ -1,9 +1,13 @@
 #include "hydroleg/joint_report.h"
 
 #include "hydroleg/humanoid.h"
+#include "hydroleg/servo_analysis.h"
+#include "hydroleg/yaml_check.h"
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
+#include <stdexcept>
 
 namespace hydroleg {
 
@@ -85,6 +89,44 @@ nlohmann::json lqrJson(const RobotModel& model) {
         out[name] = {{"K", {r.K(0, 0), r.K(0, 1), r.K(0, 2)}},
                      {"poles", poles},
                      {"riccati_relative_residual", r.relative_residual}};
+    }
+    return out;
+}
+
+nlohmann::json gainsJson(const RobotModel& model, double rate_hz) {
+    if (!model.zmp_pendulum)
+        throw InputError(model.file + ": no zmp_pendulum block; the stance analysis needs the "
+                                      "body's mass and mass-centre height");
+    if (!(rate_hz > 0)) throw std::invalid_argument("gains: the controller rate must be positive");
+    const auto calibration = calibrateJoints(model);
+    auto rowJson = [&](const GainRow& k, const JointModel& own, const ActuatorParams& act) {
+        const ServoBudget b = servoBudget(k, act);
+        const JointModel stance = stanceJointModel(*model.zmp_pendulum, model.joint_damping, act);
+        const Eigen::VectorXcd p = sampledClosedLoopPoles(stance, k, 1.0 / rate_hz);
+        Eigen::Index slow = 0;  // the sway: the slowest pole
+        for (Eigen::Index i = 1; i < p.size(); ++i)
+            if (std::abs(p(i)) < std::abs(p(slow))) slow = i;
+        return nlohmann::json{{"k", {k.k1, k.k2, k.k3, k.k4}},
+                              {"stiffness_Nm_per_rad", b.stiffness_Nm_per_rad},
+                              {"lag_s", b.lag_s},
+                              {"bias", b.bias},
+                              {"servo_damping_Nms_per_rad", b.damping_Nms_per_rad},
+                              {"own_zeta", minDampingRatio(closedLoopPoles(own, k))},
+                              {"stance_zeta", -p(slow).real() / std::abs(p(slow))},
+                              {"stance_sway_hz", std::abs(p(slow).imag()) / (2 * M_PI)}};
+    };
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [group, cfg] : model.groups) {
+        const std::string joint = "l_" + group;
+        JointModel own;
+        for (const auto& c : calibration)
+            if (c.name == joint) own = ownJointModel(c, model.joint_damping, model.actuator(joint));
+        for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High})
+            out[group][gainModeName(m)] = rowJson(cfg.gains.row(m), own, model.actuator(joint));
+        if (group == "knee_pitch")
+            for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High})
+                out["paper_table_ii_knee"][gainModeName(m)] =
+                    rowJson(model.paper_knee_gains.row(m), own, model.actuator(joint));
     }
     return out;
 }

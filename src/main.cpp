@@ -153,6 +153,35 @@ int jointsCommand(const std::string& model_path, bool json) {
     return 0;
 }
 
+int gainsCommand(const std::string& model_path, double rate_hz, bool json) {
+    const RobotModel model = loadRobotModel(model_path);
+    const nlohmann::json j = gainsJson(model, rate_hz);
+    if (json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    const PendulumParams& body = *model.zmp_pendulum;
+    std::printf("Gain rows against their physics (eq. 5 through the actuator; DESIGN, servo_analysis.h)\n"
+                "  K = c·k1/(b + c·k3) holds a load with error τ/K; lag = (a/c + k2)/k1 is the error per rad/s;\n"
+                "  bias = −k4/k1 the error per rad of θd; D the servo's low-frequency damping. zeta own: the\n"
+                "  joint's own model; stance: the robot (%.0f kg at %.3f m) swaying on the joint, sampled at %g Hz.\n",
+                body.mass_kg, body.com_height_m, rate_hz);
+    std::printf("  %-20s %-6s %11s %9s %8s %10s  %9s %8s %8s %8s  %7s %7s %7s\n", "group", "mode", "k1",
+                "k2", "k3", "k4", "K N·m/rad", "lag ms", "bias", "D N·m·s", "zeta own", "stance", "sway Hz");
+    for (const auto& [group, modes] : j.items())
+        for (const char* m : {"low", "middle", "high"}) {
+            const auto& r = modes[m];
+            const auto& k = r["k"];
+            std::printf("  %-20s %-6s %11.0f %9.1f %8.1f %10.1f  %9.0f %8.3f %+8.4f %8.1f  %7.3f %7.3f %7.2f\n",
+                        group.c_str(), m, k[0].get<double>(), k[1].get<double>(), k[2].get<double>(),
+                        k[3].get<double>(), r["stiffness_Nm_per_rad"].get<double>(),
+                        1e3 * r["lag_s"].get<double>(), r["bias"].get<double>(),
+                        r["servo_damping_Nms_per_rad"].get<double>(), r["own_zeta"].get<double>(),
+                        r["stance_zeta"].get<double>(), r["stance_sway_hz"].get<double>());
+        }
+    return 0;
+}
+
 int lqrCommand(const std::string& model_path, bool json) {
     const RobotModel model = loadRobotModel(model_path);
     const nlohmann::json j = lqrJson(model);
@@ -274,6 +303,13 @@ int main(int argc, char** argv) {
     lqr->add_option("--model", model_path, "model YAML")->capture_default_str();
     lqr->add_flag("--json", json, "print JSON");
 
+    double gains_rate = 1000;
+    auto* gains = app.add_subcommand("gains", "Each gain row's stiffness, lag, bias and damping (stance and own)");
+    gains->add_option("--model", model_path, "model YAML")->capture_default_str();
+    gains->add_option("--rate", gains_rate, "controller rate [Hz] of the sampled stance loop")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    gains->add_flag("--json", json, "print JSON");
+
     bool write = false;
     int threads = 2;
     double tune_duration = 0, min_damping = 0.025;
@@ -346,6 +382,7 @@ int main(int argc, char** argv) {
         if (*bode) return bodeCommand(model_path, bode_opts, bode_out, json);
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
+        if (*gains) return gainsCommand(model_path, gains_rate, json);
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
                                around, target_max, target_mean);

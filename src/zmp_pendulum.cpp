@@ -2,7 +2,7 @@
 
 #include "hydroleg/lqr.h"
 
-#include <unsupported/Eigen/MatrixFunctions>
+#include "hydroleg/zoh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,18 +36,6 @@ double staticZmp(const PendulumParams& p, double pelvis_y) {
 
 namespace {
 
-/// Exact zero-order-hold discretization of ẋ = A x + B u over dt: (Φ, Γ).
-template <int N, int M>
-void discretize(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, M>& B, double dt,
-                Eigen::Matrix<double, N, N>& Phi, Eigen::Matrix<double, N, M>& Gamma) {
-    Eigen::Matrix<double, N + M, N + M> X = Eigen::Matrix<double, N + M, N + M>::Zero();
-    X.template topLeftCorner<N, N>() = A * dt;
-    X.template topRightCorner<N, M>() = B * dt;
-    const Eigen::Matrix<double, N + M, N + M> E = X.exp();
-    Phi = E.template topLeftCorner<N, N>();
-    Gamma = E.template topRightCorner<N, M>();
-}
-
 double uniformStep(const std::vector<double>& t) {
     if (t.size() < 3) throw std::invalid_argument("pendulum: need at least 3 samples");
     const double dt = (t.back() - t.front()) / (t.size() - 1);
@@ -61,7 +49,7 @@ std::vector<double> simulateUniform(const PendulumParams& p, double dt, const st
     const PendulumModel M = pendulumModel(p);
     Eigen::Matrix3d Phi;
     Eigen::Matrix<double, 3, 1> Gamma;
-    discretize<3, 1>(M.A, M.B, dt, Phi, Gamma);
+    discretizeZoh<3, 1>(M.A, M.B, dt, Phi, Gamma);
     Eigen::Vector3d x(0, 0, y.front());
     // Start at rest with the pelvis where the data starts: the lean that holds it there.
     x(0) = p.pelvis_share * y.front() * p.stiffness_Nm_per_rad /
@@ -209,7 +197,7 @@ ZmpController::ZmpController(const PendulumParams& plant, const ZmpControllerDes
     G.col(3) = L_;
     Eigen::Matrix2d Phi;
     Eigen::Matrix<double, 2, 4> Gamma;
-    discretize<2, 4>(F, G, dt_, Phi, Gamma);
+    discretizeZoh<2, 4>(F, G, dt_, Phi, Gamma);
     Ad2_ = Phi;
     Gd_ = Gamma;
 }

@@ -39,4 +39,11 @@ LqrResult designLqr(const RobotModel& model, const std::string& paper_model);
 nlohmann::json jointsJson(const std::array<JointCalibration, kNumJoints>& joints);
 nlohmann::json lqrJson(const RobotModel& model);
 
+/// Every gain row against the physics it has to meet (`hydroleg gains`): per group and mode the
+/// row, its quasi-static budget (servo_analysis.h), the least damping ratio on the joint's own
+/// model and, sampled at `rate_hz`, the damping and frequency of the robot swaying on that joint
+/// (stanceJointModel with the model's zmp_pendulum mass and height). The paper's Table II knee
+/// rows are reported alike under "paper_table_ii_knee". Throws InputError without zmp_pendulum.
+nlohmann::json gainsJson(const RobotModel& model, double rate_hz);
+
 }  // namespace hydroleg

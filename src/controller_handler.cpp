@@ -88,6 +88,9 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     const GroundContactForce* contact = robot_.contact();
     if (!contact) return;  // in the air: no ground to touch, no sole load
     sample.lowest_non_foot_z = robot_.lowestNonFootHeight(s);
+    const Vec3 la = robot_.foot(true).getBodyOriginLocation(s);
+    const Vec3 ra = robot_.foot(false).getBodyOriginLocation(s);
+    sample.foot_xy = {Eigen::Vector2d(la[0], la[1]), Eigen::Vector2d(ra[0], ra[1])};
     // The sole sensors: the net ground wrench on each foot about its sensor origin.
     const Vec3 sensor = toVec3(robot_.model().soleSensor());
     const FootWrench wl = contact->sensorWrench(s, 0, sensor);
@@ -97,8 +100,6 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.r_foot_fz = wr.force.z();
     const auto zmp = zmpFromWrenches(wl, wr, 0.0, robot_.model().min_zmp_load_N);
     if (!zmp) return;
-    const Vec3 la = robot_.foot(true).getBodyOriginLocation(s);
-    const Vec3 ra = robot_.foot(false).getBodyOriginLocation(s);
     const ZmpFrame frame = makeZmpFrame(Eigen::Vector3d(la[0], la[1], la[2]),
                                         Eigen::Vector3d(ra[0], ra[1], ra[2]));
     const Eigen::Vector2d p = frame.toFrame(*zmp);

@@ -204,7 +204,7 @@ int lqrCommand(const std::string& model_path, bool json) {
 
 int tuneCommand(const std::vector<std::string>& scenario_paths, const std::string& mode,
                 bool write, double duration, int threads, double min_damping, bool around,
-                double target_max, double target_mean) {
+                double target_max, double target_mean, double min_stance) {
     std::vector<Scenario> scenarios;
     for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios)
@@ -215,6 +215,7 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     opts.duration_s = duration;
     opts.threads = threads;
     opts.min_damping_ratio = min_damping;
+    if (min_stance > 0) opts.min_stance_damping = min_stance;
     if (!mode.empty()) opts.mode = parseGainMode(mode);
     opts.around_current = around;
     if (target_max > 0 && target_mean > 0) {
@@ -227,6 +228,8 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
         opts.k1_scales = {1.0, 1.25, 1.6, 2.0};
         opts.k2_scales = {2.0, 1.0, 0.5};
         opts.k3_scales = {1.0, 0.75, 0.5};
+        // with a stance floor k2 is derived: s2 times the least k2 that damps the stance sway
+        if (opts.min_stance_damping) opts.k2_scales = {1.0, 1.5};  // × the least damping k2
     }
     std::string names, cmd = "hydroleg tune";
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
@@ -235,6 +238,7 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     }
     if (!mode.empty()) cmd += " --mode " + mode;
     if (around) cmd += " --around-current";
+    if (opts.min_stance_damping) cmd += " --min-stance-damping " + std::to_string(*opts.min_stance_damping).substr(0, 5);
     if (opts.target_max_rad) {
         char t[96];
         std::snprintf(t, sizeof t, " --target-max %g --target-mean %g", target_max, target_mean);
@@ -334,6 +338,10 @@ int main(int argc, char** argv) {
     tune->add_option("--min-damping", min_damping,
                      "least closed-loop damping ratio on the joint's own linear model")
         ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+    double min_stance = 0;
+    tune->add_option("--min-stance-damping", min_stance,
+                     "least damping ratio of the robot swaying on the joint (hydroleg gains' stance column)")
+        ->check(CLI::Range(0.0, 1.0));
     tune->add_option("--threads", threads, "parallel runs")->check(CLI::Range(1, 64))
         ->capture_default_str();
 
@@ -385,7 +393,7 @@ int main(int argc, char** argv) {
         if (*gains) return gainsCommand(model_path, gains_rate, json);
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
-                               around, target_max, target_mean);
+                               around, target_max, target_mean, min_stance);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

@@ -2,6 +2,8 @@
 
 #include "hydroleg/zoh.h"
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <stdexcept>
 
@@ -38,6 +40,26 @@ Eigen::VectorXcd sampledClosedLoopPoles(const JointModel& m, const GainRow& k, d
     Eigen::VectorXcd s(z.size());
     for (Eigen::Index i = 0; i < z.size(); ++i) s(i) = std::log(z(i)) / period_s;
     return s;
+}
+
+std::optional<double> leastK2ForDamping(const JointModel& m, GainRow k, double period_s, double zeta,
+                                        double k2_max) {
+    auto meets = [&](double k2) {
+        k.k2 = k2;
+        const Eigen::VectorXcd p = sampledClosedLoopPoles(m, k, period_s);
+        for (Eigen::Index i = 0; i < p.size(); ++i)
+            if (-p(i).real() < zeta * std::abs(p(i))) return false;
+        return true;
+    };
+    double lo = std::max(k.k2, 1.0);
+    if (meets(lo)) return lo;
+    if (!meets(k2_max)) return std::nullopt;
+    double hi = k2_max;
+    while (hi / lo > 1.01) {  // to 1 %
+        const double mid = std::sqrt(lo * hi);
+        (meets(mid) ? hi : lo) = mid;
+    }
+    return hi;
 }
 
 }  // namespace hydroleg

@@ -77,7 +77,13 @@ public:
                 summary_.zmp_y_max = summary_.zmp_seen ? std::max(summary_.zmp_y_max, s.zmp_y) : s.zmp_y;
                 summary_.zmp_seen = true;
             }
-            if (motion_ticks_++ == 0) summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
+            if (motion_ticks_++ == 0) {
+                summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
+                summary_.foot_start = s.foot_xy;
+            }
+            for (int f = 0; f < 2; ++f)
+                summary_.foot_slip_m[f] =
+                    std::max(summary_.foot_slip_m[f], (s.foot_xy[f] - summary_.foot_start[f]).norm());
             for (int k = 0; k < 3; ++k) {
                 summary_.pelvis_min[k] = std::min(summary_.pelvis_min[k], s.pelvis[k]);
                 summary_.pelvis_max[k] = std::max(summary_.pelvis_max[k], s.pelvis[k]);

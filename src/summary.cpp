@@ -41,6 +41,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     j["pelvis_range_m"] = {{"x", {s.pelvis_min[0], s.pelvis_max[0]}},
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
+    if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
     nlohmann::json joints = nlohmann::json::object();
     double worst_max = 0, worst_mean = 0;
     for (int i = 0; i < kNumJoints; ++i) {
@@ -135,9 +136,11 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
     }
     if (s.zmp_seen) {
         std::snprintf(line, sizeof line,
-                      "  ZMP y in [%.4f, %.4f] m (%.4f p-p); pelvis moved %.4f m (y) / %.4f m (z) p-p\n",
+                      "  ZMP y in [%.4f, %.4f] m (%.4f p-p); pelvis moved %.4f m (y) / %.4f m (z) p-p; "
+                      "feet slid %.1f / %.1f mm\n",
                       s.zmp_y_min, s.zmp_y_max, s.zmp_y_max - s.zmp_y_min,
-                      s.pelvis_max[1] - s.pelvis_min[1], s.pelvis_max[2] - s.pelvis_min[2]);
+                      s.pelvis_max[1] - s.pelvis_min[1], s.pelvis_max[2] - s.pelvis_min[2],
+                      1e3 * s.foot_slip_m[0], 1e3 * s.foot_slip_m[1]);
         out << line;
     }
     if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";

@@ -1,6 +1,7 @@
 #include "hydroleg/tune.h"
 
 #include "hydroleg/joint_report.h"
+#include "hydroleg/servo_analysis.h"
 #include "hydroleg/simulation.h"
 #include "hydroleg/yaml_check.h"
 
@@ -162,8 +163,17 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
             if (c.name == "l_" + name)
                 own[name] = ownJointModel(c, model.joint_damping, model.actuator(c.name));
     }
+    const double period = 1.0 / scenarios.front().controller.rate_hz;
+    if (opts.min_stance_damping && !model.zmp_pendulum)
+        throw InputError(model.file + ": --min-stance-damping needs the zmp_pendulum block");
+    auto stanceModel = [&](const std::string& g) {
+        return stanceJointModel(*model.zmp_pendulum, model.joint_damping, model.actuator("l_" + g));
+    };
     auto damped = [&](const std::string& g, const GainRow& row) {
-        return minDampingRatio(closedLoopPoles(own.at(g), row)) >= opts.min_damping_ratio;
+        if (minDampingRatio(closedLoopPoles(own.at(g), row)) < opts.min_damping_ratio) return false;
+        return !opts.min_stance_damping ||
+               minDampingRatio(sampledClosedLoopPoles(stanceModel(g), row, period)) >=
+                   *opts.min_stance_damping * 0.999;
     };
     // The rows the tuner starts from, run once: the smoothness a candidate must keep.
     std::vector<Trial> start(1);
@@ -173,7 +183,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     // Why a point is rejected for a group (nullptr: admissible).
     auto rejection = [&](const Trial& nominal, const Trial& raised, const std::string& g) -> const char* {
         if (!nominal.ok) return "fell";
-        if (!damped(g, nominal.rows.at(g))) return "under-damped on its own model";
+        if (!damped(g, nominal.rows.at(g))) return "under-damped (own or stance model)";
         if (!groupSmooth(nominal, start[0], g)) return "valve chatter";
         if (!groupSmooth(raised, start[0], g)) return "chatter with k1 raised 30%";
         if (groupError(raised, g).first > 2 * groupError(nominal, g).first)
@@ -194,6 +204,11 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
                 for (const auto& g : groups) {
                     t.rows[g] = scaled(result.groups[g].base, s1, s2, s3);
                     raised.rows[g] = scaled(result.groups[g].base, s1 * kGainMargin, s2, s3);
+                    if (opts.min_stance_damping) {  // k2 against vibration: s2 × the least that damps the stance
+                        const GainRow r = scaled(result.groups[g].base, s1, 1.0, s3);
+                        const auto k2 = leastK2ForDamping(stanceModel(g), r, period, *opts.min_stance_damping);
+                        t.rows[g].k2 = raised.rows[g].k2 = s2 * (k2 ? *k2 : r.k2);
+                    }
                 }
                 grid.push_back(t);
                 grid.push_back(raised);

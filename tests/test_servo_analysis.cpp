@@ -98,3 +98,20 @@ TEST_CASE("hydroleg gains: every row of the model, the sway where the closed for
     bare.zmp_pendulum.reset();
     CHECK_THROWS_AS(gainsJson(bare, 1000), InputError);
 }
+
+TEST_CASE("the least damping k2 meets the floor, and 2 % less does not") {
+    const JointModel m = stanceJointModel(kBody, 4.45, ActuatorParams{3078.9, 4.43, 1.44});  // ankle
+    const GainRow row{3.47e6, 28, 401.7, 0};  // a stiff ankle row: its stance sway is undamped
+    auto zeta = [&](double k2) {
+        GainRow r = row;
+        r.k2 = k2;
+        return minDampingRatio(sampledClosedLoopPoles(m, r, 1e-3));
+    };
+    REQUIRE(zeta(row.k2) < 0.02);
+    const auto k2 = leastK2ForDamping(m, row, 1e-3, 0.02);
+    REQUIRE(k2);
+    CHECK(zeta(*k2) >= 0.02);
+    CHECK(zeta(0.98 * *k2) < 0.02);
+    CHECK(*leastK2ForDamping(m, row, 1e-3, -1.0) == row.k2);  // already met: k2 unchanged
+    CHECK_FALSE(leastK2ForDamping(m, row, 1e-3, 0.99, 1e4));  // out of reach
+}

@@ -277,6 +277,21 @@ TEST_CASE("standing on the ground: the soles carry the weight evenly, the ZMP si
     CHECK(std::abs(col("zmp_y")) < 1e-3);
 }
 
+TEST_CASE("the feet stay put under sideways load, and a slippery floor shows as foot slip") {
+    // The double-support sway pushes each sole sideways with up to m·ÿ/2 ≈ 16 N against 390 N of
+    // load: μ = 0.8 holds it (stick anchors; 0.2 mm is the foot's roll seen at its origin),
+    // μ = 0.01 (4 N) cannot.
+    Loaded l = onGround("side_to_side_double_support.yaml");
+    l.sc.settle_s = 0.5;
+    const RunSummary held = runQuiet(l, 4.5);
+    CHECK(held.foot_slip_m[0] < 5e-4);
+    CHECK(held.foot_slip_m[1] < 5e-4);
+    l.model.contact.friction_coefficient = 0.01;
+    const RunSummary slid = runQuiet(l, 4.5);
+    CHECK(slid.foot_slip_m[0] > 1e-2);  // 25 mm when written
+    CHECK(slid.foot_slip_m[1] > 1e-2);
+}
+
 TEST_CASE("a robot with no gains on the ground falls, and the verdict says how") {
     Loaded l = onGround("up_down.yaml");
     for (auto& [name, g] : l.model.groups) g.gains.middle = GainRow{0, 0, 0, 0};

@@ -22,6 +22,8 @@
 
 #include <Eigen/Dense>
 
+#include <optional>
+
 namespace hydroleg {
 
 struct ServoBudget {
@@ -39,5 +41,10 @@ JointModel stanceJointModel(const PendulumParams& body, double joint_damping, co
 /// Closed-loop poles of eq. (5) on `m`, the state sampled and u held every `period_s` (ZOH),
 /// as s-plane equivalents ln(z)/T — comparable with the continuous closedLoopPoles().
 Eigen::VectorXcd sampledClosedLoopPoles(const JointModel& m, const GainRow& k, double period_s);
+
+/// The least k2 (≥ k.k2) whose sampled stance loop reaches damping ratio `zeta` on every pole,
+/// by bisection on log k2 up to k2_max; nullopt if even k2_max does not.
+std::optional<double> leastK2ForDamping(const JointModel& m, GainRow k, double period_s, double zeta,
+                                        double k2_max = 1e6);
 
 }  // namespace hydroleg

@@ -61,6 +61,10 @@ struct RunSummary {
     bool zmp_seen = false;
     double zmp_y_min = 0, zmp_y_max = 0;  ///< measured ZMP y in the ZMP frame [m]
     SimTK::Vec3 pelvis_min{0, 0, 0}, pelvis_max{0, 0, 0};  ///< measured pelvis range [m]
+    /// On the ground: each foot's largest horizontal excursion from where the motion found it
+    /// (the trials' feet are meant to stay put; a sliding foot shows here) [m].
+    std::array<double, 2> foot_slip_m{0, 0};
+    std::array<Eigen::Vector2d, 2> foot_start{};
 };
 
 struct RunOptions {

@@ -41,6 +41,10 @@ struct TuneOptions {
     /// paper's "k2 against vibration", made a number. Low k2 tracks tighter but leaves the
     /// oil-column resonance (√(a/I), ≈ 5 Hz at the hip) ringing.
     double min_damping_ratio = 0.025;
+    /// Optional floor on the damping ratio of the robot swaying on the joint (stanceJointModel,
+    /// sampled at the first scenario's controller rate; `hydroleg gains`): for the rows a stance
+    /// leg uses, whose joints carry the body rather than their own link.
+    std::optional<double> min_stance_damping;
     int threads = 2;
     bool progress = true;
 };

@@ -3,6 +3,7 @@
 #include "hydroleg/gain_scheduler.h"
 #include "hydroleg/zmp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -84,6 +85,10 @@ bool JointControllerHandler::update(State& s) const {
 
 void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.pelvis = robot_.pelvis().getBodyOriginLocation(s);
+    for (int f = 0; f < 2; ++f) {
+        const double lateral_z = robot_.foot(f == 0).getBodyRotation(s).asMat33()(2, 1);  // z of the foot's y axis
+        sample.foot_roll[f] = std::asin(std::clamp(lateral_z, -1.0, 1.0));
+    }
     sample.zmp_x = sample.zmp_y = std::numeric_limits<double>::quiet_NaN();
     const GroundContactForce* contact = robot_.contact();
     if (!contact) return;  // in the air: no ground to touch, no sole load

@@ -72,7 +72,8 @@ public:
         if (ground_ && s.lowest_non_foot_z < 0.0) fall("a body other than a foot touched the ground");
         if (s.time >= settle_s_ - 1e-9) {
             if (s.zmp_valid) {
-                summary_.zmp_boundary_m = boundary_fraction_ * s.zmp_D;
+                // D of the stance the motion starts from (a fall moves the feet and D with them)
+                if (!summary_.zmp_seen) summary_.zmp_boundary_m = boundary_fraction_ * s.zmp_D;
                 summary_.zmp_y_min = summary_.zmp_seen ? std::min(summary_.zmp_y_min, s.zmp_y) : s.zmp_y;
                 summary_.zmp_y_max = summary_.zmp_seen ? std::max(summary_.zmp_y_max, s.zmp_y) : s.zmp_y;
                 summary_.zmp_seen = true;
@@ -137,6 +138,8 @@ private:
         row_.push_back(s.pelvis[0]);
         row_.push_back(s.pelvis[1]);
         row_.push_back(s.pelvis[2]);
+        row_.push_back(s.foot_roll[0]);
+        row_.push_back(s.foot_roll[1]);
         if (annotated_) {
             row_.push_back(s.annotation.pelvis_cmd_y);
             row_.push_back(s.annotation.zmp_y_ref);

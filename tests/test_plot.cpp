@@ -36,7 +36,7 @@ fs::path syntheticRun(bool with_summary) {
             }
             const double zy = t < 0.2 ? std::nan("") : 0.12 * std::sin(3 * t);
             const double s = std::isfinite(zy) ? std::clamp(zy / 0.07, -1.0, 1.0) : 0.0;
-            row.insert(row.end(), {s, -s, 0.0, zy, 400.0, 400.0, 0.0, 0.0, 0.8});
+            row.insert(row.end(), {s, -s, 0.0, zy, 400.0, 400.0, 0.0, 0.0, 0.8, 0.0, 0.0});
             csv.writeRow(row);
         }
     }

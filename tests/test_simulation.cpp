@@ -1,5 +1,6 @@
 // Whole runs: determinism, the settled hold, the fall rule, the in-air result against Table III,
 // the writers, the tuner's file rewrite and the CLI's exit codes.
+#include "hydroleg/csv_table.h"
 #include "hydroleg/csv_writer.h"
 #include "hydroleg/humanoid.h"
 #include "hydroleg/simulation.h"
@@ -68,7 +69,7 @@ TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
     std::string header;
     std::getline(in, header);
     CHECK(header.rfind("time,l_hip_yaw_des,l_hip_yaw_pos,l_hip_yaw_vel,l_hip_yaw_tau,l_hip_yaw_u,", 0) == 0);
-    CHECK(header.find(",l_blend,r_blend,zmp_x,zmp_y,l_foot_fz,r_foot_fz,pelvis_x,pelvis_y,pelvis_z") !=
+    CHECK(header.find(",l_blend,r_blend,zmp_x,zmp_y,l_foot_fz,r_foot_fz,pelvis_x,pelvis_y,pelvis_z,l_foot_roll,r_foot_roll") !=
           std::string::npos);
     long rows = 0;
     double last = -1;
@@ -283,9 +284,27 @@ TEST_CASE("the feet stay put under sideways load, and a slippery floor shows as 
     // μ = 0.01 (4 N) cannot.
     Loaded l = onGround("side_to_side_double_support.yaml");
     l.sc.settle_s = 0.5;
-    const RunSummary held = runQuiet(l, 4.5);
+    const fs::path d = scratch("slip");
+    const RunSummary held = runQuiet(l, 4.5, d);
     CHECK(held.foot_slip_m[0] < 5e-4);
     CHECK(held.foot_slip_m[1] < 5e-4);
+    // The soles roll with the load: ZMP to the left presses both feet's left edges in (roll < 0),
+    // by about M/K_roll — a few mrad for this sway on 4000 N·m/rad soles, not a tipping foot.
+    const CsvTable csv = readCsv((d / "trajectory.csv").string());
+    const auto& zmp = csv.at("zmp_y");
+    for (const char* foot : {"l_foot_roll", "r_foot_roll"}) {
+        CAPTURE(foot);
+        const auto& roll = csv.at(foot);
+        double zr = 0, peak = 0;
+        for (std::size_t k = csv.at("time").size() / 2; k < roll.size(); ++k) {
+            zr += zmp[k] * roll[k];
+            peak = std::max(peak, std::abs(roll[k]));
+        }
+        CHECK(zr < 0);
+        CHECK(peak > 2e-4);
+        CHECK(peak < 5e-3);
+    }
+    fs::remove_all(d);
     l.model.contact.friction_coefficient = 0.01;
     const RunSummary slid = runQuiet(l, 4.5);
     CHECK(slid.foot_slip_m[0] > 1e-2);  // 25 mm when written

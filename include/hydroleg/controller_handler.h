@@ -29,6 +29,8 @@ struct TickSample {
     double l_foot_fz = 0, r_foot_fz = 0;  ///< vertical force on each sole [N]
     double lowest_non_foot_z = 1e9;   ///< lowest body origin that is not a foot [m]
     std::array<Eigen::Vector2d, 2> foot_xy{};  ///< foot origins on the ground plane (left, right) [m]
+    /// Each foot's roll: asin of its lateral axis' height, + when its left edge is higher [rad]
+    std::array<double, 2> foot_roll{0, 0};
     std::array<FootWrench, 2> soles{};  ///< sole sensor wrenches, world frame (left, right)
     Eigen::Vector2d zmp_world{0, 0};  ///< the ZMP on the ground in world x, y [m] (if valid)
     double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)

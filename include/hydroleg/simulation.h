@@ -47,7 +47,7 @@ struct RunSummary {
     double accuracy = 0;
     long steps = 0, ticks = 0, rows = 0;
     double settle_s = 0;       ///< the motion phase starts here [s]
-    double zmp_boundary_m = 0; ///< the scheduler's outer boundaries sit at ±this (0.8·D) [m]
+    double zmp_boundary_m = 0; ///< the scheduler's outer boundaries at the motion's start: ±0.8·D [m]
     std::vector<ZmpStepStats> zmp_steps;  ///< zmp_control: how the ZMP followed each step
     int frames = 0;            ///< PNG frames rendered (output.render)
     double render_wall_s = 0;  ///< wall time spent drawing and writing them

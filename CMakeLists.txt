@@ -56,6 +56,7 @@ add_library(hydroleg_core STATIC
   src/frequency_response.cpp
   src/bode.cpp
   src/servo_analysis.cpp
+  src/sweep.cpp
   src/zmp_pendulum.cpp
   src/zmp_motion.cpp
   src/zmp_identify.cpp

@@ -9,6 +9,7 @@
 #include "hydroleg/scenario.h"
 #include "hydroleg/simulation.h"
 #include "hydroleg/summary.h"
+#include "hydroleg/sweep.h"
 #include "hydroleg/tune.h"
 #include "hydroleg/zmp_identify.h"
 #include "hydroleg/yaml_check.h"
@@ -17,6 +18,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -79,6 +81,30 @@ int runCommand(const std::string& scenario_path, std::string out_dir, bool no_re
         const std::string mp4 = assembleVideo(out_dir, sc.output.render.fps);
         std::cout << "  wrote " << mp4 << "\n";
     }
+    return 0;
+}
+
+int sweepCommand(const std::vector<std::string>& paths, const SweepOptions& opts, std::string out,
+                 bool json) {
+    std::vector<Scenario> scenarios;
+    for (const auto& p : paths) {
+        scenarios.push_back(loadScenario(p));
+        checkSweepable(scenarios.back());  // before anything is written
+    }
+    if (out.empty()) out = (fs::path("renders") / ("sweep_" + scenarios.front().name)).string();
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    const std::string file = (fs::path(out) / "sweep.json").string();
+    std::ofstream probe(file);
+    if (!probe) throw InputError(file + ": cannot write");
+    const auto cells = runSweep(scenarios, opts);
+    const nlohmann::json j = sweepJson(cells);
+    probe << j.dump(2) << "\n";
+    if (json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::cout << sweepTable(cells) << "  wrote " << file << "\n";
     return 0;
 }
 
@@ -307,6 +333,22 @@ int main(int argc, char** argv) {
     lqr->add_option("--model", model_path, "model YAML")->capture_default_str();
     lqr->add_flag("--json", json, "print JSON");
 
+    SweepOptions sweep_opts;
+    std::vector<std::string> sweep_paths;
+    std::string sweep_out;
+    double sweep_duration = 0;
+    auto* sweep = app.add_subcommand("sweep", "Amplitude × frequency table of up-down / side-to-side scenarios");
+    sweep->add_option("scenarios", sweep_paths, "scenario YAMLs (each becomes a column)")->required();
+    sweep->add_option("--peak-to-peak", sweep_opts.peak_to_peak_m, "amplitudes, peak to peak [m]")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    sweep->add_option("--frequencies", sweep_opts.frequency_hz, "frequencies [Hz]")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    sweep->add_option("--duration", sweep_duration, "simulated seconds per run (default: the scenario's)")
+        ->check(CLI::PositiveNumber);
+    sweep->add_option("--threads", sweep_opts.threads, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
+    sweep->add_option("--out", sweep_out, "folder for sweep.json (default renders/sweep_<first scenario>/)");
+    sweep->add_flag("--json", json, "print JSON instead of the table");
+
     double gains_rate = 1000;
     auto* gains = app.add_subcommand("gains", "Each gain row's stiffness, lag, bias and damping (stance and own)");
     gains->add_option("--model", model_path, "model YAML")->capture_default_str();
@@ -391,6 +433,10 @@ int main(int argc, char** argv) {
         if (*joints) return jointsCommand(model_path, json);
         if (*lqr) return lqrCommand(model_path, json);
         if (*gains) return gainsCommand(model_path, gains_rate, json);
+        if (*sweep) {
+            if (sweep_duration > 0) sweep_opts.duration_s = sweep_duration;
+            return sweepCommand(sweep_paths, sweep_opts, sweep_out, json);
+        }
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
                                around, target_max, target_mean, min_stance);

@@ -1,19 +1,18 @@
 #include "hydroleg/tune.h"
 
 #include "hydroleg/joint_report.h"
+#include "hydroleg/parallel.h"
 #include "hydroleg/servo_analysis.h"
 #include "hydroleg/simulation.h"
 #include "hydroleg/yaml_check.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <limits>
 #include <regex>
 #include <sstream>
-#include <thread>
 
 #include <unistd.h>
 
@@ -40,32 +39,28 @@ void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
         t.ok = true;
     }
     std::vector<char> stood(jobs, 0);
-    std::atomic<std::size_t> next{0}, done{0};
-    auto worker = [&] {
-        for (std::size_t job = next++; job < jobs; job = next++) {
-            Trial& t = trials[job / per];
-            const Scenario& sc = scenarios[job % per];
-            RobotModel m = model;
-            for (const auto& [g, row] : t.rows) m.groups[g].gains.row(mode) = row;
-            RunOptions opts;
-            opts.progress = false;
-            if (duration > 0) opts.duration_override = duration;
-            try {
-                t.runs[job % per] = runScenario(sc, m, opts);
-                stood[job] = !t.runs[job % per].fell;
-            } catch (const SimulationDiverged&) {
-                stood[job] = 0;
-            }
-            const std::size_t d = ++done;
-            if (progress && (isatty(STDERR_FILENO) || d % 20 == 0 || d == jobs))
-                std::fprintf(stderr, isatty(STDERR_FILENO) ? "\r  tune: %zu / %zu runs"
-                                                           : "  tune: %zu / %zu runs\n",
-                             d, jobs);
+    auto run = [&](std::size_t job) {
+        Trial& t = trials[job / per];
+        const Scenario& sc = scenarios[job % per];
+        RobotModel m = model;
+        for (const auto& [g, row] : t.rows) m.groups[g].gains.row(mode) = row;
+        RunOptions opts;
+        opts.progress = false;
+        if (duration > 0) opts.duration_override = duration;
+        try {
+            t.runs[job % per] = runScenario(sc, m, opts);
+            stood[job] = !t.runs[job % per].fell;
+        } catch (const SimulationDiverged&) {
+            stood[job] = 0;
         }
     };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
+    auto report = [&](std::size_t d) {
+        if (progress && (isatty(STDERR_FILENO) || d % 20 == 0 || d == jobs))
+            std::fprintf(stderr, isatty(STDERR_FILENO) ? "\r  tune: %zu / %zu runs"
+                                                       : "  tune: %zu / %zu runs\n",
+                         d, jobs);
+    };
+    parallelFor(jobs, threads, run, report);
     if (progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
     for (std::size_t job = 0; job < jobs; ++job)
         if (!stood[job]) trials[job / per].ok = false;

@@ -20,6 +20,7 @@ add_executable(hydroleg_tests
   test_zmp_pendulum.cpp
   test_zmp_control.cpp
   test_servo_analysis.cpp
+  test_sweep.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg_tests PRIVATE

@@ -231,6 +231,7 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
     CHECK(rc(exe + " lqr --json --model " + kSource + "/models/hydroleg_humanoid.yaml") == 0);
     CHECK(rc(exe + " gains --json --model " + kSource + "/models/hydroleg_humanoid.yaml") == 0);
     CHECK(rc(exe + " gains --rate 0") == 2);
+    CHECK(rc(exe + " sweep " + kSource + "/scenarios/in_air_walking.yaml --out /tmp") == 2);  // no pelvis motion
     CHECK(rc(exe + " run /nonexistent.yaml") == 2);
     CHECK(rc(exe + " frobnicate") == 2);
     CHECK(rc(exe + " plot /nonexistent/run") == 2);

@@ -91,11 +91,11 @@ joint_groups:
     gains:
       low:    [1.62734e+06, 1573.38, 318.258, 5771.34]
       middle: [1.62734e+06, 1573.38, 318.258, 5771.34]
-      high:   [3.25468e+06, 1573.38, 318.258, 11542.7]
+      high:   [1e+07, 40000, 318.258, 35500]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
         middle: "the low row: up-down does not move this joint, so it cannot tune it"
-        high: "hand-set: the middle row with k1 and k4 doubled (a stance leg carries the robot); not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
+        high: "hand-set: stiff against the stance load, c·k1/(b + c·k3) = 30700 N·m/rad (the low row's 5000 sags 9 mrad under the 47 N·m a stance hip carries); k2 raised until the robot swaying on the joint is damped (hydroleg gains: stance zeta 0.035, own 0.6); k4/k1 the low row's 0.00355"
   hip_pitch:
     actuator: other
     paper_model: hip_pitch_roll
@@ -111,13 +111,13 @@ joint_groups:
     actuator: other
     paper_model: knee_pitch
     gains:
-      low:    [1.71189e+06, 166.974, 335.787, 2078.93]
-      middle: [3.11253e+06, 2782.89, 335.787, -17291.5]
-      high:   [3.11253e+06, 2782.89, 335.787, -17330.9]
+      low:    [2.5e+06, 900, 335.787, -3000]
+      middle: [3.5e+06, 15000, 200, -10230]
+      high:   [3.5e+06, 15000, 200, -10230]
       source:
-        low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [311253, 5565.79, 335.787] x [5.5, 0.03, 1]"
-        middle: "hydroleg tune scenarios/up_down.yaml --target-max 0.0069 --target-mean 0.0036 --write: LQR (eq. 6) [311253, 5565.79, 335.787] x [10, 0.5, 1] by simulation, k4 fitted (tune.h)"
-        high: "hand-set: the middle row; not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
+        low: "hand-set from the in-air tune's row [1.71189e+06, 166.974, 335.787, 2078.93] (hydroleg tune scenarios/in_air_walking.yaml --write) by the double-support leg-length rule (README, On the ground): k4 = (b/c + k3)·τ/θd at a grounded unloaded leg's load (τ ≈ -7 N·m, θd ≈ 0.8 rad), so a leg that unloads into this row does not shorten; k1 raised 46% so the in-air gait still meets Table III, k2 to 900 so the joint's own model keeps zeta 0.028 (hydroleg gains)"
+        middle: "hand-set by the same rule: stiff against load (c·k1/(b + c·k3) = 16900 N·m/rad, 1.9x the tuned row [3.11253e+06, 2782.89, 335.787, -17291.5]) so a loaded leg sags little more than an unloaded one; k2 raised until the robot swaying on the knee is damped (hydroleg gains: stance zeta 0.026); k4 zero at the double-support load (τ ≈ -40 N·m)"
+        high: "the middle row (the rule: a leg taking the load must not lengthen against its middle row)"
   ankle_yaw:
     actuator: ankle
     paper_model: ankle_yaw
@@ -157,7 +157,7 @@ joint_groups:
 zmp_pendulum:
   mass_kg: 80
   com_height_m: 0.79086
-  stiffness_Nm_per_rad: 14121.9
-  damping_Nms_per_rad: 4.04905
-  pelvis_share: 0.941175
-  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.0107 m, lean mode 2.614 Hz, damping ratio 0.002"
+  stiffness_Nm_per_rad: 14986.7
+  damping_Nms_per_rad: 4.17673
+  pelvis_share: 0.917093
+  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.00724 m, lean mode 2.697 Hz, damping ratio 0.002"

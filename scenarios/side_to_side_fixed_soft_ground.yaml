@@ -1,6 +1,6 @@
-# The side-to-side trial on softer ground (sole pads at 9e4 N/m per contact point instead of
-# the model's 2e5): the band of sole stiffness, 7.5e4-9e4 N/m (2.4-2.9 m·g·h of roll
-# stiffness per foot), where fixed middle gains fall and switching holds (README, On the ground).
+# The side-to-side trial on softer ground (sole pads at 7.5e4 N/m per contact point instead of
+# the model's 2e5; one foot's roll stiffness 2.4·m·g·h): inside the band, 6e4-7.5e4 N/m,
+# where fixed middle gains fall and switching holds (README, On the ground).
 # Paper IV.C / Fig. 9 / Table IV: on the ground, the pelvis moves side to side 0.12 m peak to
 # peak at 0.5 Hz over feet that stay put. Without switching: middle gains fixed on both legs
 # (the paper's robot fell).
@@ -9,8 +9,8 @@ model: ../models/hydroleg_humanoid.yaml
 duration_s: 10.0
 settle_s: 1.5                  # settle the double-support stance first
 support: ground
-ground:                        # softer sole pads than the model's: 9e4 N/m per point, so one
-  stiffness_N_per_m: 9.0e4     # foot's roll stiffness is 8·k·0.05² = 1800 N·m/rad = 2.9·m·g·h
+ground:                        # softer sole pads than the model's: 7.5e4 N/m per point, so one
+  stiffness_N_per_m: 7.5e4     # foot's roll stiffness is 8·k·0.05² = 1500 N·m/rad = 2.4·m·g·h
 motion:
   type: side_to_side
   peak_to_peak_m: 0.12

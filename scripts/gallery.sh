@@ -12,7 +12,7 @@ shots=(
   "up_down 4.00 the low point of the up-down motion"
   "side_to_side_switching 5.00 the load on the right foot: right leg high (red), left low (blue)"
   "side_to_side_fixed 5.00 the same moment with middle gains fixed on both legs"
-  "side_to_side_fixed_soft_ground 9.75 on the softer ground, middle gains fixed: falling"
+  "side_to_side_fixed_soft_ground 6.6 on the softer ground, middle gains fixed: falling"
   "zmp_control 4.00 ZMP control holding the ZMP 4 cm left, gain switching on"
 )
 for shot in "${shots[@]}"; do

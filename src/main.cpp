@@ -230,7 +230,9 @@ int lqrCommand(const std::string& model_path, bool json) {
 
 int tuneCommand(const std::vector<std::string>& scenario_paths, const std::string& mode,
                 bool write, double duration, int threads, double min_damping, bool around,
-                double target_max, double target_mean, double min_stance) {
+                double target_max, double target_mean, double min_stance,
+                const std::vector<std::string>& only_groups, const std::vector<double>& k1s,
+                const std::vector<double>& k2s, const std::vector<double>& k3s) {
     std::vector<Scenario> scenarios;
     for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios)
@@ -257,6 +259,10 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
         // with a stance floor k2 is derived: s2 times the least k2 that damps the stance sway
         if (opts.min_stance_damping) opts.k2_scales = {1.0, 1.5};  // × the least damping k2
     }
+    opts.only_groups = only_groups;
+    if (!k1s.empty()) opts.k1_scales = k1s;
+    if (!k2s.empty()) opts.k2_scales = k2s;
+    if (!k3s.empty()) opts.k3_scales = k3s;
     std::string names, cmd = "hydroleg tune";
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
         names += (i ? " + " : "") + scenarios[i].name;
@@ -265,6 +271,19 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     if (!mode.empty()) cmd += " --mode " + mode;
     if (around) cmd += " --around-current";
     if (opts.min_stance_damping) cmd += " --min-stance-damping " + std::to_string(*opts.min_stance_damping).substr(0, 5);
+    auto list = [&](const char* flag, const auto& v) {
+        if (v.empty()) return;
+        cmd += std::string(" ") + flag;
+        for (const auto& x : v) {
+            std::ostringstream s;
+            s << x;
+            cmd += " " + s.str();
+        }
+    };
+    list("--groups", only_groups);
+    list("--k1-scales", k1s);
+    list("--k2-scales", k2s);
+    list("--k3-scales", k3s);
     if (opts.target_max_rad) {
         char t[96];
         std::snprintf(t, sizeof t, " --target-max %g --target-mean %g", target_max, target_mean);
@@ -381,6 +400,13 @@ int main(int argc, char** argv) {
                      "least closed-loop damping ratio on the joint's own linear model")
         ->check(CLI::Range(0.0, 1.0))->capture_default_str();
     double min_stance = 0;
+    std::vector<std::string> tune_groups;
+    std::vector<double> tune_k1s, tune_k2s, tune_k3s;
+    tune->add_option("--groups", tune_groups, "tune only these joint groups (e.g. hip_roll knee_pitch)");
+    tune->add_option("--k1-scales", tune_k1s, "k1 scales of the grid (default: by --around-current)")
+        ->check(CLI::PositiveNumber);
+    tune->add_option("--k2-scales", tune_k2s, "k2 scales of the grid")->check(CLI::PositiveNumber);
+    tune->add_option("--k3-scales", tune_k3s, "k3 scales of the grid")->check(CLI::PositiveNumber);
     tune->add_option("--min-stance-damping", min_stance,
                      "least damping ratio of the robot swaying on the joint (hydroleg gains' stance column)")
         ->check(CLI::Range(0.0, 1.0));
@@ -439,7 +465,8 @@ int main(int argc, char** argv) {
         }
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
-                               around, target_max, target_mean, min_stance);
+                               around, target_max, target_mean, min_stance, tune_groups, tune_k1s,
+                               tune_k2s, tune_k3s);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

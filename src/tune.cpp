@@ -147,7 +147,12 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     std::vector<std::string> groups;
     std::map<std::string, JointModel> own;  // each group's linear model, from its left joint
     const auto calibration = calibrateJoints(model);
+    for (const auto& g : opts.only_groups)
+        if (!model.groups.count(g)) throw InputError("tune: no joint group '" + g + "' in " + model.file);
     for (const auto& [name, cfg] : model.groups) {
+        if (!opts.only_groups.empty() &&
+            std::find(opts.only_groups.begin(), opts.only_groups.end(), name) == opts.only_groups.end())
+            continue;
         const LqrResult lqr = designLqr(model, cfg.paper_model);
         result.groups[name].lqr = {lqr.K(0, 0), lqr.K(0, 1), lqr.K(0, 2), 0.0};
         result.groups[name].chosen = cfg.gains.row(result.mode);

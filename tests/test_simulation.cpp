@@ -202,6 +202,23 @@ TEST_CASE("the k4 fit cancels the steady error it was fitted to, and only in the
     }
 }
 
+TEST_CASE("tune --groups refines only the groups named; an unknown group is an input error") {
+    Loaded l = inAir();
+    TuneOptions o;
+    o.progress = false;
+    o.duration_s = 1.5;
+    o.around_current = true;
+    o.k1_scales = {1.0};
+    o.k2_scales = {1.0};
+    o.k3_scales = {1.0};
+    o.only_groups = {"hip_pitch"};
+    const TuneResult r = tuneGains({l.sc}, l.model, o);
+    REQUIRE(r.groups.size() == 1);
+    CHECK(r.groups.count("hip_pitch") == 1);
+    o.only_groups = {"hip_pich"};
+    CHECK_THROWS_AS(tuneGains({l.sc}, l.model, o), InputError);
+}
+
 TEST_CASE("tune --write rewrites only the mode's rows and sources, keeping comments") {
     const fs::path d = scratch("tune");
     const fs::path model = d / "m.yaml";

@@ -28,6 +28,8 @@ struct TuneOptions {
     std::vector<double> k1_scales{2, 3, 4, 5.5, 7.5, 10};
     std::vector<double> k2_scales{0.5, 0.25, 0.12, 0.06, 0.03};
     std::vector<double> k3_scales{1, 0.75, 0.55, 0.4};
+    /// Tune only these joint groups (empty: all); the others keep their rows in every run.
+    std::vector<std::string> only_groups;
     double duration_s = 0;  ///< simulated time per trial run, 0: each scenario's own [s]
     std::optional<GainMode> mode;  ///< row to refine; default the first scenario's fixed_mode
     /// Scale the row's current gains instead of the LQR design (k4 scales with k1): a second,

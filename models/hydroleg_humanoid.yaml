@@ -91,11 +91,11 @@ joint_groups:
     gains:
       low:    [1.62734e+06, 1573.38, 318.258, 5771.34]
       middle: [1.62734e+06, 1573.38, 318.258, 5771.34]
-      high:   [1e+07, 40000, 318.258, 35500]
+      high:   [1.18352e+07, 41044.8, 318.258, -241211]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
         middle: "the low row: up-down does not move this joint, so it cannot tune it"
-        high: "hand-set: stiff against the stance load, c·k1/(b + c·k3) = 30700 N·m/rad (the low row's 5000 sags 9 mrad under the 47 N·m a stance hip carries); k2 raised until the robot swaying on the joint is damped (hydroleg gains: stance zeta 0.035, own 0.6); k4/k1 the low row's 0.00355"
+        high: "hydroleg tune scenarios/side_to_side_switching.yaml scenarios/side_to_side_switching_fast.yaml --mode high --min-stance-damping 0.030 --groups hip_roll --k1-scales 20 30 40 --k3-scales 1 --vibration motion --write: LQR (eq. 6) k1 295881 x 40, k3 318.258 x 1 by simulation; k2 1 x the least giving the robot's sway on the joint zeta 0.03; k4 fitted (tune.h)"
   hip_pitch:
     actuator: other
     paper_model: hip_pitch_roll

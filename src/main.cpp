@@ -232,7 +232,8 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
                 bool write, double duration, int threads, double min_damping, bool around,
                 double target_max, double target_mean, double min_stance,
                 const std::vector<std::string>& only_groups, const std::vector<double>& k1s,
-                const std::vector<double>& k2s, const std::vector<double>& k3s) {
+                const std::vector<double>& k2s, const std::vector<double>& k3s,
+                const std::string& vibration, const std::vector<std::string>& k4_from) {
     std::vector<Scenario> scenarios;
     for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios)
@@ -256,10 +257,12 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
         opts.k1_scales = {1.0, 1.25, 1.6, 2.0};
         opts.k2_scales = {2.0, 1.0, 0.5};
         opts.k3_scales = {1.0, 0.75, 0.5};
-        // with a stance floor k2 is derived: s2 times the least k2 that damps the stance sway
-        if (opts.min_stance_damping) opts.k2_scales = {1.0, 1.5};  // × the least damping k2
     }
+    // with a stance floor k2 is derived: s2 times the least k2 that damps the stance sway
+    if (opts.min_stance_damping) opts.k2_scales = {1.0, 1.5};
     opts.only_groups = only_groups;
+    opts.k4_from = k4_from;
+    if (vibration == "motion") opts.vibration = TuneOptions::Vibration::Motion;
     if (!k1s.empty()) opts.k1_scales = k1s;
     if (!k2s.empty()) opts.k2_scales = k2s;
     if (!k3s.empty()) opts.k3_scales = k3s;
@@ -284,6 +287,8 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     list("--k1-scales", k1s);
     list("--k2-scales", k2s);
     list("--k3-scales", k3s);
+    if (vibration == "motion") cmd += " --vibration motion";
+    list("--k4-from", k4_from);
     if (opts.target_max_rad) {
         char t[96];
         std::snprintf(t, sizeof t, " --target-max %g --target-mean %g", target_max, target_mean);
@@ -310,12 +315,19 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
         int written = 0;
         for (const auto& [g, gr] : r.groups) {
             if (!gr.exercised) continue;  // its row and provenance stay as they were
-            char scales[200];
-            std::snprintf(scales, sizeof scales,
-                          " --write: %s [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g] by "
-                          "simulation, k4 fitted (tune.h)",
-                          around ? "previous row" : "LQR (eq. 6)", gr.base.k1, gr.base.k2,
-                          gr.base.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
+            char scales[320];
+            if (opts.min_stance_damping)  // k2 is derived, not scaled from the base
+                std::snprintf(scales, sizeof scales,
+                              " --write: %s k1 %.6g x %.3g, k3 %.6g x %.3g by simulation; k2 %.3g x the "
+                              "least giving the robot's sway on the joint zeta %.3g; k4 fitted (tune.h)",
+                              around ? "previous row" : "LQR (eq. 6)", gr.base.k1, gr.k1_scale,
+                              gr.base.k3, gr.k3_scale, gr.k2_scale, *opts.min_stance_damping);
+            else
+                std::snprintf(scales, sizeof scales,
+                              " --write: %s [%.6g, %.6g, %.6g] x [%.3g, %.3g, %.3g] by "
+                              "simulation, k4 fitted (tune.h)",
+                              around ? "previous row" : "LQR (eq. 6)", gr.base.k1, gr.base.k2,
+                              gr.base.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
             writeGainRows(model.file, r.mode, {{g, gr.chosen}}, cmd + scales);
             ++written;
         }
@@ -407,6 +419,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     tune->add_option("--k2-scales", tune_k2s, "k2 scales of the grid")->check(CLI::PositiveNumber);
     tune->add_option("--k3-scales", tune_k3s, "k3 scales of the grid")->check(CLI::PositiveNumber);
+    std::string tune_vibration = "valve";
+    std::vector<std::string> tune_k4_from;
+    tune->add_option("--vibration", tune_vibration, "what may not chatter: the valve command or the joint's motion")
+        ->check(CLI::IsMember({"valve", "motion"}))->capture_default_str();
+    tune->add_option("--k4-from", tune_k4_from, "fit k4 on these scenarios (names) only");
     tune->add_option("--min-stance-damping", min_stance,
                      "least damping ratio of the robot swaying on the joint (hydroleg gains' stance column)")
         ->check(CLI::Range(0.0, 1.0));
@@ -466,7 +483,7 @@ int main(int argc, char** argv) {
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
                                around, target_max, target_mean, min_stance, tune_groups, tune_k1s,
-                               tune_k2s, tune_k3s);
+                               tune_k2s, tune_k3s, tune_vibration, tune_k4_from);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

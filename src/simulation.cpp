@@ -105,10 +105,7 @@ public:
                 ++j.samples;
                 j.des_min = std::min(j.des_min, s.des[i]);
                 j.des_max = std::max(j.des_max, s.des[i]);
-                if (j.samples >= 2) j.sum_du += std::abs(s.u[i] - j.u_prev);
-                if (j.samples >= 3) j.sum_d2u += std::abs(s.u[i] - 2 * j.u_prev + j.u_prev2);
-                j.u_prev2 = j.u_prev;
-                j.u_prev = s.u[i];
+                j.addRoughness(s.u[i], s.vel[i]);
                 if (e > kFallTrackingErrorRad)
                     fall("tracking error of joint " + jointNames()[i] + " passed 0.3 rad");
             }

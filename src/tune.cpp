@@ -67,10 +67,12 @@ void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
 }
 
 /// Worst max and mean |error| over the group's joints (both legs), over every scenario.
-std::pair<double, double> groupError(const Trial& t, const std::string& group) {
+std::pair<double, double> groupError(const Trial& t, const std::string& group,
+                                     const std::vector<std::string>& only = {}) {
     double worst_max = 0, worst_mean = 0;
     for (const RunSummary& s : t.runs)
         for (int i = 0; i < kNumJoints; ++i) {
+            if (!only.empty() && std::find(only.begin(), only.end(), s.scenario) == only.end()) break;
             if (jointGroup(jointNames()[i]) != group) continue;
             worst_max = std::max(worst_max, s.joints[i].max_abs_error);
             worst_mean = std::max(worst_mean, s.joints[i].meanAbsError());
@@ -97,20 +99,26 @@ double desiredSpan(const Trial& t, const std::string& group) {
 // A valve command whose tick-to-tick second difference is a sizeable share of its first is
 // ringing near the sampling rate: the paper's "vibration", to be cured by k2, not kept
 // (JointStats::valveChatters). The group's roughness is its worst chattering joint's (0 if none).
-double groupChatter(const Trial& t, const std::string& group) {
+double groupChatter(const Trial& t, const std::string& group, TuneOptions::Vibration v) {
     double worst = 0;
     for (const RunSummary& s : t.runs)
-        for (int i = 0; i < kNumJoints; ++i)
-            if (jointGroup(jointNames()[i]) == group && s.joints[i].valveChatters())
-                worst = std::max(worst, s.joints[i].valveRoughness());
+        for (int i = 0; i < kNumJoints; ++i) {
+            if (jointGroup(jointNames()[i]) != group) continue;
+            const JointStats& j = s.joints[i];
+            if (v == TuneOptions::Vibration::Valve && j.valveChatters())
+                worst = std::max(worst, j.valveRoughness());
+            if (v == TuneOptions::Vibration::Motion && j.motionChatters())
+                worst = std::max(worst, j.motionRoughness());
+        }
     return worst;
 }
 
 /// Smooth: no chatter, or (where the rows the tuner starts from already chatter — a switching
 /// trial whose load moves from sole edge to sole edge) no more than those rows.
-bool groupSmooth(const Trial& t, const Trial& start, const std::string& group) {
-    const double c = groupChatter(t, group);
-    return c == 0 || c <= 1.05 * groupChatter(start, group);
+bool groupSmooth(const Trial& t, const Trial& start, const std::string& group,
+                 TuneOptions::Vibration v) {
+    const double c = groupChatter(t, group, v);
+    return c == 0 || c <= 1.05 * groupChatter(start, group, v);
 }
 
 double score(const std::pair<double, double>& e) { return e.first + 1e-3 * e.second; }
@@ -149,6 +157,9 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     const auto calibration = calibrateJoints(model);
     for (const auto& g : opts.only_groups)
         if (!model.groups.count(g)) throw InputError("tune: no joint group '" + g + "' in " + model.file);
+    for (const auto& n : opts.k4_from)
+        if (std::none_of(scenarios.begin(), scenarios.end(), [&](const Scenario& s) { return s.name == n; }))
+            throw InputError("tune: --k4-from " + n + " is none of the tuned scenarios");
     for (const auto& [name, cfg] : model.groups) {
         if (!opts.only_groups.empty() &&
             std::find(opts.only_groups.begin(), opts.only_groups.end(), name) == opts.only_groups.end())
@@ -184,8 +195,8 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     auto rejection = [&](const Trial& nominal, const Trial& raised, const std::string& g) -> const char* {
         if (!nominal.ok) return "fell";
         if (!damped(g, nominal.rows.at(g))) return "under-damped (own or stance model)";
-        if (!groupSmooth(nominal, start[0], g)) return "valve chatter";
-        if (!groupSmooth(raised, start[0], g)) return "chatter with k1 raised 30%";
+        if (!groupSmooth(nominal, start[0], g, opts.vibration)) return "chatter";
+        if (!groupSmooth(raised, start[0], g, opts.vibration)) return "chatter with k1 raised 30%";
         if (groupError(raised, g).first > 2 * groupError(nominal, g).first)
             return "error doubled with k1 raised 30%";
         return nullptr;
@@ -294,7 +305,12 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     std::vector<Trial> with_k4(1);
     with_k4[0].rows = check[0].rows;
     for (const auto& g : exercised) {
-        with_k4[0].rows[g].k4 += k4Correction(check[0].runs, g, result.mode);
+        std::vector<RunSummary> fit;
+        for (const RunSummary& s : check[0].runs)
+            if (opts.k4_from.empty() ||
+                std::find(opts.k4_from.begin(), opts.k4_from.end(), s.scenario) != opts.k4_from.end())
+                fit.push_back(s);
+        with_k4[0].rows[g].k4 += k4Correction(fit, g, result.mode);
     }
     runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false);
     result.runs += static_cast<int>(2 * scenarios.size());
@@ -303,7 +319,12 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
         const auto before = groupError(check[0], g);
         if (r.exercised && with_k4[0].ok) {
             const auto after = groupError(with_k4[0], g);
-            if (score(after) < score(before)) {
+            // With --k4-from the fit is judged where it was fitted (the others only had to stand).
+            const bool better = opts.k4_from.empty()
+                                    ? score(after) < score(before)
+                                    : score(groupError(with_k4[0], g, opts.k4_from)) <
+                                          score(groupError(check[0], g, opts.k4_from));
+            if (better) {
                 r.chosen = with_k4[0].rows[g];
                 r.worst_max_error = after.first;
                 r.worst_mean_error = after.second;

@@ -217,6 +217,28 @@ TEST_CASE("tune --groups refines only the groups named; an unknown group is an i
     CHECK(r.groups.count("hip_pitch") == 1);
     o.only_groups = {"hip_pich"};
     CHECK_THROWS_AS(tuneGains({l.sc}, l.model, o), InputError);
+    o.only_groups = {"hip_pitch"};
+    o.k4_from = {"no_such_trial"};
+    CHECK_THROWS_AS(tuneGains({l.sc}, l.model, o), InputError);
+}
+
+TEST_CASE("vibration measures: a command or a joint alternating tick to tick chatters, a smooth one not") {
+    // Σ|Δ²x|/Σ|Δx| → 2 for x alternating at the tick rate, ≈ 0 for a smooth ramp.
+    auto feed = [](JointStats& j, double u, double v) {
+        ++j.samples;
+        j.addRoughness(u, v);
+    };
+    JointStats rough_valve, rough_joint;
+    for (int k = 0; k < 1000; ++k) {
+        const double alt = (k % 2 ? 1.0 : -1.0);
+        feed(rough_valve, 100 * alt, 0.01 * k);      // the valve alternates, the joint ramps
+        feed(rough_joint, 0.5 * k, 0.01 * alt);     // the joint alternates by ±10 mrad/s
+    }
+    CHECK(rough_valve.valveChatters());
+    CHECK_FALSE(rough_valve.motionChatters());
+    CHECK(rough_valve.valveRoughness() == doctest::Approx(2.0).epsilon(0.01));
+    CHECK(rough_joint.motionChatters());
+    CHECK_FALSE(rough_joint.valveChatters());
 }
 
 TEST_CASE("tune --write rewrites only the mode's rows and sources, keeping comments") {

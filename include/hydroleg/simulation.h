@@ -9,6 +9,7 @@
 #include <Simbody.h>
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,13 +27,31 @@ struct JointStats {
     std::array<double, 3> k4_fit_ex{}, k4_fit_xx{};
     double sum_du = 0, sum_d2u = 0;  ///< Σ|Δu|, Σ|Δ²u| over ticks (valve chatter measure)
     double u_prev = 0, u_prev2 = 0;
+    double sum_dv = 0, sum_d2v = 0;  ///< Σ|Δθ̇|, Σ|Δ²θ̇| over ticks (the joint's own vibration)
+    double v_prev = 0, v_prev2 = 0;
     double meanAbsError() const { return samples ? sum_abs_error / samples : 0.0; }
+    /// Adds one tick's valve command and joint velocity to the roughness sums; call after
+    /// counting the tick in `samples`.
+    void addRoughness(double u, double vel) {
+        if (samples >= 2) sum_du += std::abs(u - u_prev), sum_dv += std::abs(vel - v_prev);
+        if (samples >= 3) {
+            sum_d2u += std::abs(u - 2 * u_prev + u_prev2);
+            sum_d2v += std::abs(vel - 2 * v_prev + v_prev2);
+        }
+        u_prev2 = u_prev, u_prev = u, v_prev2 = v_prev, v_prev = vel;
+    }
     /// Σ|Δ²u| / Σ|Δu|: ≈ 0 for a smooth valve command, → 2 for tick-to-tick chatter.
     double valveRoughness() const { return sum_du > 0 ? sum_d2u / sum_du : 0.0; }
     /// Chatter: rough (> 0.25) and not negligible (mean |Δ²u| above one D/A unit per tick) —
     /// a valve command that hardly moves is "rough" only in its rounding noise.
     bool valveChatters() const {
         return valveRoughness() > 0.25 && samples > 0 && sum_d2u / samples > 1.0;
+    }
+    /// The same measure on the joint's velocity: the joint itself vibrating at the tick rate
+    /// (mean |Δ²θ̇| above 1 mrad/s per tick), whatever its valve command does.
+    double motionRoughness() const { return sum_dv > 0 ? sum_d2v / sum_dv : 0.0; }
+    bool motionChatters() const {
+        return motionRoughness() > 0.25 && samples > 0 && sum_d2v / samples > 1e-3;
     }
 };
 

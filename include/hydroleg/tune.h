@@ -28,8 +28,16 @@ struct TuneOptions {
     std::vector<double> k1_scales{2, 3, 4, 5.5, 7.5, 10};
     std::vector<double> k2_scales{0.5, 0.25, 0.12, 0.06, 0.03};
     std::vector<double> k3_scales{1, 0.75, 0.55, 0.4};
+    /// What counts as the paper's "vibration" a candidate may not add: the valve command
+    /// chattering (the default), or the joint's own velocity (JointStats::motionChatters) — a
+    /// row with large k2 has a command that follows the velocity's tick-to-tick noise while the
+    /// joint moves smoothly.
+    enum class Vibration { Valve, Motion } vibration = Vibration::Valve;
     /// Tune only these joint groups (empty: all); the others keep their rows in every run.
     std::vector<std::string> only_groups;
+    /// Fit k4 on these scenarios only (by name; empty: all). The others still judge every
+    /// candidate — e.g. a low row fitted where a grounded leg unloads, checked in the air too.
+    std::vector<std::string> k4_from;
     double duration_s = 0;  ///< simulated time per trial run, 0: each scenario's own [s]
     std::optional<GainMode> mode;  ///< row to refine; default the first scenario's fixed_mode
     /// Scale the row's current gains instead of the LQR design (k4 scales with k1): a second,

@@ -106,7 +106,7 @@ joint_groups:
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [295881, 26223, 318.258] x [5.5, 0.06, 1]"
         middle: "hydroleg tune scenarios/up_down.yaml --target-max 0.0069 --target-mean 0.0036 --write: LQR (eq. 6) [295881, 26223, 318.258] x [2, 0.03, 0.4] by simulation, k4 fitted (tune.h)"
-        high: "hand-set: the middle row; not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
+        high: "hydroleg tune scenarios/side_to_side_switching.yaml scenarios/side_to_side_switching_fast.yaml scenarios/side_to_side_switching_slow.yaml --mode high --around-current --groups hip_pitch ankle_pitch --k1-scales 1 1.5 2 --k2-scales 1 --k3-scales 1 --vibration motion --max-zmp-growth 0.1 --write: previous row [2.21911e+06, 3146.76, 318.258] x [1, 1, 1] by simulation, k4 fitted (tune.h)"
   knee_pitch:
     actuator: other
     paper_model: knee_pitch
@@ -139,18 +139,18 @@ joint_groups:
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
         middle: "hydroleg tune scenarios/up_down.yaml --target-max 0.0069 --target-mean 0.0036 --write: LQR (eq. 6) [315420, 935.114, 401.684] x [3, 0.12, 0.4] by simulation, k4 fitted (tune.h)"
-        high: "hand-set: the middle row; not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
+        high: "hydroleg tune scenarios/side_to_side_switching.yaml scenarios/side_to_side_switching_fast.yaml scenarios/side_to_side_switching_slow.yaml --mode high --around-current --groups hip_pitch ankle_pitch --k1-scales 1 1.5 2 --k2-scales 1 --k3-scales 1 --vibration motion --max-zmp-growth 0.1 --write: previous row [3.1542e+06, 467.557, 401.684] x [1, 1, 1] by simulation, k4 fitted (tune.h)"
   ankle_roll:
     actuator: ankle
     paper_model: ankle_pitch_roll
     gains:
       low:    [1.73481e+06, 28.0534, 401.684, 857.521]
       middle: [1.73481e+06, 28.0534, 401.684, 857.521]
-      high:   [3.46962e+06, 28.0534, 401.684, 1715.04]
+      high:   [2.60222e+06, 28.0534, 401.684, 1286.28]
       source:
         low: "hydroleg tune scenarios/in_air_walking.yaml --write: LQR (eq. 6) on the paper model, k1/k2/k3 scaled by simulation, k4 fitted (see tune.h); LQR [315420, 935.114, 401.684] x [5.5, 0.03, 1]"
         middle: "the low row: up-down does not move this joint, so it cannot tune it"
-        high: "hand-set: the middle row with k1 and k4 doubled (a stance leg carries the robot); not yet refined (tune --around-current on side_to_side_switching found no point with a 30% k1 margin)"
+        high: "hydroleg tune scenarios/side_to_side_switching.yaml scenarios/side_to_side_switching_fast.yaml scenarios/side_to_side_switching_slow.yaml --mode high --around-current --groups ankle_roll --k1-scales 0.5 0.75 1 --k2-scales 1 --k3-scales 1 --vibration motion --max-zmp-growth 0.1 --write: previous row [3.46962e+06, 28.0534, 401.684] x [0.75, 1, 1] by simulation, k4 fitted (tune.h)"
 
 # The lateral inverted pendulum of the ZMP controller (IV.D): mass, mass-centre height,
 # the flexible joint's spring and damper, and the share of the mass moving with the pelvis.

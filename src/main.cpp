@@ -233,7 +233,8 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
                 double target_max, double target_mean, double min_stance,
                 const std::vector<std::string>& only_groups, const std::vector<double>& k1s,
                 const std::vector<double>& k2s, const std::vector<double>& k3s,
-                const std::string& vibration, const std::vector<std::string>& k4_from) {
+                const std::string& vibration, const std::vector<std::string>& k4_from,
+                double max_zmp_growth) {
     std::vector<Scenario> scenarios;
     for (const auto& p : scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios)
@@ -262,6 +263,7 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     if (opts.min_stance_damping) opts.k2_scales = {1.0, 1.5};
     opts.only_groups = only_groups;
     opts.k4_from = k4_from;
+    if (max_zmp_growth > 0) opts.max_zmp_swing_growth = max_zmp_growth;
     if (vibration == "motion") opts.vibration = TuneOptions::Vibration::Motion;
     if (!k1s.empty()) opts.k1_scales = k1s;
     if (!k2s.empty()) opts.k2_scales = k2s;
@@ -289,6 +291,11 @@ int tuneCommand(const std::vector<std::string>& scenario_paths, const std::strin
     list("--k3-scales", k3s);
     if (vibration == "motion") cmd += " --vibration motion";
     list("--k4-from", k4_from);
+    if (max_zmp_growth > 0) {
+        std::ostringstream s;
+        s << " --max-zmp-growth " << max_zmp_growth;
+        cmd += s.str();
+    }
     if (opts.target_max_rad) {
         char t[96];
         std::snprintf(t, sizeof t, " --target-max %g --target-mean %g", target_max, target_mean);
@@ -424,6 +431,10 @@ int main(int argc, char** argv) {
     tune->add_option("--vibration", tune_vibration, "what may not chatter: the valve command or the joint's motion")
         ->check(CLI::IsMember({"valve", "motion"}))->capture_default_str();
     tune->add_option("--k4-from", tune_k4_from, "fit k4 on these scenarios (names) only");
+    double tune_zmp_growth = 0;
+    tune->add_option("--max-zmp-growth", tune_zmp_growth,
+                     "reject candidates widening the measured ZMP swing by more than this share (0.1 = 10%)")
+        ->check(CLI::PositiveNumber);
     tune->add_option("--min-stance-damping", min_stance,
                      "least damping ratio of the robot swaying on the joint (hydroleg gains' stance column)")
         ->check(CLI::Range(0.0, 1.0));
@@ -483,7 +494,7 @@ int main(int argc, char** argv) {
         if (*tune)
             return tuneCommand(tune_paths, tune_mode, write, tune_duration, threads, min_damping,
                                around, target_max, target_mean, min_stance, tune_groups, tune_k1s,
-                               tune_k2s, tune_k3s, tune_vibration, tune_k4_from);
+                               tune_k2s, tune_k3s, tune_vibration, tune_k4_from, tune_zmp_growth);
     } catch (const InputError& e) {
         std::cerr << "hydroleg: error: " << e.what() << "\n";
         return 2;

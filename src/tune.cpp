@@ -191,9 +191,21 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     for (const auto& g : groups) start[0].rows[g] = result.groups[g].chosen;
     runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, start, false);
     result.runs += static_cast<int>(scenarios.size());
+    // --max-zmp-growth: did a trial widen the measured ZMP swing beyond the starting rows'?
+    auto zmpGrew = [&](const Trial& t) {
+        if (!opts.max_zmp_swing_growth) return false;
+        for (std::size_t k = 0; k < t.runs.size(); ++k) {
+            const RunSummary &c = t.runs[k], &s0 = start[0].runs[k];
+            if (c.zmp_seen && s0.zmp_seen &&
+                c.zmp_y_max - c.zmp_y_min > (1 + *opts.max_zmp_swing_growth) * (s0.zmp_y_max - s0.zmp_y_min))
+                return true;
+        }
+        return false;
+    };
     // Why a point is rejected for a group (nullptr: admissible).
     auto rejection = [&](const Trial& nominal, const Trial& raised, const std::string& g) -> const char* {
         if (!nominal.ok) return "fell";
+        if (zmpGrew(nominal)) return "ZMP swing grew";
         if (!damped(g, nominal.rows.at(g))) return "under-damped (own or stance model)";
         if (!groupSmooth(nominal, start[0], g, opts.vibration)) return "chatter";
         if (!groupSmooth(raised, start[0], g, opts.vibration)) return "chatter with k1 raised 30%";
@@ -317,7 +329,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     for (const auto& g : groups) {
         auto& r = result.groups[g];
         const auto before = groupError(check[0], g);
-        if (r.exercised && with_k4[0].ok) {
+        if (r.exercised && with_k4[0].ok && !zmpGrew(with_k4[0])) {
             const auto after = groupError(with_k4[0], g);
             // With --k4-from the fit is judged where it was fitted (the others only had to stand).
             const bool better = opts.k4_from.empty()

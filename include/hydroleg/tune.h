@@ -35,6 +35,11 @@ struct TuneOptions {
     enum class Vibration { Valve, Motion } vibration = Vibration::Valve;
     /// Tune only these joint groups (empty: all); the others keep their rows in every run.
     std::vector<std::string> only_groups;
+    /// Optional bound on how much a candidate may widen the measured ZMP swing over the rows the
+    /// tuner starts from, per scenario (0.1: 10 %). On stiff soles a row whose set point moves
+    /// with the load feeds the load shift back through the scheduler (README, On the ground,
+    /// rule 1); its tracking may still look fine while the ZMP swings twice as far.
+    std::optional<double> max_zmp_swing_growth;
     /// Fit k4 on these scenarios only (by name; empty: all). The others still judge every
     /// candidate — e.g. a low row fitted where a grounded leg unloads, checked in the air too.
     std::vector<std::string> k4_from;

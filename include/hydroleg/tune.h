@@ -8,9 +8,11 @@
 // and each group keeps the point where its own joints' worst max error is smallest (runs that
 // fall or diverge are discarded). Last, k4 is fitted to the remaining steady-state error
 // (e ≈ −w·Δk4·θd/k1, least squares over the ticks, w the mode's share of the leg's blend) and
-// kept if a check run confirms it. Several
-// scenarios can be tuned for at once (the middle rows on up-down and side-to-side), and the row
-// can be any mode (the high rows come from a switching trial, where the scheduler uses them).
+// kept if a check run confirms it. Several scenarios can be tuned for at once (the middle rows
+// on up-down and side-to-side), and the row can be any mode (the high rows come from switching
+// trials, where the scheduler uses them). Admissible: stands, damped on the joint's own model
+// (and, optionally, with the robot swaying on the joint — k2 then derived), no more vibration
+// than the starting rows, a 30 % k1 margin, and optionally no wider ZMP swing.
 #pragma once
 
 #include "hydroleg/robot_model.h"

@@ -312,4 +312,13 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     return summary;
 }
 
+WorstJoints RunSummary::worst() const {
+    WorstJoints w;
+    for (int i = 0; i < kNumJoints; ++i) {
+        if (joints[i].max_abs_error > w.max_rad) w.max_rad = joints[i].max_abs_error, w.max_joint = i;
+        if (joints[i].meanAbsError() > w.mean_rad) w.mean_rad = joints[i].meanAbsError(), w.mean_joint = i;
+    }
+    return w;
+}
+
 }  // namespace hydroleg

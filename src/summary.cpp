@@ -43,19 +43,17 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
     nlohmann::json joints = nlohmann::json::object();
-    double worst_max = 0, worst_mean = 0;
     for (int i = 0; i < kNumJoints; ++i) {
         const JointStats& st = s.joints[i];
         joints[jointNames()[i]] = {{"max_abs_error_rad", st.max_abs_error},
                                    {"mean_abs_error_rad", st.meanAbsError()},
                                    {"desired_range_rad", {st.des_min, st.des_max}},
                                    {"valve_roughness", st.valveRoughness()}};
-        worst_max = std::max(worst_max, st.max_abs_error);
-        worst_mean = std::max(worst_mean, st.meanAbsError());
     }
     j["joints"] = joints;
-    j["worst_max_abs_error_rad"] = worst_max;
-    j["worst_mean_abs_error_rad"] = worst_mean;
+    const WorstJoints w = s.worst();
+    j["worst_max_abs_error_rad"] = w.max_rad;
+    j["worst_mean_abs_error_rad"] = w.mean_rad;
     j["settle_s"] = s.settle_s;
     j["zmp_boundaries_m"] = s.zmp_seen ? nlohmann::json({-s.zmp_boundary_m, 0.0, s.zmp_boundary_m})
                                        : nlohmann::json(nullptr);

@@ -21,10 +21,10 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
     if (opts.peak_to_peak_m.empty() || opts.frequency_hz.empty())
         throw std::invalid_argument("sweep: no amplitude or no frequency");
     std::vector<Scenario> jobs;
-    std::vector<RobotModel> models;
+    std::vector<RobotModel> models;  // one per scenario; job i runs models[i / cells per scenario]
     for (const Scenario& sc : scenarios) {
         checkSweepable(sc);
-        const RobotModel model = loadRobotModel(sc.model_file);
+        models.push_back(loadRobotModel(sc.model_file));
         for (double pp : opts.peak_to_peak_m)
             for (double f : opts.frequency_hz) {
                 Scenario v = sc;
@@ -33,9 +33,9 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
                 validate(v.pelvis);
                 v.output.render.enabled = false;
                 jobs.push_back(v);
-                models.push_back(model);
             }
     }
+    const std::size_t per_scenario = opts.peak_to_peak_m.size() * opts.frequency_hz.size();
     std::vector<SweepCell> cells(jobs.size());
     auto run = [&](std::size_t i) {
         const Scenario& sc = jobs[i];
@@ -48,23 +48,18 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
         c.frequency_hz = sc.pelvis.frequency_hz;
         RunSummary s;
         try {
-            s = runScenario(sc, models[i], ro);
+            s = runScenario(sc, models[i / per_scenario], ro);
         } catch (const SimulationDiverged&) {
             c.fell = true;  // reported as a failed cell, not a crash of the table
             return;
         }
         c.fell = s.fell;
         c.fall_time_s = s.fall_time_s;
-        for (int j = 0; j < kNumJoints; ++j) {
-            if (s.joints[j].max_abs_error > c.worst_max_rad) {
-                c.worst_max_rad = s.joints[j].max_abs_error;
-                c.worst_max_joint = jointNames()[j];
-            }
-            if (s.joints[j].meanAbsError() > c.worst_mean_rad) {
-                c.worst_mean_rad = s.joints[j].meanAbsError();
-                c.worst_mean_joint = jointNames()[j];
-            }
-        }
+        const WorstJoints w = s.worst();
+        c.worst_max_rad = w.max_rad;
+        c.worst_max_joint = jointNames()[w.max_joint];
+        c.worst_mean_rad = w.mean_rad;
+        c.worst_mean_joint = jointNames()[w.mean_joint];
         if (s.zmp_seen) {
             c.zmp_y_min_m = s.zmp_y_min;
             c.zmp_y_max_m = s.zmp_y_max;

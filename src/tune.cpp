@@ -316,12 +316,12 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     if (!check[0].ok) throw std::runtime_error("tune: the combined gains fell; refine the grid");
     std::vector<Trial> with_k4(1);
     with_k4[0].rows = check[0].rows;
+    std::vector<RunSummary> fit;  // the runs k4 is fitted on (--k4-from)
+    for (const RunSummary& s : check[0].runs)
+        if (opts.k4_from.empty() ||
+            std::find(opts.k4_from.begin(), opts.k4_from.end(), s.scenario) != opts.k4_from.end())
+            fit.push_back(s);
     for (const auto& g : exercised) {
-        std::vector<RunSummary> fit;
-        for (const RunSummary& s : check[0].runs)
-            if (opts.k4_from.empty() ||
-                std::find(opts.k4_from.begin(), opts.k4_from.end(), s.scenario) != opts.k4_from.end())
-                fit.push_back(s);
         with_k4[0].rows[g].k4 += k4Correction(fit, g, result.mode);
     }
     runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false);

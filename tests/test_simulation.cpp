@@ -380,25 +380,17 @@ TEST_CASE("side to side: switching meets Table IV, fixed middle gains track at l
     const Loaded sw = onGround("side_to_side_switching.yaml");
     const RunSummary s = runQuiet(sw, sw.sc.duration_s);
     CHECK_FALSE(s.fell);
-    double worst_max = 0, worst_mean = 0;
     for (int i = 0; i < kNumJoints; ++i) {
         CAPTURE(jointNames()[i]);
         CHECK(s.joints[i].max_abs_error <= 0.0069);
         CHECK(s.joints[i].meanAbsError() <= 0.00142);
-        worst_max = std::max(worst_max, s.joints[i].max_abs_error);
-        worst_mean = std::max(worst_mean, s.joints[i].meanAbsError());
     }
     CHECK(s.zmp_y_max - s.zmp_y_min >= 0.15);    // the load really moves from foot to foot
     CHECK(s.pelvis_max[1] - s.pelvis_min[1] >= 0.10);
     const Loaded fx = onGround("side_to_side_fixed.yaml");
     const RunSummary f = runQuiet(fx, fx.sc.duration_s);
     if (!f.fell) {  // DESIGN: fall, or track at least 3x worse
-        double f_max = 0, f_mean = 0;
-        for (int i = 0; i < kNumJoints; ++i) {
-            f_max = std::max(f_max, f.joints[i].max_abs_error);
-            f_mean = std::max(f_mean, f.joints[i].meanAbsError());
-        }
-        CHECK(f_max >= 3 * worst_max);
-        CHECK(f_mean >= 3 * worst_mean);
+        CHECK(f.worst().max_rad >= 3 * s.worst().max_rad);
+        CHECK(f.worst().mean_rad >= 3 * s.worst().mean_rad);
     }
 }

@@ -55,6 +55,12 @@ struct JointStats {
     }
 };
 
+/// The run's worst joints over the motion phase (indices into jointNames()).
+struct WorstJoints {
+    double max_rad = 0, mean_rad = 0;
+    int max_joint = 0, mean_joint = 0;
+};
+
 struct RunSummary {
     std::string scenario;
     double duration_s = 0;  ///< simulated time actually reached
@@ -84,6 +90,7 @@ struct RunSummary {
     /// (the trials' feet are meant to stay put; a sliding foot shows here) [m].
     std::array<double, 2> foot_slip_m{0, 0};
     std::array<Eigen::Vector2d, 2> foot_start{};
+    WorstJoints worst() const;  ///< the largest max and mean error over the joints
 };
 
 struct RunOptions {

@@ -23,50 +23,30 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 
-# The library holds everything but main, so tests link the same code the CLI runs.
+# The library holds everything but the CLI, so tests link the same code the CLI runs. One line
+# per subsystem, in dependency order: a folder includes only from the folders above it
+# (tests/test_layout.cpp checks this; README "Layout" says what each holds).
 add_library(hydroleg_core STATIC
-  src/hydraulic_actuator.cpp
-  src/joint_controller.cpp
-  src/lqr.cpp
-  src/leg_ik.cpp
-  src/motion.cpp
-  src/yaml_check.cpp
-  src/robot_model.cpp
-  src/scenario.cpp
-  src/humanoid.cpp
-  src/actuator_force.cpp
-  src/controller_handler.cpp
-  src/simulation.cpp
-  src/csv_writer.cpp
-  src/summary.cpp
-  src/joint_report.cpp
-  src/tune.cpp
-  src/zmp.cpp
-  src/gain_scheduler.cpp
-  src/ground_contact.cpp
-  src/contact_force.cpp
-  src/scene.cpp
-  src/image.cpp
-  src/offscreen_renderer.cpp
-  src/robot_scene.cpp
-  src/frame_recorder.cpp
-  src/external_tool.cpp
-  src/csv_table.cpp
-  src/plot.cpp
-  src/frequency_response.cpp
-  src/bode.cpp
-  src/servo_analysis.cpp
-  src/sweep.cpp
-  src/zmp_pendulum.cpp
-  src/zmp_motion.cpp
-  src/zmp_identify.cpp
+  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/yaml_check.cpp
+  src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
+  src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/zmp_pendulum.cpp
+  src/contact/contact_force.cpp src/contact/ground_contact.cpp src/contact/zmp.cpp
+  src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/zmp_motion.cpp
+  src/model/robot_model.cpp
+  src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/scenario.cpp
+  src/render/frame_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
+  src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp
+  src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
+  src/plot/plot.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
   yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PkgConfig::OSMESA PNG::PNG Threads::Threads)
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
 
-add_executable(hydroleg src/main.cpp)
+# The command line: main.cpp dispatches to one file per subcommand (src/cli/commands.h).
+add_executable(hydroleg
+  src/cli/bode.cpp src/cli/main.cpp src/cli/plot.cpp src/cli/report.cpp src/cli/run.cpp src/cli/sweep.cpp src/cli/tune.cpp src/cli/zmp_identify.cpp)
 target_link_libraries(hydroleg PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg PRIVATE HYDROLEG_VERSION="${PROJECT_VERSION}")
 

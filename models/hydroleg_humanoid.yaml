@@ -49,7 +49,7 @@ feet:                             # Table I foot size; the ankle height is ours 
   contact_points_y: 2
   sensor_height_m: 0.03           # 6-axis sole sensor origin, above the sole centre
 
-# Ground contact (support: ground), per contact point; see include/hydroleg/ground_contact.h.
+# Ground contact (support: ground), per contact point; see include/hydroleg/contact/ground_contact.h.
 # Stiff sole: with 8 points at y = ±0.05 m one foot's roll stiffness is 8·k·0.05² = 4000 N·m/rad,
 # six times m·g·h ≈ 640 N·m/rad of the 80 kg robot at 0.82 m — the design brief measured that a
 # sole below m·g·h falls in the side-to-side trial whatever the gains. Static sinkage on one foot
@@ -72,7 +72,7 @@ paper_table_ii_knee_gains:
 # Gain table of our robot, per joint group (both legs), rows [k1, k2, k3, k4] of eq. (5):
 # u = k1 (θd − θ) − k2 θ̇ − k3 τ + k4 θd. Each row says where it came from. The low rows are
 # written by `hydroleg tune scenarios/in_air_walking.yaml --write` (III.B automated: LQR start,
-# simulation-refined scales, k4 fit, a gain-margin and a damping floor; see include/hydroleg/tune.h).
+# simulation-refined scales, k4 fit, a gain-margin and a damping floor; see include/hydroleg/analysis/tune.h).
 joint_groups:
   hip_yaw:
     actuator: other

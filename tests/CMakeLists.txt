@@ -1,28 +1,18 @@
-# One doctest binary; each test_<name>.cpp covers src/<name>.cpp.
+# One doctest binary; tests/<folder>/test_<name>.cpp covers src/<folder>/<name>.cpp.
 add_executable(hydroleg_tests
-  test_main.cpp
-  test_hydraulic_actuator.cpp
-  test_joint_controller.cpp
-  test_lqr.cpp
-  test_leg_ik.cpp
-  test_motion.cpp
-  test_scenario.cpp
-  test_pendulum.cpp
-  test_humanoid.cpp
-  test_simulation.cpp
-  test_zmp.cpp
-  test_gain_scheduler.cpp
-  test_ground_contact.cpp
-  test_contact_force.cpp
-  test_render.cpp
-  test_plot.cpp
-  test_bode.cpp
-  test_zmp_pendulum.cpp
-  test_zmp_control.cpp
-  test_servo_analysis.cpp
-  test_sweep.cpp
+  test_main.cpp test_layout.cpp test_docs.cpp
+  actuation/test_actuator_force.cpp actuation/test_hydraulic_actuator.cpp
+  control/test_gain_scheduler.cpp control/test_joint_controller.cpp control/test_lqr.cpp control/test_zmp_pendulum.cpp
+  contact/test_contact_force.cpp contact/test_ground_contact.cpp contact/test_zmp.cpp
+  motion/test_leg_ik.cpp motion/test_motion.cpp
+  sim/test_humanoid.cpp sim/test_scenario.cpp
+  render/test_render.cpp
+  run/test_simulation.cpp
+  analysis/test_bode.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
+  plot/test_plot.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
+target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hydroleg_tests PRIVATE
   HYDROLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDROLEG_BINARY="$<TARGET_FILE:hydroleg>")

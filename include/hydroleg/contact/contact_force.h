@@ -1,0 +1,74 @@
+// Simbody adapter for the ground contact of the soles: contact points fixed on bodies (the
+// corners and edges of each sole) pressed against the ground plane z = 0 by
+// hydroleg::pointContactForce, with their stick anchors as a discrete variable moved at every
+// tick by updateAnchors(). It also plays the soles' 6-axis force/torque sensors: sensorWrench()
+// sums the contact forces of one body into a force and a moment about the sensor's origin.
+#pragma once
+
+#include "hydroleg/contact/ground_contact.h"
+#include "hydroleg/contact/zmp.h"
+
+#include <Simbody.h>
+
+#include <vector>
+
+namespace hydroleg {
+
+class GroundContactForce : public SimTK::Force::Custom::Implementation {
+public:
+    /// One body (a sole) and its contact points in that body's frame.
+    struct Patch {
+        SimTK::MobilizedBody body;
+        std::vector<SimTK::Vec3> points;
+    };
+
+    GroundContactForce(std::vector<Patch> patches, const ContactParams& params);
+
+    /// Moves every point's anchor as the friction law says (call once per control tick).
+    void updateAnchors(SimTK::State& s) const;
+    /// Seats every anchor under its point (at the start of a run).
+    void resetAnchors(SimTK::State& s) const;
+
+    /// Net ground wrench on patch i, about `sensor_station` of its body, world frame.
+    FootWrench sensorWrench(const SimTK::State& s, int patch,
+                            const SimTK::Vec3& sensor_station) const;
+    /// Total normal force on patch i [N].
+    double normalForce(const SimTK::State& s, int patch) const;
+
+    const std::vector<Patch>& patches() const { return patches_; }
+    const ContactParams& params() const { return params_; }
+    const SimTK::SimbodyMatterSubsystem& matterOf() const { return *matter_; }
+
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    void realizeTopology(SimTK::State& s) const override;
+
+private:
+    /// World position and velocity of every point, patch by patch.
+    void pointKinematics(const SimTK::State& s, int patch, std::vector<Eigen::Vector3d>& p,
+                         std::vector<Eigen::Vector3d>& v) const;
+    const SimTK::Vector& anchors(const SimTK::State& s) const;
+    SimTK::Vector& updAnchors(SimTK::State& s) const;
+
+    std::vector<Patch> patches_;
+    std::vector<int> first_point_;  ///< index of each patch's first point in the anchor vector
+    int num_points_ = 0;
+    ContactParams params_;
+    const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+    mutable SimTK::DiscreteVariableIndex anchors_ix_;  ///< 2 numbers (x, y) per point
+};
+
+/// Moves the contact anchors at a fixed rate (the control rate) between integration steps.
+class ContactAnchorHandler : public SimTK::PeriodicEventHandler {
+public:
+    ContactAnchorHandler(const GroundContactForce& contact, double interval_s)
+        : SimTK::PeriodicEventHandler(interval_s), contact_(contact) {}
+    void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override;
+
+private:
+    const GroundContactForce& contact_;
+};
+
+}  // namespace hydroleg

@@ -1,0 +1,120 @@
+// The robot as data: the kinematic tree and inertias from URDF (read with urdfdom), and
+// everything else — actuators, joint models, LQR weights, gain tables, feet — from the model
+// YAML that names the URDF. Nothing here depends on Simbody; humanoid.h turns it into a system.
+#pragma once
+
+#include "hydroleg/contact/ground_contact.h"
+#include "hydroleg/actuation/hydraulic_actuator.h"
+#include "hydroleg/control/joint_controller.h"
+#include "hydroleg/motion/leg_ik.h"
+#include "hydroleg/motion/motion.h"
+#include "hydroleg/control/zmp_pendulum.h"
+
+#include <Eigen/Dense>
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hydroleg {
+
+/// The 14 actuated joints in DESIGN's order: left leg pelvis → foot, then the right leg.
+const std::array<std::string, kNumJoints>& jointNames();
+/// Joint name without its side prefix: "l_knee_pitch" → "knee_pitch".
+std::string jointGroup(const std::string& joint_name);
+
+/// One URDF link: mass properties in the link frame (inertia about the COM, link axes).
+struct UrdfLink {
+    std::string name;
+    double mass = 0;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();
+    /// Box geometry of the first <visual>, if any: size and centre in the link frame.
+    bool has_box = false;
+    Eigen::Vector3d box_size = Eigen::Vector3d::Zero(), box_center = Eigen::Vector3d::Zero();
+};
+
+/// One URDF joint; the child link frame coincides with the joint frame at q = 0.
+struct UrdfJoint {
+    std::string name, parent, child;
+    bool revolute = true;  ///< revolute, or fixed
+    Eigen::Vector3d origin_xyz = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d origin_R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    double lower = 0, upper = 0;  ///< range limits [rad]
+};
+
+/// A tree read from URDF, links in parent-before-child order.
+struct UrdfTree {
+    std::string root;
+    std::vector<UrdfLink> links;
+    std::vector<UrdfJoint> joints;  ///< joints[i] has links[i + 1] as its child
+    const UrdfLink& link(const std::string& name) const;
+    const UrdfJoint& joint(const std::string& name) const;
+    double totalMass() const;
+};
+
+/// Parses a URDF file; throws InputError naming the file on any problem.
+UrdfTree loadUrdf(const std::string& path);
+
+/// Linear joint model x = [θ, θ̇, τ], ẋ = A x + B u (paper eq. 1, 3, 4).
+struct JointModel {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d B = Eigen::Vector3d::Zero();
+};
+
+/// Everything the model YAML says about one joint group (mirrored over both legs).
+struct JointGroupConfig {
+    std::string actuator_class;  ///< key of RobotModel::actuator_classes
+    std::string paper_model;     ///< key of RobotModel::paper_models
+    GainTable gains;
+    std::array<std::string, 3> gains_source;  ///< provenance of the low, middle, high rows
+};
+
+struct FeetConfig {
+    double sole_length_m = 0.30, sole_width_m = 0.10;  ///< Table I foot size
+    double ankle_height_m = 0.10;   ///< ankle joint above the sole [m]
+    double sole_center_x_m = 0.05;  ///< sole centre ahead of the ankle [m]
+    int contact_points_x = 4, contact_points_y = 2;  ///< grid of contact points over the sole
+    double sensor_height_m = 0.03;  ///< 6-axis sensor origin above the sole centre [m]
+};
+
+struct RobotModel {
+    std::string file;       ///< model YAML path
+    std::string urdf_file;  ///< resolved URDF path
+    std::string paper_results_file;  ///< resolved path of the paper's result tables
+    UrdfTree tree;
+    double gravity_mps2 = 9.81;
+    double joint_damping = 4.45;    ///< viscous damping on every joint [N·m·s/rad]
+    double limit_stiffness = 2e4;   ///< joint range stop stiffness [N·m/rad]
+    double limit_dissipation = 1.0; ///< Hunt–Crossley-style stop dissipation [s/rad]
+    std::map<std::string, ActuatorParams> actuator_classes;
+    std::map<std::string, JointModel> paper_models;
+    Eigen::Matrix3d lqr_Q = Eigen::Matrix3d::Zero();
+    double lqr_R = 0.1;
+    std::map<std::string, JointGroupConfig> groups;
+    GainTable paper_knee_gains;  ///< Table II, the paper's result for its robot
+    FeetConfig feet;
+    ContactParams contact;
+    double min_zmp_load_N = 20;  ///< below this total load the ZMP is undefined [N]
+    std::map<std::string, double> standard_posture;  ///< joint → angle, default 0 [rad]
+    /// The lateral inverted pendulum of the ZMP controller (IV.D), if identified
+    /// (`hydroleg zmp-identify --write`), with where its numbers came from.
+    std::optional<PendulumParams> zmp_pendulum;
+    std::string zmp_pendulum_source;
+
+    const JointGroupConfig& group(const std::string& joint_name) const;
+    const ActuatorParams& actuator(const std::string& joint_name) const;
+    LegGeometry legGeometry(bool left) const;
+    double standardAngle(const std::string& joint_name) const;
+    /// Contact points of one sole in the foot (ankle) frame: a grid over the sole's corners.
+    std::vector<Eigen::Vector3d> solePoints() const;
+    /// The sole sensor's origin in the foot (ankle) frame.
+    Eigen::Vector3d soleSensor() const;
+};
+
+/// Loads and validates a model YAML and the URDF it names (relative to the YAML's folder).
+RobotModel loadRobotModel(const std::string& path);
+
+}  // namespace hydroleg

@@ -1,0 +1,162 @@
+// Desired motions: task-space trajectories of the feet relative to the pelvis, turned into
+// desired joint angles and rates by the leg IK.
+//
+// The walking gait (paper section IV.B) is written in the pelvis frame, as a pelvis-fixed
+// in-air trial sees it: each stance foot slides backwards at the walking speed, each swing foot
+// returns forwards along a quintic that matches the stance speed at lift-off and touch-down,
+// and the feet sway laterally and turn about z as the pelvis would over the ground. Time runs
+// through a smooth ramp (phase rate rising 0 → 1 as a quintic smoothstep over `ramp_s`), so the
+// motion starts from rest with no velocity jump.
+#pragma once
+
+#include "hydroleg/motion/leg_ik.h"
+
+#include <array>
+#include <limits>
+#include <memory>
+
+namespace hydroleg {
+
+constexpr int kJointsPerLeg = 7;
+constexpr int kNumJoints = 14;  ///< left leg (chain order) then right leg
+
+/// Desired angles [rad] and rates [rad/s] of all 14 joints.
+struct JointTargets {
+    std::array<double, kNumJoints> q{};
+    std::array<double, kNumJoints> qdot{};
+    bool reachable = true;
+};
+
+/// Left and right ankle-frame poses in the pelvis frame.
+struct FeetPoses {
+    FootPose left, right;
+};
+
+struct WalkingGaitParams {
+    double step_period_s = 1.0;            ///< time per step [s] (paper: 1 s)
+    double step_length_m = 0.25;           ///< step length [m] (paper: 0.25 m)
+    double foot_lift_m = 0.04;             ///< swing-foot clearance at mid-swing [m]
+    double double_support_fraction = 0.2;  ///< share of each step with both feet down [-]
+    double leg_height_m = 0.70;            ///< hip-to-ankle height during stance [m]
+    double lateral_sway_m = 0.03;          ///< amplitude of the pelvis sway over the feet [m]
+    double pelvis_yaw_rad = 0.04;          ///< amplitude of the pelvis turn about z [rad]
+    double ramp_s = 0.5;                   ///< duration of the start-up phase ramp [s]
+    double ankle_yaw_share = 0.5;  ///< share of each foot's heading taken by the ankle yaw [-]
+};
+
+/// Throws std::invalid_argument naming the field if a parameter is out of range.
+void validate(const WalkingGaitParams& p);
+
+/// Phase time of a smooth start: τ(t) with τ'(0) = 0, τ'(t ≥ ramp) = 1, C² continuous.
+double rampedPhaseTime(double t, double ramp_s);
+
+/// Quintic Hermite on s ∈ [0, 1] from (p0, v0) to (p1, v1) with zero end accelerations;
+/// velocities are per unit s.
+double quinticHermite(double s, double p0, double v0, double p1, double v1);
+
+class WalkingGait {
+public:
+    WalkingGait(const WalkingGaitParams& params, double hip_half_width_m);
+    /// Feet relative to the pelvis at motion time t (t = 0 is the start of the motion).
+    FeetPoses feet(double t) const;
+    const WalkingGaitParams& params() const { return p_; }
+
+private:
+    FootPose footAt(double phase_time, bool left) const;
+    WalkingGaitParams p_;
+    double half_width_;
+};
+
+/// Anything that gives desired joint targets over time.
+/// What a feedback motion sees of the robot at a tick (the controller samples it first).
+struct MotionFeedback {
+    bool zmp_valid = false;
+    double zmp_y = 0;  ///< measured ZMP y in the ZMP frame [m]
+};
+
+/// What a feedback motion reports back for the log (NaN where it has nothing to say).
+struct MotionAnnotation {
+    double pelvis_cmd_y = std::numeric_limits<double>::quiet_NaN();   ///< commanded pelvis offset [m]
+    double zmp_y_ref = std::numeric_limits<double>::quiet_NaN();      ///< reference ZMP y [m]
+    double est_lean = std::numeric_limits<double>::quiet_NaN();       ///< observer's lean φ̂ [rad]
+    double est_lean_rate = std::numeric_limits<double>::quiet_NaN();  ///< observer's φ̂̇ [rad/s]
+};
+
+class Motion {
+public:
+    virtual ~Motion() = default;
+    /// Targets at motion time t (t ≤ 0 holds the start posture).
+    virtual JointTargets targets(double t) const = 0;
+    /// Called at every tick before targets(t) with what was measured; feedback motions (ZMP
+    /// control) update their state here. The default motion is open loop.
+    virtual void observe(double /*t*/, const MotionFeedback& /*in*/, MotionAnnotation& /*out*/) const {}
+    /// Whether observe() annotates (the CSV then gains pelvis_cmd_y, zmp_y_ref, est_lean_*).
+    virtual bool annotates() const { return false; }
+};
+
+/// Angles at t (t < 0 holds the start) with rates by central differences, h = 1e-5 s
+/// (one-sided at the start). `anglesAt(t)` gives JointTargets with the angles only.
+template <class AnglesAt>
+JointTargets withRates(const AnglesAt& anglesAt, double t) {
+    if (t < 0) t = 0;
+    JointTargets out = anglesAt(t);
+    constexpr double h = 1e-5;
+    const JointTargets a = anglesAt(t + h);
+    const JointTargets b = t >= h ? anglesAt(t - h) : out;
+    const double span = t >= h ? 2 * h : h;
+    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / span;
+    return out;
+}
+
+/// Joint angles (no rates) that put the pelvis at `offset` from its start, level, over ankles
+/// that stay `leg_height_m` below the hips' start positions.
+JointTargets pelvisOffsetAngles(const LegGeometry& left, const LegGeometry& right,
+                                double leg_height_m, const Eigen::Vector3d& offset);
+
+/// A feet trajectory through the leg IK; rates by central differences of the IK (h = 1e-5 s,
+/// truncation error ~1e-10 rad/s on these smooth trajectories).
+class WalkingGaitMotion final : public Motion {
+public:
+    WalkingGaitMotion(const WalkingGaitParams& params, const LegGeometry& left,
+                      const LegGeometry& right);
+    JointTargets targets(double t) const override;
+    const WalkingGait& gait() const { return gait_; }
+
+private:
+    JointTargets anglesAt(double t) const;
+    WalkingGait gait_;
+    LegGeometry left_, right_;
+};
+
+/// Pelvis motions over feet that stay put (paper IV.C): the pelvis moves in task space, the
+/// feet keep their place on the ground, the joints follow from the leg IK.
+enum class PelvisMotionType { UpDown, SideToSide };
+
+struct PelvisMotionParams {
+    PelvisMotionType type = PelvisMotionType::UpDown;
+    double peak_to_peak_m = 0.08;  ///< amplitude, peak to peak [m]
+    double frequency_hz = 0.5;     ///< [Hz]
+    double leg_height_m = 0.70;    ///< hip-to-ankle height of the stance [m]
+    double ramp_s = 1.0;           ///< the amplitude rises 0 → 1 as a quintic smoothstep [s]
+};
+
+void validate(const PelvisMotionParams& p);
+
+/// Quintic smoothstep 10x³ − 15x⁴ + 6x⁵ on [0, 1], 0 before and 1 after.
+double smoothstep5(double x);
+
+class PelvisMotion final : public Motion {
+public:
+    PelvisMotion(const PelvisMotionParams& params, const LegGeometry& left, const LegGeometry& right);
+    /// Desired pelvis displacement from its start at motion time t [m].
+    Eigen::Vector3d pelvisOffset(double t) const;
+    JointTargets targets(double t) const override;
+    const PelvisMotionParams& params() const { return p_; }
+
+private:
+    JointTargets anglesAt(double t) const;
+    PelvisMotionParams p_;
+    LegGeometry left_, right_;
+};
+
+}  // namespace hydroleg

@@ -1,0 +1,114 @@
+// One run of a scenario: build the robot, start it in its settled posture, integrate with the
+// controller ticking, stream trajectory.csv, and gather what summary.json and the table report.
+#pragma once
+
+#include "hydroleg/model/robot_model.h"
+#include "hydroleg/sim/scenario.h"
+#include "hydroleg/motion/zmp_motion.h"
+
+#include <Simbody.h>
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hydroleg {
+
+/// Tracking statistics of one joint over the motion phase (t ≥ settle_s).
+struct JointStats {
+    double max_abs_error = 0, sum_abs_error = 0;
+    long samples = 0;
+    double des_min = 0, des_max = 0;  ///< range of the desired angle [rad]
+    /// k4 fit per mode (low, middle, high): with x = w·θd/k1 — w the mode's share of the
+    /// leg's blend, k1 the blended k1 applied — e ≈ e0 − x·Δk4 (DESIGN's quasi-static split),
+    /// so the least-squares correction of that mode's k4 is Σe·x / Σx² (e = θd − θ).
+    std::array<double, 3> k4_fit_ex{}, k4_fit_xx{};
+    double sum_du = 0, sum_d2u = 0;  ///< Σ|Δu|, Σ|Δ²u| over ticks (valve chatter measure)
+    double u_prev = 0, u_prev2 = 0;
+    double sum_dv = 0, sum_d2v = 0;  ///< Σ|Δθ̇|, Σ|Δ²θ̇| over ticks (the joint's own vibration)
+    double v_prev = 0, v_prev2 = 0;
+    double meanAbsError() const { return samples ? sum_abs_error / samples : 0.0; }
+    /// Adds one tick's valve command and joint velocity to the roughness sums; call after
+    /// counting the tick in `samples`.
+    void addRoughness(double u, double vel) {
+        if (samples >= 2) sum_du += std::abs(u - u_prev), sum_dv += std::abs(vel - v_prev);
+        if (samples >= 3) {
+            sum_d2u += std::abs(u - 2 * u_prev + u_prev2);
+            sum_d2v += std::abs(vel - 2 * v_prev + v_prev2);
+        }
+        u_prev2 = u_prev, u_prev = u, v_prev2 = v_prev, v_prev = vel;
+    }
+    /// Σ|Δ²u| / Σ|Δu|: ≈ 0 for a smooth valve command, → 2 for tick-to-tick chatter.
+    double valveRoughness() const { return sum_du > 0 ? sum_d2u / sum_du : 0.0; }
+    /// Chatter: rough (> 0.25) and not negligible (mean |Δ²u| above one D/A unit per tick) —
+    /// a valve command that hardly moves is "rough" only in its rounding noise.
+    bool valveChatters() const {
+        return valveRoughness() > 0.25 && samples > 0 && sum_d2u / samples > 1.0;
+    }
+    /// The same measure on the joint's velocity: the joint itself vibrating at the tick rate
+    /// (mean |Δ²θ̇| above 1 mrad/s per tick), whatever its valve command does.
+    double motionRoughness() const { return sum_dv > 0 ? sum_d2v / sum_dv : 0.0; }
+    bool motionChatters() const {
+        return motionRoughness() > 0.25 && samples > 0 && sum_d2v / samples > 1e-3;
+    }
+};
+
+/// The run's worst joints over the motion phase (indices into jointNames()).
+struct WorstJoints {
+    double max_rad = 0, mean_rad = 0;
+    int max_joint = 0, mean_joint = 0;
+};
+
+struct RunSummary {
+    std::string scenario;
+    double duration_s = 0;  ///< simulated time actually reached
+    bool fell = false;
+    std::optional<double> fall_time_s;
+    std::string fall_reason;
+    double wall_time_s = 0, real_time_factor = 0;
+    std::string integrator;
+    double accuracy = 0;
+    long steps = 0, ticks = 0, rows = 0;
+    double settle_s = 0;       ///< the motion phase starts here [s]
+    double zmp_boundary_m = 0; ///< the scheduler's outer boundaries at the motion's start: ±0.8·D [m]
+    std::vector<ZmpStepStats> zmp_steps;  ///< zmp_control: how the ZMP followed each step
+    int frames = 0;            ///< PNG frames rendered (output.render)
+    double render_wall_s = 0;  ///< wall time spent drawing and writing them
+    /// Simulated seconds per wall second, the frames' drawing time taken out.
+    double simulationRealTimeFactor() const {
+        const double w = wall_time_s - render_wall_s;
+        return w > 0 ? duration_s / w : 0;
+    }
+    std::array<JointStats, kNumJoints> joints{};
+    // Over the motion phase (t ≥ settle_s):
+    bool zmp_seen = false;
+    double zmp_y_min = 0, zmp_y_max = 0;  ///< measured ZMP y in the ZMP frame [m]
+    SimTK::Vec3 pelvis_min{0, 0, 0}, pelvis_max{0, 0, 0};  ///< measured pelvis range [m]
+    /// On the ground: each foot's largest horizontal excursion from where the motion found it
+    /// (the trials' feet are meant to stay put; a sliding foot shows here) [m].
+    std::array<double, 2> foot_slip_m{0, 0};
+    std::array<Eigen::Vector2d, 2> foot_start{};
+    WorstJoints worst() const;  ///< the largest max and mean error over the joints
+};
+
+struct RunOptions {
+    std::string out_dir;     ///< where trajectory.csv and summary.json go ("" writes nothing)
+    bool progress = true;    ///< progress line on stderr
+    std::optional<double> duration_override;
+};
+
+/// Thrown when the state turns non-finite; rows written so far stay in the CSV.
+class SimulationDiverged : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// The model with the scenario's ground block applied (a copy only when there is one).
+RobotModel withGround(const RobotModel& model, const Scenario& scenario);
+
+/// Runs the scenario. Throws InputError for bad output folders, SimulationDiverged on NaN.
+RunSummary runScenario(const Scenario& scenario, const RobotModel& model, const RunOptions& opts);
+
+}  // namespace hydroleg

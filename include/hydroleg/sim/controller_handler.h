@@ -1,0 +1,106 @@
+// The paper's joint controller running inside Simbody: a PeriodicEventHandler that, at every
+// tick, samples each joint's angle, rate and actuator torque, computes eq. (5) with the gains
+// of its leg's current mode, saturates and holds the valve command until the next tick
+// (zero-order hold through the actuators' discrete variables), and hands the sample to an
+// observer (CSV, statistics, fall detection).
+#pragma once
+
+#include "hydroleg/sim/humanoid.h"
+#include "hydroleg/control/joint_controller.h"
+#include "hydroleg/motion/motion.h"
+#include "hydroleg/contact/zmp.h"
+
+#include <Simbody.h>
+
+#include <array>
+#include <vector>
+
+namespace hydroleg {
+
+/// What the controller saw and did at one tick.
+struct TickSample {
+    double time = 0;
+    std::array<double, kNumJoints> des{}, pos{}, vel{}, tau{}, u{};
+    std::array<double, kNumJoints> k1{};  ///< the blended k1 applied at this tick
+    double l_blend = 0, r_blend = 0;  ///< gain blend per leg, −1 low … +1 high
+    SimTK::Vec3 pelvis{0, 0, 0};      ///< pelvis origin in ground [m]
+    bool zmp_valid = false;           ///< false in the air or with (almost) no sole load
+    double zmp_x = 0, zmp_y = 0;      ///< ZMP in the ZMP frame [m] (NaN when not valid)
+    double l_foot_fz = 0, r_foot_fz = 0;  ///< vertical force on each sole [N]
+    double lowest_non_foot_z = 1e9;   ///< lowest body origin that is not a foot [m]
+    std::array<Eigen::Vector2d, 2> foot_xy{};  ///< foot origins on the ground plane (left, right) [m]
+    /// Each foot's roll: asin of its lateral axis' height, + when its left edge is higher [rad]
+    std::array<double, 2> foot_roll{0, 0};
+    std::array<FootWrench, 2> soles{};  ///< sole sensor wrenches, world frame (left, right)
+    Eigen::Vector2d zmp_world{0, 0};  ///< the ZMP on the ground in world x, y [m] (if valid)
+    double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)
+    MotionAnnotation annotation;      ///< what a feedback motion reported (NaN otherwise)
+    /// The state at this tick, realized to Velocity; valid only during onTick (renderers read it).
+    const SimTK::State* state = nullptr;
+};
+
+/// Receives every tick; returning false ends the simulation (e.g. a fall).
+class TickObserver {
+public:
+    virtual ~TickObserver() = default;
+    virtual bool onTick(const TickSample& sample) = 0;
+};
+
+/// Hands every tick to several observers in order; all see every tick, and the run goes on
+/// only while all of them agree.
+class TickFanout final : public TickObserver {
+public:
+    void add(TickObserver* o) { observers_.push_back(o); }
+    bool onTick(const TickSample& sample) override {
+        bool go = true;
+        for (TickObserver* o : observers_) go = o->onTick(sample) && go;
+        return go;
+    }
+
+private:
+    std::vector<TickObserver*> observers_;
+};
+
+/// Gains of every joint for this run, and how each leg's blend is chosen.
+struct ControlPlan {
+    std::array<GainTable, kNumJoints> gains;
+    GainMode fixed_mode = GainMode::Low;
+    bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
+    double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
+    /// First-order low-pass on the ZMP the scheduler reads (0: the raw ZMP) [s]; the CSV keeps
+    /// the raw ZMP.
+    double scheduler_filter_s = 0;
+};
+
+/// Builds the plan from the model's gain table (Table II on the knees if asked).
+ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
+                            bool gain_switching = false);
+
+class JointControllerHandler : public SimTK::PeriodicEventHandler {
+public:
+    /// The motion starts at `settle_s`; before that the targets hold the start posture.
+    JointControllerHandler(const Humanoid& robot, const Motion& motion, const ControlPlan& plan,
+                           double rate_hz, double settle_s, TickObserver* observer);
+
+    /// One control tick at the state's time: sample, compute, hold. Returns false to stop.
+    bool update(SimTK::State& s) const;
+
+    void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
+
+private:
+    /// Pelvis, lowest body, sole forces and the ZMP (in the ZMP frame) at this tick.
+    void sense(const SimTK::State& s, TickSample& sample) const;
+
+    const Humanoid& robot_;
+    const Motion& motion_;
+    ControlPlan plan_;
+    double settle_s_;
+    TickObserver* observer_;
+    mutable double last_tick_ = -1;
+    mutable double l_blend_ = 0, r_blend_ = 0;  ///< last scheduled blends, held without a ZMP
+    mutable double zmp_D_ = 0;                  ///< ZMP frame's D at this tick [m]
+    mutable double zmp_filtered_ = 0;           ///< the scheduler's low-passed ZMP y [m]
+    double tick_s_;
+};
+
+}  // namespace hydroleg

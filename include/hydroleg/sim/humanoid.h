@@ -1,0 +1,81 @@
+// The assembled Simbody system of one robot: matter built from the URDF tree, gravity, joint
+// damping, joint range stops, and one hydraulic actuator per actuated joint. One object owns it
+// all (the Simbody examples' Atlas pattern); scenarios build it, the controller reads it.
+#pragma once
+
+#include "hydroleg/actuation/actuator_force.h"
+#include "hydroleg/contact/contact_force.h"
+#include "hydroleg/model/robot_model.h"
+#include "hydroleg/sim/scenario.h"
+
+#include <Simbody.h>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hydroleg {
+
+class Humanoid {
+public:
+    /// Builds the system. FixedPelvis welds the pelvis origin `pelvis_height_m` above the
+    /// ground; Ground gives the pelvis a free joint and the soles compliant contact.
+    /// `control_rate_hz` is the rate at which the contact anchors are moved (the tick rate).
+    Humanoid(const RobotModel& model, Support support, double pelvis_height_m,
+             double control_rate_hz = 1000);
+    Humanoid(const Humanoid&) = delete;
+    Humanoid& operator=(const Humanoid&) = delete;
+
+    SimTK::MultibodySystem& system() { return system_; }
+    const SimTK::MultibodySystem& system() const { return system_; }
+    const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+    const RobotModel& model() const { return model_; }
+
+    /// Mobilized body carrying actuated joint i (jointNames() order) as its mobilizer.
+    const SimTK::MobilizedBody& jointBody(int i) const { return joint_bodies_[i]; }
+    const HydraulicActuatorForce& actuator(int i) const { return *actuators_[i]; }
+    const SimTK::MobilizedBody& body(const std::string& link) const;
+    const SimTK::MobilizedBody& pelvis() const { return body(model_.tree.root); }
+    Support support() const { return support_; }
+    /// The soles' contact (Ground support only, else nullptr); patch 0 left, 1 right.
+    const GroundContactForce* contact() const { return contact_; }
+    const SimTK::MobilizedBody& foot(bool left) const { return body(left ? "l_foot" : "r_foot"); }
+    /// Lowest origin of a body that is not a foot (the fall rule's "touches the ground") [m].
+    double lowestNonFootHeight(const SimTK::State& s) const;
+
+    /// A realized-to-Model state with the given joint angles, zero rates, valve commands zero and
+    /// each actuator torque equal to what holds the posture against gravity (so a run starts in
+    /// equilibrium rather than dropping while the torques build up).
+    SimTK::State makeState(const std::array<double, kNumJoints>& q) const;
+
+    /// Ground support: the joints at q, the pelvis upright at plan position (x, y) and at the
+    /// height that puts both soles flat at the depth carrying the robot's weight, anchors seated,
+    /// and the actuators at the torques that hold that stance (Simbody's inverse dynamics with
+    /// the contact forces of that state).
+    SimTK::State makeStandingState(const std::array<double, kNumJoints>& q) const;
+
+    /// Joint torques that hold the state's posture still against gravity [N·m]: the inverse
+    /// dynamics M·0 + c(q, 0) − g(q) from Simbody, for the 14 actuated mobilities.
+    std::array<double, kNumJoints> holdingTorques(const SimTK::State& s) const;
+
+    /// Diagonal of the mass matrix at s: each joint's inertia with the others locked [kg·m²].
+    std::array<double, kNumJoints> lockedInertias(const SimTK::State& s) const;
+
+    /// ∂(holding torque)/∂θ of each joint alone: its gravity stiffness m·g·l [N·m/rad].
+    std::array<double, kNumJoints> gravityStiffness(const SimTK::State& s) const;
+
+private:
+    const RobotModel& model_;
+    Support support_;
+    SimTK::MultibodySystem system_;
+    SimTK::SimbodyMatterSubsystem matter_;
+    SimTK::GeneralForceSubsystem forces_;
+    std::map<std::string, SimTK::MobilizedBody> bodies_;
+    std::vector<SimTK::MobilizedBody> fall_bodies_;  ///< see lowestNonFootHeight()
+    std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
+    std::array<const HydraulicActuatorForce*, kNumJoints> actuators_{};
+    const GroundContactForce* contact_ = nullptr;
+};
+
+}  // namespace hydroleg

@@ -1,0 +1,85 @@
+// A scenario file: which robot, how it is supported, what it does, how it is controlled and
+// what is written. Loaded strictly (yaml_check.h): unknown, missing, mistyped, non-finite or
+// out-of-range values are InputErrors with file, line and key.
+#pragma once
+
+#include "hydroleg/control/joint_controller.h"
+#include "hydroleg/motion/motion.h"
+#include "hydroleg/motion/zmp_motion.h"
+
+#include <optional>
+#include <string>
+
+namespace hydroleg {
+
+enum class Support { FixedPelvis, Ground };
+
+enum class MotionKind { WalkingGait, PelvisMotion, PelvisStep, ZmpControl };
+
+enum class IntegratorType { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
+
+struct IntegratorConfig {
+    IntegratorType type = IntegratorType::RungeKuttaMerson;
+    double accuracy = 1e-4;     ///< relative local error target of the error-controlled methods
+    double max_step_s = 1e-3;   ///< cap on the internal step [s]
+};
+
+struct ControllerConfig {
+    double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
+    bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode
+    GainMode fixed_mode = GainMode::Low;
+    bool paper_knee_gains = false;  ///< run Table II verbatim on both knees
+    double scheduler_filter_s = 0;  ///< time constant of the low-pass on the scheduler's ZMP [s]
+};
+
+/// A camera that follows the robot: placed relative to the pelvis (scenario
+/// output.render.camera).
+struct CameraConfig {
+    double azimuth_deg = -50, elevation_deg = 20, distance_m = 2.8, fov_y_deg = 40;
+    double target_below_pelvis_m = 0.15;  ///< the camera looks at this far below the pelvis
+};
+
+struct RenderConfig {
+    bool enabled = false;
+    double fps = 30;
+    int width = 640, height = 480;
+    int supersample = 2;  ///< drawn this many times larger and averaged down (smooth edges)
+    CameraConfig camera;
+};
+
+struct OutputConfig {
+    int log_every = 1;  ///< one CSV row every N control ticks
+    RenderConfig render;
+};
+
+/// The ground of a trial, where it differs from the model's contact block (the floor and the
+/// soles' pads are a property of the experiment as much as of the robot).
+struct GroundOverride {
+    std::optional<double> stiffness_N_per_m, dissipation_s_per_m, friction_coefficient;
+    bool any() const { return stiffness_N_per_m || dissipation_s_per_m || friction_coefficient; }
+};
+
+struct Scenario {
+    std::string file;        ///< the scenario YAML
+    std::string name;
+    std::string model_file;  ///< resolved against the scenario's folder
+    double duration_s = 0;   ///< simulated time, settle phase included [s]
+    double settle_s = 0;     ///< hold the start posture before the motion [s]
+    Support support = Support::FixedPelvis;
+    GroundOverride ground;   ///< support: ground only
+    double pelvis_height_m = 1.0;  ///< height of the fixed pelvis origin (hip line) [m]
+    MotionKind motion = MotionKind::WalkingGait;
+    WalkingGaitParams gait;      ///< motion: walking_gait
+    PelvisMotionParams pelvis;   ///< motion: up_down | side_to_side
+    PelvisStepParams pelvis_step;  ///< motion: pelvis_step
+    ZmpControlParams zmp;        ///< motion: zmp_control
+    ControllerConfig controller;
+    IntegratorConfig integrator;
+    OutputConfig output;
+    std::string compare_with;  ///< paper table for the report ("table_iii", "table_iv") or ""
+};
+
+/// Loads and validates a scenario YAML (the model file must exist; it is loaded separately).
+Scenario loadScenario(const std::string& path);
+
+}  // namespace hydroleg

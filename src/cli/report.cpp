@@ -1,0 +1,127 @@
+// The model reports: hydroleg joints (each joint's inertia and gravity stiffness against the
+// paper's joint models), hydroleg lqr (eq. 6's design on those models) and hydroleg gains (every
+// gain row against its physics).
+#include "commands.h"
+
+#include "hydroleg/analysis/joint_report.h"
+#include "hydroleg/model/robot_model.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+namespace hydroleg::cli {
+namespace {
+
+struct ModelArgs {
+    std::string model_path = kDefaultModel;
+    bool json = false;
+    double rate_hz = 1000;  ///< gains only
+};
+
+CLI::App* addModelCommand(CLI::App& app, const char* name, const char* help, ModelArgs& a) {
+    auto* sub = app.add_subcommand(name, help);
+    sub->add_option("--model", a.model_path, "model YAML")->capture_default_str();
+    return sub;
+}
+
+int jointsCommand(const ModelArgs& a) {
+    const RobotModel model = loadRobotModel(a.model_path);
+    const auto joints = calibrateJoints(model);
+    if (a.json) {
+        std::cout << jointsJson(joints).dump(2) << "\n";
+        return 0;
+    }
+    std::printf("Joint models: pelvis fixed, other joints locked, standard posture\n");
+    std::printf("  %-14s %-17s %10s %10s %7s %11s %11s %7s\n", "joint", "paper model", "I",
+                "paper I", "dI", "m*g*l", "paper mgl", "dK");
+    for (const auto& c : joints) {
+        const double dk = c.paper_gravity_stiffness != 0
+                              ? 100 * (c.gravity_stiffness / c.paper_gravity_stiffness - 1)
+                              : 0;
+        std::printf("  %-14s %-17s %10.4f %10.4f %+6.0f%% %11.3f %11.3f %+6.0f%%\n",
+                    c.name.c_str(), c.paper_model.c_str(), c.inertia, c.paper_inertia,
+                    100 * (c.inertia / c.paper_inertia - 1), c.gravity_stiffness,
+                    c.paper_gravity_stiffness, dk);
+    }
+    return 0;
+}
+
+int gainsCommand(const ModelArgs& a) {
+    const RobotModel model = loadRobotModel(a.model_path);
+    const nlohmann::json j = gainsJson(model, a.rate_hz);
+    if (a.json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    const PendulumParams& body = *model.zmp_pendulum;
+    std::printf("Gain rows against their physics (eq. 5 through the actuator; DESIGN, servo_analysis.h)\n"
+                "  K = c·k1/(b + c·k3) holds a load with error τ/K; lag = (a/c + k2)/k1 is the error per rad/s;\n"
+                "  bias = −k4/k1 the error per rad of θd; D the servo's low-frequency damping. zeta own: the\n"
+                "  joint's own model; stance: the robot (%.0f kg at %.3f m) swaying on the joint, sampled at %g Hz.\n",
+                body.mass_kg, body.com_height_m, a.rate_hz);
+    std::printf("  %-20s %-6s %11s %9s %8s %10s  %9s %8s %8s %8s  %7s %7s %7s\n", "group", "mode", "k1",
+                "k2", "k3", "k4", "K N·m/rad", "lag ms", "bias", "D N·m·s", "zeta own", "stance", "sway Hz");
+    for (const auto& [group, modes] : j.items())
+        for (const char* m : {"low", "middle", "high"}) {
+            const auto& r = modes[m];
+            const auto& k = r["k"];
+            std::printf("  %-20s %-6s %11.0f %9.1f %8.1f %10.1f  %9.0f %8.3f %+8.4f %8.1f  %7.3f %7.3f %7.2f\n",
+                        group.c_str(), m, k[0].get<double>(), k[1].get<double>(), k[2].get<double>(),
+                        k[3].get<double>(), r["stiffness_Nm_per_rad"].get<double>(),
+                        1e3 * r["lag_s"].get<double>(), r["bias"].get<double>(),
+                        r["servo_damping_Nms_per_rad"].get<double>(), r["own_zeta"].get<double>(),
+                        r["stance_zeta"].get<double>(), r["stance_sway_hz"].get<double>());
+        }
+    return 0;
+}
+
+int lqrCommand(const ModelArgs& a) {
+    const RobotModel model = loadRobotModel(a.model_path);
+    const nlohmann::json j = lqrJson(model);
+    if (a.json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::printf("LQR on the paper's joint models, Q = diag(%g, %g, %g), R = %g\n",
+                model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2), model.lqr_R);
+    for (const auto& [name, r] : j.items()) {
+        std::printf("  %-17s K = [%12.3f %10.3f %8.4f]  residual %.1e  poles:", name.c_str(),
+                    r["K"][0].get<double>(), r["K"][1].get<double>(), r["K"][2].get<double>(),
+                    r["riccati_relative_residual"].get<double>());
+        for (const auto& p : r["poles"])
+            std::printf(" %.1f%+.1fi", p[0].get<double>(), p[1].get<double>());
+        std::printf("\n");
+    }
+    return 0;
+}
+
+}  // namespace
+
+Command addJointsCommand(CLI::App& app) {
+    auto a = std::make_shared<ModelArgs>();
+    auto* sub = addModelCommand(app, "joints", "Each joint's inertia and gravity stiffness vs the paper", *a);
+    sub->add_flag("--json", a->json, "print JSON");
+    return {sub, [a] { return jointsCommand(*a); }};
+}
+
+Command addLqrCommand(CLI::App& app) {
+    auto a = std::make_shared<ModelArgs>();
+    auto* sub = addModelCommand(app, "lqr", "LQR gains on the paper's five joint models", *a);
+    sub->add_flag("--json", a->json, "print JSON");
+    return {sub, [a] { return lqrCommand(*a); }};
+}
+
+Command addGainsCommand(CLI::App& app) {
+    auto a = std::make_shared<ModelArgs>();
+    auto* sub = addModelCommand(app, "gains", "Each gain row's stiffness, lag, bias and damping (stance and own)", *a);
+    sub->add_option("--rate", a->rate_hz, "controller rate [Hz] of the sampled stance loop")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    sub->add_flag("--json", a->json, "print JSON");
+    return {sub, [a] { return gainsCommand(*a); }};
+}
+
+}  // namespace hydroleg::cli

@@ -1,0 +1,102 @@
+// hydroleg run SCENARIO: one simulation, its trajectory.csv, summary.json, frames and table.
+#include "commands.h"
+
+#include "hydroleg/io/external_tool.h"
+#include "hydroleg/io/yaml_check.h"
+#include "hydroleg/model/robot_model.h"
+#include "hydroleg/run/simulation.h"
+#include "hydroleg/run/summary.h"
+#include "hydroleg/sim/scenario.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace hydroleg::cli {
+namespace {
+
+struct RunArgs {
+    std::string scenario_path, out_dir;
+    bool no_render = false, quiet = false, video = false;
+    std::optional<double> duration;
+};
+
+int runCommand(const RunArgs& a) {
+    Scenario sc = loadScenario(a.scenario_path);
+    if (a.no_render) sc.output.render.enabled = false;
+    if (a.video && !sc.output.render.enabled)
+        throw InputError("--video needs rendered frames: this run has none (" +
+                         std::string(a.no_render ? "--no-render" : "output.render.enabled is false") + ")");
+    if (a.duration && *a.duration <= sc.settle_s)
+        throw InputError("--duration " + std::to_string(*a.duration) + " must exceed settle_s = " +
+                         std::to_string(sc.settle_s));
+    if (a.video && !findExecutable("ffmpeg"))  // say so before the run, not after it
+        throw std::runtime_error("--video needs ffmpeg, which is not on PATH: install it with "
+                                 "`sudo apt-get install ffmpeg`, or run without --video");
+    const RobotModel model = loadRobotModel(sc.model_file);
+    std::optional<PaperTable> paper;
+    if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
+
+    std::string out_dir = a.out_dir;
+    if (out_dir.empty()) out_dir = (fs::path("renders") / sc.name).string();
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec || !fs::is_directory(out_dir))
+        throw InputError(out_dir + ": cannot create output directory (" + ec.message() + ")");
+    const fs::path probe = fs::path(out_dir) / ".hydroleg_write_test";
+    if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
+        std::fclose(f);
+        fs::remove(probe, ec);
+    } else {
+        throw InputError(out_dir + ": output directory is not writable");
+    }
+
+    if (!a.quiet) std::cerr << "hydroleg: running " << sc.name << " → " << out_dir << "\n";
+    RunOptions opts;
+    opts.out_dir = out_dir;
+    opts.progress = !a.quiet;
+    opts.duration_override = a.duration;
+    const RunSummary summary = runScenario(sc, model, opts);
+    writeSummaryJson((fs::path(out_dir) / "summary.json").string(), summary, paper);
+    printTrackingTable(std::cout, summary, paper);
+    std::cout << "  wrote " << (fs::path(out_dir) / "trajectory.csv").string() << " ("
+              << summary.rows << " rows) and summary.json\n";
+    if (summary.frames > 0) {
+        std::printf("  rendered %d frames (%d x %d) in %.2f s: %.1f frames/s\n", summary.frames,
+                    sc.output.render.width, sc.output.render.height, summary.render_wall_s,
+                    summary.frames / std::max(summary.render_wall_s, 1e-9));
+        std::fflush(stdout);
+    }
+    if (a.video) {
+        const std::string mp4 = assembleVideo(out_dir, sc.output.render.fps);
+        std::cout << "  wrote " << mp4 << "\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+    auto a = std::make_shared<RunArgs>();
+    auto duration = std::make_shared<double>(0);
+    auto* run = app.add_subcommand("run", "Run a scenario: trajectory.csv, summary.json, table");
+    run->add_option("scenario", a->scenario_path, "scenario YAML")->required();
+    run->add_option("--out", a->out_dir, "output folder (default renders/<name>/)");
+    run->add_flag("--no-render", a->no_render, "do not render frames");
+    auto* dur = run->add_option("--duration", *duration, "simulated seconds (overrides the file)")
+                    ->check(CLI::PositiveNumber);
+    run->add_flag("--quiet", a->quiet, "no progress on stderr");
+    run->add_flag("--video", a->video, "also assemble the frames into run.mp4 (needs ffmpeg)");
+    return {run, [a, duration, dur] {
+                if (dur->count()) a->duration = *duration;
+                return runCommand(*a);
+            }};
+}
+
+}  // namespace hydroleg::cli

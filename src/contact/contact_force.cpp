@@ -1,0 +1,115 @@
+#include "hydroleg/contact/contact_force.h"
+
+#include <stdexcept>
+
+namespace hydroleg {
+
+using namespace SimTK;
+
+GroundContactForce::GroundContactForce(std::vector<Patch> patches, const ContactParams& params)
+    : patches_(std::move(patches)), params_(params) {
+    validate(params_);
+    if (patches_.empty()) throw std::invalid_argument("ground contact: no contact patches");
+    for (const Patch& p : patches_) {
+        first_point_.push_back(num_points_);
+        num_points_ += static_cast<int>(p.points.size());
+    }
+    matter_ = &patches_.front().body.getMatterSubsystem();
+}
+
+void GroundContactForce::realizeTopology(State& s) const {
+    anchors_ix_ = matter_->allocateDiscreteVariable(s, Stage::Dynamics,
+                                                    new Value<Vector>(Vector(2 * num_points_, 0.0)));
+}
+
+const Vector& GroundContactForce::anchors(const State& s) const {
+    return static_cast<const Value<Vector>&>(matter_->getDiscreteVariable(s, anchors_ix_)).get();
+}
+
+Vector& GroundContactForce::updAnchors(State& s) const {
+    return static_cast<Value<Vector>&>(matter_->updDiscreteVariable(s, anchors_ix_)).upd();
+}
+
+void GroundContactForce::pointKinematics(const State& s, int patch, std::vector<Eigen::Vector3d>& p,
+                                         std::vector<Eigen::Vector3d>& v) const {
+    const Patch& pa = patches_[patch];
+    const Transform& X_GB = pa.body.getBodyTransform(s);
+    const SpatialVec& V_GB = pa.body.getBodyVelocity(s);
+    p.resize(pa.points.size());
+    v.resize(pa.points.size());
+    for (std::size_t k = 0; k < pa.points.size(); ++k) {
+        const Vec3 r = X_GB.R() * pa.points[k];
+        const Vec3 pos = X_GB.p() + r;
+        const Vec3 vel = V_GB[1] + V_GB[0] % r;
+        p[k] = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+        v[k] = Eigen::Vector3d(vel[0], vel[1], vel[2]);
+    }
+}
+
+void GroundContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
+                                   Vector&) const {
+    // The wrench on each sole about its body origin is what Simbody applies; the sensors read
+    // the same sum about their own origin, so there is one definition of the contact force.
+    for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
+        const FootWrench w = sensorWrench(s, i, Vec3(0));
+        bodyForces[patches_[i].body.getMobilizedBodyIndex()] +=
+            SpatialVec(Vec3(w.moment.x(), w.moment.y(), w.moment.z()),
+                       Vec3(w.force.x(), w.force.y(), w.force.z()));
+    }
+}
+
+void GroundContactForce::updateAnchors(State& s) const {
+    std::vector<std::vector<Eigen::Vector3d>> ps(patches_.size()), vs(patches_.size());
+    for (int i = 0; i < static_cast<int>(patches_.size()); ++i) pointKinematics(s, i, ps[i], vs[i]);
+    Vector& a = updAnchors(s);
+    for (int i = 0; i < static_cast<int>(patches_.size()); ++i)
+        for (std::size_t k = 0; k < ps[i].size(); ++k) {
+            const int j = first_point_[i] + static_cast<int>(k);
+            const Eigen::Vector2d next =
+                updatedAnchor(params_, ps[i][k], vs[i][k], Eigen::Vector2d(a[2 * j], a[2 * j + 1]));
+            a[2 * j] = next.x();
+            a[2 * j + 1] = next.y();
+        }
+}
+
+void GroundContactForce::resetAnchors(State& s) const {
+    std::vector<Eigen::Vector3d> p, v;
+    Vector& a = updAnchors(s);
+    for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
+        pointKinematics(s, i, p, v);
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            const int j = first_point_[i] + static_cast<int>(k);
+            a[2 * j] = p[k].x();
+            a[2 * j + 1] = p[k].y();
+        }
+    }
+}
+
+FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec3& sensor_station) const {
+    const Vector& a = anchors(s);
+    std::vector<Eigen::Vector3d> p, v;
+    pointKinematics(s, patch, p, v);
+    const Patch& pa = patches_[patch];
+    const Vec3 o = pa.body.getBodyTransform(s) * sensor_station;
+    FootWrench w;
+    w.origin = Eigen::Vector3d(o[0], o[1], o[2]);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        const int j = first_point_[patch] + static_cast<int>(k);
+        const Eigen::Vector3d f =
+            pointContactForce(params_, p[k], v[k], Eigen::Vector2d(a[2 * j], a[2 * j + 1]));
+        w.force += f;
+        w.moment += (p[k] - w.origin).cross(f);
+    }
+    return w;
+}
+
+double GroundContactForce::normalForce(const State& s, int patch) const {
+    return sensorWrench(s, patch, Vec3(0)).force.z();
+}
+
+void ContactAnchorHandler::handleEvent(State& s, Real, bool&) const {
+    contact_.matterOf().getSystem().realize(s, Stage::Velocity);
+    contact_.updateAnchors(s);
+}
+
+}  // namespace hydroleg

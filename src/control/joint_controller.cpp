@@ -1,0 +1,71 @@
+#include "hydroleg/control/joint_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hydroleg {
+
+GainMode parseGainMode(const std::string& name) {
+    if (name == "low") return GainMode::Low;
+    if (name == "middle") return GainMode::Middle;
+    if (name == "high") return GainMode::High;
+    throw std::invalid_argument("unknown gain mode '" + name + "' (expected low, middle or high)");
+}
+
+const char* gainModeName(GainMode mode) {
+    switch (mode) {
+        case GainMode::Low: return "low";
+        case GainMode::Middle: return "middle";
+        case GainMode::High: return "high";
+    }
+    return "?";
+}
+
+double blendOf(GainMode mode) {
+    switch (mode) {
+        case GainMode::Low: return -1.0;
+        case GainMode::Middle: return 0.0;
+        case GainMode::High: return 1.0;
+    }
+    return 0.0;
+}
+
+const GainRow& GainTable::row(GainMode mode) const {
+    switch (mode) {
+        case GainMode::Low: return low;
+        case GainMode::High: return high;
+        case GainMode::Middle: break;
+    }
+    return middle;
+}
+
+GainRow& GainTable::row(GainMode mode) {
+    return const_cast<GainRow&>(static_cast<const GainTable&>(*this).row(mode));
+}
+
+GainRow blendGains(const GainTable& table, double s) {
+    s = std::clamp(s, -1.0, 1.0);
+    const GainRow& other = s >= 0 ? table.high : table.low;
+    const double w = std::abs(s);
+    const GainRow& m = table.middle;
+    return {m.k1 + w * (other.k1 - m.k1), m.k2 + w * (other.k2 - m.k2),
+            m.k3 + w * (other.k3 - m.k3), m.k4 + w * (other.k4 - m.k4)};
+}
+
+double modeWeight(GainMode mode, double s) {
+    s = std::clamp(s, -1.0, 1.0);
+    switch (mode) {
+        case GainMode::Low: return std::max(0.0, -s);
+        case GainMode::High: return std::max(0.0, s);
+        case GainMode::Middle: break;
+    }
+    return 1.0 - std::abs(s);
+}
+
+double stateFeedback(const GainRow& k, double theta_desired, double theta, double theta_dot,
+                     double tau) {
+    return k.k1 * (theta_desired - theta) - k.k2 * theta_dot - k.k3 * tau + k.k4 * theta_desired;
+}
+
+}  // namespace hydroleg

@@ -1,0 +1,325 @@
+#include "hydroleg/run/simulation.h"
+
+#include "hydroleg/sim/controller_handler.h"
+#include "hydroleg/io/csv_writer.h"
+#include "hydroleg/run/trajectory_columns.h"
+#include "hydroleg/render/frame_recorder.h"
+#include "hydroleg/sim/humanoid.h"
+#include "hydroleg/io/yaml_check.h"
+
+#include <Simbody.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+namespace hydroleg {
+
+using namespace SimTK;
+
+namespace {
+
+// DESIGN's fall rule: a trial ends with the verdict "fell" when any tracking error passes
+// 0.3 rad, the pelvis drops more than 0.15 m below its start, or a body other than a foot
+// touches the ground (its origin below the ground plane).
+constexpr double kFallTrackingErrorRad = 0.3;
+constexpr double kFallPelvisDropM = 0.15;
+
+class Recorder final : public TickObserver {
+public:
+    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
+             double boundary_fraction, bool annotated)
+        : settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), annotated_(annotated), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
+          ground_(ground) {
+        for (auto& j : summary_.joints) {
+            j.des_min = std::numeric_limits<double>::infinity();
+            j.des_max = -std::numeric_limits<double>::infinity();
+        }
+        row_.reserve(1 + 5 * kNumJoints + 5);
+    }
+
+    bool onTick(const TickSample& s) override {
+        bool finite = std::isfinite(s.time);
+        for (int i = 0; i < kNumJoints; ++i)
+            finite = finite && std::isfinite(s.pos[i]) && std::isfinite(s.vel[i]) &&
+                     std::isfinite(s.tau[i]);
+        if (!finite) {
+            if (csv_) csv_->flush();
+            char msg[160];
+            std::snprintf(msg, sizeof msg,
+                          "simulation diverged at t = %.6f s (non-finite joint state)", s.time);
+            throw SimulationDiverged(msg);
+        }
+        if (csv_ && summary_.ticks % log_every_ == 0) writeRow(s);
+        if (annotated_ && s.time >= settle_s_ - 1e-9) {
+            zmp_t.push_back(s.time - settle_s_);
+            zmp.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
+        }
+        if (summary_.ticks == 0) pelvis_start_z_ = s.pelvis[2];
+        ++summary_.ticks;
+        bool keep_going = true;
+        const auto fall = [&](const std::string& why) {
+            if (summary_.fell) return;
+            summary_.fell = true;
+            summary_.fall_time_s = s.time;
+            summary_.fall_reason = why;
+            keep_going = false;
+        };
+        if (ground_ && s.pelvis[2] < pelvis_start_z_ - kFallPelvisDropM)
+            fall("the pelvis dropped more than 0.15 m");
+        if (ground_ && s.lowest_non_foot_z < 0.0) fall("a body other than a foot touched the ground");
+        if (s.time >= settle_s_ - 1e-9) {
+            if (s.zmp_valid) {
+                // D of the stance the motion starts from (a fall moves the feet and D with them)
+                if (!summary_.zmp_seen) summary_.zmp_boundary_m = boundary_fraction_ * s.zmp_D;
+                summary_.zmp_y_min = summary_.zmp_seen ? std::min(summary_.zmp_y_min, s.zmp_y) : s.zmp_y;
+                summary_.zmp_y_max = summary_.zmp_seen ? std::max(summary_.zmp_y_max, s.zmp_y) : s.zmp_y;
+                summary_.zmp_seen = true;
+            }
+            if (motion_ticks_++ == 0) {
+                summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
+                summary_.foot_start = s.foot_xy;
+            }
+            for (int f = 0; f < 2; ++f)
+                summary_.foot_slip_m[f] =
+                    std::max(summary_.foot_slip_m[f], (s.foot_xy[f] - summary_.foot_start[f]).norm());
+            for (int k = 0; k < 3; ++k) {
+                summary_.pelvis_min[k] = std::min(summary_.pelvis_min[k], s.pelvis[k]);
+                summary_.pelvis_max[k] = std::max(summary_.pelvis_max[k], s.pelvis[k]);
+            }
+            for (int i = 0; i < kNumJoints; ++i) {
+                JointStats& j = summary_.joints[i];
+                const double signed_e = s.des[i] - s.pos[i];
+                const double e = std::abs(signed_e);
+                const double blend = i < kJointsPerLeg ? s.l_blend : s.r_blend;
+                for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High}) {
+                    if (!(s.k1[i] > 0)) break;
+                    const double x = modeWeight(m, blend) * s.des[i] / s.k1[i];
+                    j.k4_fit_ex[static_cast<int>(m)] += signed_e * x;
+                    j.k4_fit_xx[static_cast<int>(m)] += x * x;
+                }
+                j.max_abs_error = std::max(j.max_abs_error, e);
+                j.sum_abs_error += e;
+                ++j.samples;
+                j.des_min = std::min(j.des_min, s.des[i]);
+                j.des_max = std::max(j.des_max, s.des[i]);
+                j.addRoughness(s.u[i], s.vel[i]);
+                if (e > kFallTrackingErrorRad)
+                    fall("tracking error of joint " + jointNames()[i] + " passed 0.3 rad");
+            }
+        }
+        return keep_going;
+    }
+
+    std::vector<double> zmp_t, zmp;  ///< motion time and measured ZMP y (annotated motions)
+
+private:
+    void writeRow(const TickSample& s) {
+        row_.clear();
+        row_.push_back(s.time);
+        for (int i = 0; i < kNumJoints; ++i) {
+            row_.push_back(s.des[i]);
+            row_.push_back(s.pos[i]);
+            row_.push_back(s.vel[i]);
+            row_.push_back(s.tau[i]);
+            row_.push_back(s.u[i]);
+        }
+        row_.push_back(s.l_blend);
+        row_.push_back(s.r_blend);
+        row_.push_back(s.zmp_x);
+        row_.push_back(s.zmp_y);
+        row_.push_back(s.l_foot_fz);
+        row_.push_back(s.r_foot_fz);
+        row_.push_back(s.pelvis[0]);
+        row_.push_back(s.pelvis[1]);
+        row_.push_back(s.pelvis[2]);
+        row_.push_back(s.foot_roll[0]);
+        row_.push_back(s.foot_roll[1]);
+        if (annotated_) {
+            row_.push_back(s.annotation.pelvis_cmd_y);
+            row_.push_back(s.annotation.zmp_y_ref);
+            row_.push_back(s.annotation.est_lean);
+            row_.push_back(s.annotation.est_lean_rate);
+        }
+        csv_->writeRow(row_);
+        ++summary_.rows;
+    }
+
+    double settle_s_;
+    double boundary_fraction_;
+    bool annotated_;
+    long log_every_;
+    CsvWriter* csv_;
+    RunSummary& summary_;
+    bool ground_;
+    double pelvis_start_z_ = 0;
+    long motion_ticks_ = 0;
+    std::vector<double> row_;
+};
+
+/// Progress on stderr: one rewritten line on a terminal, a line per 10% otherwise.
+class Progress {
+public:
+    Progress(bool enabled, double total_s) : enabled_(enabled), total_(total_s),
+        tty_(enabled && isatty(STDERR_FILENO)) {}
+    void update(double t, double wall) {
+        if (!enabled_) return;
+        const int pct = static_cast<int>(100.0 * t / total_ + 1e-9);
+        const double rtf = wall > 0 ? t / wall : 0;
+        if (tty_) {
+            std::fprintf(stderr, "\r  %3d%%  t = %6.2f / %.2f s  %6.1fx real time", pct, t, total_, rtf);
+        } else if (pct / 10 > last_decile_) {
+            last_decile_ = pct / 10;
+            std::fprintf(stderr, "  %3d%%  t = %.2f / %.2f s  %.1fx real time\n", pct, t, total_, rtf);
+        }
+    }
+    void done() {
+        if (tty_) std::fputc('\n', stderr);
+    }
+
+private:
+    bool enabled_;
+    double total_;
+    bool tty_;
+    int last_decile_ = 0;
+};
+
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const MultibodySystem& sys,
+                                           std::string& name) {
+    std::unique_ptr<Integrator> integ;
+    switch (c.type) {
+        case IntegratorType::RungeKuttaMerson:
+            integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
+            name = "runge_kutta_merson";
+            break;
+        case IntegratorType::RungeKutta3:
+            integ = std::make_unique<RungeKutta3Integrator>(sys);
+            name = "runge_kutta_3";
+            break;
+        case IntegratorType::SemiExplicitEuler2:
+            integ = std::make_unique<SemiExplicitEuler2Integrator>(sys);
+            name = "semi_explicit_euler_2";
+            break;
+        case IntegratorType::Verlet:
+            integ = std::make_unique<VerletIntegrator>(sys);
+            name = "verlet";
+            break;
+    }
+    integ->setAccuracy(c.accuracy);
+    integ->setMaximumStepSize(c.max_step_s);
+    return integ;
+}
+
+}  // namespace
+
+RobotModel withGround(const RobotModel& model, const Scenario& sc) {
+    RobotModel m = model;
+    if (sc.ground.stiffness_N_per_m) m.contact.stiffness_N_per_m = *sc.ground.stiffness_N_per_m;
+    if (sc.ground.dissipation_s_per_m) m.contact.dissipation_s_per_m = *sc.ground.dissipation_s_per_m;
+    if (sc.ground.friction_coefficient) m.contact.friction_coefficient = *sc.ground.friction_coefficient;
+    return m;
+}
+
+RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
+    std::optional<RobotModel> grounded;  // a copy only when the scenario changes the ground
+    if (sc.ground.any()) grounded = withGround(base_model, sc);
+    const RobotModel& model = grounded ? *grounded : base_model;
+    RunSummary summary;
+    summary.scenario = sc.name;
+    const double duration = opts.duration_override.value_or(sc.duration_s);
+
+    Humanoid robot(model, sc.support, sc.pelvis_height_m, sc.controller.rate_hz);
+    std::unique_ptr<Motion> motion;
+    const LegGeometry left = model.legGeometry(true), right = model.legGeometry(false);
+    switch (sc.motion) {
+        case MotionKind::WalkingGait:
+            motion = std::make_unique<WalkingGaitMotion>(sc.gait, left, right);
+            break;
+        case MotionKind::PelvisMotion:
+            motion = std::make_unique<PelvisMotion>(sc.pelvis, left, right);
+            break;
+        case MotionKind::PelvisStep:
+            motion = std::make_unique<PelvisStepMotion>(sc.pelvis_step, left, right);
+            break;
+        case MotionKind::ZmpControl:
+            if (!model.zmp_pendulum)
+                throw InputError(model.file + ": zmp_control needs the model's zmp_pendulum block "
+                                 "(identify it: hydroleg zmp-identify scenarios/zmp_identify.yaml --write)");
+            motion = std::make_unique<ZmpControlMotion>(sc.zmp, *model.zmp_pendulum,
+                                                        1.0 / sc.controller.rate_hz, left, right);
+            break;
+    }
+    ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
+                                             sc.controller.paper_knee_gains,
+                                             sc.controller.gain_switching);
+    plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
+
+    std::unique_ptr<CsvWriter> csv;
+    if (!opts.out_dir.empty())
+        csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
+                                          trajectoryHeader(motion->annotates()));
+    summary.settle_s = sc.settle_s;
+    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
+                      motion->annotates());
+    TickFanout observers;
+    observers.add(&recorder);
+
+    auto* handler = new JointControllerHandler(robot, *motion, plan, sc.controller.rate_hz,
+                                               sc.settle_s, &observers);
+    robot.system().addEventHandler(handler);  // the system owns the handler
+    robot.system().realizeTopology();
+    std::unique_ptr<FrameRecorder> frames;
+    if (!opts.out_dir.empty()) FrameRecorder::removeOldFrames(opts.out_dir);
+    if (sc.output.render.enabled && !opts.out_dir.empty()) {
+        frames = std::make_unique<FrameRecorder>(robot, sc.output.render, opts.out_dir);
+        observers.add(frames.get());
+    }
+
+    const auto q0 = motion->targets(0).q;
+    State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
+    auto integ = makeIntegrator(sc.integrator, robot.system(), summary.integrator);
+    summary.accuracy = sc.integrator.accuracy;
+    handler->update(state);  // first tick at t = 0, before any integration
+
+    TimeStepper stepper(robot.system(), *integ);
+    stepper.initialize(state);
+    Progress progress(opts.progress, duration);
+    const auto start = std::chrono::steady_clock::now();
+    auto wall = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const double chunk = 0.05;  // progress granularity [s]
+    double t = 0;
+    for (long k = 1; t < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
+        t = std::min(duration, k * chunk);  // k·chunk, not a running sum: no drift
+        stepper.stepTo(t);
+        progress.update(integ->getTime(), wall());
+    }
+    progress.done();
+    summary.wall_time_s = wall();
+    summary.duration_s = integ->getTime();
+    summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
+    summary.steps = integ->getNumStepsTaken();
+    if (sc.motion == MotionKind::ZmpControl)
+        summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmp_t, recorder.zmp, summary.duration_s - sc.settle_s);
+    if (frames) {
+        summary.frames = frames->frames();
+        summary.render_wall_s = frames->renderSeconds();
+    }
+    if (csv) csv->flush();
+    return summary;
+}
+
+WorstJoints RunSummary::worst() const {
+    WorstJoints w;
+    for (int i = 0; i < kNumJoints; ++i) {
+        if (joints[i].max_abs_error > w.max_rad) w.max_rad = joints[i].max_abs_error, w.max_joint = i;
+        if (joints[i].meanAbsError() > w.mean_rad) w.mean_rad = joints[i].meanAbsError(), w.mean_joint = i;
+    }
+    return w;
+}
+
+}  // namespace hydroleg

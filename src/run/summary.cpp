@@ -1,0 +1,147 @@
+#include "hydroleg/run/summary.h"
+
+#include "hydroleg/io/yaml_check.h"
+
+#include <cstdio>
+#include <fstream>
+
+namespace hydroleg {
+
+PaperTable loadPaperTable(const std::string& file, const std::string& table) {
+    YamlMap top(YamlField(loadYamlFile(file), file, ""));
+    if (!top.has(table)) throw InputError(file + ": no table '" + table + "'");
+    YamlMap t(top.required(table));
+    PaperTable out;
+    out.title = t.required("title").asString();
+    YamlMap joints(t.required("joints"));
+    for (const auto& j : joints.keys()) {
+        YamlMap row(joints.required(j));
+        out.joints[j] = {row.required("max").asDouble(0, 10), row.required("mean").asDouble(0, 10)};
+        row.finish();
+    }
+    t.finish();
+    return out;
+}
+
+nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>& paper) {
+    nlohmann::json j;
+    j["scenario"] = s.scenario;
+    j["duration_s"] = s.duration_s;
+    j["fell"] = s.fell;
+    j["fall_time_s"] = s.fall_time_s ? nlohmann::json(*s.fall_time_s) : nlohmann::json(nullptr);
+    if (s.fell) j["fall_reason"] = s.fall_reason;
+    j["wall_time_s"] = s.wall_time_s;
+    j["real_time_factor"] = s.real_time_factor;
+    j["simulation_real_time_factor"] = s.simulationRealTimeFactor();  // without drawing frames
+    j["render_wall_time_s"] = s.render_wall_s;
+    j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"steps", s.steps}};
+    j["control_ticks"] = s.ticks;
+    j["csv_rows"] = s.rows;
+    j["zmp_y_range_m"] = s.zmp_seen ? nlohmann::json({s.zmp_y_min, s.zmp_y_max}) : nlohmann::json(nullptr);
+    j["pelvis_range_m"] = {{"x", {s.pelvis_min[0], s.pelvis_max[0]}},
+                           {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
+                           {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
+    if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
+    nlohmann::json joints = nlohmann::json::object();
+    for (int i = 0; i < kNumJoints; ++i) {
+        const JointStats& st = s.joints[i];
+        joints[jointNames()[i]] = {{"max_abs_error_rad", st.max_abs_error},
+                                   {"mean_abs_error_rad", st.meanAbsError()},
+                                   {"desired_range_rad", {st.des_min, st.des_max}},
+                                   {"valve_roughness", st.valveRoughness()}};
+    }
+    j["joints"] = joints;
+    const WorstJoints w = s.worst();
+    j["worst_max_abs_error_rad"] = w.max_rad;
+    j["worst_mean_abs_error_rad"] = w.mean_rad;
+    j["settle_s"] = s.settle_s;
+    j["zmp_boundaries_m"] = s.zmp_seen ? nlohmann::json({-s.zmp_boundary_m, 0.0, s.zmp_boundary_m})
+                                       : nlohmann::json(nullptr);
+    j["frames"] = s.frames;
+    if (!s.zmp_steps.empty()) {
+        nlohmann::json steps = nlohmann::json::array();
+        for (const ZmpStepStats& z : s.zmp_steps)
+            steps.push_back({{"time_s", z.time_s}, {"from_m", z.from_m}, {"to_m", z.to_m},
+                             {"mean_abs_error_last_1s_m", z.mean_abs_error_m},
+                             {"bias_last_1s_m", z.bias_m}, {"peak_to_peak_last_1s_m", z.peak_to_peak_m},
+                             {"opposite_swing_m", z.opposite_swing_m}});
+        j["zmp_steps"] = steps;
+    }
+    if (paper) {
+        nlohmann::json pj = nlohmann::json::object();
+        for (const auto& [name, mm] : paper->joints)
+            pj[name] = {{"max_abs_error_rad", mm.first}, {"mean_abs_error_rad", mm.second}};
+        j["paper"] = {{"title", paper->title}, {"joints", pj}};
+    }
+    return j;
+}
+
+void writeSummaryJson(const std::string& path, const RunSummary& summary,
+                      const std::optional<PaperTable>& paper) {
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot write");
+    out << summaryJson(summary, paper).dump(2) << "\n";
+}
+
+void printTrackingTable(std::ostream& out, const RunSummary& s,
+                        const std::optional<PaperTable>& paper) {
+    char line[200];
+    if (!s.zmp_steps.empty()) {
+        out << "\nZMP control: the measured ZMP against each reference step [m] (motion time)\n";
+        std::snprintf(line, sizeof line, "  %7s %7s %7s  %14s %10s %10s %15s\n", "step s", "from", "to",
+                      "mean |e| 1 s", "bias 1 s", "p-p 1 s", "opposite swing");
+        out << line;
+        for (const ZmpStepStats& z : s.zmp_steps) {
+            std::snprintf(line, sizeof line, "  %7.2f %+7.3f %+7.3f  %14.4f %+10.4f %10.4f %15.4f\n", z.time_s,
+                          z.from_m, z.to_m, z.mean_abs_error_m, z.bias_m, z.peak_to_peak_m, z.opposite_swing_m);
+            out << line;
+        }
+    }
+    out << "\nTracking error over the motion phase [rad]";
+    if (paper) out << " — paper: " << paper->title;
+    out << "\n";
+    std::snprintf(line, sizeof line, "  %-15s %10s %10s %11s %11s\n", "joint", "max", "mean",
+                  paper ? "paper max" : "", paper ? "paper mean" : "");
+    out << line;
+    for (int i = 0; i < kNumJoints; ++i) {
+        const JointStats& st = s.joints[i];
+        const std::string& name = jointNames()[i];
+        std::string pmax, pmean;
+        if (paper) {
+            const auto it = paper->joints.find(name);
+            if (it != paper->joints.end()) {
+                char a[32], b[32];
+                std::snprintf(a, sizeof a, "%.4f", it->second.first);
+                std::snprintf(b, sizeof b, "%.4f", it->second.second);
+                pmax = a;
+                pmean = b;
+            }
+        }
+        std::snprintf(line, sizeof line, "  %-15s %10.4f %10.4f %11s %11s\n", name.c_str(),
+                      st.max_abs_error, st.meanAbsError(), pmax.c_str(), pmean.c_str());
+        out << line;
+    }
+    std::snprintf(line, sizeof line,
+                  "  simulated %.2f s in %.2f s wall: %.1fx real time (%s, accuracy %g, %ld steps)\n",
+                  s.duration_s, s.wall_time_s, s.real_time_factor, s.integrator.c_str(), s.accuracy,
+                  s.steps);
+    out << line;
+    if (s.frames > 0) {
+        std::snprintf(line, sizeof line,
+                      "  of which %.2f s drawing %d frames: the simulation alone ran at %.1fx real time\n",
+                      s.render_wall_s, s.frames, s.simulationRealTimeFactor());
+        out << line;
+    }
+    if (s.zmp_seen) {
+        std::snprintf(line, sizeof line,
+                      "  ZMP y in [%.4f, %.4f] m (%.4f p-p); pelvis moved %.4f m (y) / %.4f m (z) p-p; "
+                      "feet slid %.1f / %.1f mm\n",
+                      s.zmp_y_min, s.zmp_y_max, s.zmp_y_max - s.zmp_y_min,
+                      s.pelvis_max[1] - s.pelvis_min[1], s.pelvis_max[2] - s.pelvis_min[2],
+                      1e3 * s.foot_slip_m[0], 1e3 * s.foot_slip_m[1]);
+        out << line;
+    }
+    if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";
+}
+
+}  // namespace hydroleg

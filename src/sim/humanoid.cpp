@@ -1,0 +1,182 @@
+#include "hydroleg/sim/humanoid.h"
+
+#include "hydroleg/io/yaml_check.h"
+
+#include <stdexcept>
+
+namespace hydroleg {
+
+using namespace SimTK;
+
+namespace {
+
+Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+Mat33 toMat33(const Eigen::Matrix3d& m) {
+    Mat33 out;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out(r, c) = m(r, c);
+    return out;
+}
+
+Body::Rigid makeBody(const UrdfLink& link) {
+    // URDF gives the inertia about the mass centre; Simbody wants it about the body origin.
+    const Vec3 com = toVec3(link.com);
+    const Inertia I_com(toMat33(0.5 * (link.inertia_com + link.inertia_com.transpose())));
+    Body::Rigid body(MassProperties(link.mass, com, I_com.shiftFromMassCenter(com, link.mass)));
+    // What the renderer draws (robot_scene.h): the URDF's visual box, or a joint housing for
+    // the small links between the axes of a hip or an ankle.
+    if (link.has_box)
+        body.addDecoration(Transform(toVec3(link.box_center)),
+                           DecorativeBrick(toVec3(0.5 * link.box_size)).setColor(Vec3(0.62, 0.64, 0.68)));
+    else
+        body.addDecoration(Transform(), DecorativeSphere(0.045).setColor(Vec3(0.45, 0.46, 0.50)));
+    return body;
+}
+
+}  // namespace
+
+Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m,
+                   double control_rate_hz)
+    : model_(model), support_(support), matter_(system_), forces_(system_) {
+    const UrdfTree& tree = model.tree;
+    Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
+
+    const UrdfLink& root = tree.link(tree.root);
+    if (support == Support::FixedPelvis)
+        bodies_[root.name] = MobilizedBody::Weld(
+            matter_.Ground(), Transform(Vec3(0, 0, pelvis_height_m)), makeBody(root), Transform());
+    else
+        bodies_[root.name] = MobilizedBody::Free(matter_.Ground(), Transform(), makeBody(root), Transform());
+    for (const UrdfJoint& j : tree.joints) {
+        const UrdfLink& child = tree.link(j.child);
+        MobilizedBody& parent = bodies_.at(j.parent);
+        const Rotation R_align(UnitVec3(toVec3(j.axis)), ZAxis);  // mobilizer z along the axis
+        const Transform X_PF(Rotation(toMat33(j.origin_R)) * R_align, toVec3(j.origin_xyz));
+        const Transform X_BM(R_align, Vec3(0));
+        if (j.revolute)
+            bodies_[child.name] = MobilizedBody::Pin(parent, X_PF, makeBody(child), X_BM);
+        else
+            bodies_[child.name] = MobilizedBody::Weld(parent, X_PF, makeBody(child), X_BM);
+    }
+
+    // The bodies whose touching the ground is a fall: all but the feet and the ankle links.
+    for (const auto& [name, mb] : bodies_)
+        if (name != "l_foot" && name != "r_foot" && name.find("ankle") == std::string::npos)
+            fall_bodies_.push_back(mb);
+
+    for (int i = 0; i < kNumJoints; ++i) {
+        const std::string& name = jointNames()[i];
+        const UrdfJoint& j = tree.joint(name);
+        const MobilizedBody& mb = bodies_.at(j.child);
+        joint_bodies_[i] = mb;
+        auto* impl = new HydraulicActuatorForce(mb, model.actuator(name));
+        Force::Custom(forces_, impl);  // the subsystem owns impl
+        actuators_[i] = impl;
+        if (model.joint_damping > 0)
+            Force::MobilityLinearDamper(forces_, mb, MobilizerUIndex(0), model.joint_damping);
+        Force::MobilityLinearStop(forces_, mb, MobilizerQIndex(0), model.limit_stiffness,
+                                  model.limit_dissipation, j.lower, j.upper);
+    }
+    if (support == Support::Ground) {
+        std::vector<Vec3> points;
+        for (const Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
+        auto* contact = new GroundContactForce({{bodies_.at("l_foot"), points},
+                                                {bodies_.at("r_foot"), points}},
+                                               model.contact);
+        Force::Custom(forces_, contact);
+        contact_ = contact;
+        system_.addEventHandler(new ContactAnchorHandler(*contact, 1.0 / control_rate_hz));
+    }
+    system_.realizeTopology();
+}
+
+const MobilizedBody& Humanoid::body(const std::string& link) const {
+    const auto it = bodies_.find(link);
+    if (it == bodies_.end()) throw std::out_of_range("no body '" + link + "'");
+    return it->second;
+}
+
+State Humanoid::makeState(const std::array<double, kNumJoints>& q) const {
+    State s = system_.getDefaultState();
+    for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
+    const auto hold = holdingTorques(s);
+    for (int i = 0; i < kNumJoints; ++i) actuators_[i]->setTorque(s, hold[i]);
+    system_.realize(s, Stage::Model);
+    return s;
+}
+
+State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const {
+    if (!contact_) throw std::logic_error("makeStandingState needs support: ground");
+    State s = system_.getDefaultState();
+    for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
+    // Where the sole points sit relative to the pelvis with the pelvis at the origin.
+    pelvis().setQToFitTransform(s, Transform());
+    system_.realize(s, Stage::Position);
+    double lowest = 1e9;
+    const auto pts = model_.solePoints();
+    for (bool left : {true, false})
+        for (const auto& p : pts)
+            lowest = std::min(lowest, foot(left).findStationLocationInGround(s, toVec3(p))[2]);
+    // Both soles at the depth where 2·N points carry the weight: m·g / (2·N·k).
+    const double depth = model_.tree.totalMass() * model_.gravity_mps2 /
+                         (2.0 * pts.size() * model_.contact.stiffness_N_per_m);
+    pelvis().setQToFitTransform(s, Transform(Vec3(0, 0, -lowest - depth)));
+    system_.realize(s, Stage::Velocity);
+    contact_->resetAnchors(s);
+    const auto hold = holdingTorques(s);
+    for (int i = 0; i < kNumJoints; ++i) actuators_[i]->setTorque(s, hold[i]);
+    system_.realize(s, Stage::Model);
+    return s;
+}
+
+double Humanoid::lowestNonFootHeight(const State& s) const {
+    double lowest = 1e9;
+    for (const MobilizedBody& mb : fall_bodies_) lowest = std::min(lowest, mb.getBodyOriginLocation(s)[2]);
+    return lowest;
+}
+
+std::array<double, kNumJoints> Humanoid::holdingTorques(const State& s_in) const {
+    State s = s_in;
+    s.updU() = 0;
+    system_.realize(s, Stage::Dynamics);
+    // Gravity and the ground contact act on bodies; the other forces are mobility forces.
+    const Vector_<SpatialVec>& body_forces = system_.getRigidBodyForces(s, Stage::Dynamics);
+    Vector residual;
+    matter_.calcResidualForceIgnoringConstraints(s, Vector(s.getNU(), Real(0)), body_forces,
+                                                 Vector(s.getNU(), Real(0)), residual);
+    std::array<double, kNumJoints> out{};
+    for (int i = 0; i < kNumJoints; ++i)
+        out[i] = joint_bodies_[i].getOneFromUPartition(s, 0, residual);
+    return out;
+}
+
+std::array<double, kNumJoints> Humanoid::lockedInertias(const State& s_in) const {
+    State s = s_in;
+    system_.realize(s, Stage::Position);
+    Matrix M;
+    matter_.calcM(s, M);
+    std::array<double, kNumJoints> out{};
+    for (int i = 0; i < kNumJoints; ++i) {
+        const int k = joint_bodies_[i].getFirstUIndex(s);
+        out[i] = M(k, k);
+    }
+    return out;
+}
+
+std::array<double, kNumJoints> Humanoid::gravityStiffness(const State& s_in) const {
+    constexpr double h = 1e-6;  // central difference, O(h²) ≈ 1e-12 relative
+    std::array<double, kNumJoints> out{};
+    for (int i = 0; i < kNumJoints; ++i) {
+        State s = s_in;
+        const double q0 = joint_bodies_[i].getOneQ(s, 0);
+        joint_bodies_[i].setOneQ(s, 0, q0 + h);
+        const double plus = holdingTorques(s)[i];
+        joint_bodies_[i].setOneQ(s, 0, q0 - h);
+        const double minus = holdingTorques(s)[i];
+        out[i] = (plus - minus) / (2 * h);
+    }
+    return out;
+}
+
+}  // namespace hydroleg

@@ -1,0 +1,201 @@
+#include "hydroleg/sim/scenario.h"
+
+#include "hydroleg/io/yaml_check.h"
+
+#include <complex>
+#include <filesystem>
+
+namespace hydroleg {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void readGait(YamlMap& m, WalkingGaitParams& g) {
+    g.step_period_s = m.required("step_period_s").asDouble(0.2, 10);
+    g.step_length_m = m.required("step_length_m").asDouble(0, 0.6);
+    if (auto f = m.optional("foot_lift_m")) g.foot_lift_m = f->asDouble(0, 0.2);
+    if (auto f = m.optional("double_support_fraction")) g.double_support_fraction = f->asDouble(0, 0.8);
+    if (auto f = m.optional("leg_height_m")) g.leg_height_m = f->asDouble(0.4, 0.75);
+    if (auto f = m.optional("lateral_sway_m")) g.lateral_sway_m = f->asDouble(-0.1, 0.1);
+    if (auto f = m.optional("pelvis_yaw_rad")) g.pelvis_yaw_rad = f->asDouble(-0.3, 0.3);
+    if (auto f = m.optional("ramp_s")) g.ramp_s = f->asDouble(0, 10);
+    if (auto f = m.optional("ankle_yaw_share")) g.ankle_yaw_share = f->asDouble(0, 1);
+}
+
+void readPelvisMotion(YamlMap& m, PelvisMotionParams& p) {
+    p.peak_to_peak_m = m.required("peak_to_peak_m").asDouble(0, 0.3);
+    p.frequency_hz = m.required("frequency_hz").asDouble(0.01, 5);
+    if (auto f = m.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
+    if (auto f = m.optional("ramp_s")) p.ramp_s = f->asDouble(0, 10);
+}
+
+std::complex<double> readPole(const YamlField& f) {
+    const std::vector<double> v = f.asDoubles(2);
+    if (v[0] >= 0) f.fail("a pole's real part must be negative (a stable design)");
+    return {v[0], v[1]};
+}
+
+std::vector<std::complex<double>> readPoles(const YamlField& f, std::size_t n) {
+    if (!f.isSequence() || f.size() != n)
+        f.fail("must be a list of " + std::to_string(n) + " poles, each [real, imaginary]");
+    std::vector<std::complex<double>> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(readPole(f.at(i)));
+    return out;
+}
+
+void readZmpControl(YamlMap& m, ZmpControlParams& z) {
+    if (auto f = m.optional("leg_height_m")) z.leg_height_m = f->asDouble(0.45, 0.75);
+    if (auto f = m.optional("transition_s")) z.transition_s = f->asDouble(0, 10);
+    if (auto f = m.optional("max_pelvis_offset_m")) z.max_pelvis_offset_m = f->asDouble(0.005, 0.15);
+    const YamlField ref = m.required("reference");
+    if (!ref.isSequence() || ref.size() == 0) ref.fail("must be a list of {time_s, zmp_y_m}");
+    double last = -1;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        YamlMap step(ref.at(i));
+        ZmpReferenceStep s;
+        const YamlField t = step.required("time_s");
+        s.time_s = t.asDouble(0, 3600);
+        if (s.time_s <= last) t.fail("reference steps must be in increasing time order");
+        last = s.time_s;
+        s.zmp_y_m = step.required("zmp_y_m").asDouble(-0.12, 0.12);
+        step.finish();
+        z.reference.push_back(s);
+    }
+    YamlMap d(m.required("design"));
+    const std::string method = d.required("method").asChoice({"lqr", "pole_placement"});
+    if (method == "lqr") {
+        z.design.method = ZmpControllerDesign::Method::Lqr;
+        if (auto f = d.optional("q_zmp")) z.design.q_zmp = f->asDouble(0, 1e12);
+        if (auto f = d.optional("q_pelvis")) z.design.q_pelvis = f->asDouble(1e-9, 1e12);
+        if (auto f = d.optional("q_integral")) z.design.q_integral = f->asDouble(1e-9, 1e12);
+        if (auto f = d.optional("r_velocity")) z.design.r_velocity = f->asDouble(1e-9, 1e12);
+        if (auto f = d.optional("q_lean_rate")) z.design.q_lean_rate = f->asDouble(0, 1e12);
+    } else {
+        z.design.method = ZmpControllerDesign::Method::PolePlacement;
+        z.design.poles = readPoles(d.required("poles"), 4);
+    }
+    if (auto f = d.optional("observer_poles")) z.design.observer_poles = readPoles(*f, 2);
+    d.finish();
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+    Scenario s;
+    s.file = path;
+    YamlMap top(YamlField(loadYamlFile(path), path, ""));
+    s.name = top.required("name").asString();
+    if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
+        top.required("name").fail("must be a non-empty name without spaces or slashes");
+
+    const YamlField model = top.required("model");
+    s.model_file = (fs::path(path).parent_path() / model.asString()).lexically_normal().string();
+    if (!fs::exists(s.model_file)) model.fail("model file not found: " + s.model_file);
+
+    s.duration_s = top.required("duration_s").asDouble(1e-3, 3600);
+    s.settle_s = top.required("settle_s").asDouble(0, 3600);
+    if (s.settle_s >= s.duration_s)
+        top.required("settle_s").fail("must be shorter than duration_s");
+
+    const YamlField support = top.required("support");
+    s.support = support.asChoice({"fixed_pelvis", "ground"}) == "ground" ? Support::Ground
+                                                                         : Support::FixedPelvis;
+    if (auto h = top.optional("pelvis_height_m")) s.pelvis_height_m = h->asDouble(0.2, 5);
+    if (auto g = top.optional("ground")) {
+        if (s.support != Support::Ground) g->fail("a ground block needs support: ground");
+        YamlMap m(*g);
+        if (auto f = m.optional("stiffness_N_per_m")) s.ground.stiffness_N_per_m = f->asDouble(1, 1e10);
+        if (auto f = m.optional("dissipation_s_per_m")) s.ground.dissipation_s_per_m = f->asDouble(0, 1e3);
+        if (auto f = m.optional("friction_coefficient")) s.ground.friction_coefficient = f->asDouble(0, 10);
+        m.finish();
+    }
+
+    {
+        YamlMap motion(top.required("motion"));
+        const YamlField type = motion.required("type");
+        const std::string t =
+            type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control"});
+        if (t != "walking_gait" && s.support != Support::Ground)
+            type.fail(t + " moves the pelvis over the feet: it needs support: ground");
+        if (t == "pelvis_step") {
+            s.motion = MotionKind::PelvisStep;
+            PelvisStepParams& p = s.pelvis_step;
+            p.step_y_m = motion.required("step_y_m").asDouble(-0.1, 0.1);
+            if (auto f = motion.optional("start_s")) p.start_s = f->asDouble(0, 3600);
+            if (auto f = motion.optional("transition_s")) p.transition_s = f->asDouble(1e-3, 10);
+            if (auto f = motion.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
+        } else if (t == "zmp_control") {
+            s.motion = MotionKind::ZmpControl;
+            readZmpControl(motion, s.zmp);
+        } else if (t == "walking_gait") {
+            if (s.support != Support::FixedPelvis)
+                type.fail("walking_gait is an in-air trial: it needs support: fixed_pelvis");
+            s.motion = MotionKind::WalkingGait;
+            readGait(motion, s.gait);
+        } else {
+            s.motion = MotionKind::PelvisMotion;
+            s.pelvis.type = t == "up_down" ? PelvisMotionType::UpDown : PelvisMotionType::SideToSide;
+            readPelvisMotion(motion, s.pelvis);
+        }
+        motion.finish();
+    }
+    {
+        YamlMap c(top.required("controller"));
+        s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
+        const YamlField sw = c.required("gain_switching");
+        s.controller.gain_switching = sw.asBool();
+        if (s.controller.gain_switching && s.support != Support::Ground)
+            sw.fail("gain switching needs the ZMP of a robot on the ground (support: ground)");
+        s.controller.fixed_mode =
+            parseGainMode(c.required("fixed_mode").asChoice({"low", "middle", "high"}));
+        if (auto k = c.optional("knee_gains"))
+            s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
+        if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
+        c.finish();
+    }
+    if (auto integ = top.optional("integrator")) {
+        YamlMap m(*integ);
+        const std::string t = m.required("type").asChoice(
+            {"runge_kutta_merson", "runge_kutta_3", "semi_explicit_euler_2", "verlet"});
+        s.integrator.type = t == "runge_kutta_merson"  ? IntegratorType::RungeKuttaMerson
+                            : t == "runge_kutta_3"     ? IntegratorType::RungeKutta3
+                            : t == "semi_explicit_euler_2" ? IntegratorType::SemiExplicitEuler2
+                                                           : IntegratorType::Verlet;
+        s.integrator.accuracy = m.required("accuracy").asDouble(1e-12, 1e-1);
+        if (auto ms = m.optional("max_step_s")) s.integrator.max_step_s = ms->asDouble(1e-7, 1e-1);
+        m.finish();
+    }
+    {
+        YamlMap out(top.required("output"));
+        s.output.log_every = static_cast<int>(out.required("log_every").asInt(1, 1000000));
+        YamlMap render(out.required("render"));
+        RenderConfig& r = s.output.render;
+        r.enabled = render.required("enabled").asBool();
+        if (auto f = render.optional("fps")) {
+            r.fps = f->asDouble(0.1, 1000);
+            if (r.fps > s.controller.rate_hz)
+                f->fail("must not exceed controller.rate_hz (frames are drawn at control ticks)");
+        }
+        if (auto f = render.optional("width")) r.width = static_cast<int>(f->asInt(16, 4096));
+        if (auto f = render.optional("height")) r.height = static_cast<int>(f->asInt(16, 4096));
+        if (auto f = render.optional("supersample")) r.supersample = static_cast<int>(f->asInt(1, 4));
+        if (auto cam = render.optional("camera")) {
+            YamlMap c(*cam);
+            if (auto f = c.optional("azimuth_deg")) r.camera.azimuth_deg = f->asDouble(-360, 360);
+            if (auto f = c.optional("elevation_deg")) r.camera.elevation_deg = f->asDouble(-80, 85);
+            if (auto f = c.optional("distance_m")) r.camera.distance_m = f->asDouble(0.3, 50);
+            if (auto f = c.optional("fov_deg")) r.camera.fov_y_deg = f->asDouble(5, 120);
+            if (auto f = c.optional("target_below_pelvis_m"))
+                r.camera.target_below_pelvis_m = f->asDouble(-2, 2);
+            c.finish();
+        }
+        render.finish();
+        out.finish();
+    }
+    if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
+    top.finish();
+    return s;
+}
+
+}  // namespace hydroleg

@@ -1,0 +1,69 @@
+// ZMP control on the simulated robot (paper IV.D): the pendulum identified from a pelvis step,
+// and the controller following a reference step with the non-minimum-phase swing of Fig. 10.
+#include "hydroleg/io/csv_table.h"
+#include "hydroleg/run/simulation.h"
+#include "hydroleg/analysis/zmp_identify.h"
+
+#include "test_files.h"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+using namespace hydroleg;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kSource = HYDROLEG_SOURCE_DIR;
+fs::path scratch(const std::string& name) { return test::scratchDir("zmpc_" + name); }
+}  // namespace
+
+TEST_CASE("zmp-identify: a 1 cm pelvis step gives a pendulum with a stiff spring and a lean mode") {
+    const Scenario sc = loadScenario(kSource + "/scenarios/zmp_identify.yaml");
+    const RobotModel model = loadRobotModel(sc.model_file);
+    const fs::path d = scratch("ident");
+    const ZmpIdentification id = identifyZmpPendulum(sc, model, d.string());
+    const PendulumParams& p = id.fit.params;
+    CHECK(p.mass_kg == doctest::Approx(model.tree.totalMass()));
+    CHECK(p.com_height_m > 0.6);
+    CHECK(p.com_height_m < 0.95);
+    CHECK(p.stiffness_Nm_per_rad > 3 * p.mass_kg * p.gravity_mps2 * p.com_height_m);
+    CHECK(id.natural_frequency_hz > 1.0);
+    CHECK(id.natural_frequency_hz < 5.0);
+    CHECK(p.pelvis_share > 0.5);
+    CHECK(p.pelvis_share < 1.2);
+    // The measured ZMP rings ±7 cm in the lightly damped sway mode after the step (README,
+    // On the ground); the pendulum must account for most of it.
+    CHECK(id.fit.rms_error_m < 0.02);
+    fs::remove_all(d);
+}
+
+TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away first, fixed or switching") {
+    for (const char* file : {"zmp_control_fixed_gains.yaml", "zmp_control.yaml"}) {
+        CAPTURE(file);
+        Scenario sc = loadScenario(kSource + "/scenarios/" + file);
+        sc.output.render.enabled = false;
+        sc.zmp.reference.resize(1);  // the first step only: +4 cm at motion time 0.5 s
+        const RobotModel model = loadRobotModel(sc.model_file);
+        REQUIRE(model.zmp_pendulum.has_value());
+        RunOptions o;
+        o.progress = false;
+        o.duration_override = sc.settle_s + 4.0;
+        const fs::path d = scratch("ctl");
+        o.out_dir = d.string();
+        const RunSummary s = runScenario(sc, model, o);
+        CHECK_FALSE(s.fell);
+        REQUIRE(s.zmp_steps.size() == 1);
+        const ZmpStepStats& z = s.zmp_steps[0];
+        CAPTURE(z.mean_abs_error_m);
+        CHECK(z.mean_abs_error_m <= 0.010);  // the bound, over the last second
+        CHECK(z.opposite_swing_m > 0.005);   // Fig. 10's non-minimum-phase initial swing
+        const CsvTable csv = readCsv((d / "trajectory.csv").string());
+        CHECK(csv.column("zmp_y_ref") >= 0);
+        CHECK(csv.column("est_lean_rad") >= 0);
+        CHECK(csv.at("pelvis_cmd_y").back() > 0.02);  // the pelvis moved left to carry the ZMP there
+        if (sc.controller.gain_switching) CHECK(csv.at("l_blend").back() > 0.2);  // the left leg stiffened
+        fs::remove_all(d);
+    }
+}

@@ -1,0 +1,51 @@
+// The scheduler at and between its boundaries, its continuity, and the gains it implies.
+#include "hydroleg/control/gain_scheduler.h"
+#include "hydroleg/control/joint_controller.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace hydroleg;
+
+TEST_CASE("boundaries: ZMP at the origin → both middle; at ±0.8 D → high under, low opposite") {
+    const double D = 0.0889;
+    CHECK(scheduleGains(0.0, D).left == 0.0);
+    CHECK(scheduleGains(0.0, D).right == 0.0);
+    CHECK(scheduleGains(0.8 * D, D).left == doctest::Approx(1.0));   // under the left foot
+    CHECK(scheduleGains(0.8 * D, D).right == doctest::Approx(-1.0));  // right leg swings free
+    CHECK(scheduleGains(-0.8 * D, D).left == doctest::Approx(-1.0));
+    CHECK(scheduleGains(-0.8 * D, D).right == doctest::Approx(1.0));
+}
+
+TEST_CASE("linear between the boundaries, saturated beyond them") {
+    const double D = 0.1;
+    CHECK(scheduleGains(0.02, D).left == doctest::Approx(0.25));
+    CHECK(scheduleGains(-0.06, D).right == doctest::Approx(0.75));
+    CHECK(scheduleGains(0.5, D).left == 1.0);
+    CHECK(scheduleGains(-0.5, D).right == 1.0);
+}
+
+TEST_CASE("the blend is continuous: no jump anywhere across ±2 D") {
+    const double D = 0.0889, h = 1e-6;
+    double worst = 0;
+    for (double y = -2 * D; y <= 2 * D; y += 1e-4)
+        worst = std::max(worst, std::abs(scheduleGains(y + h, D).left - scheduleGains(y, D).left));
+    CHECK(worst <= h / (0.8 * D) * (1 + 1e-9));  // Lipschitz with slope 1/(0.8 D)
+}
+
+TEST_CASE("scheduled gains: left high and right low with the ZMP under the left foot") {
+    GainTable t;
+    t.low = {1, 10, 100, 1000};
+    t.middle = {2, 20, 200, 2000};
+    t.high = {4, 40, 400, 4000};
+    const LegBlends b = scheduleGains(0.04, 0.1);  // s = 0.5
+    CHECK(blendGains(t, b.left).k1 == doctest::Approx(3.0));   // halfway middle → high
+    CHECK(blendGains(t, b.right).k3 == doctest::Approx(150));  // halfway middle → low
+}
+
+TEST_CASE("scheduler rejects a degenerate frame") {
+    CHECK_THROWS_WITH_AS(scheduleGains(0.0, 0.0), "gain scheduler D = 0: must be > 0",
+                         std::invalid_argument);
+}

@@ -1,0 +1,396 @@
+// Whole runs: determinism, the settled hold, the fall rule, the in-air result against Table III,
+// the writers, the tuner's file rewrite and the CLI's exit codes.
+#include "hydroleg/io/csv_table.h"
+#include "hydroleg/io/csv_writer.h"
+#include "hydroleg/sim/humanoid.h"
+#include "hydroleg/run/simulation.h"
+#include "hydroleg/run/summary.h"
+#include "hydroleg/analysis/tune.h"
+#include "hydroleg/io/yaml_check.h"
+
+#include "test_files.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+using namespace hydroleg;
+namespace fs = std::filesystem;
+
+using test::slurp;
+
+namespace {
+const std::string kSource = HYDROLEG_SOURCE_DIR;
+
+fs::path scratch(const std::string& name) { return test::scratchDir("sim_" + name); }
+
+struct Loaded {
+    Scenario sc;
+    RobotModel model;
+};
+Loaded inAir() {
+    Loaded l{loadScenario(kSource + "/scenarios/in_air_walking.yaml"), {}};
+    l.sc.output.render.enabled = false;  // frames have their own tests (test_render.cpp)
+    l.model = loadRobotModel(l.sc.model_file);
+    return l;
+}
+
+/// Runs without progress output, for `duration` simulated seconds, writing into `out` if given.
+RunSummary runQuiet(const Loaded& l, double duration, const fs::path& out = {}) {
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = duration;
+    o.out_dir = out.string();
+    return runScenario(l.sc, l.model, o);
+}
+}  // namespace
+
+TEST_CASE("the same short run twice gives a byte-identical trajectory.csv") {
+    const Loaded l = inAir();
+    const fs::path a = scratch("a"), b = scratch("b");
+    runQuiet(l, 1.3, a);
+    runQuiet(l, 1.3, b);
+    const std::string ca = slurp(a / "trajectory.csv");
+    CHECK(ca.size() > 100000);
+    CHECK(ca == slurp(b / "trajectory.csv"));
+    fs::remove_all(a);
+    fs::remove_all(b);
+}
+
+TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
+    const Loaded l = inAir();
+    const fs::path d = scratch("csv");
+    const RunSummary s = runQuiet(l, 0.2, d);
+    std::ifstream in(d / "trajectory.csv");
+    std::string header;
+    std::getline(in, header);
+    CHECK(header.rfind("time,l_hip_yaw_des,l_hip_yaw_pos,l_hip_yaw_vel,l_hip_yaw_tau,l_hip_yaw_u,", 0) == 0);
+    CHECK(header.find(",l_blend,r_blend,zmp_x,zmp_y,l_foot_fz,r_foot_fz,pelvis_x,pelvis_y,pelvis_z,l_foot_roll,r_foot_roll") !=
+          std::string::npos);
+    long rows = 0;
+    double last = -1;
+    for (std::string line; std::getline(in, line); ++rows) {
+        const double t = std::stod(line.substr(0, line.find(',')));
+        CHECK(t > last);
+        last = t;
+    }
+    CHECK(rows == s.rows);
+    CHECK(rows == 200);  // 1 kHz over 0.2 s, log_every 1
+    fs::remove_all(d);
+}
+
+TEST_CASE("holding a posture: each joint settles at eq. (5)'s static error under its gravity load") {
+    // At rest θ̇ = τ̇ = 0, so the valve holds u = b·τ/c and eq. (5) gives
+    // k1·e = (b/c + k3)·τ − k4·θd  (e = θd − θ): the load term the gain modes exist for.
+    // The start transient rings down slowly (the low rows leave the hip's ≈5 Hz oil-column
+    // resonance at ζ ≈ 0.03), so e and τ are averaged over the last second of a 5 s hold.
+    Loaded l = inAir();
+    l.sc.settle_s = 4.99;  // the whole run is the settle phase
+    const fs::path d = scratch("hold");
+    const RunSummary s = runQuiet(l, 5.0, d);
+    CHECK_FALSE(s.fell);
+    std::ifstream in(d / "trajectory.csv");
+    std::string line;
+    std::getline(in, line);
+    std::array<double, kNumJoints> e{}, tau{}, des{};
+    int n = 0;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+        if (v[0] < 4.0) continue;
+        for (int i = 0; i < kNumJoints; ++i) {
+            e[i] += v[1 + 5 * i] - v[2 + 5 * i];
+            tau[i] += v[4 + 5 * i];
+            des[i] = v[1 + 5 * i];
+        }
+        ++n;
+    }
+    REQUIRE(n > 900);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        const ActuatorParams& a = l.model.actuator(jointNames()[i]);
+        const GainRow& k = l.model.group(jointNames()[i]).gains.low;
+        const double predicted = ((a.b / a.c + k.k3) * tau[i] / n - k.k4 * des[i]) / k.k1;
+        CHECK(e[i] / n == doctest::Approx(predicted).epsilon(0.03).scale(1e-5));
+    }
+    fs::remove_all(d);
+}
+
+TEST_CASE("zero gains cannot hold the legs: the fall rule ends the trial with a verdict") {
+    Loaded l = inAir();
+    for (auto& [name, g] : l.model.groups) g.gains.low = GainRow{0, 0, 0, 0};
+    l.sc.settle_s = 0.0;
+    const RunSummary s = runQuiet(l, 3.0);
+    CHECK(s.fell);
+    REQUIRE(s.fall_time_s.has_value());
+    CHECK(*s.fall_time_s < 3.0);
+    CHECK(s.duration_s == doctest::Approx(*s.fall_time_s).epsilon(1e-3));
+    CHECK(s.fall_reason.find("passed 0.3 rad") != std::string::npos);
+}
+
+TEST_CASE("in-air walking meets the paper's Table III on every joint (the headline result)") {
+    const Loaded l = inAir();
+    const RunSummary s = runQuiet(l, l.sc.duration_s);
+    CHECK_FALSE(s.fell);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(s.joints[i].max_abs_error <= 0.0101);
+        CHECK(s.joints[i].meanAbsError() <= 0.0026);
+        CHECK_FALSE(s.joints[i].valveChatters());
+    }
+    // ... on a real gait: hip pitch spans ≥ 0.25 rad, knee ≥ 0.3 rad, at least four steps.
+    CHECK(s.joints[2].des_max - s.joints[2].des_min >= 0.25);
+    CHECK(s.joints[3].des_max - s.joints[3].des_min >= 0.3);
+    CHECK(s.duration_s - l.sc.settle_s >= 4 * l.sc.gait.step_period_s);
+}
+
+TEST_CASE("summary.json has DESIGN's keys") {
+    RunSummary s;
+    s.scenario = "x";
+    s.duration_s = 2;
+    s.fell = true;
+    s.fall_time_s = 1.5;
+    const nlohmann::json j = summaryJson(s);
+    for (const char* k : {"scenario", "duration_s", "fell", "fall_time_s", "wall_time_s",
+                          "real_time_factor", "joints", "zmp_y_range_m"})
+        CHECK(j.contains(k));
+    CHECK(j["fall_time_s"].get<double>() == 1.5);
+    CHECK(j["joints"]["l_knee_pitch"].contains("max_abs_error_rad"));
+    CHECK(j["joints"]["r_ankle_roll"].contains("mean_abs_error_rad"));
+}
+
+TEST_CASE("CSV writer formats nine significant digits and checks row width") {
+    const fs::path d = scratch("w");
+    {
+        CsvWriter w((d / "t.csv").string(), {"a", "b"});
+        w.writeRow({0.1, 1.0 / 3.0});
+        CHECK_THROWS_AS(w.writeRow({1.0}), std::invalid_argument);
+    }
+    CHECK(slurp(d / "t.csv") == "a,b\n0.1,0.333333333\n");
+    CHECK(CsvWriter::format(-2.5e-7) == "-2.5e-07");
+    CHECK_THROWS_AS(CsvWriter((d / "no/such/dir/t.csv").string(), {"a"}), std::runtime_error);
+    fs::remove_all(d);
+}
+
+TEST_CASE("the k4 fit cancels the steady error it was fitted to, and only in the mode that acted") {
+    // e ≈ e0 − x·Δk4 (x = w·θd/k1): applying the least-squares Δk4 leaves a residual whose own
+    // fit is small, unless the joint's motion breaks the quasi-static split.
+    Loaded l = inAir();  // fixed low gains: the middle and high rows never act
+    const RunSummary before = runQuiet(l, 3.0);
+    int corrected = 0;
+    for (const auto& [g, cfg] : l.model.groups) {
+        CAPTURE(g);
+        CHECK(k4Correction({before}, g, GainMode::Middle) == 0.0);
+        CHECK(k4Correction({before}, g, GainMode::High) == 0.0);
+        const double d = k4Correction({before}, g, GainMode::Low);
+        if (std::abs(d) < 1e-4 * cfg.gains.low.k1) continue;  // nothing worth fixing
+        l.model.groups[g].gains.low.k4 += d;
+        ++corrected;
+    }
+    REQUIRE(corrected >= 2);
+    const RunSummary after = runQuiet(l, 3.0);
+    for (const auto& [g, cfg] : l.model.groups) {
+        CAPTURE(g);
+        const double d0 = k4Correction({before}, g, GainMode::Low);
+        if (std::abs(d0) < 1e-4 * cfg.gains.low.k1) continue;
+        CHECK(std::abs(k4Correction({after}, g, GainMode::Low)) < 0.05 * std::abs(d0));
+    }
+}
+
+TEST_CASE("tune --groups refines only the groups named; an unknown group is an input error") {
+    Loaded l = inAir();
+    TuneOptions o;
+    o.progress = false;
+    o.duration_s = 1.5;
+    o.around_current = true;
+    o.k1_scales = {1.0};
+    o.k2_scales = {1.0};
+    o.k3_scales = {1.0};
+    o.only_groups = {"hip_pitch"};
+    const TuneResult r = tuneGains({l.sc}, l.model, o);
+    REQUIRE(r.groups.size() == 1);
+    CHECK(r.groups.count("hip_pitch") == 1);
+    o.only_groups = {"hip_pich"};
+    CHECK_THROWS_AS(tuneGains({l.sc}, l.model, o), InputError);
+    o.only_groups = {"hip_pitch"};
+    o.k4_from = {"no_such_trial"};
+    CHECK_THROWS_AS(tuneGains({l.sc}, l.model, o), InputError);
+}
+
+TEST_CASE("vibration measures: a command or a joint alternating tick to tick chatters, a smooth one not") {
+    // Σ|Δ²x|/Σ|Δx| → 2 for x alternating at the tick rate, ≈ 0 for a smooth ramp.
+    auto feed = [](JointStats& j, double u, double v) {
+        ++j.samples;
+        j.addRoughness(u, v);
+    };
+    JointStats rough_valve, rough_joint;
+    for (int k = 0; k < 1000; ++k) {
+        const double alt = (k % 2 ? 1.0 : -1.0);
+        feed(rough_valve, 100 * alt, 0.01 * k);      // the valve alternates, the joint ramps
+        feed(rough_joint, 0.5 * k, 0.01 * alt);     // the joint alternates by ±10 mrad/s
+    }
+    CHECK(rough_valve.valveChatters());
+    CHECK_FALSE(rough_valve.motionChatters());
+    CHECK(rough_valve.valveRoughness() == doctest::Approx(2.0).epsilon(0.01));
+    CHECK(rough_joint.motionChatters());
+    CHECK_FALSE(rough_joint.valveChatters());
+}
+
+TEST_CASE("tune --write rewrites only the mode's rows and sources, keeping comments") {
+    const fs::path d = scratch("tune");
+    const fs::path model = d / "m.yaml";
+    fs::copy_file(kSource + "/models/hydroleg_humanoid.yaml", model);
+    const std::string before = slurp(model);
+    writeGainRows(model.string(), GainMode::Middle, {{"knee_pitch", GainRow{1, 2, 3, 4}}}, "unit test");
+    const std::string after = slurp(model);
+    CHECK(after.find("      middle: [1, 2, 3, 4]") != std::string::npos);
+    CHECK(after.find("        middle: \"unit test\"") != std::string::npos);
+    // The paper's reference table is untouched, and so is every comment line.
+    CHECK(after.find("  middle: [811261.346, 1882.937, 221.783, -8112.614]") != std::string::npos);
+    std::istringstream a(before), b(after);
+    int changed = 0;
+    for (std::string la, lb; std::getline(a, la) && std::getline(b, lb);) changed += la != lb;
+    CHECK(changed == 2);
+    fs::remove_all(d);
+}
+
+TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
+    const std::string exe = HYDROLEG_BINARY;
+    auto rc = [](const std::string& cmd) {
+        const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    CHECK(rc(exe + " --help") == 0);
+    CHECK(rc(exe + " run --help") == 0);
+    CHECK(rc(exe + " lqr --json --model " + kSource + "/models/hydroleg_humanoid.yaml") == 0);
+    CHECK(rc(exe + " gains --json --model " + kSource + "/models/hydroleg_humanoid.yaml") == 0);
+    CHECK(rc(exe + " gains --rate 0") == 2);
+    CHECK(rc(exe + " sweep " + kSource + "/scenarios/in_air_walking.yaml --out /tmp") == 2);  // no pelvis motion
+    CHECK(rc(exe + " run /nonexistent.yaml") == 2);
+    CHECK(rc(exe + " frobnicate") == 2);
+    CHECK(rc(exe + " plot /nonexistent/run") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --video --no-render") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration -1") == 2);
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --out /proc/hydroleg") == 2);
+}
+
+namespace {
+Loaded onGround(const std::string& file) {
+    Loaded l{loadScenario(kSource + "/scenarios/" + file), {}};
+    l.sc.output.render.enabled = false;
+    l.model = loadRobotModel(l.sc.model_file);
+    return l;
+}
+}  // namespace
+
+TEST_CASE("standing on the ground: the soles carry the weight evenly, the ZMP sits between them") {
+    Loaded l = onGround("up_down.yaml");
+    l.sc.settle_s = 2.9;  // stand still for the whole run
+    const fs::path d = scratch("stand");
+    const RunSummary s = runQuiet(l, 3.0, d);
+    CHECK_FALSE(s.fell);
+    std::ifstream in(d / "trajectory.csv");
+    std::string header, line, last;
+    std::getline(in, header);
+    while (std::getline(in, line)) last = line;
+    std::vector<std::string> names;
+    {
+        std::stringstream hs(header);
+        for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+    }
+    std::vector<double> v;
+    std::stringstream ss(last);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    auto col = [&](const std::string& n) {
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == n) return v[i];
+        FAIL("no column " << n);
+        return 0.0;
+    };
+    const double weight = l.model.tree.totalMass() * l.model.gravity_mps2;
+    CHECK(col("l_foot_fz") + col("r_foot_fz") == doctest::Approx(weight).epsilon(0.01));
+    CHECK(col("l_foot_fz") == doctest::Approx(col("r_foot_fz")).epsilon(0.01));  // symmetric stance
+    CHECK(std::abs(col("zmp_y")) < 1e-3);
+}
+
+TEST_CASE("the feet stay put under sideways load, and a slippery floor shows as foot slip") {
+    // The double-support sway pushes each sole sideways with up to m·ÿ/2 ≈ 16 N against 390 N of
+    // load: μ = 0.8 holds it (stick anchors; 0.2 mm is the foot's roll seen at its origin),
+    // μ = 0.01 (4 N) cannot.
+    Loaded l = onGround("side_to_side_double_support.yaml");
+    l.sc.settle_s = 0.5;
+    const fs::path d = scratch("slip");
+    const RunSummary held = runQuiet(l, 4.5, d);
+    CHECK(held.foot_slip_m[0] < 5e-4);
+    CHECK(held.foot_slip_m[1] < 5e-4);
+    // The soles roll with the load: ZMP to the left presses both feet's left edges in (roll < 0),
+    // by about M/K_roll — a few mrad for this sway on 4000 N·m/rad soles, not a tipping foot.
+    const CsvTable csv = readCsv((d / "trajectory.csv").string());
+    const auto& zmp = csv.at("zmp_y");
+    for (const char* foot : {"l_foot_roll", "r_foot_roll"}) {
+        CAPTURE(foot);
+        const auto& roll = csv.at(foot);
+        double zr = 0, peak = 0;
+        for (std::size_t k = csv.at("time").size() / 2; k < roll.size(); ++k) {
+            zr += zmp[k] * roll[k];
+            peak = std::max(peak, std::abs(roll[k]));
+        }
+        CHECK(zr < 0);
+        CHECK(peak > 2e-4);
+        CHECK(peak < 5e-3);
+    }
+    fs::remove_all(d);
+    l.model.contact.friction_coefficient = 0.01;
+    const RunSummary slid = runQuiet(l, 4.5);
+    CHECK(slid.foot_slip_m[0] > 1e-2);  // 25 mm when written
+    CHECK(slid.foot_slip_m[1] > 1e-2);
+}
+
+TEST_CASE("a robot with no gains on the ground falls, and the verdict says how") {
+    Loaded l = onGround("up_down.yaml");
+    for (auto& [name, g] : l.model.groups) g.gains.middle = GainRow{0, 0, 0, 0};
+    l.sc.settle_s = 0.5;
+    const RunSummary s = runQuiet(l, 4.0);
+    CHECK(s.fell);
+    REQUIRE(s.fall_time_s.has_value());
+    CHECK(*s.fall_time_s < 4.0);
+    CHECK((s.fall_reason.find("pelvis dropped") != std::string::npos ||
+           s.fall_reason.find("touched the ground") != std::string::npos ||
+           s.fall_reason.find("passed 0.3 rad") != std::string::npos));
+}
+
+TEST_CASE("up-down on the ground meets the paper's bounds with the middle rows (IV.C)") {
+    const Loaded l = onGround("up_down.yaml");
+    const RunSummary s = runQuiet(l, l.sc.duration_s);
+    CHECK_FALSE(s.fell);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(s.joints[i].max_abs_error <= 0.0069);
+        CHECK(s.joints[i].meanAbsError() <= 0.0036);
+    }
+    CHECK(s.pelvis_max[2] - s.pelvis_min[2] >= 0.06);  // the measured pelvis really moves
+}
+
+TEST_CASE("side to side: switching meets Table IV, fixed middle gains track at least 3x worse (IV.C)") {
+    const Loaded sw = onGround("side_to_side_switching.yaml");
+    const RunSummary s = runQuiet(sw, sw.sc.duration_s);
+    CHECK_FALSE(s.fell);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(s.joints[i].max_abs_error <= 0.0069);
+        CHECK(s.joints[i].meanAbsError() <= 0.00142);
+    }
+    CHECK(s.zmp_y_max - s.zmp_y_min >= 0.15);    // the load really moves from foot to foot
+    CHECK(s.pelvis_max[1] - s.pelvis_min[1] >= 0.10);
+    const Loaded fx = onGround("side_to_side_fixed.yaml");
+    const RunSummary f = runQuiet(fx, fx.sc.duration_s);
+    if (!f.fell) {  // DESIGN: fall, or track at least 3x worse
+        CHECK(f.worst().max_rad >= 3 * s.worst().max_rad);
+        CHECK(f.worst().mean_rad >= 3 * s.worst().mean_rad);
+    }
+}

@@ -1,0 +1,155 @@
+// The assembled robot: mass, the joint-model calibration against the paper, and static torques
+// from Simbody's inverse dynamics against closed forms from the URDF numbers.
+#include "hydroleg/sim/humanoid.h"
+#include "hydroleg/sim/controller_handler.h"
+#include "hydroleg/analysis/joint_report.h"
+#include "hydroleg/motion/motion.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+using namespace hydroleg;
+
+namespace {
+const RobotModel& model() {
+    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) +
+                                               "/models/hydroleg_humanoid.yaml");
+    return m;
+}
+int jointIndex(const std::string& name) {
+    for (int i = 0; i < kNumJoints; ++i)
+        if (jointNames()[i] == name) return i;
+    return -1;
+}
+// Σ m·(depth of COM below the hip) over everything the left hip pitch moves (straight leg).
+double legMassMoment() {
+    const UrdfTree& t = model().tree;
+    const double L1 = model().legGeometry(true).thigh_m, L2 = model().legGeometry(true).shank_m;
+    double mz = 0;
+    mz += t.link("l_thigh").mass * -t.link("l_thigh").com.z();
+    mz += t.link("l_shank").mass * (L1 - t.link("l_shank").com.z());
+    for (const char* n : {"l_ankle_yaw_link", "l_ankle_pitch_link", "l_foot"})
+        mz += t.link(n).mass * (L1 + L2 - t.link(n).com.z());
+    return mz;
+}
+// Σ m·(COM ahead of the hip) over the same bodies: only the foot's COM is ahead of its axis.
+double legForwardMoment() {
+    const UrdfTree& t = model().tree;
+    double mx = 0;
+    for (const char* n : {"l_thigh", "l_shank", "l_ankle_yaw_link", "l_ankle_pitch_link", "l_foot"})
+        mx += t.link(n).mass * t.link(n).com.x();
+    return mx;
+}
+}  // namespace
+
+TEST_CASE("the robot weighs 80 kg and has Table I's leg geometry") {
+    CHECK(model().tree.totalMass() == doctest::Approx(80.0).epsilon(1e-9));
+    const LegGeometry l = model().legGeometry(true), r = model().legGeometry(false);
+    CHECK(l.thigh_m == doctest::Approx(0.38174));
+    CHECK(l.shank_m == doctest::Approx(0.38075));
+    CHECK(l.hip_in_pelvis.y() - r.hip_in_pelvis.y() == doctest::Approx(0.1778));
+}
+
+TEST_CASE("joint models: hip pitch within 10%, hips and knee within 20% of the paper") {
+    const auto joints = calibrateJoints(model());
+    for (const auto& c : joints) {
+        CAPTURE(c.name);
+        const std::string g = jointGroup(c.name);
+        const double dI = c.inertia / c.paper_inertia - 1;
+        if (g == "hip_pitch") {
+            CHECK(std::abs(dI) < 0.10);
+            CHECK(std::abs(c.gravity_stiffness / c.paper_gravity_stiffness - 1) < 0.10);
+        } else if (g == "hip_roll" || g == "knee_pitch") {
+            CHECK(std::abs(dI) < 0.20);
+            CHECK(std::abs(c.gravity_stiffness / c.paper_gravity_stiffness - 1) < 0.20);
+        } else if (g == "hip_yaw") {
+            CHECK(std::abs(dI) < 0.20);
+            CHECK(std::abs(c.gravity_stiffness) < 1e-6);  // yaw about the vertical: no gravity
+        } else if (g == "ankle_pitch" || g == "ankle_roll") {
+            // Inertia matched; gravity stiffness cannot also be (README, "The model"): the
+            // paper's ankle needs m·l ≈ 0.2 kg·m of foot, which its knee model cannot carry.
+            CHECK(std::abs(dI) < 0.20);
+            CHECK(c.gravity_stiffness / c.paper_gravity_stiffness == doctest::Approx(0.41).epsilon(0.05));
+        } else if (g == "ankle_yaw") {
+            CHECK(dI == doctest::Approx(-0.41).epsilon(0.05));  // bounded by Ixx + Iyy of the foot
+        }
+    }
+}
+
+TEST_CASE("locked inertia of the hip pitch is the parallel-axis sum over the leg") {
+    const UrdfTree& t = model().tree;
+    const double L1 = 0.38174, L2 = 0.38075;
+    auto term = [&](const char* n, double dz) {
+        const UrdfLink& k = t.link(n);
+        const double z = dz - k.com.z(), x = k.com.x();
+        return k.inertia_com(1, 1) + k.mass * (x * x + z * z);
+    };
+    const double I = term("l_thigh", 0) + term("l_shank", L1) + term("l_ankle_yaw_link", L1 + L2) +
+                     term("l_ankle_pitch_link", L1 + L2) + term("l_foot", L1 + L2);
+    const auto c = calibrateJoints(model());
+    CHECK(c[jointIndex("l_hip_pitch")].inertia == doctest::Approx(I).epsilon(1e-12));
+}
+
+TEST_CASE("static hip torque equals gravity's g*(mz*sin q - mx*cos q) from Simbody inverse dynamics") {
+    Humanoid robot(model(), Support::FixedPelvis, 1.0);
+    std::array<double, kNumJoints> q{};
+    const double angle = 0.4;
+    q[jointIndex("l_hip_pitch")] = angle;
+    const SimTK::State s = robot.makeState(q);
+    const auto hold = robot.holdingTorques(s);
+    // A COM at depth d and forward offset x, turned by q about +y, needs m·g·(d·sin q − x·cos q).
+    const double g = model().gravity_mps2;
+    const double expected = g * (legMassMoment() * std::sin(angle) - legForwardMoment() * std::cos(angle));
+    CHECK(hold[jointIndex("l_hip_pitch")] == doctest::Approx(expected).epsilon(1e-10));
+    // The right leg still hangs straight: only the foot's forward COM loads its hip.
+    CHECK(hold[jointIndex("r_hip_pitch")] == doctest::Approx(-g * legForwardMoment()).epsilon(1e-10));
+    // The gravity stiffness at the zero pose is the same m·g·l.
+    const auto k = robot.gravityStiffness(robot.makeState({}));
+    CHECK(k[jointIndex("l_hip_pitch")] ==
+          doctest::Approx(model().gravity_mps2 * legMassMoment()).epsilon(1e-6));
+}
+
+TEST_CASE("makeState starts every actuator at its holding torque") {
+    Humanoid robot(model(), Support::FixedPelvis, 1.0);
+    std::array<double, kNumJoints> q{};
+    q[jointIndex("r_knee_pitch")] = 0.8;
+    q[jointIndex("r_hip_pitch")] = -0.4;
+    const SimTK::State s = robot.makeState(q);
+    const auto hold = robot.holdingTorques(s);
+    for (int i = 0; i < kNumJoints; ++i) CHECK(robot.actuator(i).getTorque(s) == doctest::Approx(hold[i]));
+    CHECK(std::abs(hold[jointIndex("r_knee_pitch")]) > 1.0);
+}
+
+TEST_CASE("standing at rest on the ground: actuator torques equal Simbody's inverse dynamics") {
+    // Stand under eq. (5) for 2 s, then compare each actuator's torque with the torque that
+    // holds that very state still (M·0 + c − g − contact forces), from Simbody itself.
+    Humanoid robot(model(), Support::Ground, 0, 1000);
+    PelvisMotionParams still;
+    still.peak_to_peak_m = 0;
+    const PelvisMotion motion(still, model().legGeometry(true), model().legGeometry(false));
+    const ControlPlan plan = makeControlPlan(model(), GainMode::Middle, false);
+    auto* handler = new JointControllerHandler(robot, motion, plan, 1000, 0, nullptr);
+    robot.system().addEventHandler(handler);
+    robot.system().realizeTopology();
+    SimTK::State s = robot.makeStandingState(motion.targets(0).q);
+    handler->update(s);
+    SimTK::RungeKutta3Integrator integ(robot.system());
+    integ.setAccuracy(1e-4);
+    integ.setMaximumStepSize(1e-3);
+    SimTK::TimeStepper ts(robot.system(), integ);
+    ts.initialize(s);
+    ts.stepTo(2.0);
+    SimTK::State end = integ.getState();
+    robot.system().realize(end, SimTK::Stage::Velocity);
+    const auto hold = robot.holdingTorques(end);
+    double worst_rate = 0;
+    for (int i = 0; i < kNumJoints; ++i) worst_rate = std::max(worst_rate, std::abs(robot.actuator(i).getRate(end)));
+    CHECK(worst_rate < 2e-3);  // at rest
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(robot.actuator(i).getTorque(end) == doctest::Approx(hold[i]).epsilon(0.02).scale(1.0));
+    }
+    const double knee = robot.actuator(jointIndex("l_knee_pitch")).getTorque(end);
+    CHECK(std::abs(knee) > 10);  // the knees really carry the body
+}

@@ -1,0 +1,212 @@
+// Strict loading: each kind of bad input is an error naming file, line, column and key.
+#include "hydroleg/model/robot_model.h"
+#include "hydroleg/sim/scenario.h"
+#include "hydroleg/io/yaml_check.h"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <unistd.h>
+#include <string>
+
+using namespace hydroleg;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = HYDROLEG_SOURCE_DIR;
+
+// A valid scenario, written into a scratch folder beside a copy of the models.
+std::string validScenarioText() {
+    return "name: probe\n"
+           "model: models/hydroleg_humanoid.yaml\n"
+           "duration_s: 2.0\n"
+           "settle_s: 0.5\n"
+           "support: fixed_pelvis\n"
+           "motion: {type: walking_gait, step_period_s: 1.0, step_length_m: 0.25}\n"
+           "controller: {rate_hz: 1000, gain_switching: false, fixed_mode: low}\n"
+           "output: {log_every: 1, render: {enabled: false}}\n";
+}
+
+struct Scratch {
+    fs::path dir;
+    Scratch() {
+        dir = fs::temp_directory_path() / ("hydroleg_test_" + std::to_string(::getpid()));
+        fs::create_directories(dir / "models");
+        for (const char* f : {"hydroleg_humanoid.yaml", "hydroleg_humanoid.urdf", "paper_results.yaml"})
+            fs::copy_file(fs::path(kSource) / "models" / f, dir / "models" / f,
+                          fs::copy_options::overwrite_existing);
+    }
+    ~Scratch() { fs::remove_all(dir); }
+    std::string write(const std::string& name, const std::string& text) const {
+        const fs::path p = dir / name;
+        std::ofstream(p) << text;
+        return p.string();
+    }
+};
+
+std::string errorOf(const std::string& path) {
+    try {
+        loadScenario(path);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string replaceLine(std::string text, const std::string& from, const std::string& to) {
+    const auto pos = text.find(from);
+    REQUIRE(pos != std::string::npos);
+    return text.replace(pos, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("the shipped scenario and model load") {
+    const Scenario s = loadScenario(kSource + "/scenarios/in_air_walking.yaml");
+    CHECK(s.name == "in_air_walking");
+    CHECK(s.controller.rate_hz == 1000);
+    CHECK(s.gait.step_length_m == 0.25);
+    const RobotModel m = loadRobotModel(s.model_file);
+    CHECK(m.groups.size() == 7);
+    CHECK(m.paper_knee_gains.high.k1 == doctest::Approx(1622522.69));
+}
+
+TEST_CASE("a valid minimal scenario loads with defaults") {
+    Scratch sc;
+    const Scenario s = loadScenario(sc.write("ok.yaml", validScenarioText()));
+    CHECK(s.settle_s == 0.5);
+    CHECK(s.controller.fixed_mode == GainMode::Low);
+    CHECK(s.integrator.type == IntegratorType::RungeKuttaMerson);
+}
+
+TEST_CASE("unknown key: file, line, column and the key") {
+    Scratch sc;
+    const std::string p = sc.write("bad.yaml", validScenarioText() + "colour: red\n");
+    CHECK(errorOf(p) == p + ":9:1: colour: unknown key 'colour'");
+}
+
+TEST_CASE("misspelt nested key") {
+    Scratch sc;
+    const std::string p = sc.write(
+        "bad.yaml", replaceLine(validScenarioText(), "fixed_mode: low", "fixed_mod: low"));
+    CHECK(errorOf(p) == p + ":7:52: controller.fixed_mod: unknown key 'fixed_mod' (did you mean 'fixed_mode'?)");
+}
+
+TEST_CASE("wrong type") {
+    Scratch sc;
+    const std::string p =
+        sc.write("bad.yaml", replaceLine(validScenarioText(), "duration_s: 2.0", "duration_s: long"));
+    CHECK(errorOf(p) == p + ":3:13: duration_s: expected a number, got 'long'");
+}
+
+TEST_CASE("missing required key") {
+    Scratch sc;
+    const std::string p =
+        sc.write("bad.yaml", replaceLine(validScenarioText(), "settle_s: 0.5\n", ""));
+    CHECK(errorOf(p) == p + ":1:1: (top level): missing required key 'settle_s'");
+}
+
+TEST_CASE("non-finite value") {
+    Scratch sc;
+    const std::string p =
+        sc.write("bad.yaml", replaceLine(validScenarioText(), "duration_s: 2.0", "duration_s: .nan"));
+    CHECK(errorOf(p) == p + ":3:13: duration_s: must be finite, got '.nan'");
+}
+
+TEST_CASE("out-of-range value") {
+    Scratch sc;
+    const std::string p =
+        sc.write("bad.yaml", replaceLine(validScenarioText(), "rate_hz: 1000", "rate_hz: -5"));
+    CHECK(errorOf(p) == p + ":7:23: controller.rate_hz: value -5 out of range [10, 100000]");
+}
+
+TEST_CASE("unknown choice") {
+    Scratch sc;
+    const std::string p = sc.write(
+        "bad.yaml", replaceLine(validScenarioText(), "support: fixed_pelvis", "support: floating"));
+    CHECK(errorOf(p) ==
+          p + ":5:10: support: unknown value 'floating' (expected one of: fixed_pelvis, ground)");
+}
+
+TEST_CASE("missing files") {
+    Scratch sc;
+    CHECK(errorOf((sc.dir / "nope.yaml").string()) == (sc.dir / "nope.yaml").string() + ": cannot open file");
+    const std::string p = sc.write(
+        "bad.yaml", replaceLine(validScenarioText(), "models/hydroleg_humanoid.yaml", "models/x.yaml"));
+    CHECK(errorOf(p) == p + ":2:8: model: model file not found: " + (sc.dir / "models/x.yaml").string());
+}
+
+TEST_CASE("YAML syntax errors carry the position") {
+    Scratch sc;
+    const std::string p = sc.write("bad.yaml", "name: [unclosed\n");
+    CHECK(errorOf(p).rfind(p + ":", 0) == 0);
+    CHECK(errorOf(p).find("YAML syntax error") != std::string::npos);
+}
+
+TEST_CASE("settle must be shorter than the run") {
+    Scratch sc;
+    const std::string p =
+        sc.write("bad.yaml", replaceLine(validScenarioText(), "settle_s: 0.5", "settle_s: 2.0"));
+    CHECK(errorOf(p) == p + ":4:11: settle_s: must be shorter than duration_s");
+}
+
+TEST_CASE("model file: unknown key inside an actuator class is rejected") {
+    Scratch sc;
+    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
+    std::ifstream in(model);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    text = replaceLine(text, "ankle: {a: 3078.9, b: 4.43, c: 1.44}",
+                       "ankle: {a: 3078.9, b: 4.43, c: 1.44, d: 2}");
+    std::ofstream(model) << text;
+    try {
+        loadRobotModel(model.string());
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        CHECK(std::regex_search(std::string(e.what()),
+                                std::regex(":[0-9]+:[0-9]+: actuator_classes\\.ankle\\.d: unknown key 'd'$")));
+    }
+}
+
+namespace {
+std::string groundScenario(const std::string& motion, const std::string& extra = "") {
+    return "name: probe\n"
+           "model: models/hydroleg_humanoid.yaml\n"
+           "duration_s: 3.0\n"
+           "settle_s: 1.0\n"
+           "support: ground\n" + extra +
+           "motion: " + motion + "\n"
+           "controller: {rate_hz: 1000, gain_switching: true, fixed_mode: middle}\n"
+           "output: {log_every: 1, render: {enabled: false}}\n";
+}
+}  // namespace
+
+TEST_CASE("zmp_control, pelvis_step and ground blocks load strictly") {
+    Scratch sc;
+    const std::string ok =
+        "{type: zmp_control, reference: [{time_s: 0.5, zmp_y_m: 0.03}, {time_s: 2.0, zmp_y_m: 0}],"
+        " design: {method: pole_placement, poles: [[-4, 3], [-4, -3], [-6, 0], [-7, 0]]}}";
+    const Scenario s = loadScenario(sc.write("z.yaml", groundScenario(ok, "ground: {stiffness_N_per_m: 9.0e4}\n")));
+    CHECK(s.motion == MotionKind::ZmpControl);
+    CHECK(s.zmp.reference.size() == 2);
+    CHECK(s.zmp.design.method == ZmpControllerDesign::Method::PolePlacement);
+    CHECK(s.zmp.design.poles[1] == std::complex<double>(-4, -3));
+    REQUIRE(s.ground.stiffness_N_per_m.has_value());
+    CHECK(*s.ground.stiffness_N_per_m == 9.0e4);
+    // An unstable pole, steps out of order, a misspelt design key, a ground block in the air.
+    CHECK(errorOf(sc.write("a.yaml", groundScenario(replaceLine(ok, "[-7, 0]", "[7, 0]")))).find("negative") !=
+          std::string::npos);
+    CHECK(errorOf(sc.write("b.yaml", groundScenario(replaceLine(ok, "time_s: 2.0", "time_s: 0.2")))).find("increasing") !=
+          std::string::npos);
+    CHECK(errorOf(sc.write("c.yaml", groundScenario(replaceLine(ok, "method: pole_placement, poles", "method: pole_placement, pols"))))
+              .find("pols") != std::string::npos);
+    CHECK(errorOf(sc.write("d.yaml", replaceLine(validScenarioText(), "support: fixed_pelvis\n",
+                                                 "support: fixed_pelvis\nground: {stiffness_N_per_m: 1e5}\n")))
+              .find("support: ground") != std::string::npos);
+    const Scenario p = loadScenario(sc.write("p.yaml", groundScenario("{type: pelvis_step, step_y_m: 0.01}")));
+    CHECK(p.motion == MotionKind::PelvisStep);
+    CHECK(errorOf(sc.write("q.yaml", groundScenario("{type: pelvis_step}"))).find("step_y_m") != std::string::npos);
+}

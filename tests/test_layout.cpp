@@ -1,0 +1,76 @@
+// The source layout: every header and source sits in a subsystem folder, and a folder includes
+// only from itself and the folders before it in kLayers (README "Layout"), so nothing points back
+// up; tests mirror the folders.
+#include "test_files.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Lowest first. cli/ (src only) sits above them all.
+const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "control", "contact",
+                                          "motion", "model", "sim",     "render",  "run",
+                                          "analysis", "plot", "cli"};
+
+int rank(const std::string& folder) {
+    const auto it = std::find(kLayers.begin(), kLayers.end(), folder);
+    return it == kLayers.end() ? -1 : int(it - kLayers.begin());
+}
+
+const fs::path kRoot = HYDROLEG_SOURCE_DIR;
+
+/// Each source file under `base` with the subsystem folder it sits in ("" at the top).
+std::vector<std::pair<fs::path, std::string>> filesUnder(const fs::path& base) {
+    std::vector<std::pair<fs::path, std::string>> out;
+    for (const auto& e : fs::recursive_directory_iterator(base)) {
+        const auto ext = e.path().extension();
+        if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
+        const fs::path rel = fs::relative(e.path(), base);
+        out.emplace_back(e.path(), std::distance(rel.begin(), rel.end()) > 1 ? rel.begin()->string() : "");
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("every source sits in a subsystem folder and includes only from the layers below it") {
+    const std::regex include_re(R"re(#include "hydroleg/([a-z_]+)/[a-z_]+\.h")re");
+    const std::regex flat_re(R"re(#include "hydroleg/[a-z_]+\.h")re");
+    int files = 0, includes = 0;
+    for (const fs::path& base : {kRoot / "include" / "hydroleg", kRoot / "src"}) {
+        for (const auto& [path, folder] : filesUnder(base)) {
+            INFO(path.string());
+            REQUIRE(rank(folder) >= 0);  // a known subsystem, not the top level
+            ++files;
+            const std::string text = hydroleg::test::slurp(path);
+            for (std::sregex_iterator m(text.begin(), text.end(), include_re), end; m != end; ++m) {
+                const std::string to = (*m)[1];
+                INFO("includes " << (*m)[0]);
+                CHECK(rank(to) >= 0);
+                CHECK(rank(to) <= rank(folder));
+                ++includes;
+            }
+            // a flat include (hydroleg/name.h) would bypass the check
+            CHECK_FALSE(std::regex_search(text, flat_re));
+        }
+    }
+    CHECK(files > 70);
+    CHECK(includes > 100);
+}
+
+TEST_CASE("tests mirror the source folders") {
+    for (const auto& [path, folder] : filesUnder(kRoot / "tests")) {
+        if (folder.empty()) continue;  // test_main, the layout and docs checks, shared helpers
+        INFO(path.string());
+        CHECK(fs::is_directory(kRoot / "src" / folder));
+        CHECK(path.filename().string().rfind("test_", 0) == 0);
+    }
+}

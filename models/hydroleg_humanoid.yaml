@@ -55,7 +55,10 @@ feet:                             # Table I foot size; the ankle height is ours 
 # sole below m·g·h falls in the side-to-side trial whatever the gains. Static sinkage on one foot
 # is m·g/(8k) ≈ 0.5 mm.
 contact:
-  stiffness_N_per_m: 2.0e5
+  stiffness_N_per_m: 2.0e5        # storage stiffness at reference_frequency_hz
+  loss_factor: 0.3               # rubber sole pad (Zener, contact/sole_pad.h); models/README.md
+  reference_frequency_hz: 2.0
+  relaxation_time_s: 0.05
   dissipation_s_per_m: 2.0        # Hunt–Crossley: ~ restitution 0.9 at 0.05 m/s touch-down
   friction_coefficient: 0.8
   tangential_stiffness_N_per_m: 1.0e5   # stick spring per point (no creep under sideways load)
@@ -156,8 +159,8 @@ joint_groups:
 # the flexible joint's spring and damper, and the share of the mass moving with the pelvis.
 zmp_pendulum:
   mass_kg: 80
-  com_height_m: 0.79086
-  stiffness_Nm_per_rad: 14986.7
-  damping_Nms_per_rad: 4.17673
-  pelvis_share: 0.917093
-  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.00724 m, lean mode 2.697 Hz, damping ratio 0.002"
+  com_height_m: 0.790803
+  stiffness_Nm_per_rad: 19833.6
+  damping_Nms_per_rad: 156.221
+  pelvis_share: 0.928248
+  source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.00556 m, lean mode 3.119 Hz, damping ratio 0.080"

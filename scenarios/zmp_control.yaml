@@ -2,7 +2,8 @@
 # controller (an inverted pendulum on a flexible joint, identified by `hydroleg zmp-identify`,
 # with a full-state observer fed by the measured ZMP and LQR state feedback) moves the pelvis
 # sideways so that the measured ZMP follows a reference stepping 4 cm left, then 4 cm right,
-# then back to the centre. The ZMP gain switching runs underneath.
+# then back to the centre. The ZMP gain switching runs underneath, reading the raw ZMP: on the
+# rubber soles it needs no low-pass (docs/trials.md, ZMP control).
 name: zmp_control
 model: ../models/hydroleg_humanoid.yaml
 duration_s: 14.0
@@ -22,12 +23,12 @@ motion:
     q_zmp: 1000                # weight on the ZMP (through the model's output)
     q_pelvis: 1                # on the pelvis offset
     q_integral: 3.0e4          # on the ZMP error's integral (zero steady-state error)
-    r_velocity: 100            # on the commanded pelvis velocity
+    r_velocity: 300            # on the commanded pelvis velocity (100 with the pendulum identified on the
+                               # rubber soles, c = 156 N·m·s/rad, fell 0.48 s into the motion)
 controller:
   rate_hz: 1000
   gain_switching: true
   fixed_mode: middle
-  scheduler_filter_s: 0.02     # low-pass on the ZMP the scheduler reads (README: ZMP control)
 integrator:
   type: runge_kutta_3
   accuracy: 1.0e-3

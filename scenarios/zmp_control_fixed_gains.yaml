@@ -23,7 +23,8 @@ motion:
     q_zmp: 1000                # weight on the ZMP (through the model's output)
     q_pelvis: 1                # on the pelvis offset
     q_integral: 3.0e4          # on the ZMP error's integral (zero steady-state error)
-    r_velocity: 100            # on the commanded pelvis velocity
+    r_velocity: 300            # on the commanded pelvis velocity (100 with the pendulum identified on the
+                               # rubber soles, c = 156 N·m·s/rad, fell 0.48 s into the motion)
 controller:
   rate_hz: 1000
   gain_switching: false        # middle gains on both legs

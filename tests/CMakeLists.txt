@@ -3,12 +3,12 @@ add_executable(hydroleg_tests
   test_main.cpp test_layout.cpp test_docs.cpp
   actuation/test_actuator_force.cpp actuation/test_hydraulic_actuator.cpp
   control/test_gain_scheduler.cpp control/test_joint_controller.cpp control/test_lqr.cpp control/test_zmp_pendulum.cpp
-  contact/test_contact_force.cpp contact/test_ground_contact.cpp contact/test_zmp.cpp
+  contact/test_contact_force.cpp contact/test_ground_contact.cpp contact/test_sole_pad.cpp contact/test_zmp.cpp
   motion/test_leg_ik.cpp motion/test_motion.cpp
   sim/test_humanoid.cpp sim/test_scenario.cpp
   render/test_render.cpp
   run/test_simulation.cpp
-  analysis/test_bode.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
+  analysis/test_bode.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
   plot/test_plot.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)

@@ -1,6 +1,7 @@
 #include "hydroleg/analysis/zmp_identify.h"
 
 #include "hydroleg/io/csv_table.h"
+#include "hydroleg/analysis/ringdown.h"
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/io/yaml_check.h"
@@ -65,6 +66,8 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     id.damping_ratio = f.damping_Nms_per_rad / (2 * std::sqrt(kn * I));
     id.samples = static_cast<int>(ts.size());
     id.out_dir = out_dir;
+    // the measured ringing itself, after the step has ended (independent of the fit)
+    id.ringing = measureRingDown(ts, ps, sc.settle_s + sc.pelvis_step.start_s + sc.pelvis_step.transition_s);
     return id;
 }
 

@@ -11,8 +11,7 @@ void validate(const ContactParams& p) {
     const auto require = [](bool ok, const char* field, double v, const char* rule) {
         requireParam(ok, "contact", field, v, rule);
     };
-    require(std::isfinite(p.stiffness_N_per_m) && p.stiffness_N_per_m > 0, "stiffness_N_per_m",
-            p.stiffness_N_per_m, "must be > 0");
+    validate(padMaterial(p));
     require(std::isfinite(p.dissipation_s_per_m) && p.dissipation_s_per_m >= 0,
             "dissipation_s_per_m", p.dissipation_s_per_m, "must be >= 0");
     require(std::isfinite(p.friction_coefficient) && p.friction_coefficient >= 0,
@@ -23,17 +22,31 @@ void validate(const ContactParams& p) {
             "tangential_damping_Ns_per_m", p.tangential_damping_Ns_per_m, "must be >= 0");
 }
 
-namespace {
-double normalForce(const ContactParams& c, double z, double zdot) {
-    if (z >= 0) return 0.0;
-    const double depth = -z, rate = -zdot;
-    return std::max(0.0, c.stiffness_N_per_m * depth * (1 + c.dissipation_s_per_m * rate));
+PadMaterial padMaterial(const ContactParams& c) {
+    PadMaterial m;
+    m.stiffness_N_per_m = c.stiffness_N_per_m;
+    m.loss_factor = c.loss_factor;
+    m.reference_frequency_hz = c.reference_frequency_hz;
+    m.relaxation_time_s = c.relaxation_time_s;
+    return m;
 }
-}  // namespace
 
-Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d& p,
-                                  const Eigen::Vector3d& v, const Eigen::Vector2d& anchor) {
-    const double fn = normalForce(c, p.z(), v.z());
+PadSprings padSprings(const ContactParams& c) { return padSprings(padMaterial(c)); }
+
+double normalContactForce(const ContactParams& c, const PadSprings& springs, double z, double zdot,
+                          double arm, double* arm_rate) {
+    const double depth = -z, rate = -zdot;
+    const PadResponse pad = padResponse(springs, depth, arm);
+    if (arm_rate) *arm_rate = pad.arm_rate_mps;
+    if (!pad.in_contact) return 0.0;
+    const double hunt_crossley = depth > 0 ? springs.relaxed_N_per_m * c.dissipation_s_per_m * depth * rate : 0.0;
+    return std::max(0.0, pad.force_N + hunt_crossley);
+}
+
+Eigen::Vector3d pointContactForce(const ContactParams& c, const PadSprings& springs,
+                                  const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                                  const Eigen::Vector2d& anchor, double arm) {
+    const double fn = normalContactForce(c, springs, p.z(), v.z(), arm);
     if (fn <= 0) return Eigen::Vector3d::Zero();
     Eigen::Vector2d ft = -(c.tangential_stiffness_N_per_m * (p.head<2>() - anchor) +
                            c.tangential_damping_Ns_per_m * v.head<2>());
@@ -42,15 +55,26 @@ Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d&
     return {ft.x(), ft.y(), fn};
 }
 
-Eigen::Vector2d updatedAnchor(const ContactParams& c, const Eigen::Vector3d& p,
-                              const Eigen::Vector3d& v, const Eigen::Vector2d& anchor) {
-    const double fn = normalForce(c, p.z(), v.z());
+Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d& p,
+                                  const Eigen::Vector3d& v, const Eigen::Vector2d& anchor) {
+    return pointContactForce(c, padSprings(c), p, v, anchor, 0.0);
+}
+
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const PadSprings& springs,
+                              const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                              const Eigen::Vector2d& anchor, double arm) {
+    const double fn = normalContactForce(c, springs, p.z(), v.z(), arm);
     if (fn <= 0) return p.head<2>();
     const Eigen::Vector2d s = p.head<2>() - anchor;
     const double max_stretch = c.friction_coefficient * fn / c.tangential_stiffness_N_per_m;
     const double n = s.norm();
     if (n <= max_stretch) return anchor;
     return p.head<2>() - s * (max_stretch / n);
+}
+
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const Eigen::Vector3d& p,
+                              const Eigen::Vector3d& v, const Eigen::Vector2d& anchor) {
+    return updatedAnchor(c, padSprings(c), p, v, anchor, 0.0);
 }
 
 }  // namespace hydroleg

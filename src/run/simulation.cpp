@@ -83,6 +83,8 @@ public:
                 summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
                 summary_.foot_start = s.foot_xy;
             }
+            summary_.blend_crossings[0].add(s.l_blend);
+            summary_.blend_crossings[1].add(s.r_blend);
             for (int f = 0; f < 2; ++f)
                 summary_.foot_slip_m[f] =
                     std::max(summary_.foot_slip_m[f], (s.foot_xy[f] - summary_.foot_start[f]).norm());
@@ -220,6 +222,12 @@ RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     if (sc.ground.stiffness_N_per_m) m.contact.stiffness_N_per_m = *sc.ground.stiffness_N_per_m;
     if (sc.ground.dissipation_s_per_m) m.contact.dissipation_s_per_m = *sc.ground.dissipation_s_per_m;
     if (sc.ground.friction_coefficient) m.contact.friction_coefficient = *sc.ground.friction_coefficient;
+    if (sc.ground.loss_factor) m.contact.loss_factor = *sc.ground.loss_factor;
+    try {
+        validate(m.contact);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(sc.file + ": ground: " + e.what());
+    }
     return m;
 }
 

@@ -42,6 +42,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
+    j["blend_crossings"] = {{"left", s.blend_crossings[0].count()}, {"right", s.blend_crossings[1].count()}};
     nlohmann::json joints = nlohmann::json::object();
     for (int i = 0; i < kNumJoints; ++i) {
         const JointStats& st = s.joints[i];
@@ -139,6 +140,11 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                       s.zmp_y_min, s.zmp_y_max, s.zmp_y_max - s.zmp_y_min,
                       s.pelvis_max[1] - s.pelvis_min[1], s.pelvis_max[2] - s.pelvis_min[2],
                       1e3 * s.foot_slip_m[0], 1e3 * s.foot_slip_m[1]);
+        out << line;
+    }
+    if (s.zmp_seen) {
+        std::snprintf(line, sizeof line, "  gain blends crossed between low and high (±0.5): left %d, right %d times\n",
+                      s.blend_crossings[0].count(), s.blend_crossings[1].count());
         out << line;
     }
     if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";

@@ -118,12 +118,13 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
     for (bool left : {true, false})
         for (const auto& p : pts)
             lowest = std::min(lowest, foot(left).findStationLocationInGround(s, toVec3(p))[2]);
-    // Both soles at the depth where 2·N points carry the weight: m·g / (2·N·k).
+    // Both soles at the depth where 2·N relaxed pads carry the weight: m·g / (2·N·k_r).
     const double depth = model_.tree.totalMass() * model_.gravity_mps2 /
-                         (2.0 * pts.size() * model_.contact.stiffness_N_per_m);
+                         (2.0 * pts.size() * contact_->springs().relaxed_N_per_m);
     pelvis().setQToFitTransform(s, Transform(Vec3(0, 0, -lowest - depth)));
     system_.realize(s, Stage::Velocity);
     contact_->resetAnchors(s);
+    contact_->relaxPads(s);
     const auto hold = holdingTorques(s);
     for (int i = 0; i < kNumJoints; ++i) actuators_[i]->setTorque(s, hold[i]);
     system_.realize(s, Stage::Model);

@@ -108,6 +108,7 @@ Scenario loadScenario(const std::string& path) {
         if (auto f = m.optional("stiffness_N_per_m")) s.ground.stiffness_N_per_m = f->asDouble(1, 1e10);
         if (auto f = m.optional("dissipation_s_per_m")) s.ground.dissipation_s_per_m = f->asDouble(0, 1e3);
         if (auto f = m.optional("friction_coefficient")) s.ground.friction_coefficient = f->asDouble(0, 10);
+        if (auto f = m.optional("loss_factor")) s.ground.loss_factor = f->asDouble(0, 2);
         m.finish();
     }
 

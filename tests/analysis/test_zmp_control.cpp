@@ -8,6 +8,9 @@
 
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
 #include <filesystem>
 #include <unistd.h>
 
@@ -33,10 +36,29 @@ TEST_CASE("zmp-identify: a 1 cm pelvis step gives a pendulum with a stiff spring
     CHECK(id.natural_frequency_hz < 5.0);
     CHECK(p.pelvis_share > 0.5);
     CHECK(p.pelvis_share < 1.2);
-    // The measured ZMP rings ±7 cm in the lightly damped sway mode after the step (README,
-    // On the ground); the pendulum must account for most of it.
+    // The measured ZMP swings ±6 cm in the sway mode after the step (docs/trials.md); the
+    // pendulum must account for most of it.
     CHECK(id.fit.rms_error_m < 0.02);
     fs::remove_all(d);
+}
+
+TEST_CASE("rubber soles: the standing sway after a 1 cm pelvis step rings down, switching or fixed") {
+    // the issue's bounds: ζ ≥ 0.05 from the decay 0–0.5 s → 1.0–1.5 s after the step, and with
+    // the gain switching ≤ 30 mm peak to peak 1.0–1.5 s after it (measured: switching ζ 0.071,
+    // 24.5 mm; middle fixed ζ 0.070, 54.6 mm — fixed misses the 30 mm, docs/trials.md says why)
+    for (const char* file : {"zmp_identify.yaml", "zmp_identify_fixed_gains.yaml"}) {
+        CAPTURE(file);
+        const Scenario sc = loadScenario(kSource + "/scenarios/" + file);
+        const RobotModel model = loadRobotModel(sc.model_file);
+        const fs::path d = scratch("ring");
+        const ZmpIdentification id = identifyZmpPendulum(sc, model, d.string());
+        CHECK(id.ringing.damping_ratio >= 0.05);
+        CHECK(id.ringing.frequency_hz > 1.5);
+        CHECK(id.ringing.frequency_hz < 4.0);
+        if (sc.controller.gain_switching) CHECK(id.ringing.late_peak_to_peak <= 0.030);
+        CHECK(id.ringing.late_peak_to_peak < 0.6 * id.ringing.early_peak_to_peak);
+        fs::remove_all(d);
+    }
 }
 
 TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away first, fixed or switching") {
@@ -66,4 +88,18 @@ TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away 
         if (sc.controller.gain_switching) CHECK(csv.at("l_blend").back() > 0.2);  // the left leg stiffened
         fs::remove_all(d);
     }
+}
+
+TEST_CASE("hydroleg zmp-identify --json prints the fit and the ringing under the documented keys") {
+    const fs::path d = scratch("json");
+    const std::string cmd = "cd " + d.string() + " && " + HYDROLEG_BINARY + " zmp-identify " + kSource +
+                            "/scenarios/zmp_identify.yaml --json > out.json";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const nlohmann::json j = nlohmann::json::parse(test::slurp(d / "out.json"));
+    for (const char* k : {"stiffness_Nm_per_rad", "damping_Nms_per_rad", "alpha", "frequency_hz",
+                          "damping_ratio", "fit_rms_m"})
+        CHECK(j.at(k).is_number());
+    CHECK(j.at("ringing").at("damping_ratio").get<double>() >= 0.05);
+    CHECK(j.at("frequency_hz").get<double>() > 1.0);
+    fs::remove_all(d);
 }

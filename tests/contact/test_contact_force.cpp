@@ -5,7 +5,10 @@
 #include <Simbody.h>
 #include <doctest/doctest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
+#include <vector>
 
 #include "simtk_names.h"
 
@@ -23,7 +26,7 @@ struct Box {
     GroundContactForce* contact = nullptr;
     ContactParams params;
 
-    explicit Box(double push_N) {
+    explicit Box(double push_N, const ContactParams* pads = nullptr) {
         Force::Gravity(forces, matter, SimTK::UnitVec3(0, 0, -1), kG);
         body = MobilizedBody::Free(matter.Ground(), Transform(),
                                    Body::Rigid(MassProperties(kMass, Vec3(0), Inertia::brick(0.15, 0.05, 0.025) * kMass)),
@@ -34,6 +37,7 @@ struct Box {
         params.stiffness_N_per_m = 1e5;
         params.dissipation_s_per_m = 2.0;
         params.friction_coefficient = 0.5;
+        if (pads) params = *pads;
         contact = new GroundContactForce({patch}, params);
         Force::Custom(forces, contact);
         if (push_N != 0) Force::ConstantForce(forces, body, Vec3(0), Vec3(push_N, 0, 0));
@@ -87,4 +91,63 @@ TEST_CASE("a push below mu*m*g holds the box still; above it the box slides") {
     const State b = pushed.run(1.0);
     CHECK(pushed.body.getBodyOriginVelocity(b)[0] ==
           doctest::Approx(0.5 * 0.5 * kG * 1.0).epsilon(0.05));
+}
+
+TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce decays as the Zener solid predicts") {
+    ContactParams rubber;
+    rubber.stiffness_N_per_m = 2.5e5;
+    rubber.loss_factor = 0.3;
+    rubber.reference_frequency_hz = 70;  // near the bounce: √(8·k'/m) ≈ 450 rad/s
+    rubber.relaxation_time_s = 0.002;
+    rubber.dissipation_s_per_m = 0;      // the pads' loss alone
+    rubber.friction_coefficient = 0.5;
+    Box box(0, &rubber);
+    const PadSprings p = box.contact->springs();
+    // set down touching the ground, at rest, pads relaxed: it sinks and rings about its rest depth
+    State s = box.system.getDefaultState();
+    box.body.setQToFitTranslation(s, Vec3(0, 0, 0.025));
+    box.system.realize(s, SimTK::Stage::Velocity);
+    box.contact->resetAnchors(s);
+    box.contact->relaxPads(s);
+    RungeKutta3Integrator integ(box.system);
+    integ.setAccuracy(1e-7);
+    integ.setMaximumStepSize(1e-4);
+    TimeStepper ts(box.system, integ);
+    ts.initialize(s);
+    const double rest = kMass * kG / (8 * p.relaxed_N_per_m);
+    std::vector<double> t, x;  // time, deflection from the rest depth
+    for (int i = 1; i <= 800; ++i) {  // 80 ms in 0.1 ms samples
+        ts.stepTo(i * 1e-4);
+        t.push_back(i * 1e-4);
+        x.push_back(0.025 - box.body.getBodyOriginLocation(integ.getState())[2] - rest);
+    }
+    // the linear model of the box on 8 pads: [x, v, w − x_rest], its oscillatory eigenvalue
+    Eigen::Matrix3d A;
+    const double kr = 8 * p.relaxed_N_per_m, ka = 8 * p.arm_N_per_m, tau = p.relaxation_time_s;
+    A << 0, 1, 0, -(kr + ka) / kMass, 0, ka / kMass, 1 / tau, 0, -1 / tau;
+    double sigma = 0, omega = 0;
+    for (const auto& l : Eigen::EigenSolver<Eigen::Matrix3d>(A).eigenvalues())
+        if (l.imag() > 0) sigma = -l.real(), omega = l.imag();
+    REQUIRE(omega > 0);
+    // the measured decay: successive peaks of the deflection
+    std::vector<double> pt, px;
+    for (std::size_t i = 1; i + 1 < x.size(); ++i)
+        if (x[i] > x[i - 1] && x[i] >= x[i + 1] && x[i] > 0) {
+            // the parabola through the three samples around the peak
+            const double a = 0.5 * (x[i + 1] - 2 * x[i] + x[i - 1]), b = 0.5 * (x[i + 1] - x[i - 1]);
+            const double d = -b / (2 * a);
+            pt.push_back(t[i] + d * (t[i + 1] - t[i]));
+            px.push_back(x[i] + b * d + a * d * d);
+        }
+    REQUIRE(pt.size() >= 4);  // from the second peak on: the creep mode has died out
+    const double measured_sigma = std::log(px[1] / px[3]) / (pt[3] - pt[1]);
+    const double measured_omega = 4 * M_PI / (pt[3] - pt[1]);
+    CHECK(measured_sigma == doctest::Approx(sigma).epsilon(0.005));  // observed 0.04 %
+    CHECK(measured_omega == doctest::Approx(omega).epsilon(1e-3));   // observed 0.006 %
+    // and after a second it rests at the relaxed springs' depth, carrying its weight
+    ts.stepTo(1.0);
+    State end = integ.getState();
+    box.system.realize(end, SimTK::Stage::Velocity);
+    CHECK(0.025 - box.body.getBodyOriginLocation(end)[2] == doctest::Approx(rest).epsilon(1e-4));
+    CHECK(box.contact->normalForce(end, 0) == doctest::Approx(kMass * kG).epsilon(1e-5));
 }

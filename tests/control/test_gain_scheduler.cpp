@@ -49,3 +49,16 @@ TEST_CASE("scheduler rejects a degenerate frame") {
     CHECK_THROWS_WITH_AS(scheduleGains(0.0, 0.0), "gain scheduler D = 0: must be > 0",
                          std::invalid_argument);
 }
+
+TEST_CASE("blend crossings: one per switch between the low and high sides, the band between is hysteresis") {
+    BlendCrossings slow;
+    for (int i = 0; i <= 3000; ++i) slow.add(std::sin(2 * M_PI * i / 1000.0));  // 3 cycles
+    CHECK(slow.count() == 5);  // six half cycles: the first side reached is no crossing
+    BlendCrossings jitter;
+    for (int i = 0; i < 1000; ++i) jitter.add(0.5 + 0.01 * ((i % 2) ? 1 : -1));  // chatter at +0.5
+    for (int i = 0; i < 1000; ++i) jitter.add(0.4 * std::sin(i * 0.3));         // inside the band
+    CHECK(jitter.count() == 0);
+    BlendCrossings ringing;  // a sway with a ringing on top that reaches across twice more
+    for (double b : {-1.0, 0.0, 0.6, -0.6, 0.7, 0.2, 1.0, 0.4, -0.2, -1.0}) ringing.add(b);
+    CHECK(ringing.count() == 4);
+}

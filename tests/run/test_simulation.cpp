@@ -157,8 +157,10 @@ TEST_CASE("summary.json has DESIGN's keys") {
     s.fall_time_s = 1.5;
     const nlohmann::json j = summaryJson(s);
     for (const char* k : {"scenario", "duration_s", "fell", "fall_time_s", "wall_time_s",
-                          "real_time_factor", "joints", "zmp_y_range_m"})
+                          "real_time_factor", "joints", "zmp_y_range_m", "blend_crossings"})
         CHECK(j.contains(k));
+    CHECK(j["blend_crossings"].contains("left"));
+    CHECK(j["blend_crossings"].contains("right"));
     CHECK(j["fall_time_s"].get<double>() == 1.5);
     CHECK(j["joints"]["l_knee_pitch"].contains("max_abs_error_rad"));
     CHECK(j["joints"]["r_ankle_roll"].contains("mean_abs_error_rad"));
@@ -393,4 +395,20 @@ TEST_CASE("side to side: switching meets Table IV, fixed middle gains track at l
         CHECK(f.worst().max_rad >= 3 * s.worst().max_rad);
         CHECK(f.worst().mean_rad >= 3 * s.worst().mean_rad);
     }
+}
+
+TEST_CASE("side to side with switching: the blends cross about once per half cycle, and the shipped integrator has converged") {
+    Loaded sw = onGround("side_to_side_switching.yaml");
+    const double duration = sw.sc.settle_s + 4.0;  // 2 s ramp, 2 s at full swing
+    const RunSummary shipped = runQuiet(sw, duration);
+    // the full trial crosses 8 times per leg in its 8.5 s motion phase (the issue: ≤ 10)
+    CHECK(shipped.blend_crossings[0].count() <= 5);
+    CHECK(shipped.blend_crossings[1].count() <= 5);
+    sw.sc.integrator.type = IntegratorType::RungeKuttaMerson;
+    sw.sc.integrator.accuracy = 1e-6;
+    const RunSummary reference = runQuiet(sw, duration);
+    CHECK(reference.steps > shipped.steps);
+    // within 10 % of Runge–Kutta–Merson at 1e-6 (observed: equal to 4 digits)
+    CHECK(shipped.worst().max_rad == doctest::Approx(reference.worst().max_rad).epsilon(0.10));
+    CHECK(shipped.worst().mean_rad == doctest::Approx(reference.worst().mean_rad).epsilon(0.10));
 }

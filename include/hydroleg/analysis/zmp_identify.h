@@ -5,6 +5,7 @@
 // damper c and the share α of the mass that moves with the pelvis.
 #pragma once
 
+#include "hydroleg/analysis/ringdown.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/control/zmp_pendulum.h"
@@ -17,6 +18,7 @@ struct ZmpIdentification {
     PendulumFit fit;
     double natural_frequency_hz = 0, damping_ratio = 0;
     int samples = 0;
+    RingDown ringing;     ///< the measured ZMP's ringing 0–0.5 s and 1.0–1.5 s after the step ends
     std::string out_dir;  ///< where the step run's CSV is
 };
 

@@ -1,7 +1,8 @@
 // Simbody adapter for the ground contact of the soles: contact points fixed on bodies (the
 // corners and edges of each sole) pressed against the ground plane z = 0 by
 // hydroleg::pointContactForce, with their stick anchors as a discrete variable moved at every
-// tick by updateAnchors(). It also plays the soles' 6-axis force/torque sensors: sensorWrench()
+// tick by updateAnchors() and each point's rubber pad arm stroke (sole_pad.h) as a continuous
+// state (a Z variable, like the actuator torques). It also plays the soles' 6-axis force/torque sensors: sensorWrench()
 // sums the contact forces of one body into a force and a moment about the sensor's origin.
 #pragma once
 
@@ -28,6 +29,11 @@ public:
     void updateAnchors(SimTK::State& s) const;
     /// Seats every anchor under its point (at the start of a run).
     void resetAnchors(SimTK::State& s) const;
+    /// Puts every pad at rest at its point's present depth (the arm relaxed, w = max(δ, 0)):
+    /// the start of a run standing, or a box placed on the ground.
+    void relaxPads(SimTK::State& s) const;
+    /// Stroke of point k's pad arm [m] (points numbered patch by patch).
+    double padArm(const SimTK::State& s, int point) const;
 
     /// Net ground wrench on patch i, about `sensor_station` of its body, world frame.
     FootWrench sensorWrench(const SimTK::State& s, int patch,
@@ -37,6 +43,7 @@ public:
 
     const std::vector<Patch>& patches() const { return patches_; }
     const ContactParams& params() const { return params_; }
+    const PadSprings& springs() const { return springs_; }
     const SimTK::SimbodyMatterSubsystem& matterOf() const { return *matter_; }
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -44,6 +51,7 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
     void realizeTopology(SimTK::State& s) const override;
+    void realizeAcceleration(const SimTK::State& s) const override;
 
 private:
     /// World position and velocity of every point, patch by patch.
@@ -56,8 +64,10 @@ private:
     std::vector<int> first_point_;  ///< index of each patch's first point in the anchor vector
     int num_points_ = 0;
     ContactParams params_;
+    PadSprings springs_;
     const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
     mutable SimTK::DiscreteVariableIndex anchors_ix_;  ///< 2 numbers (x, y) per point
+    mutable SimTK::ZIndex arms_ix_;                    ///< first of num_points_ pad arm strokes
 };
 
 /// Moves the contact anchors at a fixed rate (the control rate) between integration steps.

@@ -1,7 +1,11 @@
 // Compliant point contact between a sole and the flat ground z = 0, as pure functions.
 //
-// Normal: Hunt–Crossley with a linear spring, f_n = max(0, k·δ·(1 + c·δ̇)), δ the penetration.
-// It has no force jump at touch-down and dissipates in proportion to the load.
+// Normal: the rubber pad of sole_pad.h (a Zener solid: relaxed spring k_r and a Maxwell arm whose
+// stroke w is a state) plus Hunt–Crossley dissipation on the relaxed spring,
+// f_n = max(0, f_pad(δ, w) + k_r·c·δ·δ̇), δ the penetration. With loss_factor 0 the pad is the
+// linear spring k and the law is Hunt–Crossley's k·δ·(1 + c·δ̇). It has no force jump at
+// touch-down; the pad dissipates at the sway's and the steps' frequencies, Hunt–Crossley at the
+// light foot's own contact vibration.
 // Tangential: an elastic "stick" anchor per point. While a point is loaded, its tangential force
 // is the spring-damper −(k_t·s + d_t·v_t) towards its anchor (s = point − anchor in plan),
 // limited to the friction cone μ·f_n. At every control tick the anchor is moved so the spring
@@ -11,12 +15,18 @@
 // setting the design brief measured). The force is continuous in the state between ticks.
 #pragma once
 
+#include "hydroleg/contact/sole_pad.h"
+
 #include <Eigen/Dense>
 
 namespace hydroleg {
 
 struct ContactParams {
-    double stiffness_N_per_m = 1e5;             ///< k per point
+    double stiffness_N_per_m = 1e5;             ///< k per point: the pad's storage stiffness at
+                                                ///< reference_frequency_hz (with loss, else k)
+    double loss_factor = 0;                     ///< the pad's η at reference_frequency_hz
+    double reference_frequency_hz = 2.5;
+    double relaxation_time_s = 0.03;            ///< the pad's Maxwell arm τ
     double dissipation_s_per_m = 1.0;           ///< Hunt–Crossley c
     double friction_coefficient = 0.8;          ///< μ
     double tangential_stiffness_N_per_m = 5e4;  ///< k_t per point
@@ -26,12 +36,29 @@ struct ContactParams {
 /// Throws std::invalid_argument naming the field when a parameter is out of range.
 void validate(const ContactParams& p);
 
-/// Force of the ground on a point at p moving with v (world, ground plane z = 0), given its anchor.
+/// The pad material of the parameters, and its Zener springs.
+PadMaterial padMaterial(const ContactParams& c);
+PadSprings padSprings(const ContactParams& c);
+
+/// Normal force on a point at height z sinking at −ż, its pad's arm at stroke `arm`; `arm_rate`
+/// (if given) receives ẇ. `springs` = padSprings(c), computed once by the caller.
+double normalContactForce(const ContactParams& c, const PadSprings& springs, double z, double zdot,
+                          double arm, double* arm_rate = nullptr);
+
+/// Force of the ground on a point at p moving with v (world, ground plane z = 0), given its
+/// anchor and its pad's arm stroke.
+Eigen::Vector3d pointContactForce(const ContactParams& c, const PadSprings& springs,
+                                  const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                                  const Eigen::Vector2d& anchor, double arm);
+/// The same for a pad at rest (arm 0), springs computed here.
 Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d& p,
                                   const Eigen::Vector3d& v, const Eigen::Vector2d& anchor);
 
 /// The anchor after a tick: unloaded points re-seat under themselves; a loaded point whose
 /// spring would leave the friction cone slips until it sits on the cone's edge.
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const PadSprings& springs,
+                              const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                              const Eigen::Vector2d& anchor, double arm);
 Eigen::Vector2d updatedAnchor(const ContactParams& c, const Eigen::Vector3d& p,
                               const Eigen::Vector3d& v, const Eigen::Vector2d& anchor);
 

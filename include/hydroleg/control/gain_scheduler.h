@@ -15,4 +15,25 @@ struct LegBlends {
 /// Throws std::invalid_argument unless D > 0 and boundary_fraction > 0.
 LegBlends scheduleGains(double zmp_y, double D, double boundary_fraction = 0.8);
 
+/// Counts a leg's switches between its low and high sides: one crossing each time the blend,
+/// having last been on one side of ±threshold (≤ −threshold or ≥ +threshold), reaches the other.
+/// The band between is hysteresis: a blend that wanders inside it, or touches one side again
+/// and again, does not count. A slow sway gives one crossing per half cycle.
+class BlendCrossings {
+public:
+    BlendCrossings() = default;
+    explicit BlendCrossings(double threshold) : threshold_(threshold) {}
+    void add(double blend) {
+        const int side = blend >= threshold_ ? 1 : blend <= -threshold_ ? -1 : 0;
+        if (side == 0) return;
+        if (side_ != 0 && side != side_) ++count_;
+        side_ = side;
+    }
+    int count() const { return count_; }
+
+private:
+    double threshold_ = 0.5;
+    int side_ = 0, count_ = 0;
+};
+
 }  // namespace hydroleg

@@ -2,6 +2,7 @@
 // controller ticking, stream trajectory.csv, and gather what summary.json and the table report.
 #pragma once
 
+#include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/motion/zmp_motion.h"
@@ -89,6 +90,7 @@ struct RunSummary {
     /// On the ground: each foot's largest horizontal excursion from where the motion found it
     /// (the trials' feet are meant to stay put; a sliding foot shows here) [m].
     std::array<double, 2> foot_slip_m{0, 0};
+    std::array<BlendCrossings, 2> blend_crossings{};  ///< left, right, over the motion phase
     std::array<Eigen::Vector2d, 2> foot_start{};
     WorstJoints worst() const;  ///< the largest max and mean error over the joints
 };

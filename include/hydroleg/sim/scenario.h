@@ -55,8 +55,10 @@ struct OutputConfig {
 /// The ground of a trial, where it differs from the model's contact block (the floor and the
 /// soles' pads are a property of the experiment as much as of the robot).
 struct GroundOverride {
-    std::optional<double> stiffness_N_per_m, dissipation_s_per_m, friction_coefficient;
-    bool any() const { return stiffness_N_per_m || dissipation_s_per_m || friction_coefficient; }
+    std::optional<double> stiffness_N_per_m, dissipation_s_per_m, friction_coefficient, loss_factor;
+    bool any() const {
+        return stiffness_N_per_m || dissipation_s_per_m || friction_coefficient || loss_factor;
+    }
 };
 
 struct Scenario {

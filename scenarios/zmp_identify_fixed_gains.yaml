@@ -1,0 +1,25 @@
+# The pelvis step of zmp_identify.yaml with middle gains fixed on both legs instead of the gain
+# switching: how the standing sway rings down without the scheduler (`hydroleg zmp-identify
+# scenarios/zmp_identify_fixed_gains.yaml`).
+name: zmp_identify_fixed_gains
+model: ../models/hydroleg_humanoid.yaml
+duration_s: 4.0
+settle_s: 1.5
+support: ground
+motion:
+  type: pelvis_step
+  step_y_m: 0.01
+  start_s: 0.5                 # motion time of the step
+  transition_s: 0.4
+  leg_height_m: 0.70
+controller:
+  rate_hz: 1000
+  gain_switching: false        # middle gains fixed on both legs
+  fixed_mode: middle
+integrator:
+  type: runge_kutta_3
+  accuracy: 1.0e-3
+output:
+  log_every: 1
+  render:
+    enabled: false

@@ -12,7 +12,7 @@ shots=(
   "up_down 4.00 the low point of the up-down motion"
   "side_to_side_switching 5.00 the load on the right foot: right leg high (red), left low (blue)"
   "side_to_side_fixed 5.00 the same moment with middle gains fixed on both legs"
-  "side_to_side_fixed_soft_ground 6.6 on the softer ground, middle gains fixed: falling"
+  "side_to_side_fixed_soft_ground 5.6 on the softer ground, middle gains fixed: falling"
   "zmp_control 4.00 ZMP control holding the ZMP 4 cm left, gain switching on"
 )
 for shot in "${shots[@]}"; do
@@ -29,6 +29,14 @@ cp renders/side_to_side_switching/fig_zmp.png "$OUT/side_to_side_switching_zmp.p
 cp renders/side_to_side_switching/fig_errors.png "$OUT/side_to_side_switching_errors.png"
 cp renders/side_to_side_fixed/fig_zmp.png "$OUT/side_to_side_fixed_zmp.png"
 cp renders/zmp_control/fig_zmp_control.png "$OUT/zmp_control_fig10.png"
+# the soles before and after the rubber pads: the pelvis step and side to side on lossless soles
+for name in zmp_identify zmp_identify_lossless_soles side_to_side_switching_lossless_soles; do
+  "$BIN" run "scenarios/$name.yaml" --out "renders/$name" --no-render --quiet > /dev/null
+  "$BIN" plot "renders/$name" > /dev/null
+done
+cp renders/zmp_identify/fig_zmp_control.png "$OUT/zmp_identify_step.png"
+cp renders/zmp_identify_lossless_soles/fig_zmp_control.png "$OUT/zmp_identify_step_lossless_soles.png"
+cp renders/side_to_side_switching_lossless_soles/fig_zmp.png "$OUT/side_to_side_switching_zmp_lossless_soles.png"
 "$BIN" bode --joint l_hip_pitch --out renders/bode_l_hip_pitch > /dev/null
 cp renders/bode_l_hip_pitch/fig_bode.png "$OUT/bode_l_hip_pitch.png"
 echo "gallery: plots copied into $OUT"

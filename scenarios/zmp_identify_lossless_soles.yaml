@@ -1,0 +1,27 @@
+# zmp_identify.yaml on the soles hydroleg had before the rubber pads: the same 2e5 N/m per point with no
+# loss (loss_factor 0: Hunt–Crossley alone). The before half of the soles' before/after figures
+# (docs/trials.md, rubber soles).
+name: zmp_identify_lossless_soles
+model: ../models/hydroleg_humanoid.yaml
+duration_s: 4.0
+settle_s: 1.5
+support: ground
+motion:
+  type: pelvis_step
+  step_y_m: 0.01
+  start_s: 0.5                 # motion time of the step
+  transition_s: 0.4
+  leg_height_m: 0.70
+ground:
+  loss_factor: 0               # the soles before the rubber pads
+controller:
+  rate_hz: 1000
+  gain_switching: true         # as in the ZMP control trial
+  fixed_mode: middle
+integrator:
+  type: runge_kutta_3
+  accuracy: 1.0e-3
+output:
+  log_every: 1
+  render:
+    enabled: false

@@ -64,6 +64,8 @@ contact:
   tangential_stiffness_N_per_m: 1.0e5   # stick spring per point (no creep under sideways load)
   tangential_damping_Ns_per_m: 300.0
   min_zmp_load_N: 20.0            # below this total sole load there is no ZMP
+  touchdown_N: 60.0               # a sole lands when its vertical force rises through this (7.5 % of m·g)
+  liftoff_N: 20.0                 # and lifts off when it falls through this (the hysteresis between)
 
 # The paper's Table II: gains of the right knee pitch joint (mirrored to the left), its result for
 # its robot. Kept verbatim as the reference; scenarios/in_air_walking_paper_gains.yaml runs them.

@@ -309,6 +309,10 @@ RobotModel loadRobotModel(const std::string& path) {
         m.contact.tangential_damping_Ns_per_m =
             c.required("tangential_damping_Ns_per_m").asDouble(0, 1e6);
         m.min_zmp_load_N = c.required("min_zmp_load_N").asDouble(0, 1e4);
+        m.contact_on_N = c.required("touchdown_N").asDouble(1e-3, 1e5);
+        const YamlField off = c.required("liftoff_N");
+        m.contact_off_N = off.asDouble(0, 1e5);
+        if (m.contact_off_N >= m.contact_on_N) off.fail("must be below touchdown_N (the hysteresis)");
         c.finish();
     }
     if (auto zp = top.optional("zmp_pendulum")) {

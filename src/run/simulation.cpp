@@ -5,6 +5,7 @@
 #include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/render/frame_recorder.h"
 #include "hydroleg/sim/humanoid.h"
+#include "hydroleg/motion/ground_walking.h"
 #include "hydroleg/io/yaml_check.h"
 
 #include <Simbody.h>
@@ -31,14 +32,16 @@ constexpr double kFallPelvisDropM = 0.15;
 class Recorder final : public TickObserver {
 public:
     Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
-             double boundary_fraction, bool annotated)
+             double boundary_fraction, bool annotated, const RobotModel& model)
         : settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), annotated_(annotated), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
-          ground_(ground) {
+          ground_(ground), sole_half_length_(0.5 * model.feet.sole_length_m),
+          sole_half_width_(0.5 * model.feet.sole_width_m) {
         for (auto& j : summary_.joints) {
             j.des_min = std::numeric_limits<double>::infinity();
             j.des_max = -std::numeric_limits<double>::infinity();
         }
         row_.reserve(1 + 5 * kNumJoints + 5);
+        if (sc.motion == MotionKind::GroundWalking) summary_.walking.emplace();
     }
 
     bool onTick(const TickSample& s) override {
@@ -83,6 +86,7 @@ public:
                 summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
                 summary_.foot_start = s.foot_xy;
             }
+            if (summary_.walking) walkingTick(s);
             summary_.blend_crossings[0].add(s.l_blend);
             summary_.blend_crossings[1].add(s.r_blend);
             for (int f = 0; f < 2; ++f)
@@ -119,6 +123,50 @@ public:
     std::vector<double> zmp_t, zmp;  ///< motion time and measured ZMP y (annotated motions)
 
 private:
+    /// The walking statistics of one motion-phase tick (WalkingStats).
+    void walkingTick(const TickSample& s) {
+        WalkingStats& w = *summary_.walking;
+        if (!walk_started_) {
+            walk_started_ = true;
+            walk_x0_ = s.pelvis[0];
+            prev_contact_ = s.contact;
+        }
+        w.distance_m = s.pelvis[0] - walk_x0_;
+        w.peak_foot_fz_N = std::max({w.peak_foot_fz_N, s.l_foot_fz, s.r_foot_fz});
+        for (int f = 0; f < 2; ++f) {
+            if (s.contact[f] != prev_contact_[f]) {
+                last_switch_t_ = s.time;
+                if (s.contact[f]) ++w.touchdowns, stance_anchor_set_[f] = false;
+            }
+            // a stance foot's slip, measured from 50 ms after it landed
+            if (s.contact[f] && s.time - last_switch_t_ >= 0.05) {
+                if (!stance_anchor_set_[f]) stance_anchor_[f] = s.sole_centre[f], stance_anchor_set_[f] = true;
+                w.max_foot_slip_m = std::max(w.max_foot_slip_m, (s.sole_centre[f] - stance_anchor_[f]).norm());
+            }
+        }
+        prev_contact_ = s.contact;
+        if (s.contact[0] == s.contact[1] || s.time - last_switch_t_ < 0.05) return;  // not single support
+        const int stance = s.contact[0] ? 0 : 1;
+        ++w.single_support_ticks;
+        if (s.zmp_valid) {
+            const Eigen::Vector2d d = s.zmp_world - s.sole_centre[stance];
+            const double margin = std::min(sole_half_length_ - std::abs(d.x()), sole_half_width_ - std::abs(d.y()));
+            w.min_zmp_margin_m = w.single_support_ticks == 1 ? margin : std::min(w.min_zmp_margin_m, margin);
+            if (margin >= 0) ++inside_ticks_;
+        }
+        w.zmp_inside_share = double(inside_ticks_) / w.single_support_ticks;
+        for (int i = 0; i < kNumJoints; ++i) {
+            const double e = std::abs(s.des[i] - s.pos[i]);
+            if ((i < kJointsPerLeg) == (stance == 0)) {
+                w.stance_max[i] = std::max(w.stance_max[i], e);
+                w.stance_sum[i] += e;
+                ++w.stance_ticks[i];
+            } else {
+                w.swing_max[i] = std::max(w.swing_max[i], e);
+            }
+        }
+    }
+
     void writeRow(const TickSample& s) {
         row_.clear();
         row_.push_back(s.time);
@@ -146,6 +194,21 @@ private:
             row_.push_back(s.annotation.est_lean);
             row_.push_back(s.annotation.est_lean_rate);
         }
+        if (ground_) {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            row_.push_back(s.contact[0] ? 1.0 : 0.0);
+            row_.push_back(s.contact[1] ? 1.0 : 0.0);
+            for (int f = 0; f < 2; ++f) {
+                row_.push_back(s.sole_centre[f].x());
+                row_.push_back(s.sole_centre[f].y());
+            }
+            row_.push_back(s.com.x());
+            row_.push_back(s.com.y());
+            row_.push_back(s.zmp_valid ? s.zmp_world.x() : nan);
+            row_.push_back(s.zmp_valid ? s.zmp_world.y() : nan);
+            row_.push_back(s.annotation.zmp_ref_x);
+            row_.push_back(s.annotation.zmp_ref_y);
+        }
         csv_->writeRow(row_);
         ++summary_.rows;
     }
@@ -157,6 +220,12 @@ private:
     CsvWriter* csv_;
     RunSummary& summary_;
     bool ground_;
+    double sole_half_length_, sole_half_width_;
+    bool walk_started_ = false;
+    double walk_x0_ = 0, last_switch_t_ = -1;
+    std::array<bool, 2> prev_contact_{true, true}, stance_anchor_set_{false, false};
+    std::array<Eigen::Vector2d, 2> stance_anchor_{};
+    int inside_ticks_ = 0;
     double pelvis_start_z_ = 0;
     long motion_ticks_ = 0;
     std::vector<double> row_;
@@ -252,6 +321,23 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
         case MotionKind::PelvisStep:
             motion = std::make_unique<PelvisStepMotion>(sc.pelvis_step, left, right);
             break;
+        case MotionKind::GroundWalking: {
+            // the standing stance the walk starts from fixes the pelvis's start
+            const JointTargets q0 = pelvisOffsetAngles(left, right, sc.walking.leg_height_m, Eigen::Vector3d::Zero());
+            State s0 = robot.makeStandingState(q0.q);
+            robot.system().realize(s0, SimTK::Stage::Position);
+            const Vec3 p0 = robot.pelvis().getBodyOriginLocation(s0);
+            try {
+                motion = std::make_unique<GroundWalkingMotion>(
+                    sc.walking, left, right, model.feet.sole_center_x_m, Eigen::Vector3d(p0[0], p0[1], p0[2]),
+                    model.gravity_mps2, [&robot](const JointTargets& q, const Eigen::Vector3d& pelvis) {
+                        return robot.massCentre(q.q, pelvis);
+                    });
+            } catch (const std::invalid_argument& e) {
+                throw InputError(sc.file + ": motion: " + e.what());
+            }
+            break;
+        }
         case MotionKind::ZmpControl:
             if (!model.zmp_pendulum)
                 throw InputError(model.file + ": zmp_control needs the model's zmp_pendulum block "
@@ -268,10 +354,10 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())
         csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
-                                          trajectoryHeader(motion->annotates()));
+                                          trajectoryHeader(motion->annotates(), sc.support == Support::Ground));
     summary.settle_s = sc.settle_s;
     Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
-                      motion->annotates());
+                      motion->annotates(), model);
     TickFanout observers;
     observers.add(&recorder);
 

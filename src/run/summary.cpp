@@ -42,6 +42,25 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
+    if (s.walking) {
+        const WalkingStats& w = *s.walking;
+        double stance_max = 0, stance_mean = 0, swing_max = 0;
+        for (int i = 0; i < kNumJoints; ++i) {
+            stance_max = std::max(stance_max, w.stance_max[i]);
+            stance_mean = std::max(stance_mean, w.stanceMean(i));
+            swing_max = std::max(swing_max, w.swing_max[i]);
+        }
+        j["walking"] = {{"touchdowns", w.touchdowns},
+                        {"distance_m", w.distance_m},
+                        {"min_zmp_margin_m", w.min_zmp_margin_m},
+                        {"zmp_inside_share", w.zmp_inside_share},
+                        {"single_support_ticks", w.single_support_ticks},
+                        {"max_foot_slip_m", w.max_foot_slip_m},
+                        {"peak_foot_fz_N", w.peak_foot_fz_N},
+                        {"stance_max_abs_error_rad", stance_max},
+                        {"stance_worst_mean_abs_error_rad", stance_mean},
+                        {"swing_max_abs_error_rad", swing_max}};
+    }
     j["blend_crossings"] = {{"left", s.blend_crossings[0].count()}, {"right", s.blend_crossings[1].count()}};
     nlohmann::json joints = nlohmann::json::object();
     for (int i = 0; i < kNumJoints; ++i) {
@@ -86,7 +105,7 @@ void writeSummaryJson(const std::string& path, const RunSummary& summary,
 
 void printTrackingTable(std::ostream& out, const RunSummary& s,
                         const std::optional<PaperTable>& paper) {
-    char line[200];
+    char line[512];
     if (!s.zmp_steps.empty()) {
         out << "\nZMP control: the measured ZMP against each reference step [m] (motion time)\n";
         std::snprintf(line, sizeof line, "  %7s %7s %7s  %14s %10s %10s %15s\n", "step s", "from", "to",
@@ -145,6 +164,22 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
     if (s.zmp_seen) {
         std::snprintf(line, sizeof line, "  gain blends crossed between low and high (±0.5): left %d, right %d times\n",
                       s.blend_crossings[0].count(), s.blend_crossings[1].count());
+        out << line;
+    }
+    if (s.walking) {
+        const WalkingStats& w = *s.walking;
+        double stance_max = 0, stance_mean = 0, swing_max = 0;
+        for (int i = 0; i < kNumJoints; ++i) {
+            stance_max = std::max(stance_max, w.stance_max[i]);
+            stance_mean = std::max(stance_mean, w.stanceMean(i));
+            swing_max = std::max(swing_max, w.swing_max[i]);
+        }
+        std::snprintf(line, sizeof line,
+                      "  walking: %d touchdowns, %.3f m advanced; ZMP inside the stance sole %.1f %% of single support "
+                      "(least margin %+.1f mm); stance feet slipped ≤ %.1f mm; peak sole force %.0f N\n"
+                      "  single support: stance legs max %.4f, worst mean %.4f rad; swing legs max %.4f rad\n",
+                      w.touchdowns, w.distance_m, 100 * w.zmp_inside_share, 1e3 * w.min_zmp_margin_m,
+                      1e3 * w.max_foot_slip_m, w.peak_foot_fz_N, stance_max, stance_mean, swing_max);
         out << line;
     }
     if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";

@@ -4,7 +4,7 @@
 
 namespace hydroleg {
 
-std::vector<std::string> trajectoryHeader(bool annotated) {
+std::vector<std::string> trajectoryHeader(bool annotated, bool ground) {
     std::vector<std::string> h = {"time"};
     for (const auto& j : jointNames())
         for (const char* suffix : {"_des", "_pos", "_vel", "_tau", "_u"}) h.push_back(j + suffix);
@@ -13,6 +13,10 @@ std::vector<std::string> trajectoryHeader(bool annotated) {
         h.push_back(c);
     if (annotated)
         for (const char* c : {"pelvis_cmd_y", "zmp_y_ref", "est_lean_rad", "est_lean_rate_radps"})
+            h.push_back(c);
+    if (ground)
+        for (const char* c : {"l_contact", "r_contact", "l_foot_x", "l_foot_y", "r_foot_x", "r_foot_y", "com_x",
+                              "com_y", "zmp_world_x", "zmp_world_y", "zmp_ref_x", "zmp_ref_y"})
             h.push_back(c);
     return h;
 }

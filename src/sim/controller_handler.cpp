@@ -40,6 +40,8 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Moti
       observer_(observer),
       l_blend_(blendOf(plan.fixed_mode)),
       r_blend_(blendOf(plan.fixed_mode)),
+      contact_state_{ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true),
+                     ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true)},
       tick_s_(1.0 / rate_hz) {}
 
 bool JointControllerHandler::update(State& s) const {
@@ -54,6 +56,7 @@ bool JointControllerHandler::update(State& s) const {
     MotionFeedback feedback;
     feedback.zmp_valid = sample.zmp_valid;
     feedback.zmp_y = sample.zmp_y;
+    feedback.zmp_world = sample.zmp_world;
     motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(t - settle_s_);
     if (plan_.gain_switching && sample.zmp_valid) {
@@ -103,6 +106,14 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.soles = {wl, wr};
     sample.l_foot_fz = wl.force.z();
     sample.r_foot_fz = wr.force.z();
+    sample.contact = {contact_state_[0].update(wl.force.z()), contact_state_[1].update(wr.force.z())};
+    const Vec3 sole(robot_.model().feet.sole_center_x_m, 0, -robot_.model().feet.ankle_height_m);
+    for (int f = 0; f < 2; ++f) {
+        const Vec3 c = robot_.foot(f == 0).findStationLocationInGround(s, sole);
+        sample.sole_centre[f] = Eigen::Vector2d(c[0], c[1]);
+    }
+    const Vec3 com = robot_.matter().calcSystemMassCenterLocationInGround(s);
+    sample.com = Eigen::Vector3d(com[0], com[1], com[2]);
     const auto zmp = zmpFromWrenches(wl, wr, 0.0, robot_.model().min_zmp_load_N);
     if (!zmp) return;
     const ZmpFrame frame = makeZmpFrame(Eigen::Vector3d(la[0], la[1], la[2]),

@@ -131,6 +131,16 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
     return s;
 }
 
+Eigen::Vector3d Humanoid::massCentre(const std::array<double, kNumJoints>& q,
+                                     const Eigen::Vector3d& pelvis) const {
+    State s = system_.getDefaultState();
+    for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
+    this->pelvis().setQToFitTransform(s, Transform(Vec3(pelvis.x(), pelvis.y(), pelvis.z())));
+    system_.realize(s, Stage::Position);
+    const Vec3 c = matter_.calcSystemMassCenterLocationInGround(s);
+    return {c[0], c[1], c[2]};
+}
+
 double Humanoid::lowestNonFootHeight(const State& s) const {
     double lowest = 1e9;
     for (const MobilizedBody& mb : fall_bodies_) lowest = std::min(lowest, mb.getBodyOriginLocation(s)[2]);

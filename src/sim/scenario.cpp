@@ -44,6 +44,23 @@ std::vector<std::complex<double>> readPoles(const YamlField& f, std::size_t n) {
     return out;
 }
 
+void readGroundWalking(YamlMap& m, GroundWalkingParams& w) {
+    w.steps = static_cast<int>(m.required("steps").asInt(1, 1000));
+    w.step_length_m = m.required("step_length_m").asDouble(0, 0.6);
+    w.step_period_s = m.required("step_period_s").asDouble(0.3, 10);
+    w.double_support_fraction = m.required("double_support_fraction").asDouble(0.01, 0.99);
+    if (auto f = m.optional("step_width_m")) w.step_width_m = f->asDouble(0.05, 0.6);
+    if (auto f = m.optional("foot_lift_m")) w.foot_lift_m = f->asDouble(0, 0.2);
+    if (auto f = m.optional("leg_height_m")) w.leg_height_m = f->asDouble(0.45, 0.75);
+    if (auto f = m.optional("start_s")) w.start_s = f->asDouble(0.2, 60);
+    if (auto f = m.optional("end_s")) w.end_s = f->asDouble(0.2, 60);
+    if (auto f = m.optional("preview_s")) w.preview_s = f->asDouble(0.05, 10);
+    if (auto f = m.optional("q_error")) w.q_error = f->asDouble(1e-9, 1e9);
+    if (auto f = m.optional("r_jerk")) w.r_jerk = f->asDouble(1e-12, 1e3);
+    if (auto f = m.optional("stabilizer_gain")) w.stabilizer_gain = f->asDouble(-10, 10);
+    if (auto f = m.optional("stabilizer_time_s")) w.stabilizer_time_s = f->asDouble(1e-3, 10);
+}
+
 void readZmpControl(YamlMap& m, ZmpControlParams& z) {
     if (auto f = m.optional("leg_height_m")) z.leg_height_m = f->asDouble(0.45, 0.75);
     if (auto f = m.optional("transition_s")) z.transition_s = f->asDouble(0, 10);
@@ -116,10 +133,13 @@ Scenario loadScenario(const std::string& path) {
         YamlMap motion(top.required("motion"));
         const YamlField type = motion.required("type");
         const std::string t =
-            type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control"});
+            type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control", "ground_walking"});
         if (t != "walking_gait" && s.support != Support::Ground)
             type.fail(t + " moves the pelvis over the feet: it needs support: ground");
-        if (t == "pelvis_step") {
+        if (t == "ground_walking") {
+            s.motion = MotionKind::GroundWalking;
+            readGroundWalking(motion, s.walking);
+        } else if (t == "pelvis_step") {
             s.motion = MotionKind::PelvisStep;
             PelvisStepParams& p = s.pelvis_step;
             p.step_y_m = motion.required("step_y_m").asDouble(-0.1, 0.1);

@@ -412,3 +412,29 @@ TEST_CASE("side to side with switching: the blends cross about once per half cyc
     CHECK(shipped.worst().max_rad == doctest::Approx(reference.worst().max_rad).epsilon(0.10));
     CHECK(shipped.worst().mean_rad == doctest::Approx(reference.worst().mean_rad).epsilon(0.10));
 }
+
+TEST_CASE("walking on the ground: two steps, the load moving from leg to leg, and standing at the end") {
+    Loaded w = onGround("walking_ground.yaml");
+    w.sc.walking.steps = 2;  // half a step with the right foot, then the left alongside
+    const double duration = w.sc.settle_s + w.sc.walking.start_s + 2 * w.sc.walking.step_period_s +
+                            w.sc.walking.end_s + 0.5;
+    const fs::path d = test::scratchDir("walk2");
+    const RunSummary s = runQuiet(w, duration, d);
+    CHECK_FALSE(s.fell);
+    REQUIRE(s.walking.has_value());
+    CHECK(s.walking->touchdowns >= 2);
+    CHECK(s.walking->distance_m == doctest::Approx(0.125).epsilon(0.3));  // the feet end 0.125 m ahead
+    CHECK(s.walking->zmp_inside_share >= 0.95);
+    CHECK(s.walking->max_foot_slip_m <= 0.005);
+    CHECK(s.blend_crossings[0].count() >= 1);  // the stance leg went high, the swing leg low
+    const CsvTable csv = readCsv((d / "trajectory.csv").string());
+    for (const char* c : {"l_contact", "r_contact", "l_foot_x", "r_foot_y", "com_x", "com_y", "zmp_world_x",
+                          "zmp_ref_y"})
+        CHECK(csv.column(c) >= 0);
+    CHECK(csv.at("l_contact").back() == 1);  // standing on both feet at the end
+    CHECK(csv.at("r_contact").back() == 1);
+    double lifted = 1;
+    for (double c : csv.at("r_contact")) lifted = std::min(lifted, c);
+    CHECK(lifted == 0);  // the right foot really left the ground
+    fs::remove_all(d);
+}

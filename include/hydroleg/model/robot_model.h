@@ -97,6 +97,7 @@ struct RobotModel {
     GainTable paper_knee_gains;  ///< Table II, the paper's result for its robot
     FeetConfig feet;
     ContactParams contact;
+    double contact_on_N = 60, contact_off_N = 20;  ///< a sole lands above on_N, lifts below off_N
     double min_zmp_load_N = 20;  ///< below this total load the ZMP is undefined [N]
     std::map<std::string, double> standard_posture;  ///< joint → angle, default 0 [rad]
     /// The lateral inverted pendulum of the ZMP controller (IV.D), if identified

@@ -72,6 +72,7 @@ private:
 struct MotionFeedback {
     bool zmp_valid = false;
     double zmp_y = 0;  ///< measured ZMP y in the ZMP frame [m]
+    Eigen::Vector2d zmp_world = Eigen::Vector2d::Zero();  ///< the measured ZMP in world x, y [m]
 };
 
 /// What a feedback motion reports back for the log (NaN where it has nothing to say).
@@ -80,6 +81,8 @@ struct MotionAnnotation {
     double zmp_y_ref = std::numeric_limits<double>::quiet_NaN();      ///< reference ZMP y [m]
     double est_lean = std::numeric_limits<double>::quiet_NaN();       ///< observer's lean φ̂ [rad]
     double est_lean_rate = std::numeric_limits<double>::quiet_NaN();  ///< observer's φ̂̇ [rad/s]
+    double zmp_ref_x = std::numeric_limits<double>::quiet_NaN();      ///< walking: reference ZMP, world [m]
+    double zmp_ref_y = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Motion {

@@ -62,6 +62,21 @@ struct WorstJoints {
     int max_joint = 0, mean_joint = 0;
 };
 
+/// How a walk on the ground went (motion ground_walking). Single support: exactly one sole on the
+/// ground by the force hysteresis, 50 ms after any touchdown or lift-off excluded.
+struct WalkingStats {
+    int touchdowns = 0;                 ///< soles landing after the motion starts
+    double distance_m = 0;              ///< pelvis advance along x over the motion
+    double min_zmp_margin_m = 0;        ///< least distance of the ZMP inside the stance sole (− outside)
+    double zmp_inside_share = 0;        ///< share of single-support ticks with the ZMP inside the stance sole
+    int single_support_ticks = 0;
+    double max_foot_slip_m = 0;         ///< a stance foot's horizontal drift from 50 ms after its touchdown
+    double peak_foot_fz_N = 0;
+    std::array<double, kNumJoints> stance_max{}, stance_sum{}, swing_max{};  ///< over single support
+    std::array<int, kNumJoints> stance_ticks{};
+    double stanceMean(int i) const { return stance_ticks[i] ? stance_sum[i] / stance_ticks[i] : 0.0; }
+};
+
 struct RunSummary {
     std::string scenario;
     double duration_s = 0;  ///< simulated time actually reached
@@ -91,6 +106,7 @@ struct RunSummary {
     /// (the trials' feet are meant to stay put; a sliding foot shows here) [m].
     std::array<double, 2> foot_slip_m{0, 0};
     std::array<BlendCrossings, 2> blend_crossings{};  ///< left, right, over the motion phase
+    std::optional<WalkingStats> walking;             ///< motion ground_walking only
     std::array<Eigen::Vector2d, 2> foot_start{};
     WorstJoints worst() const;  ///< the largest max and mean error over the joints
 };

@@ -10,7 +10,9 @@ namespace hydroleg {
 /// ZMP (in the ZMP frame; nan without ground load), the sole forces, the pelvis position and
 /// the feet's roll;
 /// `annotated` (feedback and identification motions) adds the commanded pelvis offset, the
-/// reference ZMP and the ZMP observer's lean estimates.
-std::vector<std::string> trajectoryHeader(bool annotated = false);
+/// reference ZMP and the ZMP observer's lean estimates; `ground` (support: ground) adds each sole's
+/// contact (0/1, force hysteresis) and centre in the world, the whole robot's mass centre, the
+/// measured ZMP in the world and the motion's reference ZMP (walking; nan otherwise).
+std::vector<std::string> trajectoryHeader(bool annotated = false, bool ground = false);
 
 }  // namespace hydroleg

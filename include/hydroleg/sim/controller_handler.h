@@ -8,6 +8,7 @@
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/control/joint_controller.h"
 #include "hydroleg/motion/motion.h"
+#include "hydroleg/contact/touchdown.h"
 #include "hydroleg/contact/zmp.h"
 
 #include <Simbody.h>
@@ -33,6 +34,9 @@ struct TickSample {
     std::array<double, 2> foot_roll{0, 0};
     std::array<FootWrench, 2> soles{};  ///< sole sensor wrenches, world frame (left, right)
     Eigen::Vector2d zmp_world{0, 0};  ///< the ZMP on the ground in world x, y [m] (if valid)
+    std::array<bool, 2> contact{false, false};  ///< each sole on the ground (force hysteresis)
+    std::array<Eigen::Vector2d, 2> sole_centre{};  ///< each sole's centre in world x, y [m]
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< the whole robot's mass centre [m]
     double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)
     MotionAnnotation annotation;      ///< what a feedback motion reported (NaN otherwise)
     /// The state at this tick, realized to Velocity; valid only during onTick (renderers read it).
@@ -100,6 +104,7 @@ private:
     mutable double l_blend_ = 0, r_blend_ = 0;  ///< last scheduled blends, held without a ZMP
     mutable double zmp_D_ = 0;                  ///< ZMP frame's D at this tick [m]
     mutable double zmp_filtered_ = 0;           ///< the scheduler's low-passed ZMP y [m]
+    mutable std::array<ContactHysteresis, 2> contact_state_;  ///< each sole's touchdown state
     double tick_s_;
 };
 

@@ -5,6 +5,7 @@
 
 #include "hydroleg/control/joint_controller.h"
 #include "hydroleg/motion/motion.h"
+#include "hydroleg/motion/walking_pattern.h"
 #include "hydroleg/motion/zmp_motion.h"
 
 #include <optional>
@@ -14,7 +15,7 @@ namespace hydroleg {
 
 enum class Support { FixedPelvis, Ground };
 
-enum class MotionKind { WalkingGait, PelvisMotion, PelvisStep, ZmpControl };
+enum class MotionKind { WalkingGait, PelvisMotion, PelvisStep, ZmpControl, GroundWalking };
 
 enum class IntegratorType { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
 
@@ -74,6 +75,7 @@ struct Scenario {
     WalkingGaitParams gait;      ///< motion: walking_gait
     PelvisMotionParams pelvis;   ///< motion: up_down | side_to_side
     PelvisStepParams pelvis_step;  ///< motion: pelvis_step
+    GroundWalkingParams walking;   ///< motion: ground_walking
     ZmpControlParams zmp;        ///< motion: zmp_control
     ControllerConfig controller;
     IntegratorConfig integrator;

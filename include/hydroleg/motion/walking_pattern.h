@@ -1,0 +1,77 @@
+// A walk on the ground as data, pure functions: the footsteps, the ZMP reference they imply,
+// and the swing foot's path. Times are motion times (0 = the motion starts).
+//
+// The robot starts standing with its feet side by side at x = 0, y = ±width/2. After an initial
+// double support (`start_s`, the mass centre moves over the first stance foot) it takes `steps`
+// steps, right foot first, each of one single support (the swing, (1 − d)·T) and one double
+// support (d·T). The first step is half a step length ahead of the other foot and the last brings
+// the trailing foot alongside the leading one — the usual way a pattern starts and stops, so that
+// the mass centre never has to accelerate a whole step's worth at once. A final double support
+// (`end_s`) brings the ZMP back between the feet, where the walk ends standing.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <optional>
+#include <vector>
+
+namespace hydroleg {
+
+struct GroundWalkingParams {
+    int steps = 10;
+    double step_length_m = 0.25;
+    double step_period_s = 1.0;
+    double double_support_fraction = 0.2;
+    std::optional<double> step_width_m;  ///< lateral distance between the feet (default: the stance's)
+    double foot_lift_m = 0.04;
+    double leg_height_m = 0.70;          ///< hip-to-ankle height of the stance [m]
+    double start_s = 1.0;                ///< double support before the first step [s]
+    double end_s = 1.5;                  ///< double support after the last step [s]
+    // the ZMP preview controller: Kajita's weights; a 2.0 s window (his 1.6 s leaves 21 mm of ZMP
+    // error on the cart-table where the walk stops, 2.0 s 9 mm: tests/control/test_preview_control.cpp)
+    double preview_s = 2.0, q_error = 1.0, r_jerk = 1e-6, sample_s = 0.005;
+    // the stabilizer: the pelvis shifted by gain × the ZMP error (reference − measured, world),
+    // low-passed at stabilizer_time_s; 0 = open loop
+    double stabilizer_gain = 0.0, stabilizer_time_s = 0.2;
+};
+
+/// Throws std::invalid_argument naming the field if a parameter is out of range.
+void validate(const GroundWalkingParams& p);
+
+/// One swing: `left` foot moves from `from` to `to` over [lift_s, touchdown_s].
+struct Footstep {
+    bool left = false;
+    Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
+    double lift_s = 0, touchdown_s = 0;
+};
+
+struct FootstepPlan {
+    std::vector<Footstep> steps;
+    Eigen::Vector2d left_start, right_start;  ///< ankles in plan at t = 0
+    double end_s = 0;                          ///< the motion's end (standing again)
+    double sole_center_x_m = 0;               ///< the sole centre ahead of the ankle
+    /// Where the ZMP reference starts (the standing robot's mass centre in plan; planFootsteps
+    /// sets it between the sole centres).
+    Eigen::Vector2d zmp_start = Eigen::Vector2d::Zero();
+};
+
+/// The steps of the header for feet starting at `left_start`, `right_start` (ankles, in plan);
+/// the lateral width is params.step_width_m or the start's.
+FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& left_start,
+                           const Eigen::Vector2d& right_start, double sole_center_x_m);
+
+/// The ankle of one foot in plan and its height above its stance height at time t; the swing
+/// moves in plan along a quintic smoothstep and lifts by foot_lift·64·s³(1 − s)³, so the foot
+/// leaves and lands with zero velocity and acceleration.
+Eigen::Vector3d footAt(const FootstepPlan& plan, bool left, double t, double foot_lift_m);
+
+/// Whether the plan has this foot on the ground at time t.
+bool plannedContact(const FootstepPlan& plan, bool left, double t);
+
+/// The ZMP reference: from plan.zmp_start to the first stance sole over the initial double
+/// support, at the stance sole's centre in single support, along a quintic smoothstep from one
+/// stance sole to the next in double support, and to the middle of the final stance over the
+/// first half of the final double support. C² in time.
+Eigen::Vector2d zmpReference(const FootstepPlan& plan, double t);
+
+}  // namespace hydroleg

@@ -1,0 +1,33 @@
+# Walking on the ground (beyond the paper): 10 steps of 0.25 m at 1.0 s per step (0.2 double
+# support), the first and last shortened, the mass centre planned by ZMP preview control on the
+# cart-table model and the ZMP gain switching underneath (stance leg high, swing leg low).
+name: walking_ground
+model: ../models/hydroleg_humanoid.yaml
+duration_s: 15.5
+settle_s: 1.5
+support: ground
+motion:
+  type: ground_walking
+  steps: 10
+  step_length_m: 0.25
+  step_period_s: 1.0
+  double_support_fraction: 0.2
+  foot_lift_m: 0.04
+  leg_height_m: 0.70
+  stabilizer_gain: -0.4        # pelvis shift per metre of ZMP error, low-passed (docs/walking.md)
+  stabilizer_time_s: 0.2
+controller:
+  rate_hz: 1000
+  gain_switching: true
+  fixed_mode: middle
+integrator:
+  type: runge_kutta_3
+  accuracy: 1.0e-3
+output:
+  log_every: 1
+  render:
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -60, elevation_deg: 12, distance_m: 3.2}

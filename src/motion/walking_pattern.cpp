@@ -1,0 +1,128 @@
+#include "hydroleg/motion/walking_pattern.h"
+
+#include "hydroleg/motion/motion.h"
+#include "hydroleg/util/validation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hydroleg {
+
+void validate(const GroundWalkingParams& p) {
+    const auto require = [](bool ok, const char* field, double v, const char* rule) {
+        requireParam(ok, "ground_walking", field, v, rule);
+    };
+    require(p.steps >= 1 && p.steps <= 1000, "steps", p.steps, "must be 1 … 1000");
+    require(std::isfinite(p.step_length_m) && p.step_length_m >= 0 && p.step_length_m <= 0.6,
+            "step_length_m", p.step_length_m, "must be 0 … 0.6");
+    require(std::isfinite(p.step_period_s) && p.step_period_s >= 0.3 && p.step_period_s <= 10,
+            "step_period_s", p.step_period_s, "must be 0.3 … 10");
+    require(std::isfinite(p.double_support_fraction) && p.double_support_fraction > 0 &&
+                p.double_support_fraction < 1,
+            "double_support_fraction", p.double_support_fraction, "must be in (0, 1)");
+    if (p.step_width_m)
+        require(std::isfinite(*p.step_width_m) && *p.step_width_m >= 0.05 && *p.step_width_m <= 0.6,
+                "step_width_m", *p.step_width_m, "must be 0.05 … 0.6");
+    require(std::isfinite(p.foot_lift_m) && p.foot_lift_m >= 0 && p.foot_lift_m <= 0.2,
+            "foot_lift_m", p.foot_lift_m, "must be 0 … 0.2");
+    require(p.start_s >= 0.2 && p.end_s >= 0.2, "start_s", p.start_s, "start_s and end_s must be ≥ 0.2");
+    require(p.preview_s > 0 && p.sample_s > 0 && p.sample_s <= 0.05 && p.q_error > 0 && p.r_jerk > 0,
+            "preview_s", p.preview_s, "preview_s, sample_s (≤ 0.05), q_error and r_jerk must be > 0");
+}
+
+FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& left_start,
+                           const Eigen::Vector2d& right_start, double sole_center_x) {
+    validate(p);
+    FootstepPlan plan;
+    plan.sole_center_x_m = sole_center_x;
+    const Eigen::Vector2d mid = 0.5 * (left_start + right_start);
+    const double half_width = p.step_width_m ? 0.5 * *p.step_width_m : 0.5 * (left_start - right_start).norm();
+    plan.left_start = mid + Eigen::Vector2d(0, half_width);
+    plan.right_start = mid - Eigen::Vector2d(0, half_width);
+    Eigen::Vector2d at[2] = {plan.left_start, plan.right_start};  // 0 left, 1 right
+    const double swing = (1 - p.double_support_fraction) * p.step_period_s;
+    double lead_x = mid.x();  // the foremost foot
+    for (int i = 0; i < p.steps; ++i) {
+        Footstep s;
+        s.left = (i % 2) == 1;  // right foot first
+        const int f = s.left ? 0 : 1;
+        s.from = at[f];
+        double x;
+        if (p.steps == 1) x = lead_x;                                  // a step in place
+        else if (i == 0) x = lead_x + 0.5 * p.step_length_m;          // half a step to start
+        else if (i == p.steps - 1) x = lead_x;                         // alongside to stop
+        else x = lead_x + p.step_length_m;
+        s.to = Eigen::Vector2d(x, at[f].y());
+        lead_x = std::max(lead_x, x);
+        s.lift_s = p.start_s + i * p.step_period_s;
+        s.touchdown_s = s.lift_s + swing;
+        at[f] = s.to;
+        plan.steps.push_back(s);
+    }
+    plan.end_s = p.start_s + p.steps * p.step_period_s + p.end_s;
+    plan.zmp_start = 0.5 * (plan.left_start + plan.right_start) + Eigen::Vector2d(sole_center_x, 0);
+    return plan;
+}
+
+namespace {
+
+/// Where a foot stands at time t (its last touchdown at or before t), and the swing under way.
+const Footstep* swingAt(const FootstepPlan& plan, bool left, double t) {
+    for (const Footstep& s : plan.steps)
+        if (s.left == left && t > s.lift_s && t < s.touchdown_s) return &s;
+    return nullptr;
+}
+
+Eigen::Vector2d standingAt(const FootstepPlan& plan, bool left, double t) {
+    Eigen::Vector2d p = left ? plan.left_start : plan.right_start;
+    for (const Footstep& s : plan.steps)
+        if (s.left == left && t >= s.touchdown_s) p = s.to;
+    return p;
+}
+
+Eigen::Vector2d soleCentre(const FootstepPlan& plan, const Eigen::Vector2d& ankle) {
+    return ankle + Eigen::Vector2d(plan.sole_center_x_m, 0);
+}
+
+}  // namespace
+
+bool plannedContact(const FootstepPlan& plan, bool left, double t) { return !swingAt(plan, left, t); }
+
+Eigen::Vector3d footAt(const FootstepPlan& plan, bool left, double t, double lift) {
+    if (const Footstep* s = swingAt(plan, left, t)) {
+        const double u = (t - s->lift_s) / (s->touchdown_s - s->lift_s);
+        const Eigen::Vector2d xy = s->from + smoothstep5(u) * (s->to - s->from);
+        const double z = lift * 64 * u * u * u * (1 - u) * (1 - u) * (1 - u);
+        return {xy.x(), xy.y(), z};
+    }
+    const Eigen::Vector2d xy = standingAt(plan, left, t);
+    return {xy.x(), xy.y(), 0.0};
+}
+
+Eigen::Vector2d zmpReference(const FootstepPlan& plan, double t) {
+    const Eigen::Vector2d mid0 = plan.zmp_start;
+    // the ZMP's way points: the start between the feet, each swing's stance sole, the end between
+    auto stanceSole = [&](const Footstep& s) {
+        return soleCentre(plan, standingAt(plan, !s.left, s.lift_s));
+    };
+    if (plan.steps.empty()) return mid0;
+    const Footstep& first = plan.steps.front();
+    if (t <= first.lift_s) {
+        return mid0 + smoothstep5(t / first.lift_s) * (stanceSole(first) - mid0);
+    }
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+        const Footstep& s = plan.steps[i];
+        if (t <= s.touchdown_s) return stanceSole(s);
+        const bool last = i + 1 == plan.steps.size();
+        const double next_t = last ? plan.end_s - 0.5 * (plan.end_s - s.touchdown_s) : plan.steps[i + 1].lift_s;
+        if (t <= next_t) {
+            const Eigen::Vector2d to = last ? soleCentre(plan, 0.5 * (standingAt(plan, true, plan.end_s) +
+                                                                      standingAt(plan, false, plan.end_s)))
+                                            : stanceSole(plan.steps[i + 1]);
+            return stanceSole(s) + smoothstep5((t - s.touchdown_s) / (next_t - s.touchdown_s)) * (to - stanceSole(s));
+        }
+    }
+    return soleCentre(plan, 0.5 * (standingAt(plan, true, plan.end_s) + standingAt(plan, false, plan.end_s)));
+}
+
+}  // namespace hydroleg

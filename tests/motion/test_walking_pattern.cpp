@@ -1,0 +1,87 @@
+// The walking pattern: footsteps (right first, the first half a step, the last alongside), the
+// ZMP reference (continuous, on the stance sole in single support), the swing path's ends.
+#include "hydroleg/motion/walking_pattern.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace hydroleg;
+using Eigen::Vector2d;
+
+namespace {
+FootstepPlan nominal() {
+    GroundWalkingParams p;
+    return planFootsteps(p, Vector2d(0, 0.089), Vector2d(0, -0.089), 0.05);
+}
+}  // namespace
+
+TEST_CASE("footsteps: right first, alternating, half a step to start, alongside to stop") {
+    const FootstepPlan plan = nominal();
+    REQUIRE(plan.steps.size() == 10);
+    CHECK_FALSE(plan.steps[0].left);
+    for (std::size_t i = 1; i < plan.steps.size(); ++i) CHECK(plan.steps[i].left != plan.steps[i - 1].left);
+    CHECK(plan.steps[0].to.x() == doctest::Approx(0.125));          // half of 0.25
+    CHECK(plan.steps[1].to.x() == doctest::Approx(0.375));          // a full step past the other foot
+    CHECK(plan.steps[9].to.x() == doctest::Approx(plan.steps[8].to.x()));  // the last comes alongside
+    CHECK(plan.steps[8].to.x() == doctest::Approx(0.125 + 8 * 0.25));
+    for (const Footstep& s : plan.steps) {
+        CHECK(s.to.y() == doctest::Approx(s.left ? 0.089 : -0.089));
+        CHECK(s.touchdown_s - s.lift_s == doctest::Approx(0.8));  // (1 − 0.2) · 1.0 s
+    }
+    CHECK(plan.steps[0].lift_s == doctest::Approx(1.0));
+    CHECK(plan.end_s == doctest::Approx(1.0 + 10 + 1.5));
+    GroundWalkingParams wide;
+    wide.step_width_m = 0.3;
+    const FootstepPlan w = planFootsteps(wide, Vector2d(0, 0.089), Vector2d(0, -0.089), 0.05);
+    CHECK(w.steps[1].to.y() == doctest::Approx(0.15));
+    GroundWalkingParams bad;
+    bad.double_support_fraction = 1.0;
+    CHECK_THROWS_AS(planFootsteps(bad, Vector2d(0, 0.1), Vector2d(0, -0.1), 0), std::invalid_argument);
+}
+
+TEST_CASE("the ZMP reference is continuous and sits on the stance sole's centre in single support") {
+    const FootstepPlan plan = nominal();
+    Vector2d prev = zmpReference(plan, 0);
+    double worst_jump = 0;
+    for (int k = 1; k <= int(plan.end_s * 1000); ++k) {
+        const double t = k * 1e-3;
+        const Vector2d r = zmpReference(plan, t);
+        worst_jump = std::max(worst_jump, (r - prev).norm());
+        prev = r;
+    }
+    // no step in the reference: at most the smoothstep's peak rate, 1.875 × the longest transfer
+    // (a step's diagonal, √(0.25² + 0.178²)) per 0.2 s double support, over 1 ms
+    const double peak = 1.875 * std::hypot(0.25, 0.178) / 0.2 * 1e-3;
+    CHECK(worst_jump <= 1.001 * peak);
+    CHECK(worst_jump > 0.9 * peak);
+    for (const Footstep& s : plan.steps) {
+        const double mid = 0.5 * (s.lift_s + s.touchdown_s);
+        const Vector2d stance = footAt(plan, !s.left, mid, 0.04).head<2>() + Vector2d(0.05, 0);
+        CHECK((zmpReference(plan, mid) - stance).norm() < 1e-12);
+    }
+    // it starts at zmp_start and ends between the final feet
+    CHECK((zmpReference(plan, 0) - plan.zmp_start).norm() < 1e-12);
+    const Vector2d end_mid = 0.5 * (footAt(plan, true, plan.end_s, 0).head<2>() +
+                                    footAt(plan, false, plan.end_s, 0).head<2>()) + Vector2d(0.05, 0);
+    CHECK((zmpReference(plan, plan.end_s) - end_mid).norm() < 1e-12);
+}
+
+TEST_CASE("the swing foot leaves and lands flat with zero velocity, at the planned places") {
+    const FootstepPlan plan = nominal();
+    const Footstep& s = plan.steps[3];
+    const double lift = 0.04, h = 1e-5;
+    const auto at = [&](double t) { return footAt(plan, s.left, t, lift); };
+    CHECK((at(s.lift_s).head<2>() - s.from).norm() < 1e-12);
+    CHECK((at(s.touchdown_s).head<2>() - s.to).norm() < 1e-12);
+    CHECK(at(s.lift_s).z() == 0);
+    CHECK(at(s.touchdown_s).z() == 0);
+    for (double t : {s.lift_s + h, s.touchdown_s - h}) {  // just inside: velocity ~ 0
+        const Eigen::Vector3d v = (at(t + h) - at(t - h)) / (2 * h);
+        CHECK(v.norm() < 1e-6);
+    }
+    CHECK(at(0.5 * (s.lift_s + s.touchdown_s)).z() == doctest::Approx(lift));
+    CHECK(plannedContact(plan, s.left, s.lift_s - 0.01));
+    CHECK_FALSE(plannedContact(plan, s.left, s.lift_s + 0.01));
+}

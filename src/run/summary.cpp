@@ -44,12 +44,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
     if (s.walking) {
         const WalkingStats& w = *s.walking;
-        double stance_max = 0, stance_mean = 0, swing_max = 0;
-        for (int i = 0; i < kNumJoints; ++i) {
-            stance_max = std::max(stance_max, w.stance_max[i]);
-            stance_mean = std::max(stance_mean, w.stanceMean(i));
-            swing_max = std::max(swing_max, w.swing_max[i]);
-        }
+        const auto [stance_max, stance_mean, swing_max] = w.worst();
         j["walking"] = {{"touchdowns", w.touchdowns},
                         {"distance_m", w.distance_m},
                         {"min_zmp_margin_m", w.min_zmp_margin_m},
@@ -168,12 +163,7 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
     }
     if (s.walking) {
         const WalkingStats& w = *s.walking;
-        double stance_max = 0, stance_mean = 0, swing_max = 0;
-        for (int i = 0; i < kNumJoints; ++i) {
-            stance_max = std::max(stance_max, w.stance_max[i]);
-            stance_mean = std::max(stance_mean, w.stanceMean(i));
-            swing_max = std::max(swing_max, w.swing_max[i]);
-        }
+        const auto [stance_max, stance_mean, swing_max] = w.worst();
         std::snprintf(line, sizeof line,
                       "  walking: %d touchdowns, %.3f m advanced; ZMP inside the stance sole %.1f %% of single support "
                       "(least margin %+.1f mm); stance feet slipped ≤ %.1f mm; peak sole force %.0f N\n"

@@ -75,6 +75,13 @@ struct WalkingStats {
     std::array<double, kNumJoints> stance_max{}, stance_sum{}, swing_max{};  ///< over single support
     std::array<int, kNumJoints> stance_ticks{};
     double stanceMean(int i) const { return stance_ticks[i] ? stance_sum[i] / stance_ticks[i] : 0.0; }
+    /// The worst joint's stance max, stance mean and swing max [rad].
+    std::array<double, 3> worst() const {
+        std::array<double, 3> w{0, 0, 0};
+        for (int i = 0; i < kNumJoints; ++i)
+            w = {std::max(w[0], stance_max[i]), std::max(w[1], stanceMean(i)), std::max(w[2], swing_max[i])};
+        return w;
+    }
 };
 
 struct RunSummary {

@@ -20,6 +20,7 @@ controller:
   rate_hz: 1000
   gain_switching: true
   fixed_mode: middle
+  scheduler_filter_s: 0.02     # without it the final double support rings at ~25 Hz, ±18 mm (docs/walking.md)
 integrator:
   type: runge_kutta_3
   accuracy: 1.0e-3

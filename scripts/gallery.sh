@@ -14,6 +14,7 @@ shots=(
   "side_to_side_fixed 5.00 the same moment with middle gains fixed on both legs"
   "side_to_side_fixed_soft_ground 5.6 on the softer ground, middle gains fixed: falling"
   "zmp_control 4.00 ZMP control holding the ZMP 4 cm left, gain switching on"
+  "walking_ground 9.00 walking: footprints, the ZMP's trail, stance leg high, swing leg low"
 )
 for shot in "${shots[@]}"; do
   read -r name t _ <<<"$shot"
@@ -29,6 +30,7 @@ cp renders/side_to_side_switching/fig_zmp.png "$OUT/side_to_side_switching_zmp.p
 cp renders/side_to_side_switching/fig_errors.png "$OUT/side_to_side_switching_errors.png"
 cp renders/side_to_side_fixed/fig_zmp.png "$OUT/side_to_side_fixed_zmp.png"
 cp renders/zmp_control/fig_zmp_control.png "$OUT/zmp_control_fig10.png"
+cp renders/walking_ground/fig_walking.png "$OUT/walking_ground_fig.png"
 # the soles before and after the rubber pads: the pelvis step and side to side on lossless soles
 for name in zmp_identify zmp_identify_lossless_soles side_to_side_switching_lossless_soles; do
   "$BIN" run "scenarios/$name.yaml" --out "renders/$name" --no-render --quiet > /dev/null

@@ -43,6 +43,7 @@ struct RunInfo {
     std::optional<double> boundary;  ///< 0.8·D [m]
     std::string paper_title;
     std::map<std::string, std::pair<double, double>> paper;  ///< joint → {max, mean}
+    double sole_length_m = 0.30, sole_width_m = 0.10;          ///< walking: the footprints' size
 };
 
 RunInfo readRunInfo(const fs::path& dir, const CsvTable& csv) {
@@ -66,6 +67,10 @@ RunInfo readRunInfo(const fs::path& dir, const CsvTable& csv) {
             info.paper_title = j["paper"].value("title", "");
             for (const auto& [name, v] : j["paper"]["joints"].items())
                 info.paper[name] = {v.value("max_abs_error_rad", NAN), v.value("mean_abs_error_rad", NAN)};
+        }
+        if (j.contains("walking") && j["walking"].is_object()) {
+            info.sole_length_m = j["walking"].value("sole_length_m", info.sole_length_m);
+            info.sole_width_m = j["walking"].value("sole_width_m", info.sole_width_m);
         }
     }
     if (!info.boundary) info.boundary = inferZmpBoundary(csv);
@@ -251,6 +256,62 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
            << "plot " << data << " using 1:" << gpColumn(csv, "pelvis_cmd_y") << " with lines lw 1.5 lc rgb '#1f77b4' title 'commanded offset', \\\n"
            << "     '' using 1:" << gpColumn(csv, "pelvis_y") << " with lines lw 1 lc rgb '#d62728' title 'measured pelvis y'\n"
            << "unset multiplot\nunset xlabel\n";
+    }
+
+    // Walking: a top view (footprints, reference and measured ZMP, mass centre) and x, y in time.
+    bool walking = false;
+    if (csv.column("zmp_ref_x") >= 0)
+        for (double v : csv.at("zmp_ref_x")) walking = walking || std::isfinite(v);
+    if (walking) {
+        // one footprint per stance: the sole centre at the middle of each contact interval
+        const fs::path prints = work / "footprints.dat";
+        {
+            std::ofstream out(prints);
+            const auto& t = csv.at("time");
+            for (const std::string side : {"l", "r"}) {
+                const auto& c = csv.at(side + "_contact");
+                const auto& x = csv.at(side + "_foot_x");
+                const auto& y = csv.at(side + "_foot_y");
+                std::size_t start = 0;
+                for (std::size_t k = 1; k <= c.size(); ++k) {
+                    const bool end = k == c.size() || c[k] < 0.5;
+                    if (c[k - 1] > 0.5 && (k == c.size() || c[k] < 0.5) && t[k - 1] - t[start] > 0.1) {
+                        const std::size_t m = (start + k - 1) / 2;
+                        const double hl = info.sole_length_m / 2, hw = info.sole_width_m / 2;
+                        for (const auto& [dx, dy] : std::vector<std::pair<double, double>>{
+                                 {-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}, {-hl, -hw}})
+                            out << fmt(x[m] + dx) << "," << fmt(y[m] + dy) << "\n";
+                        out << "\n";
+                    }
+                    if (end || c[k - 1] < 0.5) start = k;
+                }
+            }
+        }
+        const std::string png = (dir / "fig_walking.png").string();
+        pngs.push_back(png);
+        const int zx = gpColumn(csv, "zmp_world_x"), zyw = gpColumn(csv, "zmp_world_y");
+        const int rx = gpColumn(csv, "zmp_ref_x"), ry = gpColumn(csv, "zmp_ref_y");
+        const int cx = gpColumn(csv, "com_x"), cy = gpColumn(csv, "com_y");
+        gp << "\nset terminal pngcairo noenhanced size 1000,1000 font 'DejaVu Sans,9'\nset output " << quoted(png) << "\n"
+           << "unset arrow\nset multiplot title " << quoted(info.scenario + ": walking on the ground") << "\n"
+           << "set lmargin 12\nset origin 0,0.52\nset size 1,0.46\nset size ratio -1\n"
+           << "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+           << "plot " << quoted(prints.string()) << " using 1:2 with lines lw 1.5 lc rgb '#555555' title 'footprints', \\\n"
+           << "     " << data << " using " << rx << ":" << ry << " with lines lw 2 dt 2 lc rgb 'black' title 'reference ZMP', \\\n"
+           << "     '' using " << zx << ":" << zyw << " with lines lw 0.8 lc rgb '#7b2d8e' title 'measured ZMP', \\\n"
+           << "     '' using " << cx << ":" << cy << " with lines lw 1.5 lc rgb '#2ca02c' title 'mass centre'\n"
+           << "set size noratio\nset origin 0,0.26\nset size 1,0.25\n" << settle_line
+           << "unset xlabel\nset ylabel 'x [m]'\n"
+           << "plot " << data << " using 1:" << rx << " with lines lw 2 dt 2 lc rgb 'black' title 'reference ZMP', \\\n"
+           << "     '' using 1:" << zx << " with lines lw 0.8 lc rgb '#7b2d8e' title 'measured ZMP', \\\n"
+           << "     '' using 1:" << cx << " with lines lw 1.5 lc rgb '#2ca02c' title 'mass centre'\n"
+           << "set origin 0,0\nset size 1,0.25\nset xlabel 'time [s]'\nset ylabel 'y [m]'\n"
+           << "plot " << data << " using 1:" << ry << " with lines lw 2 dt 2 lc rgb 'black' title 'reference ZMP', \\\n"
+           << "     '' using 1:" << zyw << " with lines lw 0.8 lc rgb '#7b2d8e' title 'measured ZMP', \\\n"
+           << "     '' using 1:" << cy << " with lines lw 1.5 lc rgb '#2ca02c' title 'mass centre', \\\n"
+           << "     '' using 1:" << gpColumn(csv, "l_foot_y") << " with lines lw 1 lc rgb '#1f77b4' title 'left sole', \\\n"
+           << "     '' using 1:" << gpColumn(csv, "r_foot_y") << " with lines lw 1 dt 2 lc rgb '#d62728' title 'right sole'\n"
+           << "unset multiplot\nunset xlabel\nunset arrow\n";
     }
 
     // Table III/IV next to ours: a bar per joint, max and mean.

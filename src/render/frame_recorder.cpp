@@ -10,7 +10,39 @@ FrameRecorder::FrameRecorder(const Humanoid& robot, const RenderConfig& config, 
     : builder_(robot, config.camera),
       renderer_(config.width, config.height, config.supersample),
       fps_(config.fps),
-      out_dir_(std::move(out_dir)) {}
+      out_dir_(std::move(out_dir)),
+      sole_half_length_(0.5 * robot.model().feet.sole_length_m),
+      sole_half_width_(0.5 * robot.model().feet.sole_width_m) {}
+
+void FrameRecorder::remember(const TickSample& s) {
+    for (int f = 0; f < 2; ++f) {
+        if (s.contact[f] && !was_on_[f]) landed_t_[f] = s.time, printed_[f] = false;
+        // a footprint once the sole has stood 0.1 s (a light touch that lifts again leaves none)
+        if (s.contact[f] && !printed_[f] && s.time - landed_t_[f] >= 0.1) {
+            footprints_.push_back(s.sole_centre[f]);
+            printed_[f] = true;
+        }
+        was_on_[f] = s.contact[f];
+    }
+    if (s.zmp_valid && (trail_.empty() || s.time - trail_.back().first >= 0.01 - 1e-9))
+        trail_.emplace_back(s.time, s.zmp_world);
+    while (!trail_.empty() && s.time - trail_.front().first > 3.0) trail_.erase(trail_.begin());
+}
+
+void FrameRecorder::drawMemory(Scene& scene) const {
+    const Rgb print_color{0.25f, 0.25f, 0.30f}, trail_color{0.85f, 0.10f, 0.55f};
+    const double hl = sole_half_length_, hw = sole_half_width_;
+    for (const Eigen::Vector2d& c : footprints_) {
+        const Eigen::Vector3d corner[4] = {{c.x() - hl, c.y() - hw, 0.002}, {c.x() + hl, c.y() - hw, 0.002},
+                                           {c.x() + hl, c.y() + hw, 0.002}, {c.x() - hl, c.y() + hw, 0.002}};
+        for (int k = 0; k < 4; ++k) scene.overlay.lines.push_back({corner[k], corner[(k + 1) % 4], print_color});
+    }
+    for (std::size_t k = 1; k < trail_.size(); ++k) {
+        const Eigen::Vector2d& a = trail_[k - 1].second;
+        const Eigen::Vector2d& b = trail_[k].second;
+        scene.overlay.lines.push_back({{a.x(), a.y(), 0.004}, {b.x(), b.y(), 0.004}, trail_color});
+    }
+}
 
 std::string FrameRecorder::frameName(int n) {
     char name[32];
@@ -31,10 +63,13 @@ void FrameRecorder::removeOldFrames(const std::string& dir) {
 }
 
 bool FrameRecorder::onTick(const TickSample& sample) {
+    if (sample.l_foot_fz != 0 || sample.r_foot_fz != 0 || sample.zmp_valid) remember(sample);
     // Frame k (0-based) belongs to time k / fps; the tick that reaches it draws it.
     if (!sample.state || sample.time < frames_ / fps_ - 1e-9) return true;
     const auto start = std::chrono::steady_clock::now();
-    const RgbImage image = renderer_.render(builder_.build(sample));
+    Scene scene = builder_.build(sample);
+    drawMemory(scene);
+    const RgbImage image = renderer_.render(scene);
     ++frames_;
     writePng((std::filesystem::path(out_dir_) / frameName(frames_)).string(), image);
     render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -41,7 +41,11 @@ public:
             j.des_max = -std::numeric_limits<double>::infinity();
         }
         row_.reserve(1 + 5 * kNumJoints + 5);
-        if (sc.motion == MotionKind::GroundWalking) summary_.walking.emplace();
+        if (sc.motion == MotionKind::GroundWalking) {
+            summary_.walking.emplace();
+            summary_.walking->sole_length_m = model.feet.sole_length_m;
+            summary_.walking->sole_width_m = model.feet.sole_width_m;
+        }
     }
 
     bool onTick(const TickSample& s) override {

@@ -54,7 +54,9 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                         {"peak_foot_fz_N", w.peak_foot_fz_N},
                         {"stance_max_abs_error_rad", stance_max},
                         {"stance_worst_mean_abs_error_rad", stance_mean},
-                        {"swing_max_abs_error_rad", swing_max}};
+                        {"swing_max_abs_error_rad", swing_max},
+                        {"sole_length_m", w.sole_length_m},
+                        {"sole_width_m", w.sole_width_m}};
     }
     j["blend_crossings"] = {{"left", s.blend_crossings[0].count()}, {"right", s.blend_crossings[1].count()}};
     nlohmann::json joints = nlohmann::json::object();

@@ -5,6 +5,7 @@
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/run/summary.h"
+#include "hydroleg/plot/plot.h"
 #include "hydroleg/analysis/tune.h"
 #include "hydroleg/io/yaml_check.h"
 
@@ -282,6 +283,10 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
 }
 
 namespace {
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 Loaded onGround(const std::string& file) {
     Loaded l{loadScenario(kSource + "/scenarios/" + file), {}};
     l.sc.output.render.enabled = false;
@@ -436,5 +441,9 @@ TEST_CASE("walking on the ground: two steps, the load moving from leg to leg, an
     double lifted = 1;
     for (double c : csv.at("r_contact")) lifted = std::min(lifted, c);
     CHECK(lifted == 0);  // the right foot really left the ground
+    bool figure = false;  // hydroleg plot draws the walking figure from this CSV
+    for (const std::string& png : plotRun(d.string())) figure = figure || endsWith(png, "fig_walking.png");
+    CHECK(figure);
+    CHECK(fs::file_size(d / "fig_walking.png") > 10000);
     fs::remove_all(d);
 }

@@ -72,6 +72,7 @@ struct WalkingStats {
     int single_support_ticks = 0;
     double max_foot_slip_m = 0;         ///< a stance foot's horizontal drift from 50 ms after its touchdown
     double peak_foot_fz_N = 0;
+    double sole_length_m = 0, sole_width_m = 0;  ///< the soles' size (for the footprints)
     std::array<double, kNumJoints> stance_max{}, stance_sum{}, swing_max{};  ///< over single support
     std::array<int, kNumJoints> stance_ticks{};
     double stanceMean(int i) const { return stance_ticks[i] ? stance_sum[i] / stance_ticks[i] : 0.0; }

@@ -27,6 +27,7 @@ find_package(PNG REQUIRED)
 # per subsystem, in dependency order: a folder includes only from the folders above it
 # (tests/test_layout.cpp checks this; README "Layout" says what each holds).
 add_library(hydroleg_core STATIC
+  src/util/interrupt.cpp
   src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/yaml_check.cpp
   src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
   src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/preview_control.cpp src/control/zmp_pendulum.cpp

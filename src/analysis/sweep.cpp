@@ -30,7 +30,12 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
                 Scenario v = sc;
                 v.pelvis.peak_to_peak_m = pp;
                 v.pelvis.frequency_hz = f;
-                validate(v.pelvis);
+                try {
+                    validate(v.pelvis);
+                } catch (const std::invalid_argument& e) {  // a bad --peak-to-peak / --frequencies
+                    throw InputError(sc.file + ": sweep cell " + std::to_string(pp) + " m, " +
+                                     std::to_string(f) + " Hz: " + e.what());
+                }
                 v.output.render.enabled = false;
                 jobs.push_back(v);
             }
@@ -49,8 +54,14 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
         RunSummary s;
         try {
             s = runScenario(sc, models[i / per_scenario], ro);
-        } catch (const SimulationDiverged&) {
-            c.fell = true;  // reported as a failed cell, not a crash of the table
+        } catch (const SimulationDiverged& e) {
+            c.diverged = true;
+            c.diverge_reason = e.what();
+            return;
+        }
+        if (s.diverged) {  // reported as a failed cell, not a crash of the table
+            c.diverged = true;
+            c.diverge_reason = s.diverge_reason;
             return;
         }
         c.fell = s.fell;
@@ -88,6 +99,7 @@ nlohmann::json sweepJson(const std::vector<SweepCell>& cells) {
                        {"peak_to_peak_m", c.peak_to_peak_m},
                        {"frequency_hz", c.frequency_hz},
                        {"fell", c.fell},
+                       {"diverged", c.diverged},
                        {"fall_time_s", opt(c.fall_time_s)},
                        {"worst_max_abs_error_rad", c.worst_max_rad},
                        {"worst_max_joint", c.worst_max_joint},
@@ -129,6 +141,8 @@ std::string sweepTable(const std::vector<SweepCell>& cells) {
             std::string cell;
             if (it == at.end()) {
                 cell = "-";
+            } else if (it->second->diverged) {
+                cell = "diverged";
             } else if (it->second->fell) {
                 const SweepCell& c = *it->second;
                 if (c.fall_time_s)

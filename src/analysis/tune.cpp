@@ -49,7 +49,7 @@ void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
         if (duration > 0) opts.duration_override = duration;
         try {
             t.runs[job % per] = runScenario(sc, m, opts);
-            stood[job] = !t.runs[job % per].fell;
+            stood[job] = !t.runs[job % per].fell && !t.runs[job % per].diverged;
         } catch (const SimulationDiverged&) {
             stood[job] = 0;
         }

@@ -7,6 +7,7 @@
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/run/summary.h"
 #include "hydroleg/sim/scenario.h"
+#include "hydroleg/util/interrupt.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -57,6 +58,7 @@ int runCommand(const RunArgs& a) {
         throw InputError(out_dir + ": output directory is not writable");
     }
 
+    installInterruptHandlers();
     if (!a.quiet) std::cerr << "hydroleg: running " << sc.name << " → " << out_dir << "\n";
     RunOptions opts;
     opts.out_dir = out_dir;
@@ -72,6 +74,16 @@ int runCommand(const RunArgs& a) {
                     sc.output.render.width, sc.output.render.height, summary.render_wall_s,
                     summary.frames / std::max(summary.render_wall_s, 1e-9));
         std::fflush(stdout);
+    }
+    if (summary.interrupted) {
+        std::cerr << "hydroleg: interrupted by signal " << summary.interrupt_signal << " at t = "
+                  << summary.duration_s << " s; trajectory.csv and summary.json hold the run so far\n";
+        return 128 + summary.interrupt_signal;
+    }
+    if (summary.diverged) {
+        std::cerr << "hydroleg: error: the simulation diverged at t = " << summary.diverge_time_s
+                  << " s (" << summary.diverge_reason << "); trajectory.csv holds the rows before it\n";
+        return 1;
     }
     if (a.video) {
         const std::string mp4 = assembleVideo(out_dir, sc.output.render.fps);

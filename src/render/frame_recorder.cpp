@@ -71,7 +71,11 @@ bool FrameRecorder::onTick(const TickSample& sample) {
     drawMemory(scene);
     const RgbImage image = renderer_.render(scene);
     ++frames_;
-    writePng((std::filesystem::path(out_dir_) / frameName(frames_)).string(), image);
+    // a complete PNG or none: written under a temporary name, then renamed into place
+    const std::filesystem::path final_path = std::filesystem::path(out_dir_) / frameName(frames_);
+    const std::filesystem::path part = final_path.string() + ".part";
+    writePng(part.string(), image);
+    std::filesystem::rename(part, final_path);
     render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return true;
 }

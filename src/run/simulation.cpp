@@ -7,6 +7,7 @@
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/motion/ground_walking.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/util/interrupt.h"
 
 #include <Simbody.h>
 #include <unistd.h>
@@ -61,6 +62,12 @@ public:
             throw SimulationDiverged(msg);
         }
         if (csv_ && summary_.ticks % log_every_ == 0) writeRow(s);
+        if (const int sig = interruptSignal()) {  // SIGINT / SIGTERM: stop at this tick, row written
+            summary_.interrupted = true;
+            summary_.interrupt_signal = sig;
+            ++summary_.ticks;
+            return false;
+        }
         if (annotated_ && s.time >= settle_s_ - 1e-9) {
             zmp_t.push_back(s.time - settle_s_);
             zmp.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
@@ -391,10 +398,20 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     };
     const double chunk = 0.05;  // progress granularity [s]
     double t = 0;
-    for (long k = 1; t < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
-        t = std::min(duration, k * chunk);  // k·chunk, not a running sum: no drift
-        stepper.stepTo(t);
-        progress.update(integ->getTime(), wall());
+    try {
+        for (long k = 1; t < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
+            t = std::min(duration, k * chunk);  // k·chunk, not a running sum: no drift
+            stepper.stepTo(t);
+            progress.update(integ->getTime(), wall());
+        }
+    } catch (const InputError&) {
+        throw;  // bad input found at a tick (a pose out of reach) stays bad input
+    } catch (const std::exception& e) {
+        // a failed step (Simbody could not advance, or the state went non-finite): the run ends
+        // here with what it has, and says so
+        summary.diverged = true;
+        summary.diverge_time_s = integ->getTime();
+        summary.diverge_reason = e.what();
     }
     progress.done();
     summary.wall_time_s = wall();

@@ -58,6 +58,10 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                         {"sole_length_m", w.sole_length_m},
                         {"sole_width_m", w.sole_width_m}};
     }
+    j["interrupted"] = s.interrupted;
+    j["diverged"] = s.diverged;
+    j["diverge_time_s"] = s.diverged ? nlohmann::json(s.diverge_time_s) : nlohmann::json(nullptr);
+    j["diverge_reason"] = s.diverge_reason;
     j["blend_crossings"] = {{"left", s.blend_crossings[0].count()}, {"right", s.blend_crossings[1].count()}};
     nlohmann::json joints = nlohmann::json::object();
     for (int i = 0; i < kNumJoints; ++i) {
@@ -174,6 +178,9 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                       1e3 * w.max_foot_slip_m, w.peak_foot_fz_N, stance_max, stance_mean, swing_max);
         out << line;
     }
+    if (s.interrupted)
+        out << "  INTERRUPTED by signal " << s.interrupt_signal << " at t = " << s.duration_s << " s\n";
+    if (s.diverged) out << "  DIVERGED at t = " << s.diverge_time_s << " s: " << s.diverge_reason << "\n";
     if (s.fell) out << "  FELL at t = " << *s.fall_time_s << " s: " << s.fall_reason << "\n";
 }
 

@@ -13,7 +13,9 @@
 
 #include <doctest/doctest.h>
 
+#include <csignal>
 #include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -446,4 +448,54 @@ TEST_CASE("walking on the ground: two steps, the load moving from leg to leg, an
     CHECK(figure);
     CHECK(fs::file_size(d / "fig_walking.png") > 10000);
     fs::remove_all(d);
+}
+
+TEST_CASE("a signal to a child hydroleg run: complete rows, summary.json says interrupted, exit 130 / 143") {
+    for (const auto& [sig, code] : std::vector<std::pair<int, int>>{{SIGINT, 130}, {SIGTERM, 143}}) {
+        CAPTURE(sig);
+        const fs::path d = test::scratchDir("signal" + std::to_string(sig));
+        const std::string cmd = std::string(HYDROLEG_BINARY) + " run " + kSource +
+                                "/scenarios/in_air_walking.yaml --quiet --out " + d.string() +
+                                " > /dev/null 2>&1 & pid=$!; sleep 1.0; kill -" + std::to_string(sig) +
+                                " $pid; wait $pid; exit $?";
+        const int status = std::system(("bash -c '" + cmd + "'").c_str());
+        REQUIRE(WIFEXITED(status));
+        CHECK(WEXITSTATUS(status) == code);
+        const nlohmann::json j = nlohmann::json::parse(test::slurp(d / "summary.json"));
+        CHECK(j.at("interrupted").get<bool>());
+        CHECK(j.at("duration_s").get<double>() > 0);
+        CHECK(j.at("duration_s").get<double>() < 8.0);
+        const CsvTable csv = readCsv((d / "trajectory.csv").string());  // every row complete
+        CHECK(csv.rows() == j.at("csv_rows").get<std::size_t>());
+        for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().extension() != ".part");
+        fs::remove_all(d);
+    }
+}
+
+TEST_CASE("a failed step ends the run with diverged, its time and reason, and the rows before it") {
+    Loaded l = inAir();
+    // a model built to fail: an infinite joint damping makes the joint forces ∞·0 = NaN, and
+    // Simbody cannot take the first step
+    l.model.joint_damping = std::numeric_limits<double>::infinity();
+    const fs::path d = test::scratchDir("diverge");
+    const RunSummary s = runQuiet(l, 3.0, d);
+    CHECK(s.diverged);
+    CHECK(s.diverge_time_s < 0.01);
+    CHECK_FALSE(s.diverge_reason.empty());
+    CHECK(readCsv((d / "trajectory.csv").string()).rows() >= 1);  // the rows before it are kept
+    const nlohmann::json j = summaryJson(s);
+    CHECK(j.at("diverged").get<bool>());
+    CHECK(j.at("diverge_time_s").get<double>() == doctest::Approx(s.diverge_time_s));
+    fs::remove_all(d);
+}
+
+TEST_CASE("sweep: a bad amplitude is bad input (exit 2), naming the value") {
+    const std::string out = test::scratchDir("sweep_bad").string();
+    const std::string cmd = std::string(HYDROLEG_BINARY) + " sweep " + kSource +
+                            "/scenarios/up_down.yaml --peak-to-peak 0.9 --out " + out + " > " + out + "/err.txt 2>&1";
+    const int status = std::system(cmd.c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    CHECK(test::slurp(fs::path(out) / "err.txt").find("peak_to_peak_m = 0.9") != std::string::npos);
+    fs::remove_all(out);
 }

@@ -27,6 +27,8 @@ struct SweepCell {
     double peak_to_peak_m = 0, frequency_hz = 0;
     bool fell = false;
     std::optional<double> fall_time_s;
+    bool diverged = false;       ///< the integration failed (a Simbody error or a non-finite state)
+    std::string diverge_reason;
     double worst_max_rad = 0, worst_mean_rad = 0;
     std::string worst_max_joint, worst_mean_joint;
     std::optional<double> zmp_y_min_m, zmp_y_max_m;

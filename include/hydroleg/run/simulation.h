@@ -91,6 +91,11 @@ struct RunSummary {
     bool fell = false;
     std::optional<double> fall_time_s;
     std::string fall_reason;
+    bool interrupted = false;      ///< SIGINT / SIGTERM stopped the run at a tick
+    int interrupt_signal = 0;
+    bool diverged = false;         ///< the integration failed mid-run (the CSV holds what came before)
+    double diverge_time_s = 0;     ///< the last time it reached [s]
+    std::string diverge_reason;
     double wall_time_s = 0, real_time_factor = 0;
     std::string integrator;
     double accuracy = 0;
@@ -134,7 +139,8 @@ public:
 /// The model with the scenario's ground block applied (a copy only when there is one).
 RobotModel withGround(const RobotModel& model, const Scenario& scenario);
 
-/// Runs the scenario. Throws InputError for bad output folders, SimulationDiverged on NaN.
+/// Runs the scenario. Throws InputError for bad input (output folders, a pose out of reach); a
+/// failed step (a Simbody error, a non-finite state) ends the run with summary.diverged set.
 RunSummary runScenario(const Scenario& scenario, const RobotModel& model, const RunOptions& opts);
 
 }  // namespace hydroleg

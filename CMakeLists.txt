@@ -13,6 +13,14 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG, see above)" FORCE)
 add_compile_definitions(EIGEN_NO_DEBUG)
 
+# make test-sanitize: hydroleg_core, the CLI and the tests under AddressSanitizer and
+# UndefinedBehaviorSanitizer, in their own build folder (Debian's Simbody stays as it is).
+option(HYDROLEG_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(HYDROLEG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -28,7 +36,7 @@ find_package(PNG REQUIRED)
 # (tests/test_layout.cpp checks this; README "Layout" says what each holds).
 add_library(hydroleg_core STATIC
   src/util/interrupt.cpp
-  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/yaml_check.cpp
+  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/output_lock.cpp src/io/yaml_check.cpp
   src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
   src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/preview_control.cpp src/control/zmp_pendulum.cpp
   src/contact/contact_force.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/zmp.cpp

@@ -1,9 +1,11 @@
-# Thin wrapper: `make build`, `make demo`, `make test`, `make gallery`. CMake does the real work in build/.
+# Thin wrapper: `make build`, `make demo`, `make test`, `make test-sanitize`, `make gallery`. CMake does the real work in build/.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
 
-.PHONY: deps build demo test gallery clean
+SANITIZE_DIR ?= build-sanitize
+
+.PHONY: deps build demo test test-sanitize gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -18,8 +20,17 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
+# silences leaks inside Debian's uninstrumented Simbody only).
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
 gallery: build
 	bash scripts/gallery.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

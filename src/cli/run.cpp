@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include "hydroleg/io/external_tool.h"
+#include "hydroleg/io/output_lock.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/run/simulation.h"
@@ -58,6 +59,7 @@ int runCommand(const RunArgs& a) {
         throw InputError(out_dir + ": output directory is not writable");
     }
 
+    const OutputLock lock(out_dir);  // one run per folder
     installInterruptHandlers();
     if (!a.quiet) std::cerr << "hydroleg: running " << sc.name << " → " << out_dir << "\n";
     RunOptions opts;

@@ -499,3 +499,21 @@ TEST_CASE("sweep: a bad amplitude is bad input (exit 2), naming the value") {
     CHECK(test::slurp(fs::path(out) / "err.txt").find("peak_to_peak_m = 0.9") != std::string::npos);
     fs::remove_all(out);
 }
+
+TEST_CASE("two runs into one --out folder: the second refuses with exit 2 and names the holder") {
+    const fs::path d = test::scratchDir("lock");
+    const std::string run = std::string(HYDROLEG_BINARY) + " run " + kSource +
+                            "/scenarios/in_air_walking.yaml --no-render --quiet --out " + d.string();
+    const std::string cmd = run + " > /dev/null 2>&1 & first=$!; sleep 0.3; " + run + " > " + d.string() +
+                            "/second.txt 2>&1; rc=$?; kill -TERM $first; wait $first; echo $first > " +
+                            d.string() + "/first_pid.txt; exit $rc";
+    const int status = std::system(("bash -c '" + cmd + "'").c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    const std::string msg = test::slurp(d / "second.txt");
+    std::string first_pid = test::slurp(d / "first_pid.txt");
+    first_pid = first_pid.substr(0, first_pid.find('\n'));
+    CHECK(msg.find("another hydroleg run") != std::string::npos);
+    CHECK(msg.find("process " + first_pid) != std::string::npos);
+    fs::remove_all(d);
+}

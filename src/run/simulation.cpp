@@ -25,8 +25,8 @@ using namespace SimTK;
 namespace {
 
 // DESIGN's fall rule: a trial ends with the verdict "fell" when any tracking error passes
-// 0.3 rad, the pelvis drops more than 0.15 m below its start, or a body other than a foot
-// touches the ground (its origin below the ground plane).
+// 0.3 rad, the pelvis drops more than 0.15 m below its start, or a link other than a foot (a corner of its box)
+// touches the ground.
 constexpr double kFallTrackingErrorRad = 0.3;
 constexpr double kFallPelvisDropM = 0.15;
 
@@ -79,12 +79,12 @@ public:
             if (summary_.fell) return;
             summary_.fell = true;
             summary_.fall_time_s = s.time;
-            summary_.fall_reason = why;
+            summary_.fall_reason = s.time < settle_s_ - 1e-9 ? "during settle, before the motion started: " + why : why;
             keep_going = false;
         };
         if (ground_ && s.pelvis[2] < pelvis_start_z_ - kFallPelvisDropM)
             fall("the pelvis dropped more than 0.15 m");
-        if (ground_ && s.lowest_non_foot_z < 0.0) fall("a body other than a foot touched the ground");
+        if (ground_ && s.lowest_non_foot_z < 0.0) fall("a link other than a foot touched the ground");
         if (s.time >= settle_s_ - 1e-9) {
             if (s.zmp_valid) {
                 // D of the stance the motion starts from (a fall moves the feet and D with them)

@@ -60,10 +60,23 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
             bodies_[child.name] = MobilizedBody::Weld(parent, X_PF, makeBody(child), X_BM);
     }
 
-    // The bodies whose touching the ground is a fall: all but the feet and the ankle links.
+    // The bodies whose touching the ground is a fall: all but the feet and the ankle links, each
+    // with the corners of its URDF box (or its origin, for a link without one).
     for (const auto& [name, mb] : bodies_)
-        if (name != "l_foot" && name != "r_foot" && name.find("ankle") == std::string::npos)
+        if (name != "l_foot" && name != "r_foot" && name.find("ankle") == std::string::npos) {
             fall_bodies_.push_back(mb);
+            std::vector<Vec3> corners;
+            const UrdfLink& link = tree.link(name);
+            if (link.has_box) {
+                for (int k = 0; k < 8; ++k) {
+                    const Eigen::Vector3d sign((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
+                    corners.push_back(toVec3(link.box_center + 0.5 * link.box_size.cwiseProduct(sign)));
+                }
+            } else {
+                corners.push_back(Vec3(0));
+            }
+            fall_corners_.push_back(corners);
+        }
 
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
@@ -143,7 +156,9 @@ Eigen::Vector3d Humanoid::massCentre(const std::array<double, kNumJoints>& q,
 
 double Humanoid::lowestNonFootHeight(const State& s) const {
     double lowest = 1e9;
-    for (const MobilizedBody& mb : fall_bodies_) lowest = std::min(lowest, mb.getBodyOriginLocation(s)[2]);
+    for (std::size_t b = 0; b < fall_bodies_.size(); ++b)
+        for (const Vec3& c : fall_corners_[b])
+            lowest = std::min(lowest, fall_bodies_[b].findStationLocationInGround(s, c)[2]);
     return lowest;
 }
 

@@ -1,6 +1,7 @@
 // The assembled robot: mass, the joint-model calibration against the paper, and static torques
 // from Simbody's inverse dynamics against closed forms from the URDF numbers.
 #include "hydroleg/sim/humanoid.h"
+#include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/analysis/joint_report.h"
 #include "hydroleg/motion/motion.h"
@@ -152,4 +153,30 @@ TEST_CASE("standing at rest on the ground: actuator torques equal Simbody's inve
     }
     const double knee = robot.actuator(jointIndex("l_knee_pitch")).getTorque(end);
     CHECK(std::abs(knee) > 10);  // the knees really carry the body
+}
+
+TEST_CASE("the fall rule sees a kneeling robot: a shank's box below the ground while every joint centre is above it") {
+    const RobotModel model = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
+    Humanoid robot(model, Support::Ground, 1.0);
+    robot.system().realizeTopology();
+    std::array<double, kNumJoints> q{};
+    for (int leg = 0; leg < 2; ++leg) {  // kneel: thighs forward, shanks back and nearly level
+        q[leg * kJointsPerLeg + 2] = -1.2;  // hip pitch
+        q[leg * kJointsPerLeg + 3] = 2.4;   // knee
+    }
+    SimTK::State s = robot.makeState(q);
+    robot.system().realize(s, SimTK::Stage::Position);
+    // the lowest joint centre, then the pelvis lowered until it sits 1 cm above the ground
+    auto lowestOrigin = [&](const SimTK::State& st) {
+        double lo = 1e9;
+        for (int i = 0; i < kNumJoints; ++i)
+            if (jointNames()[i].find("ankle") == std::string::npos)
+                lo = std::min(lo, robot.jointBody(i).getBodyOriginLocation(st)[2]);
+        return lo;
+    };
+    const double drop = lowestOrigin(s) - 0.01;
+    robot.pelvis().setQToFitTranslation(s, robot.pelvis().getBodyOriginLocation(s) - SimTK::Vec3(0, 0, drop));
+    robot.system().realize(s, SimTK::Stage::Position);
+    CHECK(lowestOrigin(s) == doctest::Approx(0.01).epsilon(1e-6));
+    CHECK(robot.lowestNonFootHeight(s) < 0.0);  // the links' boxes reach through the ground
 }

@@ -41,7 +41,8 @@ public:
     /// The soles' contact (Ground support only, else nullptr); patch 0 left, 1 right.
     const GroundContactForce* contact() const { return contact_; }
     const SimTK::MobilizedBody& foot(bool left) const { return body(left ? "l_foot" : "r_foot"); }
-    /// Lowest origin of a body that is not a foot (the fall rule's "touches the ground") [m].
+    /// Lowest point of a link that is not a foot or an ankle link — the corners of its URDF box —
+    /// (the fall rule's "touches the ground") [m].
     double lowestNonFootHeight(const SimTK::State& s) const;
 
     /// A realized-to-Model state with the given joint angles, zero rates, valve commands zero and
@@ -77,6 +78,7 @@ private:
     SimTK::GeneralForceSubsystem forces_;
     std::map<std::string, SimTK::MobilizedBody> bodies_;
     std::vector<SimTK::MobilizedBody> fall_bodies_;  ///< see lowestNonFootHeight()
+    std::vector<std::vector<SimTK::Vec3>> fall_corners_;  ///< each fall body's box corners (body frame)
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
     std::array<const HydraulicActuatorForce*, kNumJoints> actuators_{};
     const GroundContactForce* contact_ = nullptr;

@@ -118,9 +118,13 @@ JointTargets GroundWalkingMotion::targets(double t) const {
     const Eigen::Vector2d shift = shift_;
     JointTargets out = withRates([&](double x) { return anglesAt(x, shift); }, t);
     if (!out.reachable) {
+        Eigen::Vector3d P = pelvisPlan(std::max(t, 0.0));
+        P.head<2>() += shift;
+        const char* leg = nullptr;
+        anglesFor(P, std::max(t, 0.0), &leg);
         std::ostringstream msg;
-        msg << "ground_walking: a foot is out of reach at motion time " << t << " s (the stabilizer's shift "
-            << shift.x() << ", " << shift.y() << " m)";
+        msg << "ground_walking: the " << (leg ? leg : "left or right") << " foot is out of reach at motion time "
+            << t << " s (the stabilizer's shift " << shift.x() << ", " << shift.y() << " m)";
         throw std::runtime_error(msg.str());
     }
     return out;

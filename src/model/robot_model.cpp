@@ -237,7 +237,22 @@ RobotModel loadRobotModel(const std::string& path) {
     {
         YamlMap arm(top.required("moment_arm"));
         arm_c0 = arm.required("c0").asDouble(1e-3, 100);
-        arm_c1 = arm.required("c1_per_rad").asDouble(-100, 100);
+        const YamlField c1 = arm.required("c1_per_rad");
+        arm_c1 = c1.asDouble(-100, 100);
+        // C(θ) = c0 + c1·θ must stay positive over every actuated joint's range: a zero or
+        // negative moment arm reverses or kills the valve's authority
+        for (const std::string& name : jointNames()) {
+            const UrdfJoint& j = m.tree.joint(name);
+            for (double theta : {j.lower, j.upper}) {
+                const double C = arm_c0 + arm_c1 * theta;
+                if (!(C > 0)) {
+                    std::ostringstream msg;
+                    msg << "C(theta) = c0 + c1*theta = " << C << " at " << name << "'s limit theta = " << theta
+                        << " rad: the moment arm must stay > 0 over every joint's range";
+                    c1.fail(msg.str());
+                }
+            }
+        }
         arm.finish();
     }
     {

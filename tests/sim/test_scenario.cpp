@@ -210,3 +210,21 @@ TEST_CASE("zmp_control, pelvis_step and ground blocks load strictly") {
     CHECK(p.motion == MotionKind::PelvisStep);
     CHECK(errorOf(sc.write("q.yaml", groundScenario("{type: pelvis_step}"))).find("step_y_m") != std::string::npos);
 }
+
+TEST_CASE("model file: a moment arm C(θ) that reaches zero inside a joint's range is rejected") {
+    Scratch sc;
+    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
+    std::ifstream in(model);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    // c0 = 1 with c1 = −2/rad: C = 0 at θ = 0.5 rad, inside the knee's range
+    std::ofstream(model) << replaceLine(text, "  c1_per_rad: 0.0", "  c1_per_rad: -2.0");
+    try {
+        loadRobotModel(model.string());
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        CAPTURE(e.what());
+        CHECK(std::regex_search(std::string(e.what()),
+                                std::regex(":16:[0-9]+: moment_arm\\.c1_per_rad: C\\(theta\\) = c0 \\+ c1\\*theta = -?[0-9.e+-]+ at .*must stay > 0")));
+    }
+}

@@ -3,6 +3,7 @@
 #include "hydroleg/util/parallel.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/util/interrupt.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -52,11 +53,19 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
         c.peak_to_peak_m = sc.pelvis.peak_to_peak_m;
         c.frequency_hz = sc.pelvis.frequency_hz;
         RunSummary s;
+        if (interruptSignal()) {  // stopped: the cells not started are not run
+            c.not_run = true;
+            return;
+        }
         try {
             s = runScenario(sc, models[i / per_scenario], ro);
         } catch (const SimulationDiverged& e) {
             c.diverged = true;
             c.diverge_reason = e.what();
+            return;
+        }
+        if (s.interrupted) {  // a cell cut short is not a result
+            c.not_run = true;
             return;
         }
         if (s.diverged) {  // reported as a failed cell, not a crash of the table
@@ -100,6 +109,7 @@ nlohmann::json sweepJson(const std::vector<SweepCell>& cells) {
                        {"frequency_hz", c.frequency_hz},
                        {"fell", c.fell},
                        {"diverged", c.diverged},
+                       {"not_run", c.not_run},
                        {"fall_time_s", opt(c.fall_time_s)},
                        {"worst_max_abs_error_rad", c.worst_max_rad},
                        {"worst_max_joint", c.worst_max_joint},
@@ -141,6 +151,8 @@ std::string sweepTable(const std::vector<SweepCell>& cells) {
             std::string cell;
             if (it == at.end()) {
                 cell = "-";
+            } else if (it->second->not_run) {
+                cell = "not run (interrupted)";
             } else if (it->second->diverged) {
                 cell = "diverged";
             } else if (it->second->fell) {

@@ -4,6 +4,7 @@
 #include "hydroleg/analysis/sweep.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/sim/scenario.h"
+#include "hydroleg/util/interrupt.h"
 
 #include <nlohmann/json.hpp>
 
@@ -41,9 +42,15 @@ int sweepCommand(SweepArgs a) {
     const std::string file = (fs::path(out) / "sweep.json").string();
     std::ofstream probe(file);
     if (!probe) throw InputError(file + ": cannot write");
+    installInterruptHandlers();
     const auto cells = runSweep(scenarios, a.opts);
     const nlohmann::json j = sweepJson(cells);
     probe << j.dump(2) << "\n";
+    if (const int sig = interruptSignal()) {  // the finished cells are kept, the rest marked not run
+        std::cout << sweepTable(cells) << "  wrote " << file << "\n";
+        std::cerr << "hydroleg: sweep interrupted by signal " << sig << "; finished cells kept in " << file << "\n";
+        return 128 + sig;
+    }
     if (a.json) {
         std::cout << j.dump(2) << "\n";
         return 0;

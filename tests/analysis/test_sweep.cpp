@@ -3,7 +3,14 @@
 #include "hydroleg/analysis/sweep.h"
 #include "hydroleg/io/yaml_check.h"
 
+#include "test_files.h"
+
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sys/wait.h>
 
 #include <string>
 
@@ -11,6 +18,7 @@ using namespace hydroleg;
 
 namespace {
 const std::string kSource = HYDROLEG_SOURCE_DIR;
+namespace fs = std::filesystem;
 }
 
 TEST_CASE("sweep: one cell per scenario × amplitude × frequency, the pelvis moving as commanded") {
@@ -63,4 +71,20 @@ TEST_CASE("sweep refuses a scenario without a pelvis motion, and lays out falls"
     CHECK(t.find("fell at 4.84 s") != std::string::npos);
     CHECK(t.find("0.0078 / 0.0024") != std::string::npos);
     CHECK(sweepJson({fell})[0]["fall_time_s"].get<double>() == 4.84);
+}
+
+TEST_CASE("a signal to a child sweep keeps the finished cells, marks the rest not run, exits 130") {
+    const fs::path d = test::scratchDir("sweep_signal");
+    const std::string cmd = std::string(HYDROLEG_BINARY) + " sweep " + kSource +
+                            "/scenarios/side_to_side_switching.yaml --duration 4 --threads 1 --out " +
+                            d.string() + " > /dev/null 2>&1 & pid=$!; sleep 1.0; kill -INT $pid; wait $pid; exit $?";
+    const int status = std::system(("bash -c '" + cmd + "'").c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    const nlohmann::json cells = nlohmann::json::parse(test::slurp(d / "sweep.json"));
+    REQUIRE(cells.size() == 6);
+    int not_run = 0;
+    for (const auto& c : cells) not_run += c.at("not_run").get<bool>();
+    CHECK(not_run >= 1);
+    fs::remove_all(d);
 }

@@ -28,6 +28,7 @@ struct SweepCell {
     bool fell = false;
     std::optional<double> fall_time_s;
     bool diverged = false;       ///< the integration failed (a Simbody error or a non-finite state)
+    bool not_run = false;        ///< a SIGINT / SIGTERM came before the cell finished
     std::string diverge_reason;
     double worst_max_rad = 0, worst_mean_rad = 0;
     std::string worst_max_joint, worst_mean_joint;

@@ -77,7 +77,8 @@ TEST_CASE("a signal to a child sweep keeps the finished cells, marks the rest no
     const fs::path d = test::scratchDir("sweep_signal");
     const std::string cmd = std::string(HYDROLEG_BINARY) + " sweep " + kSource +
                             "/scenarios/side_to_side_switching.yaml --duration 4 --threads 1 --out " +
-                            d.string() + " > /dev/null 2>&1 & pid=$!; sleep 1.0; kill -INT $pid; wait $pid; exit $?";
+                            d.string() + " > /dev/null 2>&1 & pid=$!; while [ ! -e " + d.string() + "/sweep.json ]; do sleep 0.05; done; " +
+                            "sleep 0.5; kill -INT $pid; wait $pid; exit $?";
     const int status = std::system(("bash -c '" + cmd + "'").c_str());
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 130);

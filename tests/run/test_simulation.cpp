@@ -456,8 +456,8 @@ TEST_CASE("a signal to a child hydroleg run: complete rows, summary.json says in
         const fs::path d = test::scratchDir("signal" + std::to_string(sig));
         const std::string cmd = std::string(HYDROLEG_BINARY) + " run " + kSource +
                                 "/scenarios/in_air_walking.yaml --quiet --out " + d.string() +
-                                " > /dev/null 2>&1 & pid=$!; sleep 1.0; kill -" + std::to_string(sig) +
-                                " $pid; wait $pid; exit $?";
+                                " > /dev/null 2>&1 & pid=$!; while [ ! -s " + d.string() + "/trajectory.csv ]; do sleep 0.05; done; " +
+                                "sleep 0.3; kill -" + std::to_string(sig) + " $pid; wait $pid; exit $?";
         const int status = std::system(("bash -c '" + cmd + "'").c_str());
         REQUIRE(WIFEXITED(status));
         CHECK(WEXITSTATUS(status) == code);

@@ -341,8 +341,10 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
             try {
                 motion = std::make_unique<GroundWalkingMotion>(
                     sc.walking, left, right, model.feet.sole_center_x_m, Eigen::Vector3d(p0[0], p0[1], p0[2]),
-                    model.gravity_mps2, [&robot](const JointTargets& q, const Eigen::Vector3d& pelvis) {
-                        return robot.massCentre(q.q, pelvis);
+                    model.gravity_mps2,
+                    [&robot, scratch = robot.system().getDefaultState()](
+                        const JointTargets& q, const Eigen::Vector3d& pelvis) mutable {
+                        return robot.massCentre(scratch, q.q, pelvis);
                     });
             } catch (const std::invalid_argument& e) {
                 throw InputError(sc.file + ": motion: " + e.what());

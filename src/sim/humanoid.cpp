@@ -144,9 +144,8 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
     return s;
 }
 
-Eigen::Vector3d Humanoid::massCentre(const std::array<double, kNumJoints>& q,
+Eigen::Vector3d Humanoid::massCentre(State& s, const std::array<double, kNumJoints>& q,
                                      const Eigen::Vector3d& pelvis) const {
-    State s = system_.getDefaultState();
     for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
     this->pelvis().setQToFitTransform(s, Transform(Vec3(pelvis.x(), pelvis.y(), pelvis.z())));
     system_.realize(s, Stage::Position);

@@ -57,8 +57,10 @@ public:
     SimTK::State makeStandingState(const std::array<double, kNumJoints>& q) const;
 
     /// The whole robot's mass centre in the world with the joints at q and the pelvis origin at
-    /// `pelvis` (upright; Ground support) [m].
-    Eigen::Vector3d massCentre(const std::array<double, kNumJoints>& q, const Eigen::Vector3d& pelvis) const;
+    /// `pelvis` (upright; Ground support) [m]. `scratch` is a state of this system the call
+    /// overwrites (reused across calls, so a planner's thousands of calls copy no state).
+    Eigen::Vector3d massCentre(SimTK::State& scratch, const std::array<double, kNumJoints>& q,
+                               const Eigen::Vector3d& pelvis) const;
 
     /// Joint torques that hold the state's posture still against gravity [N·m]: the inverse
     /// dynamics M·0 + c(q, 0) − g(q) from Simbody, for the 14 actuated mobilities.

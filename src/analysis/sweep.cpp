@@ -57,13 +57,7 @@ std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const Sw
             c.not_run = true;
             return;
         }
-        try {
-            s = runScenario(sc, models[i / per_scenario], ro);
-        } catch (const SimulationDiverged& e) {
-            c.diverged = true;
-            c.diverge_reason = e.what();
-            return;
-        }
+        s = runScenario(sc, models[i / per_scenario], ro);
         if (s.interrupted) {  // a cell cut short is not a result
             c.not_run = true;
             return;

@@ -47,12 +47,8 @@ void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
         RunOptions opts;
         opts.progress = false;
         if (duration > 0) opts.duration_override = duration;
-        try {
-            t.runs[job % per] = runScenario(sc, m, opts);
-            stood[job] = !t.runs[job % per].fell && !t.runs[job % per].diverged;
-        } catch (const SimulationDiverged&) {
-            stood[job] = 0;
-        }
+        t.runs[job % per] = runScenario(sc, m, opts);
+        stood[job] = !t.runs[job % per].fell && !t.runs[job % per].diverged;
     };
     auto report = [&](std::size_t d) {
         if (progress && (isatty(STDERR_FILENO) || d % 20 == 0 || d == jobs))

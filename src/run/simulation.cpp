@@ -389,10 +389,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
     auto integ = makeIntegrator(sc.integrator, robot.system(), summary.integrator);
     summary.accuracy = sc.integrator.accuracy;
-    handler->update(state);  // first tick at t = 0, before any integration
-
     TimeStepper stepper(robot.system(), *integ);
-    stepper.initialize(state);
     Progress progress(opts.progress, duration);
     const auto start = std::chrono::steady_clock::now();
     auto wall = [&] {
@@ -400,7 +397,11 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     };
     const double chunk = 0.05;  // progress granularity [s]
     double t = 0;
+    bool stepping = false;  // the integrator holds the run's state
     try {
+        handler->update(state);  // first tick at t = 0, before any integration
+        stepper.initialize(state);
+        stepping = true;
         for (long k = 1; t < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
             t = std::min(duration, k * chunk);  // k·chunk, not a running sum: no drift
             stepper.stepTo(t);
@@ -409,17 +410,17 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     } catch (const InputError&) {
         throw;  // bad input found at a tick (a pose out of reach) stays bad input
     } catch (const std::exception& e) {
-        // a failed step (Simbody could not advance, or the state went non-finite): the run ends
-        // here with what it has, and says so
+        // a failed step or tick (Simbody could not advance, or the state went non-finite): the
+        // run ends here with what it has, and says so — runScenario never throws for it
         summary.diverged = true;
-        summary.diverge_time_s = integ->getTime();
+        summary.diverge_time_s = stepping ? integ->getTime() : state.getTime();
         summary.diverge_reason = e.what();
     }
     progress.done();
     summary.wall_time_s = wall();
-    summary.duration_s = integ->getTime();
+    summary.duration_s = stepping ? integ->getTime() : state.getTime();
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
-    summary.steps = integ->getNumStepsTaken();
+    summary.steps = stepping ? integ->getNumStepsTaken() : 0;
     if (sc.motion == MotionKind::ZmpControl)
         summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmp_t, recorder.zmp, summary.duration_s - sc.settle_s);
     if (frames) {

@@ -130,7 +130,8 @@ struct RunOptions {
     std::optional<double> duration_override;
 };
 
-/// Thrown when the state turns non-finite; rows written so far stay in the CSV.
+/// Thrown at a tick whose state is non-finite; runScenario catches it and ends the run as
+/// diverged (rows written so far stay in the CSV).
 class SimulationDiverged : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

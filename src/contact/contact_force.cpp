@@ -125,6 +125,7 @@ void GroundContactForce::resetAnchors(State& s) const {
 
 FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec3& sensor_station) const {
     const Vector& a = anchors(s);
+    const Vector& z = matter_->getZ(s);
     std::vector<Eigen::Vector3d> p, v;
     pointKinematics(s, patch, p, v);
     const Patch& pa = patches_[patch];
@@ -134,8 +135,7 @@ FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec
     for (std::size_t k = 0; k < p.size(); ++k) {
         const int j = first_point_[patch] + static_cast<int>(k);
         const Eigen::Vector3d f = pointContactForce(params_, springs_, p[k], v[k],
-                                                    Eigen::Vector2d(a[2 * j], a[2 * j + 1]),
-                                                    matter_->getZ(s)[arms_ix_ + j]);
+                                                    Eigen::Vector2d(a[2 * j], a[2 * j + 1]), z[arms_ix_ + j]);
         w.force += f;
         w.moment += (p[k] - w.origin).cross(f);
     }

@@ -49,9 +49,16 @@ double lossFactor(const PadSprings& p, double omega) {
     return p.arm_N_per_m * r / (1 + r * r) / storageStiffness(p, omega);
 }
 
+namespace {
+/// Where the unloaded pad's surface sits while its arm, at stroke w, recovers: k_a·w/(k_r + k_a).
+double freeDeflection(const PadSprings& p, double arm) {
+    return p.arm_N_per_m > 0 ? p.arm_N_per_m * arm / (p.relaxed_N_per_m + p.arm_N_per_m) : 0.0;
+}
+}  // namespace
+
 PadResponse padResponse(const PadSprings& p, double depth, double arm) {
     const double kr = p.relaxed_N_per_m, ka = p.arm_N_per_m;
-    const double x_free = ka > 0 ? ka * arm / (kr + ka) : 0.0;
+    const double x_free = freeDeflection(p, arm);
     PadResponse out;
     if (depth > x_free) {
         out.in_contact = true;
@@ -65,8 +72,7 @@ PadResponse padResponse(const PadSprings& p, double depth, double arm) {
 
 double padEnergy(const PadSprings& p, double depth, double arm) {
     const double kr = p.relaxed_N_per_m, ka = p.arm_N_per_m;
-    const double x_free = ka > 0 ? ka * arm / (kr + ka) : 0.0;
-    const double x = std::max(depth, x_free);
+    const double x = std::max(depth, freeDeflection(p, arm));
     return 0.5 * kr * x * x + 0.5 * ka * (x - arm) * (x - arm);
 }
 

@@ -274,8 +274,8 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
                 const auto& y = csv.at(side + "_foot_y");
                 std::size_t start = 0;
                 for (std::size_t k = 1; k <= c.size(); ++k) {
-                    const bool end = k == c.size() || c[k] < 0.5;
-                    if (c[k - 1] > 0.5 && (k == c.size() || c[k] < 0.5) && t[k - 1] - t[start] > 0.1) {
+                    const bool end = k == c.size() || c[k] < 0.5;  // a contact interval ends at k − 1
+                    if (c[k - 1] > 0.5 && end && t[k - 1] - t[start] > 0.1) {
                         const std::size_t m = (start + k - 1) / 2;
                         const double hl = info.sole_length_m / 2, hw = info.sole_width_m / 2;
                         for (const auto& [dx, dy] : std::vector<std::pair<double, double>>{

@@ -63,7 +63,7 @@ void FrameRecorder::removeOldFrames(const std::string& dir) {
 }
 
 bool FrameRecorder::onTick(const TickSample& sample) {
-    if (sample.l_foot_fz != 0 || sample.r_foot_fz != 0 || sample.zmp_valid) remember(sample);
+    remember(sample);  // in the air nothing lands and there is no ZMP: it keeps nothing
     // Frame k (0-based) belongs to time k / fps; the tick that reaches it draws it.
     if (!sample.state || sample.time < frames_ / fps_ - 1e-9) return true;
     const auto start = std::chrono::steady_clock::now();

@@ -63,6 +63,7 @@ contact:
   friction_coefficient: 0.8
   tangential_stiffness_N_per_m: 1.0e5   # stick spring per point (no creep under sideways load)
   tangential_damping_Ns_per_m: 300.0
+  anchor_update_hz: 1000.0        # the stick anchors move at this rate, whatever controller.rate_hz (1 ms, as every trial's tick)
   min_zmp_load_N: 20.0            # below this total sole load there is no ZMP
   touchdown_N: 60.0               # a sole lands when its vertical force rises through this (7.5 % of m·g)
   liftoff_N: 20.0                 # and lifts off when it falls through this (the hysteresis between)

@@ -91,7 +91,7 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     const double n_periods = std::max(4.0, std::ceil(1.0 * f));
     const double t_end = t_measure + n_periods * period;
 
-    Humanoid robot(model, Support::FixedPelvis, 1.0, o.rate_hz);
+    Humanoid robot(model, Support::FixedPelvis, 1.0);
     std::array<double, kNumJoints> q0{};
     for (int i = 0; i < kNumJoints; ++i) q0[i] = model.standardAngle(jointNames()[i]);
     const ControlPlan plan = makeControlPlan(model, GainMode::Low, false);

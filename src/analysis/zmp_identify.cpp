@@ -30,7 +30,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     known.gravity_mps2 = model.gravity_mps2;
     known.mass_kg = model.tree.totalMass();
     {
-        Humanoid robot(model, Support::Ground, 0, run.controller.rate_hz);
+        Humanoid robot(model, Support::Ground, 0);
         robot.system().realizeTopology();
         const PelvisStepMotion motion(run.pelvis_step, model.legGeometry(true), model.legGeometry(false));
         SimTK::State s = robot.makeStandingState(motion.targets(0).q);

@@ -20,6 +20,8 @@ void validate(const ContactParams& p) {
             "tangential_stiffness_N_per_m", p.tangential_stiffness_N_per_m, "must be > 0");
     require(std::isfinite(p.tangential_damping_Ns_per_m) && p.tangential_damping_Ns_per_m >= 0,
             "tangential_damping_Ns_per_m", p.tangential_damping_Ns_per_m, "must be >= 0");
+    require(std::isfinite(p.anchor_update_hz) && p.anchor_update_hz > 0,
+            "anchor_update_hz", p.anchor_update_hz, "must be > 0");
 }
 
 PadMaterial padMaterial(const ContactParams& c) {

@@ -323,6 +323,7 @@ RobotModel loadRobotModel(const std::string& path) {
             c.required("tangential_stiffness_N_per_m").asDouble(1, 1e10);
         m.contact.tangential_damping_Ns_per_m =
             c.required("tangential_damping_Ns_per_m").asDouble(0, 1e6);
+        m.contact.anchor_update_hz = c.required("anchor_update_hz").asDouble(100, 1e5);
         m.min_zmp_load_N = c.required("min_zmp_load_N").asDouble(0, 1e4);
         m.contact_on_N = c.required("touchdown_N").asDouble(1e-3, 1e5);
         const YamlField off = c.required("liftoff_N");

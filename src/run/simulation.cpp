@@ -319,7 +319,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     summary.scenario = sc.name;
     const double duration = opts.duration_override.value_or(sc.duration_s);
 
-    Humanoid robot(model, sc.support, sc.pelvis_height_m, sc.controller.rate_hz);
+    Humanoid robot(model, sc.support, sc.pelvis_height_m);
     std::unique_ptr<Motion> motion;
     const LegGeometry left = model.legGeometry(true), right = model.legGeometry(false);
     switch (sc.motion) {

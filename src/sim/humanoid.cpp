@@ -36,8 +36,7 @@ Body::Rigid makeBody(const UrdfLink& link) {
 
 }  // namespace
 
-Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m,
-                   double control_rate_hz)
+Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m)
     : model_(model), support_(support), matter_(system_), forces_(system_) {
     const UrdfTree& tree = model.tree;
     Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
@@ -99,7 +98,7 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
                                                model.contact);
         Force::Custom(forces_, contact);
         contact_ = contact;
-        system_.addEventHandler(new ContactAnchorHandler(*contact, 1.0 / control_rate_hz));
+        system_.addEventHandler(new ContactAnchorHandler(*contact, 1.0 / model.contact.anchor_update_hz));
     }
     system_.realizeTopology();
 }

@@ -142,7 +142,7 @@ TEST_CASE("renderer: a box is drawn where the camera projection puts it, the res
 
 TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mode, the overlays") {
     const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
-    Humanoid robot(model, Support::Ground, 0, 1000);
+    Humanoid robot(model, Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
     const PelvisMotion motion(still, model.legGeometry(true), model.legGeometry(false));

@@ -228,3 +228,20 @@ TEST_CASE("model file: a moment arm C(θ) that reaches zero inside a joint's ran
                                 std::regex(":16:[0-9]+: moment_arm\\.c1_per_rad: C\\(theta\\) = c0 \\+ c1\\*theta = -?[0-9.e+-]+ at .*must stay > 0")));
     }
 }
+
+TEST_CASE("model file: the friction anchors' rate is a contact constant, at least 100 Hz") {
+    Scratch sc;
+    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
+    std::ifstream in(model);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    CHECK(loadRobotModel(model.string()).contact.anchor_update_hz == 1000.0);
+    std::ofstream(model) << replaceLine(text, "  anchor_update_hz: 1000.0", "  anchor_update_hz: 50.0");
+    try {
+        loadRobotModel(model.string());
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        CAPTURE(e.what());
+        CHECK(std::regex_search(std::string(e.what()), std::regex(":[0-9]+:[0-9]+: contact\\.anchor_update_hz: .*100")));
+    }
+}

@@ -70,7 +70,8 @@ private:
     mutable SimTK::ZIndex arms_ix_;                    ///< first of num_points_ pad arm strokes
 };
 
-/// Moves the contact anchors at a fixed rate (the control rate) between integration steps.
+/// Moves the contact anchors at a fixed rate (the model's contact.anchor_update_hz) between
+/// integration steps.
 class ContactAnchorHandler : public SimTK::PeriodicEventHandler {
 public:
     ContactAnchorHandler(const GroundContactForce& contact, double interval_s)

@@ -8,7 +8,7 @@
 // light foot's own contact vibration.
 // Tangential: an elastic "stick" anchor per point. While a point is loaded, its tangential force
 // is the spring-damper −(k_t·s + d_t·v_t) towards its anchor (s = point − anchor in plan),
-// limited to the friction cone μ·f_n. At every control tick the anchor is moved so the spring
+// limited to the friction cone μ·f_n. At anchor_update_hz (a contact constant) the anchor is moved so the spring
 // never exceeds the cone (Coulomb slip) and re-seated under an unloaded point. Unlike a
 // velocity-regularised (tanh) friction, a sole held by this model does not creep under a
 // sustained sideways load, and it needs no tiny transition velocity (the stiff, 27× slower
@@ -31,6 +31,8 @@ struct ContactParams {
     double friction_coefficient = 0.8;          ///< μ
     double tangential_stiffness_N_per_m = 5e4;  ///< k_t per point
     double tangential_damping_Ns_per_m = 200;   ///< d_t per point
+    double anchor_update_hz = 1000;             ///< rate the stick anchors are moved at (a model
+                                                ///< constant: not the controller's tick)
 };
 
 /// Throws std::invalid_argument naming the field when a parameter is out of range.

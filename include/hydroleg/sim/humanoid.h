@@ -21,9 +21,9 @@ class Humanoid {
 public:
     /// Builds the system. FixedPelvis welds the pelvis origin `pelvis_height_m` above the
     /// ground; Ground gives the pelvis a free joint and the soles compliant contact.
-    /// `control_rate_hz` is the rate at which the contact anchors are moved (the tick rate).
-    Humanoid(const RobotModel& model, Support support, double pelvis_height_m,
-             double control_rate_hz = 1000);
+    /// The contact anchors move at the model's contact.anchor_update_hz, whatever the
+    /// controller's rate.
+    Humanoid(const RobotModel& model, Support support, double pelvis_height_m);
     Humanoid(const Humanoid&) = delete;
     Humanoid& operator=(const Humanoid&) = delete;
 

@@ -99,8 +99,8 @@ JointTargets GroundWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, doubl
                                   g->hip_in_pelvis.z() - p_.leg_height_m + foot.z());
         const LegIkResult ik = legInverseKinematics(*g, f);
         for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
+        (is_left ? out.left_reachable : out.right_reachable) = ik.reachable;
         if (!ik.reachable) {
-            out.reachable = false;
             if (unreachable_leg && !*unreachable_leg) *unreachable_leg = is_left ? "left" : "right";
         }
         base += kJointsPerLeg;
@@ -117,7 +117,7 @@ JointTargets GroundWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shif
 JointTargets GroundWalkingMotion::targets(double t) const {
     const Eigen::Vector2d shift = shift_;
     JointTargets out = withRates([&](double x) { return anglesAt(x, shift); }, t);
-    if (!out.reachable) {
+    if (!out.reachable()) {
         Eigen::Vector3d P = pelvisPlan(std::max(t, 0.0));
         P.head<2>() += shift;
         const char* leg = nullptr;

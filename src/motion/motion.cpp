@@ -2,6 +2,7 @@
 
 #include "hydroleg/util/validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -112,8 +113,30 @@ JointTargets WalkingGaitMotion::anglesAt(double t) const {
         out.q[i] = ql.q[i];
         out.q[kJointsPerLeg + i] = qr.q[i];
     }
-    out.reachable = ql.reachable && qr.reachable;
+    out.left_reachable = ql.reachable;
+    out.right_reachable = qr.reachable;
     return out;
+}
+
+const char* JointTargets::unreachableLegs() const {
+    if (!left_reachable && !right_reachable) return "left and right legs";
+    if (!left_reachable) return "left leg";
+    if (!right_reachable) return "right leg";
+    return "";
+}
+
+void checkReachable(const Motion& motion, double duration_s, double step_s) {
+    const long n = static_cast<long>(std::ceil(duration_s / step_s - 1e-9));
+    for (long k = 0; k <= n; ++k) {
+        const double t = std::min(k * step_s, duration_s);
+        const JointTargets q = motion.targets(t);
+        if (!q.reachable()) {
+            std::ostringstream msg;
+            msg << "the pose at motion time " << t << " s is out of reach of the " << q.unreachableLegs()
+                << " (the IK would straighten or fold the knee): lower leg_height_m or the motion's amplitude";
+            throw std::invalid_argument(msg.str());
+        }
+    }
 }
 
 JointTargets WalkingGaitMotion::targets(double t) const {
@@ -163,7 +186,7 @@ JointTargets pelvisOffsetAngles(const LegGeometry& left, const LegGeometry& righ
         f.ankle = g->hip_in_pelvis + Eigen::Vector3d(0, 0, -leg_height_m) - offset;
         const LegIkResult ik = legInverseKinematics(*g, f);
         for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
-        out.reachable = out.reachable && ik.reachable;
+        (g == &left ? out.left_reachable : out.right_reachable) = ik.reachable;
         base += kJointsPerLeg;
     }
     return out;

@@ -359,6 +359,15 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                                         1.0 / sc.controller.rate_hz, left, right);
             break;
     }
+    if (motion->openLoop()) {  // a pose out of reach is bad input, found before the run
+        // every 10 ms: 0.3 ms of IK per simulated second (at every 1 ms tick it was 2.6 ms, 2-3 %
+        // of a run); a shorter excursion is still caught at its tick (controller_handler.cpp)
+        try {
+            checkReachable(*motion, std::max(0.0, duration - sc.settle_s), 0.01);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(sc.file + ": motion: " + e.what());
+        }
+    }
     ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
                                              sc.controller.paper_knee_gains,
                                              sc.controller.gain_switching);

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 
 namespace hydroleg {
 
@@ -59,6 +61,12 @@ bool JointControllerHandler::update(State& s) const {
     feedback.zmp_world = sample.zmp_world;
     motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(t - settle_s_);
+    if (!target.reachable()) {  // a feedback motion's pose, known only now: the run ends here
+        std::ostringstream msg;
+        msg << "the pose at motion time " << t - settle_s_ << " s is out of reach of the "
+            << target.unreachableLegs();
+        throw std::runtime_error(msg.str());
+    }
     if (plan_.gain_switching && sample.zmp_valid) {
         const double tf = plan_.scheduler_filter_s;  // exact first-order step over one tick
         zmp_filtered_ = tf > 0 ? zmp_filtered_ + (1 - std::exp(-tick_s_ / tf)) * (sample.zmp_y - zmp_filtered_)

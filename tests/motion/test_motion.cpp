@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 using namespace hydroleg;
 
@@ -89,7 +91,7 @@ TEST_CASE("gait motion: IK targets reproduce the feet, rates are the angles' der
     const WalkingGaitMotion motion(p, L, R);
     const double t = 2.37, h = 1e-4;
     const JointTargets q = motion.targets(t);
-    CHECK(q.reachable);
+    CHECK(q.reachable());
     LegAngles left{};
     for (int i = 0; i < 7; ++i) left[i] = q.q[i];
     const FootPose fk = legForwardKinematics(L, left);
@@ -129,4 +131,45 @@ TEST_CASE("pelvis motions: smooth start, amplitude, direction, and feet that sta
     CHECK(PelvisMotion(ud, L, R).pelvisOffset(2.5).z() == doctest::Approx(0.06 * std::sin(2 * M_PI * 0.5 * 2.5)));
     ud.frequency_hz = 0;
     CHECK_THROWS_AS(PelvisMotion(ud, L, R), std::invalid_argument);
+}
+
+TEST_CASE("a pose out of reach is found before the run, with the time and the leg") {
+    // Up and down by ±0.05 m over ankles 0.72 m below the hips: the straight leg is
+    // thigh + shank = 0.76249 m, reached where 0.72 + 0.05·sin(π·t) = 0.76249.
+    PelvisMotionParams p;
+    p.type = PelvisMotionType::UpDown;
+    p.peak_to_peak_m = 0.10;
+    p.frequency_hz = 0.5;
+    p.leg_height_m = 0.72;
+    p.ramp_s = 0;
+    const LegGeometry L = leg(0.0889), R = leg(-0.0889);
+    const double reach = L.thigh_m + L.shank_m;
+    const double t_star = std::asin((reach - 0.72) / 0.05) / M_PI;  // 0.3495 s
+    const double dt = 1e-3;
+    try {
+        checkReachable(PelvisMotion(p, L, R), 3.0, dt);
+        FAIL("expected the pose to be out of reach");
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        CAPTURE(what);
+        CHECK(what.find("out of reach of the left and right legs") != std::string::npos);
+        const double t = std::stod(what.substr(what.find("motion time ") + 12));
+        CHECK(t >= t_star);
+        CHECK(t <= t_star + dt + 1e-9);  // the first 1 ms sample past the crossing
+    }
+    // A shorter left thigh: only the left leg runs out, and earlier.
+    LegGeometry short_left = L;
+    short_left.thigh_m -= 0.01;
+    try {
+        checkReachable(PelvisMotion(p, short_left, R), 3.0, dt);
+        FAIL("expected the left leg to be out of reach");
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        CHECK(what.find("out of reach of the left leg ") != std::string::npos);
+        const double t = std::stod(what.substr(what.find("motion time ") + 12));
+        CHECK(t == doctest::Approx(std::asin((reach - 0.01 - 0.72) / 0.05) / M_PI).epsilon(0.01));
+    }
+    // Within reach: ±0.02 m passes over the whole motion.
+    p.peak_to_peak_m = 0.04;
+    CHECK_NOTHROW(checkReachable(PelvisMotion(p, L, R), 3.0, dt));
 }

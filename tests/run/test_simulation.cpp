@@ -517,3 +517,24 @@ TEST_CASE("two runs into one --out folder: the second refuses with exit 2 and na
     CHECK(msg.find("process " + first_pid) != std::string::npos);
     fs::remove_all(d);
 }
+
+TEST_CASE("a pose out of reach is bad input before the run starts, naming the file, the time and the legs") {
+    Loaded l = onGround("up_down.yaml");
+    l.sc.pelvis.peak_to_peak_m = 0.2;  // ±0.1 m over 0.70 m legs that reach 0.7625 m
+    const fs::path d = fs::temp_directory_path() / "hydroleg_out_of_reach";
+    fs::remove_all(d);
+    fs::create_directories(d);
+    RunOptions o;
+    o.out_dir = d.string();
+    try {
+        runScenario(l.sc, l.model, o);
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        CAPTURE(what);
+        CHECK(what.rfind(l.sc.file + ": motion: the pose at motion time ", 0) == 0);
+        CHECK(what.find("out of reach of the left and right legs") != std::string::npos);
+    }
+    CHECK_FALSE(fs::exists(d / "trajectory.csv"));  // refused before anything was written
+    fs::remove_all(d);
+}

@@ -33,6 +33,7 @@ public:
     JointTargets targets(double t) const override;
     void observe(double t, const MotionFeedback& in, MotionAnnotation& out) const override;
     bool annotates() const override { return false; }
+    bool openLoop() const override { return false; }  // the stabilizer shifts the pelvis
 
     const FootstepPlan& plan() const { return plan_; }
     const GroundWalkingParams& params() const { return p_; }

@@ -24,7 +24,11 @@ constexpr int kNumJoints = 14;  ///< left leg (chain order) then right leg
 struct JointTargets {
     std::array<double, kNumJoints> q{};
     std::array<double, kNumJoints> qdot{};
-    bool reachable = true;
+    bool left_reachable = true, right_reachable = true;  ///< false: that leg's IK clamped its knee
+
+    bool reachable() const { return left_reachable && right_reachable; }
+    /// "left leg", "right leg", "left and right legs", or "" when both reach.
+    const char* unreachableLegs() const;
 };
 
 /// Left and right ankle-frame poses in the pelvis frame.
@@ -95,7 +99,14 @@ public:
     virtual void observe(double /*t*/, const MotionFeedback& /*in*/, MotionAnnotation& /*out*/) const {}
     /// Whether observe() annotates (the CSV then gains pelvis_cmd_y, zmp_y_ref, est_lean_*).
     virtual bool annotates() const { return false; }
+    /// Whether targets(t) depends on time alone (then its poses can be checked before a run).
+    virtual bool openLoop() const { return true; }
 };
+
+/// The first motion time in [0, duration_s], sampled every step_s (and at duration_s), at which
+/// an open-loop motion asks for a pose out of the legs' reach; throws std::invalid_argument
+/// naming the time and the leg. The caller turns it into bad input (exit 2) before the run.
+void checkReachable(const Motion& motion, double duration_s, double step_s);
 
 /// Angles at t (t < 0 holds the start) with rates by central differences, h = 1e-5 s
 /// (one-sided at the start). `anglesAt(t)` gives JointTargets with the angles only.

@@ -72,6 +72,7 @@ public:
                      const LegGeometry& left, const LegGeometry& right);
     void observe(double t, const MotionFeedback& in, MotionAnnotation& out) const override;
     bool annotates() const override { return true; }
+    bool openLoop() const override { return false; }  // the pelvis follows the measured ZMP
     JointTargets targets(double t) const override;
     const ZmpController& controller() const { return ctl_; }
 

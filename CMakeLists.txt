@@ -21,6 +21,17 @@ if(HYDROLEG_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# make fuzz: hydroleg_core instrumented for libFuzzer (clang only) with ASan + UBSan, and the
+# loader fuzzers of fuzz/ — nothing else is built in that folder.
+option(HYDROLEG_FUZZ "build the libFuzzer harnesses of fuzz/ (CMAKE_CXX_COMPILER=clang++)" OFF)
+if(HYDROLEG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HYDROLEG_FUZZ needs clang++ (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -52,6 +63,11 @@ target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
   yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PkgConfig::OSMESA PNG::PNG Threads::Threads)
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
+
+if(HYDROLEG_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # The command line: main.cpp dispatches to one file per subcommand (src/cli/commands.h).
 add_executable(hydroleg

@@ -1,11 +1,13 @@
-# Thin wrapper: `make build`, `make demo`, `make test`, `make test-sanitize`, `make gallery`. CMake does the real work in build/.
+# Thin wrapper: `make build`, `make demo`, `make test`, `make test-sanitize`, `make fuzz`, `make gallery`. CMake does the real work in build/.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
 
 SANITIZE_DIR ?= build-sanitize
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 600
 
-.PHONY: deps build demo test test-sanitize gallery clean
+.PHONY: deps build demo test test-sanitize fuzz gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -29,8 +31,16 @@ test-sanitize: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
+# The loader fuzzers (fuzz/), each for FUZZ_SECONDS, side by side; findings land in
+# fuzz/findings/ to be kept in fuzz/regressions/ once fixed (docs/testing.md).
+fuzz:
+	bash scripts/install-deps.sh fuzz
+	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHYDROLEG_FUZZ=ON
+	cmake --build $(FUZZ_DIR) -j $(JOBS)
+	bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
 gallery: build
 	bash scripts/gallery.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

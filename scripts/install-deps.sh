@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages hydroleg builds and runs with. Idempotent: packages already
 # present are skipped, so `make build` stays fast once a machine is set up.
+# `install-deps.sh fuzz` adds what `make fuzz` needs (clang and its libFuzzer runtime).
 set -euo pipefail
 
 PACKAGES=(
@@ -17,6 +18,9 @@ PACKAGES=(
   gnuplot-nox           # hydroleg plot (pngcairo terminal)
   fonts-dejavu-core     # the plots' font
 )
+if [ "${1:-}" = "fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

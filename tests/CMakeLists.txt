@@ -11,9 +11,10 @@ add_executable(hydroleg_tests
   run/test_simulation.cpp
   analysis/test_bode.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
   plot/test_plot.cpp
+  test_fuzz_regressions.cpp ${PROJECT_SOURCE_DIR}/fuzz/loader_probe.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
-target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(hydroleg_tests PRIVATE
   HYDROLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDROLEG_BINARY="$<TARGET_FILE:hydroleg>")

@@ -5,6 +5,7 @@
 #include "hydroleg/analysis/servo_analysis.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/util/interrupt.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -31,7 +32,9 @@ GainRow scaled(const GainRow& base, double s1, double s2, double s3) {
     return {base.k1 * s1, base.k2 * s2, base.k3 * s3, base.k4 * s1};
 }
 
-void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, GainMode mode,
+/// Runs every trial on every scenario. Returns false if a signal stopped it (SIGINT/SIGTERM):
+/// the runs not started are skipped and the trials are not a result.
+bool runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, GainMode mode,
                double duration, int threads, std::vector<Trial>& trials, bool progress) {
     const std::size_t per = scenarios.size(), jobs = trials.size() * per;
     for (auto& t : trials) {
@@ -40,6 +43,7 @@ void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
     }
     std::vector<char> stood(jobs, 0);
     auto run = [&](std::size_t job) {
+        if (interruptSignal()) return;  // stopped: the runs not started are not run
         Trial& t = trials[job / per];
         const Scenario& sc = scenarios[job % per];
         RobotModel m = model;
@@ -60,6 +64,7 @@ void runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
     if (progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
     for (std::size_t job = 0; job < jobs; ++job)
         if (!stood[job]) trials[job / per].ok = false;
+    return interruptSignal() == 0;
 }
 
 /// Worst max and mean |error| over the group's joints (both legs), over every scenario.
@@ -115,6 +120,13 @@ bool groupSmooth(const Trial& t, const Trial& start, const std::string& group,
                  TuneOptions::Vibration v) {
     const double c = groupChatter(t, group, v);
     return c == 0 || c <= 1.05 * groupChatter(start, group, v);
+}
+
+/// The result of a tuning a signal stopped: no row is a finding, so none may be written.
+TuneResult interrupted(TuneResult r) {
+    r.interrupted = true;
+    r.interrupt_signal = interruptSignal();
+    return r;
 }
 
 double score(const std::pair<double, double>& e) { return e.first + 1e-3 * e.second; }
@@ -185,7 +197,8 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     // The rows the tuner starts from, run once: the smoothness a candidate must keep.
     std::vector<Trial> start(1);
     for (const auto& g : groups) start[0].rows[g] = result.groups[g].chosen;
-    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, start, false);
+    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, start, false))
+        return interrupted(result);
     result.runs += static_cast<int>(scenarios.size());
     // --max-zmp-growth: did a trial widen the measured ZMP swing beyond the starting rows'?
     auto zmpGrew = [&](const Trial& t) {
@@ -233,8 +246,9 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
                 grid.push_back(raised);
                 points.push_back({s1, s2, s3});
             }
-    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, grid, opts.progress);
     result.runs += static_cast<int>(grid.size() * scenarios.size());
+    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, grid, opts.progress))
+        return interrupted(result);
 
     // A point counts for a group if its nominal run stands and is smooth and damped, and the
     // run with every k1 raised by kGainMargin keeps the group smooth and within twice its error.
@@ -288,8 +302,9 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
             trials.push_back(raised);
             cands.push_back(ranked[g][c].second);
         }
-        runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, trials, false);
         result.runs += static_cast<int>(trials.size() * scenarios.size());
+        if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, trials, false))
+            return interrupted(result);
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t c = 0; c < cands.size(); ++c) {
             if (!admissible(trials[2 * c], trials[2 * c + 1], g)) continue;
@@ -308,7 +323,8 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     // Pass 3: the combination, then k4 from its steady-state error.
     std::vector<Trial> check(1);
     for (const auto& g : groups) check[0].rows[g] = result.groups[g].chosen;
-    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, check, false);
+    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, check, false))
+        return interrupted(result);
     if (!check[0].ok) throw std::runtime_error("tune: the combined gains fell; refine the grid");
     std::vector<Trial> with_k4(1);
     with_k4[0].rows = check[0].rows;
@@ -320,8 +336,9 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     for (const auto& g : exercised) {
         with_k4[0].rows[g].k4 += k4Correction(fit, g, result.mode);
     }
-    runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false);
     result.runs += static_cast<int>(2 * scenarios.size());
+    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false))
+        return interrupted(result);
     for (const auto& g : groups) {
         auto& r = result.groups[g];
         const auto before = groupError(check[0], g);

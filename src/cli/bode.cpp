@@ -57,10 +57,10 @@ Command addBodeCommand(CLI::App& app) {
     bode->add_option("--joint", a->opts.joint, "joint name, e.g. l_hip_pitch")->required();
     bode->add_option("--model", a->model_path, "model YAML")->capture_default_str();
     bode->add_option("--frequencies", a->opts.frequencies_hz, "frequencies [Hz] (default: 24 from 0.2 to 60, log-spaced)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     bode->add_option("--amplitude", a->opts.amplitude, "valve sine amplitude [D/A units]")
-        ->check(CLI::PositiveNumber)->capture_default_str();
-    bode->add_option("--rate", a->opts.rate_hz, "valve update rate [Hz]")->check(CLI::Range(100.0, 100000.0))
+        ->check(positiveNumber())->capture_default_str();
+    bode->add_option("--rate", a->opts.rate_hz, "valve update rate [Hz]")->check(finiteNumber(100.0, 100000.0))
         ->capture_default_str();
     bode->add_option("--threads", a->opts.threads, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
     bode->add_option("--out", a->out_dir, "folder for bode.json and fig_bode.png (default renders/bode_<joint>/)");

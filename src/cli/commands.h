@@ -5,11 +5,37 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <functional>
+#include <sstream>
+#include <string>
 
 namespace hydroleg::cli {
 
 inline constexpr const char* kDefaultModel = "models/hydroleg_humanoid.yaml";
+
+/// A number option's check: finite and in [lo, hi] (CLI11's Range and PositiveNumber let "nan"
+/// through, since every comparison with NaN is false). `lo_open` excludes lo itself.
+inline CLI::Validator finiteNumber(double lo, double hi, bool lo_open = false) {
+    std::ostringstream desc;
+    if (std::isinf(hi))
+        desc << (lo_open ? "> " : ">= ") << lo;
+    else
+        desc << (lo_open ? "(" : "[") << lo << " - " << hi << "]";
+    return CLI::Validator(
+        [lo, hi, lo_open](std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v)) return "not a number: " + text;
+            if (!std::isfinite(v)) return "must be a finite number: " + text;
+            if (v < lo || v > hi || (lo_open && v == lo))
+                return "value " + text + " not in range " + std::string(lo_open ? "(" : "[") + std::to_string(lo) +
+                       " - " + std::to_string(hi) + "]";
+            return "";
+        },
+        desc.str(), "FINITE");
+}
+/// A finite number > 0.
+inline CLI::Validator positiveNumber() { return finiteNumber(0.0, HUGE_VAL, true); }
 
 struct Command {
     CLI::App* app = nullptr;          ///< the parsed subcommand: true when given

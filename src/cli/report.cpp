@@ -119,7 +119,7 @@ Command addGainsCommand(CLI::App& app) {
     auto a = std::make_shared<ModelArgs>();
     auto* sub = addModelCommand(app, "gains", "Each gain row's stiffness, lag, bias and damping (stance and own)", *a);
     sub->add_option("--rate", a->rate_hz, "controller rate [Hz] of the sampled stance loop")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(positiveNumber())->capture_default_str();
     sub->add_flag("--json", a->json, "print JSON");
     return {sub, [a] { return gainsCommand(*a); }};
 }

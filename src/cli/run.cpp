@@ -104,7 +104,7 @@ Command addRunCommand(CLI::App& app) {
     run->add_option("--out", a->out_dir, "output folder (default renders/<name>/)");
     run->add_flag("--no-render", a->no_render, "do not render frames");
     auto* dur = run->add_option("--duration", *duration, "simulated seconds (overrides the file)")
-                    ->check(CLI::PositiveNumber);
+                    ->check(positiveNumber());
     run->add_flag("--quiet", a->quiet, "no progress on stderr");
     run->add_flag("--video", a->video, "also assemble the frames into run.mp4 (needs ffmpeg)");
     return {run, [a, duration, dur] {

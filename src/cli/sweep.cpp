@@ -66,11 +66,11 @@ Command addSweepCommand(CLI::App& app) {
     auto* sweep = app.add_subcommand("sweep", "Amplitude × frequency table of up-down / side-to-side scenarios");
     sweep->add_option("scenarios", a->paths, "scenario YAMLs (each becomes a column)")->required();
     sweep->add_option("--peak-to-peak", a->opts.peak_to_peak_m, "amplitudes, peak to peak [m]")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(positiveNumber())->capture_default_str();
     sweep->add_option("--frequencies", a->opts.frequency_hz, "frequencies [Hz]")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(positiveNumber())->capture_default_str();
     sweep->add_option("--duration", a->duration, "simulated seconds per run (default: the scenario's)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     sweep->add_option("--threads", a->opts.threads, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
     sweep->add_option("--out", a->out, "folder for sweep.json (default renders/sweep_<first scenario>/)");
     sweep->add_flag("--json", a->json, "print JSON instead of the table");

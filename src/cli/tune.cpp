@@ -6,6 +6,7 @@
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
+#include "hydroleg/util/interrupt.h"
 
 #include <cstdio>
 #include <memory>
@@ -109,9 +110,15 @@ int tuneCommand(const TuneArgs& a) {
     const GainMode m = opts.mode.value_or(scenarios.front().controller.fixed_mode);
     std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s\n", gainModeName(m),
                  names.c_str());
+    installInterruptHandlers();  // Ctrl-C / SIGTERM: stop at the next run, write nothing
     const TuneResult r = tuneGains(scenarios, model, opts);
-    std::printf("Gain refinement (%s mode) on %s, %d simulation runs\n", gainModeName(r.mode),
-                names.c_str(), r.runs);
+    if (r.interrupted)
+        std::printf("Gain refinement (%s mode) on %s INTERRUPTED by signal %d after %d runs started: the rows\n"
+                    "below are where the search stood, not a result, and nothing is written\n",
+                    gainModeName(r.mode), names.c_str(), r.interrupt_signal, r.runs);
+    else
+        std::printf("Gain refinement (%s mode) on %s, %d simulation runs\n", gainModeName(r.mode),
+                    names.c_str(), r.runs);
     std::printf("  %-12s %12s %10s %9s %11s   %-15s %9s %9s %6s\n", "group", "k1", "k2", "k3",
                 "k4", "scales k1/k2/k3", "max err", "mean err", "zeta");
     for (const auto& [g, gr] : r.groups) {
@@ -122,6 +129,12 @@ int tuneCommand(const TuneArgs& a) {
         std::printf("  %-12s %12.1f %10.2f %9.3f %11.2f   %-15s %9.4f %9.4f %6.3f\n", g.c_str(),
                     gr.chosen.k1, gr.chosen.k2, gr.chosen.k3, gr.chosen.k4, scales,
                     gr.worst_max_error, gr.worst_mean_error, gr.damping_ratio);
+    }
+    if (r.interrupted) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "hydroleg: tune interrupted by signal %d; %s left as it was\n", r.interrupt_signal,
+                     model.file.c_str());
+        return 128 + r.interrupt_signal;
     }
     if (a.write) {
         int written = 0;
@@ -157,33 +170,33 @@ Command addTuneCommand(CLI::App& app) {
     tune->add_option("scenarios", a->scenario_paths, "scenario YAMLs to tune on (worst case over all)")
         ->required();
     tune->add_option("--target-max", a->target_max, "tracking target, worst max [rad]: least k1 meeting it")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     tune->add_option("--target-mean", a->target_mean, "tracking target, worst mean [rad]")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     tune->add_flag("--around-current", a->around,
                    "scale the row's current gains (a local refinement) instead of the LQR design");
     tune->add_option("--mode", a->mode, "row to refine (default: the first scenario's fixed_mode)")
         ->check(CLI::IsMember({"low", "middle", "high"}));
     tune->add_flag("--write", a->write, "write the result into the model YAML");
     tune->add_option("--duration", a->duration, "simulated seconds per run (default: the scenario's)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     tune->add_option("--min-damping", a->min_damping,
                      "least closed-loop damping ratio on the joint's own linear model")
-        ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+        ->check(finiteNumber(0.0, 1.0))->capture_default_str();
     tune->add_option("--groups", a->only_groups, "tune only these joint groups (e.g. hip_roll knee_pitch)");
     tune->add_option("--k1-scales", a->k1s, "k1 scales of the grid (default: by --around-current)")
-        ->check(CLI::PositiveNumber);
-    tune->add_option("--k2-scales", a->k2s, "k2 scales of the grid")->check(CLI::PositiveNumber);
-    tune->add_option("--k3-scales", a->k3s, "k3 scales of the grid")->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
+    tune->add_option("--k2-scales", a->k2s, "k2 scales of the grid")->check(positiveNumber());
+    tune->add_option("--k3-scales", a->k3s, "k3 scales of the grid")->check(positiveNumber());
     tune->add_option("--vibration", a->vibration, "what may not chatter: the valve command or the joint's motion")
         ->check(CLI::IsMember({"valve", "motion"}))->capture_default_str();
     tune->add_option("--k4-from", a->k4_from, "fit k4 on these scenarios (names) only");
     tune->add_option("--max-zmp-growth", a->max_zmp_growth,
                      "reject candidates widening the measured ZMP swing by more than this share (0.1 = 10%)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     tune->add_option("--min-stance-damping", a->min_stance,
                      "least damping ratio of the robot swaying on the joint (hydroleg gains' stance column)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(finiteNumber(0.0, 1.0));
     tune->add_option("--threads", a->threads, "parallel runs")->check(CLI::Range(1, 64))
         ->capture_default_str();
     return {tune, [a] { return tuneCommand(*a); }};

@@ -36,7 +36,7 @@ void GroundContactForce::realizeAcceleration(const State& s) const {
         for (int j = 0; j < num_points_; ++j) zdot[arms_ix_ + j] = 0;
         return;
     }
-    std::vector<Eigen::Vector3d> p, v;
+    std::vector<::Eigen::Vector3d> p, v;
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
         for (std::size_t k = 0; k < p.size(); ++k) {
@@ -49,7 +49,7 @@ void GroundContactForce::realizeAcceleration(const State& s) const {
 }
 
 void GroundContactForce::relaxPads(State& s) const {
-    std::vector<Eigen::Vector3d> p, v;
+    std::vector<::Eigen::Vector3d> p, v;
     Vector& z = matter_->updZ(s);
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
@@ -67,8 +67,8 @@ Vector& GroundContactForce::updAnchors(State& s) const {
     return static_cast<Value<Vector>&>(matter_->updDiscreteVariable(s, anchors_ix_)).upd();
 }
 
-void GroundContactForce::pointKinematics(const State& s, int patch, std::vector<Eigen::Vector3d>& p,
-                                         std::vector<Eigen::Vector3d>& v) const {
+void GroundContactForce::pointKinematics(const State& s, int patch, std::vector<::Eigen::Vector3d>& p,
+                                         std::vector<::Eigen::Vector3d>& v) const {
     const Patch& pa = patches_[patch];
     const Transform& X_GB = pa.body.getBodyTransform(s);
     const SpatialVec& V_GB = pa.body.getBodyVelocity(s);
@@ -78,8 +78,8 @@ void GroundContactForce::pointKinematics(const State& s, int patch, std::vector<
         const Vec3 r = X_GB.R() * pa.points[k];
         const Vec3 pos = X_GB.p() + r;
         const Vec3 vel = V_GB[1] + V_GB[0] % r;
-        p[k] = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-        v[k] = Eigen::Vector3d(vel[0], vel[1], vel[2]);
+        p[k] = ::Eigen::Vector3d(pos[0], pos[1], pos[2]);
+        v[k] = ::Eigen::Vector3d(vel[0], vel[1], vel[2]);
     }
 }
 
@@ -96,22 +96,22 @@ void GroundContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForc
 }
 
 void GroundContactForce::updateAnchors(State& s) const {
-    std::vector<std::vector<Eigen::Vector3d>> ps(patches_.size()), vs(patches_.size());
+    std::vector<std::vector<::Eigen::Vector3d>> ps(patches_.size()), vs(patches_.size());
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) pointKinematics(s, i, ps[i], vs[i]);
     Vector& a = updAnchors(s);
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i)
         for (std::size_t k = 0; k < ps[i].size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
-            const Eigen::Vector2d next =
+            const ::Eigen::Vector2d next =
                 updatedAnchor(params_, springs_, ps[i][k], vs[i][k],
-                              Eigen::Vector2d(a[2 * j], a[2 * j + 1]), padArm(s, j));
+                              ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), padArm(s, j));
             a[2 * j] = next.x();
             a[2 * j + 1] = next.y();
         }
 }
 
 void GroundContactForce::resetAnchors(State& s) const {
-    std::vector<Eigen::Vector3d> p, v;
+    std::vector<::Eigen::Vector3d> p, v;
     Vector& a = updAnchors(s);
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
@@ -126,16 +126,16 @@ void GroundContactForce::resetAnchors(State& s) const {
 FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec3& sensor_station) const {
     const Vector& a = anchors(s);
     const Vector& z = matter_->getZ(s);
-    std::vector<Eigen::Vector3d> p, v;
+    std::vector<::Eigen::Vector3d> p, v;
     pointKinematics(s, patch, p, v);
     const Patch& pa = patches_[patch];
     const Vec3 o = pa.body.getBodyTransform(s) * sensor_station;
     FootWrench w;
-    w.origin = Eigen::Vector3d(o[0], o[1], o[2]);
+    w.origin = ::Eigen::Vector3d(o[0], o[1], o[2]);
     for (std::size_t k = 0; k < p.size(); ++k) {
         const int j = first_point_[patch] + static_cast<int>(k);
-        const Eigen::Vector3d f = pointContactForce(params_, springs_, p[k], v[k],
-                                                    Eigen::Vector2d(a[2 * j], a[2 * j + 1]), z[arms_ix_ + j]);
+        const ::Eigen::Vector3d f = pointContactForce(params_, springs_, p[k], v[k],
+                                                    ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), z[arms_ix_ + j]);
         w.force += f;
         w.moment += (p[k] - w.origin).cross(f);
     }

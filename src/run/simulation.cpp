@@ -160,7 +160,7 @@ private:
         const int stance = s.contact[0] ? 0 : 1;
         ++w.single_support_ticks;
         if (s.zmp_valid) {
-            const Eigen::Vector2d d = s.zmp_world - s.sole_centre[stance];
+            const ::Eigen::Vector2d d = s.zmp_world - s.sole_centre[stance];
             const double margin = std::min(sole_half_length_ - std::abs(d.x()), sole_half_width_ - std::abs(d.y()));
             w.min_zmp_margin_m = w.single_support_ticks == 1 ? margin : std::min(w.min_zmp_margin_m, margin);
             if (margin >= 0) ++inside_ticks_;
@@ -235,7 +235,7 @@ private:
     bool walk_started_ = false;
     double walk_x0_ = 0, last_switch_t_ = -1;
     std::array<bool, 2> prev_contact_{true, true}, stance_anchor_set_{false, false};
-    std::array<Eigen::Vector2d, 2> stance_anchor_{};
+    std::array<::Eigen::Vector2d, 2> stance_anchor_{};
     int inside_ticks_ = 0;
     double pelvis_start_z_ = 0;
     long motion_ticks_ = 0;
@@ -334,16 +334,16 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
             break;
         case MotionKind::GroundWalking: {
             // the standing stance the walk starts from fixes the pelvis's start
-            const JointTargets q0 = pelvisOffsetAngles(left, right, sc.walking.leg_height_m, Eigen::Vector3d::Zero());
+            const JointTargets q0 = pelvisOffsetAngles(left, right, sc.walking.leg_height_m, ::Eigen::Vector3d::Zero());
             State s0 = robot.makeStandingState(q0.q);
             robot.system().realize(s0, SimTK::Stage::Position);
             const Vec3 p0 = robot.pelvis().getBodyOriginLocation(s0);
             try {
                 motion = std::make_unique<GroundWalkingMotion>(
-                    sc.walking, left, right, model.feet.sole_center_x_m, Eigen::Vector3d(p0[0], p0[1], p0[2]),
+                    sc.walking, left, right, model.feet.sole_center_x_m, ::Eigen::Vector3d(p0[0], p0[1], p0[2]),
                     model.gravity_mps2,
                     [&robot, scratch = robot.system().getDefaultState()](
-                        const JointTargets& q, const Eigen::Vector3d& pelvis) mutable {
+                        const JointTargets& q, const ::Eigen::Vector3d& pelvis) mutable {
                         return robot.massCentre(scratch, q.q, pelvis);
                     });
             } catch (const std::invalid_argument& e) {

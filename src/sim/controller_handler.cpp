@@ -14,7 +14,7 @@ namespace hydroleg {
 using namespace SimTK;
 
 namespace {
-Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 }  // namespace
 
 ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
@@ -106,7 +106,7 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.lowest_non_foot_z = robot_.lowestNonFootHeight(s);
     const Vec3 la = robot_.foot(true).getBodyOriginLocation(s);
     const Vec3 ra = robot_.foot(false).getBodyOriginLocation(s);
-    sample.foot_xy = {Eigen::Vector2d(la[0], la[1]), Eigen::Vector2d(ra[0], ra[1])};
+    sample.foot_xy = {::Eigen::Vector2d(la[0], la[1]), ::Eigen::Vector2d(ra[0], ra[1])};
     // The sole sensors: the net ground wrench on each foot about its sensor origin.
     const Vec3 sensor = toVec3(robot_.model().soleSensor());
     const FootWrench wl = contact->sensorWrench(s, 0, sensor);
@@ -118,15 +118,15 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     const Vec3 sole(robot_.model().feet.sole_center_x_m, 0, -robot_.model().feet.ankle_height_m);
     for (int f = 0; f < 2; ++f) {
         const Vec3 c = robot_.foot(f == 0).findStationLocationInGround(s, sole);
-        sample.sole_centre[f] = Eigen::Vector2d(c[0], c[1]);
+        sample.sole_centre[f] = ::Eigen::Vector2d(c[0], c[1]);
     }
     const Vec3 com = robot_.matter().calcSystemMassCenterLocationInGround(s);
-    sample.com = Eigen::Vector3d(com[0], com[1], com[2]);
+    sample.com = ::Eigen::Vector3d(com[0], com[1], com[2]);
     const auto zmp = zmpFromWrenches(wl, wr, 0.0, robot_.model().min_zmp_load_N);
     if (!zmp) return;
-    const ZmpFrame frame = makeZmpFrame(Eigen::Vector3d(la[0], la[1], la[2]),
-                                        Eigen::Vector3d(ra[0], ra[1], ra[2]));
-    const Eigen::Vector2d p = frame.toFrame(*zmp);
+    const ZmpFrame frame = makeZmpFrame(::Eigen::Vector3d(la[0], la[1], la[2]),
+                                        ::Eigen::Vector3d(ra[0], ra[1], ra[2]));
+    const ::Eigen::Vector2d p = frame.toFrame(*zmp);
     sample.zmp_valid = true;
     sample.zmp_x = p.x();
     sample.zmp_y = p.y();

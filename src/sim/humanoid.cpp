@@ -10,9 +10,9 @@ using namespace SimTK;
 
 namespace {
 
-Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
-Mat33 toMat33(const Eigen::Matrix3d& m) {
+Mat33 toMat33(const ::Eigen::Matrix3d& m) {
     Mat33 out;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) out(r, c) = m(r, c);
@@ -68,7 +68,7 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
             const UrdfLink& link = tree.link(name);
             if (link.has_box) {
                 for (int k = 0; k < 8; ++k) {
-                    const Eigen::Vector3d sign((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
+                    const ::Eigen::Vector3d sign((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
                     corners.push_back(toVec3(link.box_center + 0.5 * link.box_size.cwiseProduct(sign)));
                 }
             } else {
@@ -92,7 +92,7 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
     }
     if (support == Support::Ground) {
         std::vector<Vec3> points;
-        for (const Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
+        for (const ::Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
         auto* contact = new GroundContactForce({{bodies_.at("l_foot"), points},
                                                 {bodies_.at("r_foot"), points}},
                                                model.contact);
@@ -143,8 +143,8 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
     return s;
 }
 
-Eigen::Vector3d Humanoid::massCentre(State& s, const std::array<double, kNumJoints>& q,
-                                     const Eigen::Vector3d& pelvis) const {
+::Eigen::Vector3d Humanoid::massCentre(State& s, const std::array<double, kNumJoints>& q,
+                                     const ::Eigen::Vector3d& pelvis) const {
     for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
     this->pelvis().setQToFitTransform(s, Transform(Vec3(pelvis.x(), pelvis.y(), pelvis.z())));
     system_.realize(s, Stage::Position);

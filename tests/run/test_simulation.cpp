@@ -282,6 +282,12 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --video --no-render") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration -1") == 2);
     CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --out /proc/hydroleg") == 2);
+    // not-a-number and infinite values are bad input too (CLI11's own range checks let NaN pass)
+    CHECK(rc(exe + " run " + kSource + "/scenarios/in_air_walking.yaml --duration nan --no-render --out /tmp") == 2);
+    CHECK(rc(exe + " gains --rate nan --model " + kSource + "/models/hydroleg_humanoid.yaml") == 2);
+    CHECK(rc(exe + " bode --joint l_knee_pitch --rate nan") == 2);
+    CHECK(rc(exe + " sweep " + kSource + "/scenarios/up_down.yaml --frequencies inf --out /tmp") == 2);
+    CHECK(rc(exe + " tune " + kSource + "/scenarios/in_air_walking.yaml --min-damping nan") == 2);
 }
 
 namespace {
@@ -470,6 +476,25 @@ TEST_CASE("a signal to a child hydroleg run: complete rows, summary.json says in
         for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().extension() != ".part");
         fs::remove_all(d);
     }
+}
+
+TEST_CASE("a signal to a child hydroleg tune: it stops, says so, writes nothing, exit 143") {
+    const fs::path d = test::scratchDir("tune_signal");
+    fs::copy(kSource + "/models", d / "models", fs::copy_options::recursive);
+    fs::create_directories(d / "scenarios");
+    fs::copy_file(kSource + "/scenarios/in_air_walking.yaml", d / "scenarios/in_air_walking.yaml");
+    const std::string before = test::slurp(d / "models/hydroleg_humanoid.yaml");
+    // --write is asked for: an interrupted search must still leave the model as it was
+    const std::string cmd = std::string(HYDROLEG_BINARY) + " tune " + (d / "scenarios/in_air_walking.yaml").string() +
+                            " --duration 1.5 --threads 1 --write > " + (d / "out.txt").string() + " 2> " +
+                            (d / "err.txt").string() + " & pid=$!; sleep 2; kill -TERM $pid; wait $pid; exit $?";
+    const int status = std::system(("bash -c '" + cmd + "'").c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 143);
+    CHECK(test::slurp(d / "out.txt").find("INTERRUPTED by signal 15") != std::string::npos);
+    CHECK(test::slurp(d / "err.txt").find("tune interrupted by signal 15") != std::string::npos);
+    CHECK(test::slurp(d / "models/hydroleg_humanoid.yaml") == before);
+    fs::remove_all(d);
 }
 
 TEST_CASE("a failed step ends the run with diverged, its time and reason, and the rows before it") {

@@ -136,7 +136,7 @@ TEST_CASE("missing files") {
     CHECK(errorOf((sc.dir / "nope.yaml").string()) == (sc.dir / "nope.yaml").string() + ": cannot open file");
     const std::string p = sc.write(
         "bad.yaml", replaceLine(validScenarioText(), "models/hydroleg_humanoid.yaml", "models/x.yaml"));
-    CHECK(errorOf(p) == p + ":2:8: model: model file not found: " + (sc.dir / "models/x.yaml").string());
+    CHECK(errorOf(p) == p + ":2:8: model: model file not found (or not a regular file): " + (sc.dir / "models/x.yaml").string());
 }
 
 TEST_CASE("YAML syntax errors carry the position") {

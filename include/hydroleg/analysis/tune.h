@@ -79,7 +79,9 @@ struct GroupTuneResult {
 struct TuneResult {
     GainMode mode = GainMode::Low;
     std::map<std::string, GroupTuneResult> groups;
-    int runs = 0;
+    int runs = 0;              ///< runs started (an interrupted tuning counts its last batch)
+    bool interrupted = false;  ///< a signal stopped it: the rows are the last pass's, not a result
+    int interrupt_signal = 0;
 };
 
 /// Refines one row (opts.mode) of every joint group that the scenarios exercise; a group's score

@@ -1,0 +1,58 @@
+// Every input the fuzzers ever crashed on (fuzz/regressions/<scenario|model|urdf>/), and every
+// shipped file as its own seed, fed to the loaders again: each is accepted or refused with an
+// InputError, never anything else (fuzz/loader_probe.h).
+#include "loader_probe.h"
+
+#include "test_files.h"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using hydroleg::fuzz::Input;
+
+namespace {
+const fs::path kRoot = HYDROLEG_SOURCE_DIR;
+
+std::vector<fs::path> filesIn(const fs::path& dir, const std::string& ext = "") {
+    std::vector<fs::path> out;
+    if (!fs::is_directory(dir)) return out;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file() && (ext.empty() || e.path().extension() == ext) && e.path().filename() != "README.md")
+            out.push_back(e.path());
+    return out;
+}
+
+bool probeFile(hydroleg::fuzz::Sandbox& box, Input which, const fs::path& p) {
+    const std::string bytes = hydroleg::test::slurp(p);
+    return box.probe(which, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+}
+}  // namespace
+
+TEST_CASE("fuzz regressions: every saved crash input is now accepted or refused as bad input") {
+    hydroleg::fuzz::Sandbox box(kRoot);
+    int n = 0;
+    for (Input which : {Input::Scenario, Input::Model, Input::Urdf})
+        for (const fs::path& p : filesIn(kRoot / "fuzz" / "regressions" / inputName(which))) {
+            CAPTURE(p.string());
+            CHECK_NOTHROW(probeFile(box, which, p));
+            ++n;
+        }
+    MESSAGE(n << " saved inputs");
+}
+
+TEST_CASE("fuzz probe: the seeds (every shipped file) load, and a broken one is refused") {
+    hydroleg::fuzz::Sandbox box(kRoot);
+    for (const fs::path& p : filesIn(kRoot / "scenarios", ".yaml")) {
+        CAPTURE(p.string());
+        CHECK(probeFile(box, Input::Scenario, p));
+    }
+    CHECK(probeFile(box, Input::Model, kRoot / "models" / "hydroleg_humanoid.yaml"));
+    CHECK(probeFile(box, Input::Urdf, kRoot / "models" / "hydroleg_humanoid.urdf"));
+    const std::string broken = "name: x\nmodel: [";
+    CHECK_FALSE(box.probe(Input::Scenario, reinterpret_cast<const std::uint8_t*>(broken.data()), broken.size()));
+    CHECK_FALSE(box.probe(Input::Urdf, reinterpret_cast<const std::uint8_t*>(broken.data()), broken.size()));
+}

@@ -47,7 +47,7 @@ find_package(PNG REQUIRED)
 # (tests/test_layout.cpp checks this; README "Layout" says what each holds).
 add_library(hydroleg_core STATIC
   src/util/interrupt.cpp
-  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/output_lock.cpp src/io/yaml_check.cpp
+  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
   src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
   src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/preview_control.cpp src/control/zmp_pendulum.cpp
   src/contact/contact_force.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/zmp.cpp
@@ -56,7 +56,7 @@ add_library(hydroleg_core STATIC
   src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/scenario.cpp
   src/render/frame_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp
-  src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
+  src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
   src/plot/plot.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})

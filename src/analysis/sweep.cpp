@@ -1,174 +1,328 @@
 #include "hydroleg/analysis/sweep.h"
 
-#include "hydroleg/util/parallel.h"
-#include "hydroleg/run/simulation.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/io/yaml_override.h"
+#include "hydroleg/run/simulation.h"
+#include "hydroleg/run/summary.h"
 #include "hydroleg/util/interrupt.h"
+#include "hydroleg/util/parallel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <memory>
+#include <regex>
+#include <sstream>
 #include <unistd.h>
+
+namespace fs = std::filesystem;
 
 namespace hydroleg {
 
-void checkSweepable(const Scenario& sc) {
-    if (sc.motion != MotionKind::PelvisMotion)
-        throw InputError(sc.file + ": sweep needs an up_down or side_to_side motion");
+namespace {
+
+std::string trim(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-std::vector<SweepCell> runSweep(const std::vector<Scenario>& scenarios, const SweepOptions& opts) {
-    if (scenarios.empty()) throw std::invalid_argument("sweep: no scenario");
-    if (opts.peak_to_peak_m.empty() || opts.frequency_hz.empty())
-        throw std::invalid_argument("sweep: no amplitude or no frequency");
-    std::vector<Scenario> jobs;
-    std::vector<RobotModel> models;  // one per scenario; job i runs models[i / cells per scenario]
-    for (const Scenario& sc : scenarios) {
-        checkSweepable(sc);
-        models.push_back(loadRobotModel(sc.model_file));
-        for (double pp : opts.peak_to_peak_m)
-            for (double f : opts.frequency_hz) {
-                Scenario v = sc;
-                v.pelvis.peak_to_peak_m = pp;
-                v.pelvis.frequency_hz = f;
-                try {
-                    validate(v.pelvis);
-                } catch (const std::invalid_argument& e) {  // a bad --peak-to-peak / --frequencies
-                    throw InputError(sc.file + ": sweep cell " + std::to_string(pp) + " m, " +
-                                     std::to_string(f) + " Hz: " + e.what());
-                }
-                v.output.render.enabled = false;
-                jobs.push_back(v);
-            }
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+/// "k=v, k=v" for messages.
+std::string describe(const KeyValues& set) {
+    std::string out;
+    for (const auto& [k, v] : set) out += (out.empty() ? "" : ", ") + k + "=" + v;
+    return out;
+}
+
+/// A YAML scalar's text as JSON: a number, a boolean, or the string itself.
+nlohmann::json jsonValue(const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return v;
+    if (text == "true") return true;
+    if (text == "false") return false;
+    return text;
+}
+
+}  // namespace
+
+SweepAxis parseSweepAxis(const std::string& arg) {
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError("--set " + arg + ": expected KEY=V1,V2,... or KEY=START:STOP:N");
+    SweepAxis axis;
+    axis.key = trim(arg.substr(0, eq));
+    const std::string rhs = arg.substr(eq + 1);
+    static const std::regex range(R"(^\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*:\s*([0-9]+)\s*$)");
+    std::smatch m;
+    if (std::regex_match(rhs, m, range)) {
+        char* e1 = nullptr;
+        char* e2 = nullptr;
+        const std::string a = m[1], b = m[2];
+        const double start = std::strtod(a.c_str(), &e1), stop = std::strtod(b.c_str(), &e2);
+        const long n = std::strtol(std::string(m[3]).c_str(), nullptr, 10);
+        if (*e1 || *e2 || !std::isfinite(start) || !std::isfinite(stop))
+            throw InputError("--set " + arg + ": START and STOP must be numbers");
+        if (n < 2 || n > 100000) throw InputError("--set " + arg + ": N must be 2 … 100000");
+        for (long i = 0; i < n; ++i) axis.values.push_back(number(start + (stop - start) * double(i) / double(n - 1)));
+        return axis;
     }
-    const std::size_t per_scenario = opts.peak_to_peak_m.size() * opts.frequency_hz.size();
-    std::vector<SweepCell> cells(jobs.size());
+    std::stringstream ss(rhs);
+    for (std::string v; std::getline(ss, v, ',');) {
+        v = trim(v);
+        if (v.empty()) throw InputError("--set " + arg + ": an empty value");
+        axis.values.push_back(v);
+    }
+    if (axis.values.empty()) throw InputError("--set " + arg + ": no values");
+    return axis;
+}
+
+SweepAxis numberAxis(const std::string& key, const std::vector<double>& values) {
+    SweepAxis a{key, {}};
+    for (double v : values) a.values.push_back(number(v));
+    return a;
+}
+
+std::string resolvedScenarioYaml(const std::string& scenario_path, const KeyValues& set) {
+    YAML::Node root = loadYamlFile(scenario_path);
+    if (!root.IsMap()) throw InputError(scenario_path + ": a scenario file is a block of keys");
+    for (const auto& [k, v] : set) setYamlKey(root, k, v);
+    const YAML::Node model = root["model"];
+    if (model && model.IsScalar()) {  // the cell file lives elsewhere: its model path must not move
+        const fs::path dir = fs::absolute(scenario_path).parent_path();
+        root["model"] = (dir / model.as<std::string>()).lexically_normal().string();
+    }
+    return yamlText(root);
+}
+
+std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenario_paths,
+                                          const std::vector<SweepAxis>& axes, const std::string& cells_dir) {
+    if (scenario_paths.empty()) throw InputError("sweep: no scenario");
+    for (const SweepAxis& a : axes) {
+        if (a.values.empty()) throw InputError("--set " + a.key + ": no values");
+        for (const SweepAxis& b : axes)
+            if (&a != &b && a.key == b.key) throw InputError("sweep: key " + a.key + " is swept twice");
+    }
+    std::size_t per = 1;
+    for (const SweepAxis& a : axes) per *= a.values.size();
+    const std::size_t total = per * scenario_paths.size();
+    if (total > 1000000) throw InputError("sweep: " + std::to_string(total) + " cells is more than a million");
+    std::error_code ec;
+    fs::create_directories(cells_dir, ec);
+    if (!fs::is_directory(cells_dir)) throw InputError(cells_dir + ": cannot create the cells folder");
+    const int width = std::max<int>(4, int(std::to_string(total - 1).size()));
+
+    std::vector<SweepPlanCell> cells;
+    for (const std::string& path : scenario_paths) {
+        const std::string stem = fs::path(path).stem().string();
+        for (std::size_t c = 0; c < per; ++c) {
+            SweepPlanCell cell;
+            cell.index = cells.size();
+            cell.source = path;
+            std::size_t rest = c;  // mixed radix: the last axis fastest
+            cell.set.resize(axes.size());
+            for (std::size_t k = axes.size(); k-- > 0;) {
+                cell.set[k] = {axes[k].key, axes[k].values[rest % axes[k].values.size()]};
+                rest /= axes[k].values.size();
+            }
+            char name[64];
+            std::snprintf(name, sizeof name, "%0*zu_", width, cell.index);
+            cell.file = (fs::path(cells_dir) / (name + stem + ".yaml")).string();
+            const std::string text = resolvedScenarioYaml(path, cell.set);
+            std::ofstream(cell.file) << text;
+            try {
+                cell.scenario = loadScenario(cell.file);
+            } catch (const InputError& e) {
+                throw InputError("sweep cell " + std::to_string(cell.index) + " (" + path +
+                                 (cell.set.empty() ? "" : " with " + describe(cell.set)) + "): " + e.what());
+            }
+            cells.push_back(std::move(cell));
+        }
+    }
+    return cells;
+}
+
+void checkSweepable(const Scenario& sc) {
+    if (sc.motion != MotionKind::PelvisMotion)
+        throw InputError(sc.file + ": --peak-to-peak / --frequencies need an up_down or side_to_side motion "
+                                   "(sweep other keys with --set KEY=V1,V2,...)");
+}
+
+SweepCell notRunCell(const SweepPlanCell& cell) {
+    SweepCell c;
+    c.index = cell.index;
+    c.scenario = cell.scenario.name;
+    c.set = cell.set;
+    if (cell.scenario.motion == MotionKind::PelvisMotion) {
+        c.peak_to_peak_m = cell.scenario.pelvis.peak_to_peak_m;
+        c.frequency_hz = cell.scenario.pelvis.frequency_hz;
+    }
+    c.not_run = true;
+    return c;
+}
+
+SweepCell sweepCellFromSummary(const SweepPlanCell& cell, const nlohmann::json& j) {
+    SweepCell c = notRunCell(cell);
+    if (j.value("interrupted", false)) return c;  // a cell cut short is not a result
+    c.not_run = false;
+    c.real_time_factor = j.at("real_time_factor").get<double>();
+    if (j.value("diverged", false)) {  // reported as a failed cell, not a crash of the table
+        c.diverged = true;
+        c.diverge_reason = j.value("diverge_reason", std::string());
+        return c;
+    }
+    c.fell = j.at("fell").get<bool>();
+    if (!j.at("fall_time_s").is_null()) c.fall_time_s = j.at("fall_time_s").get<double>();
+    const nlohmann::json& joints = j.at("joints");
+    for (const std::string& name : jointNames()) {  // the first joint wins a tie, as RunSummary::worst
+        const nlohmann::json& s = joints.at(name);
+        const double mx = s.at("max_abs_error_rad").get<double>(), mn = s.at("mean_abs_error_rad").get<double>();
+        if (mx > c.worst_max_rad || c.worst_max_joint.empty()) c.worst_max_rad = mx, c.worst_max_joint = name;
+        if (mn > c.worst_mean_rad || c.worst_mean_joint.empty()) c.worst_mean_rad = mn, c.worst_mean_joint = name;
+    }
+    if (j.contains("zmp_y_range_m") && !j.at("zmp_y_range_m").is_null()) {
+        c.zmp_y_min_m = j.at("zmp_y_range_m")[0].get<double>();
+        c.zmp_y_max_m = j.at("zmp_y_range_m")[1].get<double>();
+    }
+    if (cell.scenario.motion == MotionKind::PelvisMotion) {
+        const char* axis = cell.scenario.pelvis.type == PelvisMotionType::UpDown ? "z" : "y";
+        const nlohmann::json& r = j.at("pelvis_range_m").at(axis);
+        c.pelvis_peak_to_peak_m = r[1].get<double>() - r[0].get<double>();
+    }
+    if (j.contains("foot_slip_m"))
+        c.foot_slip_m = std::max(j.at("foot_slip_m")[0].get<double>(), j.at("foot_slip_m")[1].get<double>());
+    return c;
+}
+
+std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const SweepRunOptions& opts) {
+    std::map<std::string, std::unique_ptr<RobotModel>> models;  // one per model file
+    for (const SweepPlanCell& p : plan)
+        if (!models.count(p.scenario.model_file))
+            models[p.scenario.model_file] = std::make_unique<RobotModel>(loadRobotModel(p.scenario.model_file));
+    std::vector<SweepCell> cells(plan.size());
     auto run = [&](std::size_t i) {
-        const Scenario& sc = jobs[i];
+        if (interruptSignal()) {  // stopped: the cells not started are not run
+            cells[i] = notRunCell(plan[i]);
+            return;
+        }
+        Scenario sc = plan[i].scenario;
+        sc.output.render.enabled = false;  // as `hydroleg run --no-render`
         RunOptions ro;
         ro.progress = false;
         ro.duration_override = opts.duration_s;
-        SweepCell& c = cells[i];
-        c.scenario = sc.name;
-        c.peak_to_peak_m = sc.pelvis.peak_to_peak_m;
-        c.frequency_hz = sc.pelvis.frequency_hz;
-        RunSummary s;
-        if (interruptSignal()) {  // stopped: the cells not started are not run
-            c.not_run = true;
-            return;
-        }
-        s = runScenario(sc, models[i / per_scenario], ro);
-        if (s.interrupted) {  // a cell cut short is not a result
-            c.not_run = true;
-            return;
-        }
-        if (s.diverged) {  // reported as a failed cell, not a crash of the table
-            c.diverged = true;
-            c.diverge_reason = s.diverge_reason;
-            return;
-        }
-        c.fell = s.fell;
-        c.fall_time_s = s.fall_time_s;
-        const WorstJoints w = s.worst();
-        c.worst_max_rad = w.max_rad;
-        c.worst_max_joint = jointNames()[w.max_joint];
-        c.worst_mean_rad = w.mean_rad;
-        c.worst_mean_joint = jointNames()[w.mean_joint];
-        if (s.zmp_seen) {
-            c.zmp_y_min_m = s.zmp_y_min;
-            c.zmp_y_max_m = s.zmp_y_max;
-        }
-        const int axis = sc.pelvis.type == PelvisMotionType::UpDown ? 2 : 1;
-        c.pelvis_peak_to_peak_m = s.pelvis_max[axis] - s.pelvis_min[axis];
-        c.foot_slip_m = std::max(s.foot_slip_m[0], s.foot_slip_m[1]);
-        c.real_time_factor = s.real_time_factor;
+        const RunSummary s = runScenario(sc, *models.at(sc.model_file), ro);
+        cells[i] = sweepCellFromSummary(plan[i], summaryJson(s));  // the same reading as --collect
     };
     auto report = [&](std::size_t d) {
-        if (opts.progress && (isatty(STDERR_FILENO) || d == jobs.size()))
+        if (opts.progress && (isatty(STDERR_FILENO) || d == plan.size()))
             std::fprintf(stderr, isatty(STDERR_FILENO) ? "\r  sweep: %zu / %zu runs"
                                                        : "  sweep: %zu / %zu runs\n",
-                         d, jobs.size());
+                         d, plan.size());
     };
-    parallelFor(jobs.size(), opts.threads, run, report);
+    parallelFor(plan.size(), opts.threads, run, report);
     if (opts.progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
     return cells;
 }
 
 nlohmann::json sweepJson(const std::vector<SweepCell>& cells) {
-    nlohmann::json out = nlohmann::json::array();
+    nlohmann::json list = nlohmann::json::array();
     auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-    for (const SweepCell& c : cells)
-        out.push_back({{"scenario", c.scenario},
-                       {"peak_to_peak_m", c.peak_to_peak_m},
-                       {"frequency_hz", c.frequency_hz},
-                       {"fell", c.fell},
-                       {"diverged", c.diverged},
-                       {"not_run", c.not_run},
-                       {"fall_time_s", opt(c.fall_time_s)},
-                       {"worst_max_abs_error_rad", c.worst_max_rad},
-                       {"worst_max_joint", c.worst_max_joint},
-                       {"worst_mean_abs_error_rad", c.worst_mean_rad},
-                       {"worst_mean_joint", c.worst_mean_joint},
-                       {"zmp_y_range_m", c.zmp_y_min_m ? nlohmann::json({*c.zmp_y_min_m, *c.zmp_y_max_m})
-                                                       : nlohmann::json(nullptr)},
-                       {"pelvis_peak_to_peak_m", c.pelvis_peak_to_peak_m},
-                       {"foot_slip_m", c.foot_slip_m},
-                       {"real_time_factor", c.real_time_factor}});
-    return out;
+    for (const SweepCell& c : cells) {
+        nlohmann::json set = nlohmann::json::object();
+        for (const auto& [k, v] : c.set) set[k] = jsonValue(v);
+        list.push_back({{"index", c.index},
+                        {"scenario", c.scenario},
+                        {"set", set},
+                        {"peak_to_peak_m", opt(c.peak_to_peak_m)},
+                        {"frequency_hz", opt(c.frequency_hz)},
+                        {"fell", c.fell},
+                        {"diverged", c.diverged},
+                        {"diverge_reason", c.diverge_reason},
+                        {"not_run", c.not_run},
+                        {"fall_time_s", opt(c.fall_time_s)},
+                        {"worst_max_abs_error_rad", c.worst_max_rad},
+                        {"worst_max_joint", c.worst_max_joint},
+                        {"worst_mean_abs_error_rad", c.worst_mean_rad},
+                        {"worst_mean_joint", c.worst_mean_joint},
+                        {"zmp_y_range_m", c.zmp_y_min_m ? nlohmann::json({*c.zmp_y_min_m, *c.zmp_y_max_m})
+                                                        : nlohmann::json(nullptr)},
+                        {"pelvis_peak_to_peak_m", opt(c.pelvis_peak_to_peak_m)},
+                        {"foot_slip_m", c.foot_slip_m},
+                        {"real_time_factor", c.real_time_factor}});
+    }
+    return {{"cells", list}};
 }
 
 std::string sweepTable(const std::vector<SweepCell>& cells) {
-    std::vector<std::string> names;
-    std::vector<std::pair<double, double>> points;
-    std::map<std::pair<std::string, std::pair<double, double>>, const SweepCell*> at;
+    std::vector<std::string> names, rows;
+    std::map<std::pair<std::string, std::string>, const SweepCell*> at;
+    std::string keys;
+    auto label = [](const SweepCell& c) {
+        std::string s;
+        for (const auto& [k, v] : c.set) s += (s.empty() ? "" : ", ") + v;
+        return s.empty() ? std::string("(as the file)") : s;
+    };
     for (const SweepCell& c : cells) {
         if (std::find(names.begin(), names.end(), c.scenario) == names.end()) names.push_back(c.scenario);
-        const std::pair<double, double> p{c.peak_to_peak_m, c.frequency_hz};
-        if (std::find(points.begin(), points.end(), p) == points.end()) points.push_back(p);
-        at[{c.scenario, p}] = &c;
+        const std::string row = label(c);
+        if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+        at[{c.scenario, row}] = &c;
+        if (keys.empty())
+            for (const auto& [k, v] : c.set) keys += (keys.empty() ? "" : ", ") + k;
     }
+    std::size_t width = std::max<std::size_t>(keys.size(), 12);
+    for (const auto& r : rows) width = std::max(width, r.size());
     std::string out = "Worst joint over the motion phase, max / mean [rad] (measured ZMP y range [m]):\n";
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "  %-18s", "p-p, frequency");
-    out += buf;
+    char buf[200];
+    std::string head = keys.empty() ? "cell" : keys;
+    head.resize(width, ' ');
+    out += "  " + head;
     for (const auto& n : names) {
         std::snprintf(buf, sizeof buf, " | %-34s", n.c_str());
         out += buf;
     }
     out += "\n";
-    for (const auto& p : points) {
-        std::snprintf(buf, sizeof buf, "  %.3g m, %.3g Hz%*s", p.first, p.second, 4, "");
-        std::string row = buf;
-        row.resize(20, ' ');
+    for (const auto& r : rows) {
+        std::string line = r;
+        line.resize(width, ' ');
+        line = "  " + line;
         for (const auto& n : names) {
-            const auto it = at.find({n, p});
+            const auto it = at.find({n, r});
             std::string cell;
             if (it == at.end()) {
                 cell = "-";
-            } else if (it->second->not_run) {
-                cell = "not run (interrupted)";
-            } else if (it->second->diverged) {
-                cell = "diverged";
-            } else if (it->second->fell) {
-                const SweepCell& c = *it->second;
-                if (c.fall_time_s)
-                    std::snprintf(buf, sizeof buf, "fell at %.2f s", *c.fall_time_s);
-                else
-                    std::snprintf(buf, sizeof buf, "diverged");
-                cell = buf;
             } else {
                 const SweepCell& c = *it->second;
-                if (c.zmp_y_min_m)
+                if (c.not_run) {
+                    cell = "not run";
+                } else if (c.diverged) {
+                    cell = "diverged";
+                } else if (c.fell) {
+                    if (c.fall_time_s) std::snprintf(buf, sizeof buf, "fell at %.2f s", *c.fall_time_s);
+                    else std::snprintf(buf, sizeof buf, "fell");
+                    cell = buf;
+                } else if (c.zmp_y_min_m) {
                     std::snprintf(buf, sizeof buf, "%.4f / %.4f (%+.3f to %+.3f)", c.worst_max_rad,
                                   c.worst_mean_rad, *c.zmp_y_min_m, *c.zmp_y_max_m);
-                else
+                    cell = buf;
+                } else {
                     std::snprintf(buf, sizeof buf, "%.4f / %.4f", c.worst_max_rad, c.worst_mean_rad);
-                cell = buf;
+                    cell = buf;
+                }
             }
             std::snprintf(buf, sizeof buf, " | %-34s", cell.c_str());
-            row += buf;
+            line += buf;
         }
-        out += row + "\n";
+        out += line + "\n";
     }
     return out;
 }

@@ -1,7 +1,10 @@
-// hydroleg sweep SCENARIO...: the amplitude × frequency table of up-down / side-to-side trials.
+// hydroleg sweep SCENARIO... [--set KEY=...]: every scenario at every combination of key values,
+// in process (sweep.json and a table), as a plan for GNU parallel / Slurm (--plan DIR), or the
+// plan's finished runs collected (--collect DIR).
 #include "commands.h"
 
 #include "hydroleg/analysis/sweep.h"
+#include "hydroleg/analysis/sweep_plan.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/util/interrupt.h"
@@ -21,31 +24,89 @@ namespace hydroleg::cli {
 namespace {
 
 struct SweepArgs {
-    std::vector<std::string> paths;
-    SweepOptions opts;
-    std::string out;
+    std::vector<std::string> paths, sets;
+    std::vector<double> peak_to_peak{0.08, 0.12}, frequencies{0.3, 0.5, 0.7};
+    bool peak_to_peak_given = false, frequencies_given = false;
+    SweepRunOptions opts;
+    std::string out, plan, collect;
     double duration = 0;
     bool json = false;
 };
 
+void writeJson(const std::string& file, const nlohmann::json& j) {
+    std::ofstream out(file);
+    if (!out) throw InputError(file + ": cannot write");
+    out << j.dump(2) << "\n";
+}
+
+int collectCommand(const SweepArgs& a) {
+    const std::string dir = fs::absolute(a.collect).lexically_normal().string();
+    const CollectedSweep c = collectSweepPlan(dir);
+    const std::string file = (fs::path(dir) / "sweep.json").string();
+    const nlohmann::json j = sweepJson(c.cells);
+    writeJson(file, j);
+    if (a.json)
+        std::cout << j.dump(2) << "\n";
+    else
+        std::cout << sweepTable(c.cells) << "  wrote " << file << "\n";
+    if (c.missing.empty()) return 0;
+    std::cerr << "hydroleg: " << c.missing.size() << " of " << c.cells.size() << " cells have no result:\n";
+    for (std::size_t k = 0; k < c.missing.size(); ++k)
+        std::cerr << "  cell " << c.missing[k] << ": " << c.why[k] << "\n";
+    std::cerr << rerunAdvice(dir, c.missing);
+    return 1;
+}
+
 int sweepCommand(SweepArgs a) {
-    if (a.duration > 0) a.opts.duration_s = a.duration;
-    std::vector<Scenario> scenarios;
-    for (const auto& p : a.paths) {
-        scenarios.push_back(loadScenario(p));
-        checkSweepable(scenarios.back());  // before anything is written
+    if (!a.collect.empty()) {
+        if (!a.paths.empty() || !a.plan.empty() || !a.sets.empty())
+            throw InputError("--collect DIR takes no scenarios, --set or --plan: the plan holds them");
+        return collectCommand(a);
     }
+    if (a.paths.empty()) throw InputError("sweep: give scenario files (or --collect DIR)");
+    if (a.duration > 0) a.opts.duration_s = a.duration;
+
+    // The axes: --peak-to-peak / --frequencies (the default grid when nothing else is swept),
+    // then every --set in the order given.
+    std::vector<SweepAxis> axes;
+    const bool pelvis_grid = a.peak_to_peak_given || a.frequencies_given || a.sets.empty();
+    if (pelvis_grid) {
+        for (const auto& p : a.paths) checkSweepable(loadScenario(p));  // before anything is written
+        if (a.peak_to_peak_given || a.sets.empty()) axes.push_back(numberAxis("motion.peak_to_peak_m", a.peak_to_peak));
+        if (a.frequencies_given || a.sets.empty()) axes.push_back(numberAxis("motion.frequency_hz", a.frequencies));
+    }
+    for (const auto& s : a.sets) axes.push_back(parseSweepAxis(s));
+    for (const auto& p : a.paths) (void)loadScenario(p);  // each file itself is sound
+
+    if (!a.plan.empty()) {
+        const std::string dir = fs::absolute(a.plan).lexically_normal().string();
+        prepareSweepPlanDir(dir);
+        const auto cells = planSweepCells(a.paths, axes, (fs::path(dir) / "cells").string());
+        SweepPlanOptions po;
+        po.hydroleg = fs::canonical("/proc/self/exe").string();
+        po.duration_s = a.opts.duration_s;
+        writeSweepPlan(dir, cells, po);
+        std::cout << "planned " << cells.size() << " cells in " << dir << "\n"
+                  << "  run them with GNU parallel:  parallel --jobs $(nproc) < " << dir << "/jobs.txt\n"
+                  << "  or on Slurm:                 sbatch " << dir << "/slurm.sbatch\n"
+                  << "  then:                        hydroleg sweep --collect " << dir << "\n";
+        return 0;
+    }
+
     std::string out = a.out;
-    if (out.empty()) out = (fs::path("renders") / ("sweep_" + scenarios.front().name)).string();
+    if (out.empty()) out = (fs::path("renders") / ("sweep_" + loadScenario(a.paths.front()).name)).string();
     std::error_code ec;
     fs::create_directories(out, ec);
     const std::string file = (fs::path(out) / "sweep.json").string();
     std::ofstream probe(file);
     if (!probe) throw InputError(file + ": cannot write");
+    fs::remove_all(fs::path(out) / "cells", ec);
+    const auto plan = planSweepCells(a.paths, axes, (fs::path(out) / "cells").string());
     installInterruptHandlers();
-    const auto cells = runSweep(scenarios, a.opts);
+    const auto cells = runSweep(plan, a.opts);
     const nlohmann::json j = sweepJson(cells);
     probe << j.dump(2) << "\n";
+    probe.close();
     if (const int sig = interruptSignal()) {  // the finished cells are kept, the rest marked not run
         std::cout << sweepTable(cells) << "  wrote " << file << "\n";
         std::cerr << "hydroleg: sweep interrupted by signal " << sig << "; finished cells kept in " << file << "\n";
@@ -55,7 +116,7 @@ int sweepCommand(SweepArgs a) {
         std::cout << j.dump(2) << "\n";
         return 0;
     }
-    std::cout << sweepTable(cells) << "  wrote " << file << "\n";
+    std::cout << sweepTable(cells) << "  wrote " << file << " (each cell's scenario in " << out << "/cells/)\n";
     return 0;
 }
 
@@ -63,18 +124,29 @@ int sweepCommand(SweepArgs a) {
 
 Command addSweepCommand(CLI::App& app) {
     auto a = std::make_shared<SweepArgs>();
-    auto* sweep = app.add_subcommand("sweep", "Amplitude × frequency table of up-down / side-to-side scenarios");
-    sweep->add_option("scenarios", a->paths, "scenario YAMLs (each becomes a column)")->required();
-    sweep->add_option("--peak-to-peak", a->opts.peak_to_peak_m, "amplitudes, peak to peak [m]")
-        ->check(positiveNumber())->capture_default_str();
-    sweep->add_option("--frequencies", a->opts.frequency_hz, "frequencies [Hz]")
-        ->check(positiveNumber())->capture_default_str();
+    auto* sweep = app.add_subcommand(
+        "sweep", "Every scenario at every combination of scenario key values: in process, as a plan for GNU "
+                 "parallel or Slurm (--plan), or a plan's runs collected (--collect)");
+    sweep->add_option("scenarios", a->paths, "scenario YAMLs (each becomes a column)");
+    sweep->add_option("--set", a->sets,
+                      "KEY=V1,V2,... or KEY=START:STOP:N: sweep any scenario key by its dotted path "
+                      "(e.g. ground.stiffness_N_per_m=5e4:2e5:4); repeat for a cartesian product");
+    auto* pp = sweep->add_option("--peak-to-peak", a->peak_to_peak, "amplitudes, peak to peak [m] (motion.peak_to_peak_m)")
+                   ->check(positiveNumber())->capture_default_str();
+    auto* fr = sweep->add_option("--frequencies", a->frequencies, "frequencies [Hz] (motion.frequency_hz)")
+                   ->check(positiveNumber())->capture_default_str();
     sweep->add_option("--duration", a->duration, "simulated seconds per run (default: the scenario's)")
         ->check(positiveNumber());
     sweep->add_option("--threads", a->opts.threads, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
-    sweep->add_option("--out", a->out, "folder for sweep.json (default renders/sweep_<first scenario>/)");
+    sweep->add_option("--out", a->out, "folder for sweep.json and cells/ (default renders/sweep_<first scenario>/)");
+    sweep->add_option("--plan", a->plan, "write the cells, jobs.txt and slurm.sbatch into this folder; run nothing");
+    sweep->add_option("--collect", a->collect, "merge a plan's finished runs into its sweep.json (exit 1 while any is missing)");
     sweep->add_flag("--json", a->json, "print JSON instead of the table");
-    return {sweep, [a] { return sweepCommand(*a); }};
+    return {sweep, [a, pp, fr] {
+                a->peak_to_peak_given = pp->count() > 0;
+                a->frequencies_given = fr->count() > 0;
+                return sweepCommand(*a);
+            }};
 }
 
 }  // namespace hydroleg::cli

@@ -1,6 +1,7 @@
 #include "hydroleg/io/yaml_check.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <algorithm>
@@ -19,6 +20,11 @@ YAML::Node loadYamlFile(const std::string& path) {
             << ": YAML syntax error: " << e.msg;
         throw InputError(msg.str());
     }
+}
+
+bool isRegularFile(const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec) && !ec;
 }
 
 YamlField::YamlField(YAML::Node node, std::string file, std::string path)

@@ -58,7 +58,7 @@ Eigen::Matrix3d toEigen(const urdf::Rotation& r) {
 }  // namespace
 
 UrdfTree loadUrdf(const std::string& path) {
-    if (!fs::is_regular_file(path)) throw InputError(path + ": URDF file not found (or not a regular file)");
+    if (!isRegularFile(path)) throw InputError(path + ": URDF file not found (or not a regular file)");
     urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
     if (!model) throw InputError(path + ": not a valid URDF (urdfdom could not parse it)");
     UrdfTree tree;
@@ -218,11 +218,11 @@ RobotModel loadRobotModel(const std::string& path) {
 
     const YamlField urdf = top.required("urdf");
     m.urdf_file = (dir / urdf.asString()).lexically_normal().string();
-    if (!fs::is_regular_file(m.urdf_file)) urdf.fail("URDF file not found (or not a regular file): " + m.urdf_file);
+    if (!isRegularFile(m.urdf_file)) urdf.fail("URDF file not found (or not a regular file): " + m.urdf_file);
     m.tree = loadUrdf(m.urdf_file);
     const YamlField results = top.required("paper_results");
     m.paper_results_file = (dir / results.asString()).lexically_normal().string();
-    if (!fs::is_regular_file(m.paper_results_file)) results.fail("file not found (or not a regular file): " + m.paper_results_file);
+    if (!isRegularFile(m.paper_results_file)) results.fail("file not found (or not a regular file): " + m.paper_results_file);
 
     m.gravity_mps2 = top.required("gravity_mps2").asDouble(0, 100);
     m.joint_damping = top.required("joint_damping_Nms_per_rad").asDouble(0, 1e6);

@@ -108,7 +108,7 @@ Scenario loadScenario(const std::string& path) {
 
     const YamlField model = top.required("model");
     s.model_file = (fs::path(path).parent_path() / model.asString()).lexically_normal().string();
-    if (!fs::is_regular_file(s.model_file)) model.fail("model file not found (or not a regular file): " + s.model_file);
+    if (!isRegularFile(s.model_file)) model.fail("model file not found (or not a regular file): " + s.model_file);
 
     s.duration_s = top.required("duration_s").asDouble(1e-3, 3600);
     s.settle_s = top.required("settle_s").asDouble(0, 3600);

@@ -521,7 +521,7 @@ TEST_CASE("sweep: a bad amplitude is bad input (exit 2), naming the value") {
     const int status = std::system(cmd.c_str());
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 2);
-    CHECK(test::slurp(fs::path(out) / "err.txt").find("peak_to_peak_m = 0.9") != std::string::npos);
+    CHECK(test::slurp(fs::path(out) / "err.txt").find("motion.peak_to_peak_m: value 0.9 out of range") != std::string::npos);
     fs::remove_all(out);
 }
 

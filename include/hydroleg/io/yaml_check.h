@@ -24,6 +24,10 @@ public:
 /// Loads a YAML file; throws InputError if it is missing or does not parse.
 YAML::Node loadYamlFile(const std::string& path);
 
+/// Whether `path` names a regular file; false (never an exception) for a missing file, a
+/// folder, a device, or a name the file system refuses (too long, a bad character).
+bool isRegularFile(const std::string& path);
+
 /// A node together with where it came from.
 class YamlField {
 public:

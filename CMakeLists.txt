@@ -57,7 +57,7 @@ add_library(hydroleg_core STATIC
   src/render/frame_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp
   src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
-  src/plot/plot.cpp
+  src/plot/gnuplot.cpp src/plot/plot.cpp src/plot/sweep_plot.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen

@@ -1,7 +1,11 @@
-// hydroleg plot RUN_DIR: the paper's figures from a run's trajectory.csv (gnuplot).
+// hydroleg plot DIR: the paper's figures from a run's trajectory.csv, or the robustness map of
+// a sweep's sweep.json (gnuplot).
 #include "commands.h"
 
 #include "hydroleg/plot/plot.h"
+#include "hydroleg/plot/sweep_plot.h"
+
+#include <filesystem>
 
 #include <iostream>
 #include <memory>
@@ -11,10 +15,13 @@ namespace hydroleg::cli {
 
 Command addPlotCommand(CLI::App& app) {
     auto dir = std::make_shared<std::string>();
-    auto* plot = app.add_subcommand("plot", "Draw the paper's figures from a run's trajectory.csv (gnuplot)");
-    plot->add_option("run_dir", *dir, "a run's output folder (holds trajectory.csv)")->required();
+    auto* plot = app.add_subcommand(
+        "plot", "Draw the paper's figures from a run's trajectory.csv, or a sweep's robustness map (gnuplot)");
+    plot->add_option("dir", *dir, "a run's output folder (trajectory.csv) or a sweep's (sweep.json)")->required();
     return {plot, [dir] {
-                for (const std::string& png : plotRun(*dir)) std::cout << "  wrote " << png << "\n";
+                namespace fs = std::filesystem;
+                const bool sweep = fs::exists(fs::path(*dir) / "sweep.json") && !fs::exists(fs::path(*dir) / "trajectory.csv");
+                for (const std::string& png : sweep ? plotSweep(*dir) : plotRun(*dir)) std::cout << "  wrote " << png << "\n";
                 return 0;
             }};
 }

@@ -1,6 +1,6 @@
 #include "hydroleg/plot/plot.h"
 
-#include "hydroleg/io/external_tool.h"
+#include "hydroleg/plot/gnuplot.h"
 #include "hydroleg/io/yaml_check.h"
 
 #include <nlohmann/json.hpp>
@@ -30,12 +30,7 @@ int gpColumn(const CsvTable& csv, const std::string& name) {
     return c + 1;
 }
 
-/// A string inside gnuplot single quotes.
-std::string quoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-    return out + "'";
-}
+std::string quoted(const std::string& s) { return gnuplotString(s); }
 
 struct RunInfo {
     std::string scenario;
@@ -141,9 +136,7 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
     const RunInfo info = readRunInfo(dir, csv);
     const std::vector<std::string> joints = csvJoints(csv);
     if (joints.empty()) throw InputError(csv_path.string() + ": no <joint>_des/_pos columns");
-    if (!findExecutable("gnuplot"))
-        throw std::runtime_error("hydroleg plot needs gnuplot, which is not on PATH: install it "
-                                 "with `sudo apt-get install gnuplot-nox` (or `make deps`)");
+    requireGnuplot("hydroleg plot");
 
     const fs::path work = dir / "plots";
     fs::create_directories(work);
@@ -353,12 +346,7 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
         std::ofstream out(script);
         out << gp.str();
     }
-    const ToolResult r = runTool({"gnuplot", script.string()});
-    if (r.exit_code != 0)
-        throw std::runtime_error("gnuplot failed on " + script.string() + ":\n" + r.output);
-    for (const auto& p : pngs)
-        if (!fs::exists(p) || fs::file_size(p) == 0)
-            throw std::runtime_error("gnuplot did not write " + p + ":\n" + r.output);
+    runGnuplotScript(script.string(), pngs);
     return pngs;
 }
 

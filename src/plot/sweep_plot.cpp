@@ -1,0 +1,213 @@
+#include "hydroleg/plot/sweep_plot.h"
+
+#include "hydroleg/io/yaml_check.h"
+#include "hydroleg/plot/gnuplot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace hydroleg {
+
+namespace {
+
+/// A cell's value of `key` as text (numbers as gnuplot reads them).
+std::string valueText(const nlohmann::json& v) {
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_number()) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.6g", v.get<double>());
+        return b;
+    }
+    return v.dump();
+}
+
+/// What a cell shows instead of an error: "" for a result, else fell / diverged / not run.
+std::string failure(const nlohmann::json& c) {
+    if (c.value("not_run", false)) return "not run";
+    if (c.value("diverged", false)) return "diverged";
+    if (c.value("fell", false)) {
+        if (c.contains("fall_time_s") && c["fall_time_s"].is_number()) {
+            char b[32];
+            std::snprintf(b, sizeof b, "fell %.1f s", c["fall_time_s"].get<double>());
+            return b;
+        }
+        return "fell";
+    }
+    return "";
+}
+
+/// The distinct values of `key`, in order of first appearance, and whether all are numbers.
+std::vector<nlohmann::json> valuesOf(const nlohmann::json& cells, const std::string& key, bool& numeric) {
+    std::vector<nlohmann::json> out;
+    numeric = true;
+    for (const auto& c : cells) {
+        const nlohmann::json& v = c.at("set").at(key);
+        if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+        numeric = numeric && v.is_number();
+    }
+    if (numeric)
+        std::sort(out.begin(), out.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+            return a.get<double>() < b.get<double>();
+        });
+    return out;
+}
+
+std::vector<std::string> scenariosOf(const nlohmann::json& cells) {
+    std::vector<std::string> out;
+    for (const auto& c : cells) {
+        const std::string n = c.at("scenario").get<std::string>();
+        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    }
+    return out;
+}
+
+std::string tics(const std::vector<nlohmann::json>& values) {
+    std::string t = "(";
+    for (std::size_t i = 0; i < values.size(); ++i)
+        t += (i ? ", " : "") + gnuplotString(valueText(values[i])) + " " + std::to_string(i);
+    return t + ")";
+}
+
+}  // namespace
+
+std::vector<std::string> sweptKeys(const nlohmann::json& sweep) {
+    const nlohmann::json& cells = sweep.at("cells");
+    std::vector<std::string> keys;
+    if (cells.empty()) return keys;
+    for (const auto& [k, v] : cells[0].at("set").items()) {
+        (void)v;
+        for (const auto& c : cells)
+            if (c.at("set").at(k) != cells[0]["set"][k]) {
+                keys.push_back(k);
+                break;
+            }
+    }
+    return keys;
+}
+
+std::vector<std::string> plotSweep(const std::string& sweep_dir) {
+    const fs::path dir(sweep_dir), file = dir / "sweep.json";
+    nlohmann::json sweep;
+    {
+        std::ifstream in(file);
+        if (!in) throw InputError(sweep_dir + ": no sweep.json (run a sweep, or collect a plan, first)");
+        try {
+            in >> sweep;
+            (void)sweep.at("cells");
+        } catch (const std::exception& e) {
+            throw InputError(file.string() + ": not a sweep.json (" + e.what() + ")");
+        }
+    }
+    const nlohmann::json& cells = sweep["cells"];
+    std::vector<std::string> keys;
+    try {
+        keys = sweptKeys(sweep);
+    } catch (const std::exception& e) {
+        throw InputError(file.string() + ": cells without the same \"set\" keys (" + e.what() + ")");
+    }
+    if (keys.empty() || keys.size() > 2)
+        throw InputError(file.string() + ": a map needs one or two swept keys; this sweep varies " +
+                         std::to_string(keys.size()));
+    requireGnuplot("hydroleg plot");
+    const std::vector<std::string> scenarios = scenariosOf(cells);
+    const fs::path work = dir / "plots";
+    fs::create_directories(work);
+    std::ostringstream gp;
+    gp << "# hydroleg plot: robustness map of " << file.string() << "\n"
+       << "# Rerun with: gnuplot " << (work / "sweep.gp").string() << "\n"
+       << "set grid lc rgb '#dddddd'\nset key noenhanced font ',8'\n";
+    std::vector<std::string> pngs;
+
+    if (keys.size() == 2) {
+        bool nx = false, ny = false;
+        const auto xs = valuesOf(cells, keys[0], nx), ys = valuesOf(cells, keys[1], ny);
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (const auto& c : cells)
+            if (failure(c).empty()) {
+                const double v = 1e3 * c.at("worst_max_abs_error_rad").get<double>();
+                lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+        if (!(lo < hi)) lo = 0, hi = std::max(1.0, hi * 2);
+        const std::string png = (dir / "fig_sweep_map.png").string();
+        pngs.push_back(png);
+        gp << "set terminal pngcairo noenhanced size " << 520 * scenarios.size() + 80 << ",520 font 'DejaVu Sans,9'\n"
+           << "set output " << gnuplotString(png) << "\n"
+           << "set multiplot layout 1," << scenarios.size() << " title "
+           << gnuplotString("worst joint's max |error| [mrad] over the motion phase; grey: fell, diverged or not run") << "\n"
+           << "set xlabel " << gnuplotString(keys[0]) << "\nset ylabel " << gnuplotString(keys[1]) << "\n"
+           << "set xtics " << tics(xs) << "\nset ytics " << tics(ys) << "\n"
+           << "set xrange [-0.5:" << xs.size() - 0.5 << "]\nset yrange [-0.5:" << ys.size() - 0.5 << "]\n"
+           << "set cbrange [" << lo << ":" << hi << "]\nset palette defined (0 '#1a9850', 0.5 '#fee08b', 1 '#d73027')\n"
+           << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '#bbbbbb' fs solid\nunset key\n";
+        for (std::size_t s = 0; s < scenarios.size(); ++s) {
+            const fs::path dat = work / ("sweep_map_" + std::to_string(s) + ".dat");
+            std::ofstream d(dat);
+            d << "# x_index y_index worst_max_mrad label\n";
+            for (const auto& c : cells) {
+                if (c.at("scenario").get<std::string>() != scenarios[s]) continue;
+                const long xi = std::find(xs.begin(), xs.end(), c["set"][keys[0]]) - xs.begin();
+                const long yi = std::find(ys.begin(), ys.end(), c["set"][keys[1]]) - ys.begin();
+                const std::string f = failure(c);
+                char b[64];
+                if (f.empty())
+                    std::snprintf(b, sizeof b, "%ld %ld %.6g \"%.1f\"\n", xi, yi,
+                                  1e3 * c["worst_max_abs_error_rad"].get<double>(),
+                                  1e3 * c["worst_max_abs_error_rad"].get<double>());
+                else
+                    std::snprintf(b, sizeof b, "%ld %ld NaN \"%s\"\n", xi, yi, f.c_str());
+                d << b;
+            }
+            gp << "set title " << gnuplotString(scenarios[s]) << "\n"
+               << "plot " << gnuplotString(dat.string()) << " using 1:2:(0.5):(0.5):3 with boxxyerror fs solid lc palette notitle, \\\n"
+               << "     '' using 1:2:4 with labels font ',9' notitle\n";
+        }
+        gp << "unset multiplot\n";
+    } else {
+        bool numeric = false;
+        const auto xs = valuesOf(cells, keys[0], numeric);
+        const std::string png = (dir / "fig_sweep_line.png").string();
+        pngs.push_back(png);
+        gp << "set terminal pngcairo noenhanced size 900,520 font 'DejaVu Sans,9'\n"
+           << "set output " << gnuplotString(png) << "\n"
+           << "set title " << gnuplotString("worst joint's |error| over the motion phase; x: fell, diverged or not run") << "\n"
+           << "set xlabel " << gnuplotString(keys[0]) << "\nset ylabel '|error| [mrad]'\nset yrange [0:*]\n"
+           << "set key top left\n";
+        if (!numeric) gp << "set xtics " << tics(xs) << "\nset xrange [-0.5:" << xs.size() - 0.5 << "]\n";
+        std::string plot;
+        const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+        for (std::size_t s = 0; s < scenarios.size(); ++s) {
+            const fs::path dat = work / ("sweep_line_" + std::to_string(s) + ".dat");
+            std::ofstream d(dat);
+            d << "# x worst_max_mrad worst_mean_mrad failed_marker\n";
+            for (std::size_t i = 0; i < xs.size(); ++i)
+                for (const auto& c : cells) {
+                    if (c.at("scenario").get<std::string>() != scenarios[s] || c["set"][keys[0]] != xs[i]) continue;
+                    const std::string x = numeric ? valueText(xs[i]) : std::to_string(i);
+                    if (failure(c).empty())
+                        d << x << " " << 1e3 * c["worst_max_abs_error_rad"].get<double>() << " "
+                          << 1e3 * c["worst_mean_abs_error_rad"].get<double>() << " NaN\n";
+                    else
+                        d << x << " NaN NaN 0\n";
+                }
+            const std::string col = colours[s % 6], name = scenarios[s];
+            plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + gnuplotString(dat.string()) +
+                    " using 1:2 with linespoints lw 2 pt 7 lc rgb '" + col + "' title " + gnuplotString(name + " max") +
+                    ", '' using 1:3 with linespoints dt 2 pt 6 lc rgb '" + col + "' title " + gnuplotString(name + " mean") +
+                    ", '' using 1:4 with points pt 2 ps 2.5 lw 2 lc rgb '" + col + "' title " + gnuplotString(name + " failed");
+        }
+        gp << plot << "\n";
+    }
+    const fs::path script = work / "sweep.gp";
+    std::ofstream(script) << gp.str();
+    runGnuplotScript(script.string(), pngs);
+    return pngs;
+}
+
+}  // namespace hydroleg

@@ -1,4 +1,5 @@
-# Thin wrapper: `make build`, `make demo`, `make test`, `make test-sanitize`, `make fuzz`, `make gallery`. CMake does the real work in build/.
+# Thin wrapper: `make build`, `make demo`, `make test`, `make test-sanitize`, `make test-cluster`,
+# `make fuzz`, `make gallery`. CMake does the real work in build/.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
@@ -7,7 +8,7 @@ SANITIZE_DIR ?= build-sanitize
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 600
 
-.PHONY: deps build demo test test-sanitize fuzz gallery clean
+.PHONY: deps build demo test test-sanitize test-cluster fuzz gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -30,6 +31,12 @@ test-sanitize: deps
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
+
+# A one-node Slurm on localhost (as root): a sweep plan submitted with sbatch, collected, and
+# compared with the in-process sweep; the daemons it starts are stopped (scripts/test-cluster.sh).
+test-cluster: build
+	bash scripts/install-deps.sh cluster
+	bash scripts/test-cluster.sh $(BUILD_DIR)
 
 # The loader fuzzers (fuzz/), each for FUZZ_SECONDS, side by side; findings land in
 # fuzz/findings/ to be kept in fuzz/regressions/ once fixed (docs/testing.md).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages hydroleg builds and runs with. Idempotent: packages already
 # present are skipped, so `make build` stays fast once a machine is set up.
-# `install-deps.sh fuzz` adds what `make fuzz` needs (clang and its libFuzzer runtime).
+# `install-deps.sh fuzz` adds what `make fuzz` needs (clang and its libFuzzer runtime),
+# `install-deps.sh cluster` what `make test-cluster` needs (Slurm and munge).
 set -euo pipefail
 
 PACKAGES=(
@@ -17,9 +18,13 @@ PACKAGES=(
   nlohmann-json3-dev    # JSON output (summary, --json)
   gnuplot-nox           # hydroleg plot (pngcairo terminal)
   fonts-dejavu-core     # the plots' font
+  parallel              # GNU parallel: runs a sweep plan's jobs.txt (and its test)
 )
 if [ "${1:-}" = "fuzz" ]; then
   PACKAGES+=(clang libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes
+fi
+if [ "${1:-}" = "cluster" ]; then
+  PACKAGES+=(slurm-wlm munge python3)    # make test-cluster: a one-node Slurm on localhost
 fi
 
 missing=()

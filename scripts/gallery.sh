@@ -41,4 +41,10 @@ cp renders/zmp_identify_lossless_soles/fig_zmp_control.png "$OUT/zmp_identify_st
 cp renders/side_to_side_switching_lossless_soles/fig_zmp.png "$OUT/side_to_side_switching_zmp_lossless_soles.png"
 "$BIN" bode --joint l_hip_pitch --out renders/bode_l_hip_pitch > /dev/null
 cp renders/bode_l_hip_pitch/fig_bode.png "$OUT/bode_l_hip_pitch.png"
+# the robustness map: sole stiffness x motion frequency, switching against fixed middle gains
+"$BIN" sweep scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml \
+  --set ground.stiffness_N_per_m=4e4:2e5:5 --set motion.frequency_hz=0.3:0.7:5 \
+  --out renders/sweep_stiffness_frequency > /dev/null
+"$BIN" plot renders/sweep_stiffness_frequency > /dev/null
+cp renders/sweep_stiffness_frequency/fig_sweep_map.png "$OUT/sweep_stiffness_frequency.png"
 echo "gallery: plots copied into $OUT"

@@ -145,27 +145,35 @@ std::vector<std::string> plotSweep(const std::string& sweep_dir) {
            << "set xtics " << tics(xs) << "\nset ytics " << tics(ys) << "\n"
            << "set xrange [-0.5:" << xs.size() - 0.5 << "]\nset yrange [-0.5:" << ys.size() - 0.5 << "]\n"
            << "set cbrange [" << lo << ":" << hi << "]\nset palette defined (0 '#1a9850', 0.5 '#fee08b', 1 '#d73027')\n"
-           << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '#bbbbbb' fs solid\nunset key\n";
+           << "unset key\n";
         for (std::size_t s = 0; s < scenarios.size(); ++s) {
-            const fs::path dat = work / ("sweep_map_" + std::to_string(s) + ".dat");
-            std::ofstream d(dat);
+            // two files: the cells with a result (coloured), the others (grey, named)
+            const fs::path ok = work / ("sweep_map_" + std::to_string(s) + ".dat"),
+                           bad = work / ("sweep_map_" + std::to_string(s) + "_failed.dat");
+            std::ofstream d(ok), f(bad);
             d << "# x_index y_index worst_max_mrad label\n";
+            f << "# x_index y_index label\n";
             for (const auto& c : cells) {
                 if (c.at("scenario").get<std::string>() != scenarios[s]) continue;
                 const long xi = std::find(xs.begin(), xs.end(), c["set"][keys[0]]) - xs.begin();
                 const long yi = std::find(ys.begin(), ys.end(), c["set"][keys[1]]) - ys.begin();
-                const std::string f = failure(c);
+                const std::string why = failure(c);
                 char b[64];
-                if (f.empty())
-                    std::snprintf(b, sizeof b, "%ld %ld %.6g \"%.1f\"\n", xi, yi,
-                                  1e3 * c["worst_max_abs_error_rad"].get<double>(),
-                                  1e3 * c["worst_max_abs_error_rad"].get<double>());
-                else
-                    std::snprintf(b, sizeof b, "%ld %ld NaN \"%s\"\n", xi, yi, f.c_str());
-                d << b;
+                if (why.empty()) {
+                    const double mrad = 1e3 * c["worst_max_abs_error_rad"].get<double>();
+                    std::snprintf(b, sizeof b, "%ld %ld %.6g \"%.1f\"\n", xi, yi, mrad, mrad);
+                    d << b;
+                } else {
+                    std::snprintf(b, sizeof b, "%ld %ld \"%s\"\n", xi, yi, why.c_str());
+                    f << b;
+                }
             }
+            d << "-9 -9 " << lo << " \"\"\n";  // gnuplot refuses an empty file: one point off the map
+            f << "-9 -9 \"\"\n";
             gp << "set title " << gnuplotString(scenarios[s]) << "\n"
-               << "plot " << gnuplotString(dat.string()) << " using 1:2:(0.5):(0.5):3 with boxxyerror fs solid lc palette notitle, \\\n"
+               << "plot " << gnuplotString(bad.string()) << " using 1:2:(0.5):(0.5) with boxxyerror fs solid lc rgb '#c8c8c8' notitle, \\\n"
+               << "     '' using 1:2:3 with labels font ',9' notitle, \\\n"
+               << "     " << gnuplotString(ok.string()) << " using 1:2:(0.5):(0.5):3 with boxxyerror fs solid lc palette notitle, \\\n"
                << "     '' using 1:2:4 with labels font ',9' notitle\n";
         }
         gp << "unset multiplot\n";

@@ -37,7 +37,7 @@ TEST_CASE("sweep maps: a heatmap per scenario over two keys, a line plot over on
     CHECK(fs::path(pngs[0]).filename() == "fig_sweep_map.png");
     CHECK(fs::file_size(pngs[0]) > 10000);
     const std::string data = test::slurp(d / "plots/sweep_map_0.dat");
-    CHECK(data.find("0 2 NaN \"fell 4.2 s\"") != std::string::npos);  // k 5e4 (x 0), f 0.7 (y 2)
+    CHECK(test::slurp(d / "plots/sweep_map_0_failed.dat").find("0 2 \"fell 4.2 s\"") != std::string::npos);  // k 5e4 (x 0), f 0.7 (y 2)
     CHECK(data.find("1 1 2 \"2.0\"") != std::string::npos);           // k 2e5, f 0.5: 4 · 0.5 mrad
 
     nlohmann::json one = nlohmann::json::array();

@@ -20,6 +20,8 @@ for input in scenario model urdf; do
     [ -f "$f" ] && cp "$f" "$corpus/seed_$(basename "$f")"
     [ -d "$f" ] && for g in "$f"/*.yaml; do cp "$g" "$corpus/seed_$(basename "$g")"; done
   done
+  # the same leak suppressions as make test-sanitize (third-party libraries only)
+  LSAN_OPTIONS=suppressions=$PWD/scripts/sanitize.supp \
   "$build/fuzz/fuzz_$input" "$corpus" -max_total_time="$seconds" -max_len=32768 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" > "$build/fuzz_$input.log" 2>&1 &
   pids+=($!)

@@ -7,6 +7,7 @@ DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
 SANITIZE_DIR ?= build-sanitize
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 600
+FUZZ_INPUTS ?= scenario model urdf
 
 .PHONY: deps build demo test test-sanitize test-cluster fuzz gallery clean
 
@@ -44,7 +45,7 @@ fuzz:
 	bash scripts/install-deps.sh fuzz
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHYDROLEG_FUZZ=ON
 	cmake --build $(FUZZ_DIR) -j $(JOBS)
-	bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+	bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS) "$(FUZZ_INPUTS)"
 
 gallery: build
 	bash scripts/gallery.sh $(BUILD_DIR)

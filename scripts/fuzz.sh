@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # Runs the three loader fuzzers (scenario, model, urdf) side by side for SECONDS each, seeded
 # from scenarios/ and models/, and prints each one's executions, coverage and findings.
-# Usage: scripts/fuzz.sh BUILD_DIR SECONDS. The growing corpus stays in BUILD_DIR/corpus/;
+# Usage: scripts/fuzz.sh BUILD_DIR SECONDS [INPUTS] (INPUTS: a subset of "scenario model urdf").
+# The growing corpus stays in BUILD_DIR/corpus/;
 # a crashing input lands in fuzz/findings/<input>/ (exit 1), to be fixed and then moved into
 # fuzz/regressions/<input>/, which the test suite replays.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${1:?usage: fuzz.sh BUILD_DIR SECONDS}
 seconds=${2:?usage: fuzz.sh BUILD_DIR SECONDS}
+inputs=(${3:-scenario model urdf})
 
 declare -A seeds=([scenario]="scenarios" [model]="models/hydroleg_humanoid.yaml" [urdf]="models/hydroleg_humanoid.urdf")
 pids=()
-for input in scenario model urdf; do
+for input in "${inputs[@]}"; do
   corpus="$build/corpus/$input"
   findings="fuzz/findings/$input"
   mkdir -p "$corpus" "$findings"
@@ -26,12 +28,12 @@ for input in scenario model urdf; do
     -print_final_stats=1 -artifact_prefix="$findings/" > "$build/fuzz_$input.log" 2>&1 &
   pids+=($!)
 done
-echo "fuzz: scenario, model, urdf for ${seconds} s each (logs in $build/fuzz_*.log)"
+echo "fuzz: ${inputs[*]} for ${seconds} s each (logs in $build/fuzz_*.log)"
 rc=0
-for i in 0 1 2; do wait "${pids[$i]}" || rc=1; done
+for p in "${pids[@]}"; do wait "$p" || rc=1; done
 
 printf '%-9s %12s %10s %8s %8s %9s\n' input executions exec/s cov ft findings
-for input in scenario model urdf; do
+for input in "${inputs[@]}"; do
   log="$build/fuzz_$input.log"
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{print $2}')
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{print $2}')

@@ -223,3 +223,13 @@ TEST_CASE("a signal to a child sweep keeps the finished cells, marks the rest no
     CHECK(not_run >= 1);
     fs::remove_all(d);
 }
+
+TEST_CASE("an exception in a sweep worker reaches the caller: a pose out of reach is exit 2, not a crash") {
+    // 0.2 m up and down over 0.70 m legs: refused by the run's own pre-check inside the worker
+    const fs::path d = test::scratchDir("sweep_worker");
+    const int rc = shell(std::string(HYDROLEG_BINARY) + " sweep " + kSource + "/scenarios/up_down.yaml --peak-to-peak 0.04 0.2 "
+                         "--frequencies 0.5 --duration 6 --out " + d.string() + " > /dev/null 2> " + (d / "err").string());
+    CHECK(rc == 2);
+    CHECK(test::slurp(d / "err").find("out of reach of the left and right legs") != std::string::npos);
+    fs::remove_all(d);
+}

@@ -9,7 +9,9 @@ FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_INPUTS ?= scenario model urdf
 
-.PHONY: deps build demo test test-sanitize test-cluster fuzz gallery clean
+BENCH_RUNS ?= 5
+
+.PHONY: deps build demo test test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -38,6 +40,12 @@ test-sanitize: deps
 test-cluster: build
 	bash scripts/install-deps.sh cluster
 	bash scripts/test-cluster.sh $(BUILD_DIR)
+
+# Speed, not a test: real-time factors of the trials and the wall-time ratio against the MuJoCo
+# peer (docs/performance.md).
+bench: build
+	bash scripts/install-deps.sh bench
+	bash scripts/bench.sh $(BUILD_DIR) $(BENCH_RUNS)
 
 # The loader fuzzers (fuzz/), each for FUZZ_SECONDS, side by side; findings land in
 # fuzz/findings/ to be kept in fuzz/regressions/ once fixed (docs/testing.md).

@@ -23,6 +23,9 @@ PACKAGES=(
 if [ "${1:-}" = "fuzz" ]; then
   PACKAGES+=(clang libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes
 fi
+if [ "${1:-}" = "bench" ]; then
+  PACKAGES+=(libmujoco-dev)              # make bench: the MuJoCo peer it compares against
+fi
 if [ "${1:-}" = "cluster" ]; then
   PACKAGES+=(slurm-wlm munge python3)    # make test-cluster: a one-node Slurm on localhost
 fi

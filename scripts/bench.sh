@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# make bench: real-time factors of the trials, whole process, no rendering, one run at a time,
+# RUNS times each (min / median / max), and 5 s of side to side against the MuJoCo peer of
+# ../shared/bench/mujoco_peer (built here from its source with Debian's libmujoco-dev, when both
+# are present) in alternating runs, as a wall-time ratio. The machine's speed drifts (±30 %), so
+# only ratios within one run of this script compare.
+# Usage: scripts/bench.sh BUILD_DIR [RUNS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$(realpath "${1:?usage: bench.sh BUILD_DIR [RUNS]}")
+runs=${2:-5}
+hydroleg="$build/hydroleg"
+out="$build/bench"
+mkdir -p "$out"
+peer_src=${PEER_DIR:-../shared/bench/mujoco_peer}
+peer=""
+if [ -f "$peer_src/mujoco_peer.cpp" ] && [ -e /usr/include/mujoco/mujoco.h ]; then
+  g++ -O2 -std=c++17 "$peer_src/mujoco_peer.cpp" -o "$out/mujoco_peer" -lmujoco
+  peer="$out/mujoco_peer"
+else
+  echo "bench: no MuJoCo peer (needs $peer_src and libmujoco-dev); hydroleg only" >&2
+fi
+
+now() { date +%s.%N; }
+# seconds of wall time of one command, its output discarded
+wall() { local s e; s=$(now); "$@" > /dev/null 2>&1; e=$(now); awk -v s="$s" -v e="$e" 'BEGIN { printf "%.4f\n", e - s }'; }
+# "min median max" of the numbers on stdin
+stats() { sort -g | awk '{ v[NR] = $1 } END { m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2; printf "%.3f %.3f %.3f\n", v[1], m, v[NR] }'; }
+
+printf '%-26s %6s %28s %26s\n' trial "sim s" "wall s min / median / max" "real time min / med / max"
+for trial in side_to_side_switching in_air_walking walking_ground; do
+  sim=$(awk '/^duration_s:/ { print $2 }' "scenarios/$trial.yaml")
+  : > "$out/$trial.txt"
+  for _ in $(seq "$runs"); do
+    wall "$hydroleg" run "scenarios/$trial.yaml" --no-render --quiet --out "$out/run_$trial" >> "$out/$trial.txt"
+  done
+  read -r lo med hi < <(stats < "$out/$trial.txt")
+  printf '%-26s %6s %10s / %6s / %6s %10.1fx / %5.1fx / %5.1fx\n' "$trial" "$sim" "$lo" "$med" "$hi" \
+    "$(awk -v s="$sim" -v w="$hi" 'BEGIN { print s / w }')" "$(awk -v s="$sim" -v w="$med" 'BEGIN { print s / w }')" \
+    "$(awk -v s="$sim" -v w="$lo" 'BEGIN { print s / w }')"
+done
+
+if [ -n "$peer" ]; then
+  : > "$out/ours5.txt"; : > "$out/peer5.txt"
+  for _ in $(seq "$runs"); do  # alternating, so both see the same machine
+    wall "$hydroleg" run scenarios/side_to_side_switching.yaml --no-render --quiet --duration 5 --out "$out/run_5s" >> "$out/ours5.txt"
+    wall "$peer" rk4 1e-3 >> "$out/peer5.txt"
+  done
+  read -r olo omed ohi < <(stats < "$out/ours5.txt")
+  read -r plo pmed phi < <(stats < "$out/peer5.txt")
+  echo
+  echo "5 s of side to side (whole process) against the MuJoCo peer (RK4, 1 ms), $runs alternating runs:"
+  printf '  hydroleg   %s / %s / %s s\n  MuJoCo     %s / %s / %s s\n' "$olo" "$omed" "$ohi" "$plo" "$pmed" "$phi"
+  awk -v o="$omed" -v p="$pmed" 'BEGIN { printf "  wall-time ratio hydroleg / MuJoCo (medians): %.2f (target <= 1.0)\n", o / p }'
+fi

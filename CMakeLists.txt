@@ -61,7 +61,10 @@ add_library(hydroleg_core STATIC
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
-  yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PkgConfig::OSMESA PNG::PNG Threads::Threads)
+  yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+# OSMesa's headers only: the renderer opens libOSMesa (and the LLVM it links) on first use, so
+# a run without frames does not pay ~60 ms of library start-up (src/render/offscreen_renderer.cpp).
+target_include_directories(hydroleg_core PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
 
 if(HYDROLEG_FUZZ)

@@ -66,17 +66,19 @@ int sweepCommand(SweepArgs a) {
     if (a.paths.empty()) throw InputError("sweep: give scenario files (or --collect DIR)");
     if (a.duration > 0) a.opts.duration_s = a.duration;
 
+    // Each file itself is sound, before anything is written.
+    std::vector<Scenario> scenarios;
+    for (const auto& p : a.paths) scenarios.push_back(loadScenario(p));
     // The axes: --peak-to-peak / --frequencies (the default grid when nothing else is swept),
     // then every --set in the order given.
     std::vector<SweepAxis> axes;
     const bool pelvis_grid = a.peak_to_peak_given || a.frequencies_given || a.sets.empty();
     if (pelvis_grid) {
-        for (const auto& p : a.paths) checkSweepable(loadScenario(p));  // before anything is written
+        for (const Scenario& sc : scenarios) checkSweepable(sc);
         if (a.peak_to_peak_given || a.sets.empty()) axes.push_back(numberAxis("motion.peak_to_peak_m", a.peak_to_peak));
         if (a.frequencies_given || a.sets.empty()) axes.push_back(numberAxis("motion.frequency_hz", a.frequencies));
     }
     for (const auto& s : a.sets) axes.push_back(parseSweepAxis(s));
-    for (const auto& p : a.paths) (void)loadScenario(p);  // each file itself is sound
 
     if (!a.plan.empty()) {
         const std::string dir = fs::absolute(a.plan).lexically_normal().string();
@@ -94,7 +96,7 @@ int sweepCommand(SweepArgs a) {
     }
 
     std::string out = a.out;
-    if (out.empty()) out = (fs::path("renders") / ("sweep_" + loadScenario(a.paths.front()).name)).string();
+    if (out.empty()) out = (fs::path("renders") / ("sweep_" + scenarios.front().name)).string();
     std::error_code ec;
     fs::create_directories(out, ec);
     const std::string file = (fs::path(out) / "sweep.json").string();

@@ -6,6 +6,11 @@
 
 namespace hydroleg {
 
+namespace {
+/// "left" if the left leg is out of reach, else "right" (the walk names the first it meets).
+const char* firstUnreachableLeg(const JointTargets& q) { return q.left_reachable ? "right" : "left"; }
+}  // namespace
+
 GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, const LegGeometry& left,
                                          const LegGeometry& right, double sole_center_x,
                                          const Eigen::Vector3d& pelvis_start, double g,
@@ -15,7 +20,7 @@ GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, cons
     const Eigen::Vector2d r0 = (pelvis_start + right.hip_in_pelvis).head<2>();
     plan_ = planFootsteps(p_, l0, r0, sole_center_x);
     // the standing robot's mass centre: where the ZMP starts, and the cart-table's height
-    const Eigen::Vector3d c0 = mass_centre(anglesFor(pelvis_start, 0.0, nullptr), pelvis_start);
+    const Eigen::Vector3d c0 = mass_centre(anglesFor(pelvis_start, 0.0), pelvis_start);
     plan_.zmp_start = c0.head<2>();
     com_height_ = c0.z();
     cart_ = cartTable(com_height_, g, p_.sample_s);
@@ -46,11 +51,10 @@ GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, cons
         Eigen::Vector2d P = target + offset;
         for (int it = 0; it < 3; ++it) {
             const Eigen::Vector3d pel(P.x(), P.y(), pelvis_start.z());
-            const char* leg = nullptr;
-            const JointTargets q = anglesFor(pel, t, &leg);
-            if (leg) {
+            const JointTargets q = anglesFor(pel, t);
+            if (!q.reachable()) {
                 std::ostringstream msg;
-                msg << "ground_walking: the " << leg << " foot is out of reach at motion time " << t
+                msg << "ground_walking: the " << firstUnreachableLeg(q) << " foot is out of reach at motion time " << t
                     << " s (pelvis at " << P.x() << ", " << P.y() << " m): shorten the steps or lower leg_height_m";
                 throw std::invalid_argument(msg.str());
             }
@@ -87,8 +91,7 @@ Eigen::Vector3d GroundWalkingMotion::pelvisPlan(double t) const {
     return {xy.x(), xy.y(), pelvis_start_.z()};
 }
 
-JointTargets GroundWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, double t,
-                                            const char** unreachable_leg) const {
+JointTargets GroundWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, double t) const {
     JointTargets out;
     int base = 0;
     for (const LegGeometry* g : {&left_, &right_}) {
@@ -100,9 +103,6 @@ JointTargets GroundWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, doubl
         const LegIkResult ik = legInverseKinematics(*g, f);
         for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
         (is_left ? out.left_reachable : out.right_reachable) = ik.reachable;
-        if (!ik.reachable) {
-            if (unreachable_leg && !*unreachable_leg) *unreachable_leg = is_left ? "left" : "right";
-        }
         base += kJointsPerLeg;
     }
     return out;
@@ -111,19 +111,15 @@ JointTargets GroundWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, doubl
 JointTargets GroundWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shift) const {
     Eigen::Vector3d P = pelvisPlan(t);
     P.head<2>() += shift;
-    return anglesFor(P, t, nullptr);
+    return anglesFor(P, t);
 }
 
 JointTargets GroundWalkingMotion::targets(double t) const {
     const Eigen::Vector2d shift = shift_;
     JointTargets out = withRates([&](double x) { return anglesAt(x, shift); }, t);
-    if (!out.reachable()) {
-        Eigen::Vector3d P = pelvisPlan(std::max(t, 0.0));
-        P.head<2>() += shift;
-        const char* leg = nullptr;
-        anglesFor(P, std::max(t, 0.0), &leg);
+    if (!out.reachable()) {  // the flags are those of the angles at t itself
         std::ostringstream msg;
-        msg << "ground_walking: the " << (leg ? leg : "left or right") << " foot is out of reach at motion time "
+        msg << "ground_walking: the " << firstUnreachableLeg(out) << " foot is out of reach at motion time "
             << t << " s (the stabilizer's shift " << shift.x() << ", " << shift.y() << " m)";
         throw std::runtime_error(msg.str());
     }

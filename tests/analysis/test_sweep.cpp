@@ -67,26 +67,22 @@ TEST_CASE("sweep cells: one resolved file per combination, loaded strictly, the 
     CHECK(*cells[1].scenario.ground.loss_factor == 0.3);      // a block the file does not have
     CHECK(fs::equivalent(cells[0].scenario.model_file, kSource + "/models/hydroleg_humanoid.yaml"));
     // A misspelt key, and a value out of range: bad input naming the cell, the key and the rule.
-    try {
-        planSweepCells({kSource + "/scenarios/up_down.yaml"}, {parseSweepAxis("motion.frequncy_hz=0.3")},
-                       (d / "bad").string());
-        FAIL("expected an InputError");
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        CAPTURE(what);
-        CHECK(what.find("sweep cell 0") != std::string::npos);
-        CHECK(what.find("motion.frequncy_hz: unknown key") != std::string::npos);
-    }
-    try {
-        planSweepCells({kSource + "/scenarios/up_down.yaml"}, {parseSweepAxis("motion.frequency_hz=0.5,9")},
-                       (d / "bad").string());
-        FAIL("expected an InputError");
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        CAPTURE(what);
-        CHECK(what.find("sweep cell 1") != std::string::npos);
-        CHECK(what.find("motion.frequency_hz=9") != std::string::npos);
-    }
+    auto planError = [&](const std::string& axis) {
+        try {
+            planSweepCells({kSource + "/scenarios/up_down.yaml"}, {parseSweepAxis(axis)}, (d / "bad").string());
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string misspelt = planError("motion.frequncy_hz=0.3");
+    CAPTURE(misspelt);
+    CHECK(misspelt.find("sweep cell 0") != std::string::npos);
+    CHECK(misspelt.find("motion.frequncy_hz: unknown key") != std::string::npos);
+    const std::string range = planError("motion.frequency_hz=0.5,9");
+    CAPTURE(range);
+    CHECK(range.find("sweep cell 1") != std::string::npos);
+    CHECK(range.find("motion.frequency_hz=9") != std::string::npos);
     CHECK_THROWS_AS(planSweepCells({kSource + "/scenarios/up_down.yaml"}, {parseSweepAxis("motion.type.x=1")},
                                    (d / "bad").string()),
                     InputError);  // a scalar on the way

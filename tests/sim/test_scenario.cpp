@@ -47,19 +47,40 @@ struct Scratch {
     }
 };
 
-std::string errorOf(const std::string& path) {
+/// The InputError message `load()` throws, "" if it throws none.
+template <class Load>
+std::string inputErrorOf(const Load& load) {
     try {
-        loadScenario(path);
+        load();
     } catch (const InputError& e) {
         return e.what();
     }
     return "";
 }
 
+std::string errorOf(const std::string& path) {
+    return inputErrorOf([&] { loadScenario(path); });
+}
+
 std::string replaceLine(std::string text, const std::string& from, const std::string& to) {
     const auto pos = text.find(from);
     REQUIRE(pos != std::string::npos);
     return text.replace(pos, from.size(), to);
+}
+
+/// The scratch copy of the model file, with `from` replaced by `to`; returns its path.
+std::string editModel(const Scratch& sc, const std::string& from, const std::string& to) {
+    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
+    std::ifstream in(model);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    std::ofstream(model) << replaceLine(text, from, to);
+    return model.string();
+}
+
+/// The model loader's InputError message for `path`, "" if it loads.
+std::string modelErrorOf(const std::string& path) {
+    return inputErrorOf([&] { loadRobotModel(path); });
 }
 
 }  // namespace
@@ -155,20 +176,10 @@ TEST_CASE("settle must be shorter than the run") {
 
 TEST_CASE("model file: unknown key inside an actuator class is rejected") {
     Scratch sc;
-    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
-    std::ifstream in(model);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    text = replaceLine(text, "ankle: {a: 3078.9, b: 4.43, c: 1.44}",
-                       "ankle: {a: 3078.9, b: 4.43, c: 1.44, d: 2}");
-    std::ofstream(model) << text;
-    try {
-        loadRobotModel(model.string());
-        FAIL("expected an InputError");
-    } catch (const InputError& e) {
-        CHECK(std::regex_search(std::string(e.what()),
-                                std::regex(":[0-9]+:[0-9]+: actuator_classes\\.ankle\\.d: unknown key 'd'$")));
-    }
+    const std::string error = modelErrorOf(
+        editModel(sc, "ankle: {a: 3078.9, b: 4.43, c: 1.44}", "ankle: {a: 3078.9, b: 4.43, c: 1.44, d: 2}"));
+    CAPTURE(error);
+    CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: actuator_classes\\.ankle\\.d: unknown key 'd'$")));
 }
 
 namespace {
@@ -213,35 +224,16 @@ TEST_CASE("zmp_control, pelvis_step and ground blocks load strictly") {
 
 TEST_CASE("model file: a moment arm C(θ) that reaches zero inside a joint's range is rejected") {
     Scratch sc;
-    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
-    std::ifstream in(model);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
     // c0 = 1 with c1 = −2/rad: C = 0 at θ = 0.5 rad, inside the knee's range
-    std::ofstream(model) << replaceLine(text, "  c1_per_rad: 0.0", "  c1_per_rad: -2.0");
-    try {
-        loadRobotModel(model.string());
-        FAIL("expected an InputError");
-    } catch (const InputError& e) {
-        CAPTURE(e.what());
-        CHECK(std::regex_search(std::string(e.what()),
-                                std::regex(":16:[0-9]+: moment_arm\\.c1_per_rad: C\\(theta\\) = c0 \\+ c1\\*theta = -?[0-9.e+-]+ at .*must stay > 0")));
-    }
+    const std::string error = modelErrorOf(editModel(sc, "  c1_per_rad: 0.0", "  c1_per_rad: -2.0"));
+    CAPTURE(error);
+    CHECK(std::regex_search(error, std::regex(":16:[0-9]+: moment_arm\\.c1_per_rad: C\\(theta\\) = c0 \\+ c1\\*theta = -?[0-9.e+-]+ at .*must stay > 0")));
 }
 
 TEST_CASE("model file: the friction anchors' rate is a contact constant, at least 100 Hz") {
     Scratch sc;
-    const fs::path model = sc.dir / "models" / "hydroleg_humanoid.yaml";
-    std::ifstream in(model);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    CHECK(loadRobotModel(model.string()).contact.anchor_update_hz == 1000.0);
-    std::ofstream(model) << replaceLine(text, "  anchor_update_hz: 1000.0", "  anchor_update_hz: 50.0");
-    try {
-        loadRobotModel(model.string());
-        FAIL("expected an InputError");
-    } catch (const InputError& e) {
-        CAPTURE(e.what());
-        CHECK(std::regex_search(std::string(e.what()), std::regex(":[0-9]+:[0-9]+: contact\\.anchor_update_hz: .*100")));
-    }
+    CHECK(loadRobotModel((sc.dir / "models" / "hydroleg_humanoid.yaml").string()).contact.anchor_update_hz == 1000.0);
+    const std::string error = modelErrorOf(editModel(sc, "  anchor_update_hz: 1000.0", "  anchor_update_hz: 50.0"));
+    CAPTURE(error);
+    CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: contact\\.anchor_update_hz: .*100")));
 }

@@ -44,7 +44,7 @@ public:
 
 private:
     JointTargets anglesAt(double t, const Eigen::Vector2d& shift) const;
-    JointTargets anglesFor(const Eigen::Vector3d& pelvis, double t, const char** unreachable_leg) const;
+    JointTargets anglesFor(const Eigen::Vector3d& pelvis, double t) const;
 
     GroundWalkingParams p_;
     LegGeometry left_, right_;

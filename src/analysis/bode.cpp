@@ -49,7 +49,7 @@ public:
         const double t = s.getTime();
         robot_.system().realize(s, SimTK::Stage::Velocity);
         for (int i = 0; i < kNumJoints; ++i) {
-            const HydraulicActuatorForce& act = robot_.actuator(i);
+            const ActuatedJoint& act = robot_.actuator(i);
             if (i == joint_) {
                 act.setValve(s, u_hold_ + centredHoldSine(t, f_hz_, amplitude_, rate_hz_));
             } else {
@@ -58,7 +58,7 @@ public:
             }
         }
         if (t >= t_measure_ - 1e-12) {
-            const HydraulicActuatorForce& act = robot_.actuator(joint_);
+            const ActuatedJoint& act = robot_.actuator(joint_);
             time.push_back(t);
             torque.push_back(act.getTorque(s));
             excursion = std::max(excursion, std::abs(act.getAngle(s) - q0_[joint_]));
@@ -102,7 +102,7 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
     SimTK::State s = robot.makeState(q0);  // actuators at the standard posture's holding torques
-    const HydraulicActuatorForce& act = robot.actuator(joint);
+    const ActuatedJoint& act = robot.actuator(joint);
     const double tau0 = act.getTorque(s);
     const ActuatorParams& p = act.params();
     handler->setHoldValve(p.b * tau0 / p.c);  // the valve that keeps τ₀ against the leak

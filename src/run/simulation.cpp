@@ -281,6 +281,10 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const Mult
             integ = std::make_unique<RungeKutta3Integrator>(sys);
             name = "runge_kutta_3";
             break;
+        case IntegratorType::RungeKutta2:
+            integ = std::make_unique<RungeKutta2Integrator>(sys);
+            name = "runge_kutta_2";
+            break;
         case IntegratorType::SemiExplicitEuler2:
             integ = std::make_unique<SemiExplicitEuler2Integrator>(sys);
             name = "semi_explicit_euler_2";

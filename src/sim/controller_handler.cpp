@@ -78,7 +78,7 @@ bool JointControllerHandler::update(State& s) const {
     sample.l_blend = l_blend_;
     sample.r_blend = r_blend_;
     for (int i = 0; i < kNumJoints; ++i) {
-        const HydraulicActuatorForce& act = robot_.actuator(i);
+        const ActuatedJoint& act = robot_.actuator(i);
         const double theta = act.getAngle(s), rate = act.getRate(s), tau = act.getTorque(s);
         const GainRow k = blendGains(plan_.gains[i], i < kJointsPerLeg ? sample.l_blend
                                                                        : sample.r_blend);

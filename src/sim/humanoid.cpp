@@ -77,19 +77,23 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
             fall_corners_.push_back(corners);
         }
 
+    // Every actuated joint's actuator, damping and range stop: one force element.
+    std::vector<ActuatedJointSpec> specs;
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
         const UrdfJoint& j = tree.joint(name);
-        const MobilizedBody& mb = bodies_.at(j.child);
-        joint_bodies_[i] = mb;
-        auto* impl = new HydraulicActuatorForce(mb, model.actuator(name));
-        Force::Custom(forces_, impl);  // the subsystem owns impl
-        actuators_[i] = impl;
-        if (model.joint_damping > 0)
-            Force::MobilityLinearDamper(forces_, mb, MobilizerUIndex(0), model.joint_damping);
-        Force::MobilityLinearStop(forces_, mb, MobilizerQIndex(0), model.limit_stiffness,
-                                  model.limit_dissipation, j.lower, j.upper);
+        joint_bodies_[i] = bodies_.at(j.child);
+        JointPassive passive;
+        passive.damping = model.joint_damping;
+        passive.lower = j.lower;
+        passive.upper = j.upper;
+        passive.stop_stiffness = model.limit_stiffness;
+        passive.stop_dissipation = model.limit_dissipation;
+        specs.push_back({joint_bodies_[i], model.actuator(name), passive});
     }
+    auto* joints = new ActuatedJointsForce(matter_, specs);
+    Force::Custom(forces_, joints);  // the subsystem owns the element
+    joints_ = joints;
     if (support == Support::Ground) {
         std::vector<Vec3> points;
         for (const ::Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
@@ -113,7 +117,7 @@ State Humanoid::makeState(const std::array<double, kNumJoints>& q) const {
     State s = system_.getDefaultState();
     for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].setOneQ(s, 0, q[i]);
     const auto hold = holdingTorques(s);
-    for (int i = 0; i < kNumJoints; ++i) actuators_[i]->setTorque(s, hold[i]);
+    for (int i = 0; i < kNumJoints; ++i) joints_->joint(i).setTorque(s, hold[i]);
     system_.realize(s, Stage::Model);
     return s;
 }
@@ -138,7 +142,7 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
     contact_->resetAnchors(s);
     contact_->relaxPads(s);
     const auto hold = holdingTorques(s);
-    for (int i = 0; i < kNumJoints; ++i) actuators_[i]->setTorque(s, hold[i]);
+    for (int i = 0; i < kNumJoints; ++i) joints_->joint(i).setTorque(s, hold[i]);
     system_.realize(s, Stage::Model);
     return s;
 }

@@ -178,9 +178,10 @@ Scenario loadScenario(const std::string& path) {
     if (auto integ = top.optional("integrator")) {
         YamlMap m(*integ);
         const std::string t = m.required("type").asChoice(
-            {"runge_kutta_merson", "runge_kutta_3", "semi_explicit_euler_2", "verlet"});
+            {"runge_kutta_merson", "runge_kutta_3", "runge_kutta_2", "semi_explicit_euler_2", "verlet"});
         s.integrator.type = t == "runge_kutta_merson"  ? IntegratorType::RungeKuttaMerson
                             : t == "runge_kutta_3"     ? IntegratorType::RungeKutta3
+                            : t == "runge_kutta_2"     ? IntegratorType::RungeKutta2
                             : t == "semi_explicit_euler_2" ? IntegratorType::SemiExplicitEuler2
                                                            : IntegratorType::Verlet;
         s.integrator.accuracy = m.required("accuracy").asDouble(1e-12, 1e-1);

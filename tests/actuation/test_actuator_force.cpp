@@ -2,6 +2,7 @@
 // actuator force element against the paper's linear model (1) solved independently
 // (matrix exponential of the 3-state model).
 #include "hydroleg/actuation/actuator_force.h"
+#include "hydroleg/actuation/joint_stop.h"
 
 #include <Simbody.h>
 #include <doctest/doctest.h>
@@ -76,11 +77,12 @@ TEST_CASE("Simbody pendulum + actuator force follows the paper's linear model (1
     act.a = 4441.3;
     act.b = 14.14;
     act.c = 1.97;
-    auto* force = new HydraulicActuatorForce(p.pin, act);
-    Force::Custom(p.forces, force);
+    auto* element = new ActuatedJointsForce(p.matter, {{p.pin, act, JointPassive{}}});
+    Force::Custom(p.forces, element);
     p.system.realizeTopology();
     State s = p.system.getDefaultState();
     const double u = 20.0;  // small: θ stays ≈ 0.03 rad, so sin θ ≈ θ to 2e-4
+    const ActuatedJoint* force = &element->joint(0);
     force->setValve(s, u);
     RungeKuttaMersonIntegrator integ(p.system);
     integ.setAccuracy(1e-9);
@@ -102,4 +104,63 @@ TEST_CASE("Simbody pendulum + actuator force follows the paper's linear model (1
     CHECK(worst_theta < 5e-4 * std::abs(x_inf(0)) + 1e-9);
     CHECK(worst_tau < 5e-4 * std::abs(x_inf(2)) + 1e-6);
     CHECK(x_inf(0) == doctest::Approx(act.c * u / (act.b * K)).epsilon(1e-9));
+}
+
+TEST_CASE("the stop law: zero inside the range, -k*x*(1 +/- d*qdot) past a limit, never pulling") {
+    JointPassive p;
+    p.lower = -0.5;
+    p.upper = 0.8;
+    p.stop_stiffness = 1000;
+    p.stop_dissipation = 2;
+    CHECK(stopTorque(p, 0.3, 5.0) == 0);
+    CHECK(stopTorque(p, 0.9, 0.0) == doctest::Approx(-100));             // -k*0.1
+    CHECK(stopTorque(p, 0.9, 0.25) == doctest::Approx(-100 * 1.5));      // moving further in
+    CHECK(stopTorque(p, 0.9, -1.0) == 0);                                // leaving fast: no pull
+    CHECK(stopTorque(p, -0.6, 0.0) == doctest::Approx(100));
+    CHECK(stopTorque(p, -0.6, -0.25) == doctest::Approx(100 * 1.5));
+    CHECK(stopTorque(p, -0.6, 1.0) == 0);
+    CHECK(stopEnergy(p, 0.9) == doctest::Approx(0.5 * 1000 * 0.01));
+    CHECK(stopEnergy(p, 0.0) == 0);
+    p.stop_stiffness = 0;
+    CHECK(stopTorque(p, 2.0, 1.0) == 0);
+}
+
+TEST_CASE("the joint element's damping and stop equal Simbody's own damper and stop elements") {
+    // Two copies of one pendulum: one with Force::MobilityLinearDamper + MobilityLinearStop,
+    // one with the ActuatedJointsForce carrying the same damping and stop (torque state 0).
+    // Their generalized accelerations must agree to rounding at states inside and past the
+    // limits, moving either way.
+    const double m = 2.0, l = 0.5, Ic = 0.01, g = 9.81, c = 3.0;
+    JointPassive passive;
+    passive.damping = c;
+    passive.lower = -0.3;
+    passive.upper = 0.4;
+    passive.stop_stiffness = 500;
+    passive.stop_dissipation = 1.5;
+    Pendulum ref(m, l, Ic, g, c);
+    Force::MobilityLinearStop(ref.forces, ref.pin, SimTK::MobilizerQIndex(0), passive.stop_stiffness,
+                              passive.stop_dissipation, passive.lower, passive.upper);
+    ref.system.realizeTopology();
+    Pendulum ours(m, l, Ic, g, 0);
+    ActuatorParams act;
+    act.a = 1;
+    act.b = 1;
+    act.c = 1;
+    Force::Custom(ours.forces, new ActuatedJointsForce(ours.matter, {{ours.pin, act, passive}}));
+    ours.system.realizeTopology();
+    int compared = 0;
+    for (double q : {0.1, 0.45, -0.35})
+        for (double u : {-2.0, 0.0, 2.0}) {
+            State a = ref.system.getDefaultState(), b = ours.system.getDefaultState();
+            ref.pin.setOneQ(a, 0, q);
+            ref.pin.setOneU(a, 0, u);
+            ours.pin.setOneQ(b, 0, q);
+            ours.pin.setOneU(b, 0, u);
+            ref.system.realize(a, SimTK::Stage::Acceleration);
+            ours.system.realize(b, SimTK::Stage::Acceleration);
+            const double ua = ref.pin.getOneUDot(a, 0), ub = ours.pin.getOneUDot(b, 0);
+            CHECK(ub == doctest::Approx(ua).epsilon(1e-12));
+            ++compared;
+        }
+    CHECK(compared == 9);
 }

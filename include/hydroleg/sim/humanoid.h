@@ -34,7 +34,7 @@ public:
 
     /// Mobilized body carrying actuated joint i (jointNames() order) as its mobilizer.
     const SimTK::MobilizedBody& jointBody(int i) const { return joint_bodies_[i]; }
-    const HydraulicActuatorForce& actuator(int i) const { return *actuators_[i]; }
+    const ActuatedJoint& actuator(int i) const { return joints_->joint(i); }
     const SimTK::MobilizedBody& body(const std::string& link) const;
     const SimTK::MobilizedBody& pelvis() const { return body(model_.tree.root); }
     Support support() const { return support_; }
@@ -82,7 +82,7 @@ private:
     std::vector<SimTK::MobilizedBody> fall_bodies_;  ///< see lowestNonFootHeight()
     std::vector<std::vector<SimTK::Vec3>> fall_corners_;  ///< each fall body's box corners (body frame)
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
-    std::array<const HydraulicActuatorForce*, kNumJoints> actuators_{};
+    const ActuatedJointsForce* joints_ = nullptr;  ///< owned by forces_
     const GroundContactForce* contact_ = nullptr;
 };
 

@@ -36,7 +36,8 @@ void GroundContactForce::realizeAcceleration(const State& s) const {
         for (int j = 0; j < num_points_; ++j) zdot[arms_ix_ + j] = 0;
         return;
     }
-    std::vector<::Eigen::Vector3d> p, v;
+    std::vector<::Eigen::Vector3d>& p = scratch_p_;
+    std::vector<::Eigen::Vector3d>& v = scratch_v_;
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
         for (std::size_t k = 0; k < p.size(); ++k) {
@@ -126,7 +127,8 @@ void GroundContactForce::resetAnchors(State& s) const {
 FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec3& sensor_station) const {
     const Vector& a = anchors(s);
     const Vector& z = matter_->getZ(s);
-    std::vector<::Eigen::Vector3d> p, v;
+    std::vector<::Eigen::Vector3d>& p = scratch_p_;
+    std::vector<::Eigen::Vector3d>& v = scratch_v_;
     pointKinematics(s, patch, p, v);
     const Patch& pa = patches_[patch];
     const Vec3 o = pa.body.getBodyTransform(s) * sensor_station;

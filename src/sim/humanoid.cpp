@@ -158,9 +158,10 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
 
 double Humanoid::lowestNonFootHeight(const State& s) const {
     double lowest = 1e9;
-    for (std::size_t b = 0; b < fall_bodies_.size(); ++b)
-        for (const Vec3& c : fall_corners_[b])
-            lowest = std::min(lowest, fall_bodies_[b].findStationLocationInGround(s, c)[2]);
+    for (std::size_t b = 0; b < fall_bodies_.size(); ++b) {
+        const Transform& X_GB = fall_bodies_[b].getBodyTransform(s);  // one lookup per body
+        for (const Vec3& c : fall_corners_[b]) lowest = std::min(lowest, (X_GB * c)[2]);
+    }
     return lowest;
 }
 

@@ -68,6 +68,9 @@ private:
     const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
     mutable SimTK::DiscreteVariableIndex anchors_ix_;  ///< 2 numbers (x, y) per point
     mutable SimTK::ZIndex arms_ix_;                    ///< first of num_points_ pad arm strokes
+    // Reused point kinematics of the hot paths (every evaluation, every tick): no allocation
+    // after the first. One system is realized by one thread at a time, so sharing is safe.
+    mutable std::vector<Eigen::Vector3d> scratch_p_, scratch_v_;
 };
 
 /// Moves the contact anchors at a fixed rate (the model's contact.anchor_update_hz) between

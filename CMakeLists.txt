@@ -7,14 +7,19 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# Debian's Simbody 3.7 is built without NDEBUG, and some of its classes (StateImpl's cache
-# entries) change layout with NDEBUG: defining it here makes Simbody crash in realizeTopology.
-# So Release is -O2 without -DNDEBUG; Eigen's own asserts are switched off separately.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG, see above)" FORCE)
+# Simbody comes from scripts/build-simbody.sh (make build runs it): Debian's 3.7 source built
+# with NDEBUG into .deps/simbody/, 1.7x faster than Debian's libsimbody, which is built without
+# NDEBUG (docs/performance.md). Some Simbody classes (StateImpl's cache entries) change layout
+# with NDEBUG, so hydroleg must define it exactly when its Simbody did: with our build, always;
+# with -DHYDROLEG_SYSTEM_SIMBODY=ON (Debian's libsimbody-dev), never — defining it there makes
+# Simbody crash in realizeTopology. Release is -O2 either way; Eigen's asserts are off separately.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (NDEBUG follows Simbody, see above)" FORCE)
+option(HYDROLEG_SYSTEM_SIMBODY "use the system's Simbody (Debian's, built without NDEBUG)" OFF)
+set(HYDROLEG_SIMBODY_PREFIX "${CMAKE_SOURCE_DIR}/.deps/simbody" CACHE PATH "where build-simbody.sh installed Simbody")
 add_compile_definitions(EIGEN_NO_DEBUG)
 
 # make test-sanitize: hydroleg_core, the CLI and the tests under AddressSanitizer and
-# UndefinedBehaviorSanitizer, in their own build folder (Debian's Simbody stays as it is).
+# UndefinedBehaviorSanitizer, in their own build folder (Simbody itself is not instrumented).
 option(HYDROLEG_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(HYDROLEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -32,7 +37,13 @@ if(HYDROLEG_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Simbody REQUIRED)
+if(HYDROLEG_SYSTEM_SIMBODY)
+  find_package(Simbody REQUIRED)
+else()
+  unset(Simbody_DIR CACHE)  # never a Simbody found by an earlier configure elsewhere
+  find_package(Simbody REQUIRED PATHS "${HYDROLEG_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
+  add_compile_definitions(NDEBUG)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -47,7 +58,7 @@ find_package(PNG REQUIRED)
 # (tests/test_layout.cpp checks this; README "Layout" says what each holds).
 add_library(hydroleg_core STATIC
   src/util/interrupt.cpp
-  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
+  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/number_format.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
   src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
   src/actuation/joint_stop.cpp
   src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/preview_control.cpp src/control/zmp_pendulum.cpp

@@ -11,12 +11,16 @@ FUZZ_INPUTS ?= scenario model urdf
 
 BENCH_RUNS ?= 5
 
-.PHONY: deps build demo test test-sanitize test-cluster fuzz bench gallery clean
+.PHONY: deps simbody build demo test test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
 
-build: deps
+# Simbody built from Debian's source with NDEBUG into .deps/simbody (once; ~8 min on 2 cores)
+simbody: deps
+	bash scripts/build-simbody.sh
+
+build: simbody
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
@@ -28,7 +32,7 @@ test: build
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
 # silences leaks inside Debian's uninstrumented Simbody only).
-test-sanitize: deps
+test-sanitize: simbody
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
@@ -49,7 +53,7 @@ bench: build
 
 # The loader fuzzers (fuzz/), each for FUZZ_SECONDS, side by side; findings land in
 # fuzz/findings/ to be kept in fuzz/regressions/ once fixed (docs/testing.md).
-fuzz:
+fuzz: simbody
 	bash scripts/install-deps.sh fuzz
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHYDROLEG_FUZZ=ON
 	cmake --build $(FUZZ_DIR) -j $(JOBS)

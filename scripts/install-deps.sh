@@ -7,7 +7,8 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config
-  libsimbody-dev        # multibody dynamics
+  liblapack-dev libblas-dev  # Simbody's linear algebra (Simbody itself: scripts/build-simbody.sh)
+  curl xz-utils         # build-simbody.sh fetches Debian's Simbody source tarball
   libeigen3-dev         # linear algebra for the pure math (LQR, IK, scheduler)
   libyaml-cpp-dev       # scenario and model files
   liburdfdom-dev        # robot description (URDF)

@@ -529,7 +529,8 @@ TEST_CASE("two runs into one --out folder: the second refuses with exit 2 and na
     const fs::path d = test::scratchDir("lock");
     const std::string run = std::string(HYDROLEG_BINARY) + " run " + kSource +
                             "/scenarios/in_air_walking.yaml --no-render --quiet --out " + d.string();
-    const std::string cmd = run + " > /dev/null 2>&1 & first=$!; sleep 0.3; " + run + " > " + d.string() +
+    // the first runs far longer than the 0.3 s head start (it is stopped once the second has tried)
+    const std::string cmd = run + " --duration 600 > /dev/null 2>&1 & first=$!; sleep 0.3; " + run + " > " + d.string() +
                             "/second.txt 2>&1; rc=$?; kill -TERM $first; wait $first; echo $first > " +
                             d.string() + "/first_pid.txt; exit $rc";
     const int status = std::system(("bash -c '" + cmd + "'").c_str());

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Builds Simbody 3.7 from Debian's own source tarball with NDEBUG and installs it into
+# .deps/simbody/ inside the checkout. Debian's libsimbody is built without NDEBUG: every handle
+# downcast in it is a dynamic_cast and every index is range-checked, which made the whole run
+# 1.7x slower (docs/performance.md). Same version, same source, so results are unchanged: the
+# side-to-side trajectory.csv is byte-identical with either library.
+#
+# Idempotent: a stamp file records the tarball's checksum and the flags; when it matches, the
+# script does nothing. One build takes about 8 minutes on two cores (docs/performance.md).
+# Usage: build-simbody.sh [PREFIX]   (default: <checkout>/.deps/simbody)
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+PREFIX="${1:-$ROOT/.deps/simbody}"
+VERSION=3.7
+TARBALL="simbody_${VERSION}+dfsg.orig.tar.xz"
+URL="http://deb.debian.org/debian/pool/main/s/simbody/${TARBALL}"
+SHA256=c2e2a3e7def05ba4fda4b216d04d41bdc6477c0cfcec20bfce98c1005532dfb6
+JOBS="${JOBS:-$(nproc)}"
+CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
+            -DBUILD_VISUALIZER=OFF -DINSTALL_DOCS=OFF -DBUILD_STATIC_LIBRARIES=OFF
+            -DCMAKE_INSTALL_LIBDIR=lib)
+STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]}"
+
+if [ -f "$PREFIX/.stamp" ] && [ "$(cat "$PREFIX/.stamp")" = "$STAMP_TEXT" ]; then
+  exit 0
+fi
+
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+echo "build-simbody: Simbody $VERSION from $URL into $PREFIX (about 8 minutes on 2 cores)" >&2
+start=$(date +%s)
+curl -sSf -o "$WORK/$TARBALL" "$URL"
+echo "$SHA256  $WORK/$TARBALL" | sha256sum -c --quiet -
+tar -xf "$WORK/$TARBALL" -C "$WORK"
+SRC="$(find "$WORK" -mindepth 1 -maxdepth 1 -type d -name 'simbody-*')"
+rm -rf "$PREFIX"
+cmake -S "$SRC" -B "$WORK/build" -DCMAKE_INSTALL_PREFIX="$PREFIX" "${CMAKE_ARGS[@]}" > "$WORK/cmake.log" 2>&1 \
+  || { cat "$WORK/cmake.log" >&2; exit 1; }
+cmake --build "$WORK/build" -j "$JOBS" > "$WORK/build.log" 2>&1 || { tail -50 "$WORK/build.log" >&2; exit 1; }
+cmake --install "$WORK/build" > /dev/null
+echo "$STAMP_TEXT" > "$PREFIX/.stamp"
+echo "build-simbody: done in $(( $(date +%s) - start )) s" >&2

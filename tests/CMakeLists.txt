@@ -2,7 +2,7 @@
 add_executable(hydroleg_tests
   test_main.cpp test_layout.cpp test_docs.cpp
   util/test_parallel.cpp
-  io/test_yaml_override.cpp
+  io/test_number_format.cpp io/test_yaml_override.cpp
   actuation/test_actuator_force.cpp actuation/test_hydraulic_actuator.cpp
   control/test_gain_scheduler.cpp control/test_joint_controller.cpp control/test_lqr.cpp control/test_preview_control.cpp control/test_zmp_pendulum.cpp
   contact/test_contact_force.cpp contact/test_ground_contact.cpp contact/test_sole_pad.cpp contact/test_touchdown.cpp contact/test_zmp.cpp

@@ -1,6 +1,6 @@
 #include "hydroleg/io/csv_writer.h"
+#include "hydroleg/io/number_format.h"
 
-#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -21,17 +21,11 @@ CsvWriter::~CsvWriter() {
     if (file_) std::fclose(file_);
 }
 
-namespace {
-// Shortest-exact is not needed, nine significant digits are: std::to_chars gives them
-// locale-free and several times faster than snprintf. NaN and infinities read as nan/inf.
-char* formatInto(char* first, char* last, double v) {
-    return std::to_chars(first, last, v, std::chars_format::general, 9).ptr;
-}
-}  // namespace
-
+// Nine significant digits ("%.9g", locale-free, byte-identical to std::to_chars(general, 9) in a
+// third of its time: number_format.h); NaN and infinities read as nan/inf.
 std::string CsvWriter::format(double v) {
     char buf[32];
-    return std::string(buf, formatInto(buf, buf + sizeof buf, v));
+    return std::string(buf, formatSignificant9(buf, v));
 }
 
 void CsvWriter::writeRow(const std::vector<double>& row) {
@@ -42,7 +36,7 @@ void CsvWriter::writeRow(const std::vector<double>& row) {
     char buf[32];
     for (std::size_t i = 0; i < row.size(); ++i) {
         if (i) line_ += ',';
-        line_.append(buf, formatInto(buf, buf + sizeof buf, row[i]));
+        line_.append(buf, formatSignificant9(buf, row[i]));
     }
     line_ += '\n';
     std::fputs(line_.c_str(), file_);

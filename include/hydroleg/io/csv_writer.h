@@ -1,5 +1,5 @@
 // A small streaming CSV writer: header once, then rows of numbers in a fixed format
-// (9 significant digits, std::to_chars), so the same run always gives byte-identical files and rows already written survive
+// (9 significant digits, "%.9g": number_format.h), so the same run always gives byte-identical files and rows already written survive
 // a run that stops early.
 #pragma once
 

@@ -17,8 +17,8 @@ controller:
   gain_switching: true
   fixed_mode: middle
 integrator:
-  type: runge_kutta_3
-  accuracy: 1.0e-3
+  type: runge_kutta_2          # Heun, two evaluations a step (docs/performance.md: within 0.5 % of RK-Merson 1e-6)
+  accuracy: 1.0e-2
 output:
   log_every: 1
   render:                      # frames frame_00001.png … (off with --no-render)

@@ -22,8 +22,8 @@ controller:
   fixed_mode: middle
   scheduler_filter_s: 0.02     # without it the final double support rings at ~25 Hz, ±18 mm (docs/walking.md)
 integrator:
-  type: runge_kutta_3
-  accuracy: 1.0e-3
+  type: runge_kutta_2          # Heun, two evaluations a step (docs/performance.md: within 0.5 % of RK-Merson 1e-6)
+  accuracy: 1.0e-2
 output:
   log_every: 1
   render:

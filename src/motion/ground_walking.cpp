@@ -1,5 +1,6 @@
 #include "hydroleg/motion/ground_walking.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -116,7 +117,7 @@ JointTargets GroundWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shif
 
 JointTargets GroundWalkingMotion::targets(double t) const {
     const Eigen::Vector2d shift = shift_;
-    JointTargets out = withRates([&](double x) { return anglesAt(x, shift); }, t);
+    JointTargets out = anglesAt(std::max(t, 0.0), shift);
     if (!out.reachable()) {  // the flags are those of the angles at t itself
         std::ostringstream msg;
         msg << "ground_walking: the " << firstUnreachableLeg(out) << " foot is out of reach at motion time "

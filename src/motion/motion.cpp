@@ -139,9 +139,7 @@ void checkReachable(const Motion& motion, double duration_s, double step_s) {
     }
 }
 
-JointTargets WalkingGaitMotion::targets(double t) const {
-    return withRates([this](double x) { return anglesAt(x); }, t);
-}
+JointTargets WalkingGaitMotion::targets(double t) const { return anglesAt(std::max(t, 0.0)); }
 
 void validate(const PelvisMotionParams& p) {
     const auto require = [](bool ok, const char* field, double v, const char* rule) {
@@ -196,8 +194,6 @@ JointTargets PelvisMotion::anglesAt(double t) const {
     return pelvisOffsetAngles(left_, right_, p_.leg_height_m, pelvisOffset(t));
 }
 
-JointTargets PelvisMotion::targets(double t) const {
-    return withRates([this](double x) { return anglesAt(x); }, t);
-}
+JointTargets PelvisMotion::targets(double t) const { return anglesAt(std::max(t, 0.0)); }
 
 }  // namespace hydroleg

@@ -19,8 +19,7 @@ double PelvisStepMotion::pelvisY(double t) const {
 }
 
 JointTargets PelvisStepMotion::targets(double t) const {
-    return withRates(
-        [this](double x) { return pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, pelvisY(x), 0}); }, t);
+    return pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, pelvisY(std::max(t, 0.0)), 0});
 }
 
 double zmpReference(const ZmpControlParams& p, double t) {
@@ -78,7 +77,6 @@ void ZmpControlMotion::observe(double t, const MotionFeedback& in, MotionAnnotat
     if (t >= 0 && in.zmp_valid) {
         const double y = ctl_.update(in.zmp_y, zmpReference(p_, t));
         y_ = std::clamp(y, -p_.max_pelvis_offset_m, p_.max_pelvis_offset_m);
-        v_ = std::abs(y) < p_.max_pelvis_offset_m ? ctl_.pelvisVelocity() : 0.0;
     }
     out.pelvis_cmd_y = y_;
     out.zmp_y_ref = zmpReference(p_, std::max(t, 0.0));
@@ -87,14 +85,7 @@ void ZmpControlMotion::observe(double t, const MotionFeedback& in, MotionAnnotat
 }
 
 JointTargets ZmpControlMotion::targets(double) const {
-    // The pelvis at the commanded offset, moving at the commanded velocity (rates by central
-    // differences along that velocity).
-    constexpr double h = 1e-5;
-    JointTargets out = pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, y_, 0});
-    const JointTargets a = pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, y_ + v_ * h, 0});
-    const JointTargets b = pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, y_ - v_ * h, 0});
-    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / (2 * h);
-    return out;
+    return pelvisOffsetAngles(left_, right_, p_.leg_height_m, {0, y_, 0});  // the commanded offset
 }
 
 }  // namespace hydroleg

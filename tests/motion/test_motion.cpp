@@ -85,11 +85,11 @@ TEST_CASE("gait parameters are validated") {
     CHECK_THROWS_AS(WalkingGait(p, 0.1), std::invalid_argument);
 }
 
-TEST_CASE("gait motion: IK targets reproduce the feet, rates are the angles' derivatives") {
+TEST_CASE("gait motion: IK targets reproduce the feet") {
     const WalkingGaitParams p = paperGait();
     const LegGeometry L = leg(0.0889), R = leg(-0.0889);
     const WalkingGaitMotion motion(p, L, R);
-    const double t = 2.37, h = 1e-4;
+    const double t = 2.37;
     const JointTargets q = motion.targets(t);
     CHECK(q.reachable());
     LegAngles left{};
@@ -97,9 +97,6 @@ TEST_CASE("gait motion: IK targets reproduce the feet, rates are the angles' der
     const FootPose fk = legForwardKinematics(L, left);
     const FeetPoses feet = motion.gait().feet(t);
     CHECK((fk.ankle - feet.left.ankle).norm() < 1e-9);
-    const JointTargets a = motion.targets(t + h), b = motion.targets(t - h);
-    for (int i = 0; i < kNumJoints; ++i)
-        CHECK(q.qdot[i] == doctest::Approx((a.q[i] - b.q[i]) / (2 * h)).epsilon(1e-5).scale(1));
     // Before the motion starts the targets hold the start posture.
     CHECK(motion.targets(-0.5).q[3] == doctest::Approx(motion.targets(0).q[3]));
 }

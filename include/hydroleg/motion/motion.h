@@ -1,5 +1,5 @@
 // Desired motions: task-space trajectories of the feet relative to the pelvis, turned into
-// desired joint angles and rates by the leg IK.
+// desired joint angles by the leg IK.
 //
 // The walking gait (paper section IV.B) is written in the pelvis frame, as a pelvis-fixed
 // in-air trial sees it: each stance foot slides backwards at the walking speed, each swing foot
@@ -20,10 +20,10 @@ namespace hydroleg {
 constexpr int kJointsPerLeg = 7;
 constexpr int kNumJoints = 14;  ///< left leg (chain order) then right leg
 
-/// Desired angles [rad] and rates [rad/s] of all 14 joints.
+/// Desired angles [rad] of all 14 joints (eq. 5 feeds back the angle error alone; desired
+/// rates, two more IK solutions a tick, were 6 % of an in-air run and read by nothing).
 struct JointTargets {
     std::array<double, kNumJoints> q{};
-    std::array<double, kNumJoints> qdot{};
     bool left_reachable = true, right_reachable = true;  ///< false: that leg's IK clamped its knee
 
     bool reachable() const { return left_reachable && right_reachable; }
@@ -108,27 +108,12 @@ public:
 /// naming the time and the leg. The caller turns it into bad input (exit 2) before the run.
 void checkReachable(const Motion& motion, double duration_s, double step_s);
 
-/// Angles at t (t < 0 holds the start) with rates by central differences, h = 1e-5 s
-/// (one-sided at the start). `anglesAt(t)` gives JointTargets with the angles only.
-template <class AnglesAt>
-JointTargets withRates(const AnglesAt& anglesAt, double t) {
-    if (t < 0) t = 0;
-    JointTargets out = anglesAt(t);
-    constexpr double h = 1e-5;
-    const JointTargets a = anglesAt(t + h);
-    const JointTargets b = t >= h ? anglesAt(t - h) : out;
-    const double span = t >= h ? 2 * h : h;
-    for (int i = 0; i < kNumJoints; ++i) out.qdot[i] = (a.q[i] - b.q[i]) / span;
-    return out;
-}
-
-/// Joint angles (no rates) that put the pelvis at `offset` from its start, level, over ankles
+/// Joint angles that put the pelvis at `offset` from its start, level, over ankles
 /// that stay `leg_height_m` below the hips' start positions.
 JointTargets pelvisOffsetAngles(const LegGeometry& left, const LegGeometry& right,
                                 double leg_height_m, const Eigen::Vector3d& offset);
 
-/// A feet trajectory through the leg IK; rates by central differences of the IK (h = 1e-5 s,
-/// truncation error ~1e-10 rad/s on these smooth trajectories).
+/// A feet trajectory through the leg IK (t < 0 holds the start).
 class WalkingGaitMotion final : public Motion {
 public:
     WalkingGaitMotion(const WalkingGaitParams& params, const LegGeometry& left,

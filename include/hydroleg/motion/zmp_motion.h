@@ -80,7 +80,7 @@ private:
     ZmpControlParams p_;
     LegGeometry left_, right_;
     mutable ZmpController ctl_;
-    mutable double y_ = 0, v_ = 0;  ///< commanded pelvis offset and velocity until the next tick
+    mutable double y_ = 0;  ///< commanded pelvis offset until the next tick
 };
 
 }  // namespace hydroleg

@@ -20,7 +20,7 @@ controller:
   gain_switching: false         # middle gains fixed on both legs
   fixed_mode: middle
 integrator:
-  type: runge_kutta_2          # Heun, two evaluations a step (docs/performance.md: within 0.5 % of RK-Merson 1e-6)
+  type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
   accuracy: 1.0e-2
 output:
   log_every: 1

@@ -2,6 +2,7 @@
 
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/io/csv_writer.h"
+#include "hydroleg/run/heun_stepper.h"
 #include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/render/frame_recorder.h"
 #include "hydroleg/sim/humanoid.h"
@@ -269,10 +270,13 @@ private:
     int last_decile_ = 0;
 };
 
+// A Simbody integrator for the error-controlled types (heun is ours: heun_stepper.h).
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const MultibodySystem& sys,
                                            std::string& name) {
     std::unique_ptr<Integrator> integ;
     switch (c.type) {
+        case IntegratorType::Heun:
+            throw std::logic_error("makeIntegrator: heun is not a Simbody integrator");
         case IntegratorType::RungeKuttaMerson:
             integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
             name = "runge_kutta_merson";
@@ -389,7 +393,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
 
     auto* handler = new JointControllerHandler(robot, *motion, plan, sc.controller.rate_hz,
                                                sc.settle_s, &observers);
-    robot.system().addEventHandler(handler);  // the system owns the handler
+    robot.addPeriodicHandler(handler);  // the system owns the handler
     robot.system().realizeTopology();
     std::unique_ptr<FrameRecorder> frames;
     if (!opts.out_dir.empty()) FrameRecorder::removeOldFrames(opts.out_dir);
@@ -400,25 +404,41 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
 
     const auto q0 = motion->targets(0).q;
     State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
-    auto integ = makeIntegrator(sc.integrator, robot.system(), summary.integrator);
     summary.accuracy = sc.integrator.accuracy;
-    TimeStepper stepper(robot.system(), *integ);
     Progress progress(opts.progress, duration);
     const auto start = std::chrono::steady_clock::now();
     auto wall = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     const double chunk = 0.05;  // progress granularity [s]
-    double t = 0;
-    bool stepping = false;  // the integrator holds the run's state
+    // Simbody's integrators under a TimeStepper hold their own copy of the state; heun steps
+    // `state` itself. Either way these say where the run is.
+    std::unique_ptr<Integrator> integ;
+    std::unique_ptr<TimeStepper> stepper;
+    std::unique_ptr<HeunIntegration> fixed;
+    bool stepping = false;  // the integration holds the run's state
+    auto now = [&] { return integ && stepping ? integ->getTime() : state.getTime(); };
     try {
         handler->update(state);  // first tick at t = 0, before any integration
-        stepper.initialize(state);
-        stepping = true;
-        for (long k = 1; t < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
-            t = std::min(duration, k * chunk);  // k·chunk, not a running sum: no drift
-            stepper.stepTo(t);
-            progress.update(integ->getTime(), wall());
+        if (sc.integrator.type == IntegratorType::Heun) {
+            summary.integrator = "heun";
+            fixed = std::make_unique<HeunIntegration>(robot.system(), robot.periodicHandlers(),
+                                                           sc.integrator.max_step_s, sc.integrator.accuracy, state);
+            stepping = true;
+            bool go = fixed->initialize(state);
+            for (long k = 1; go && state.getTime() < duration - 1e-12; ++k) {
+                go = fixed->advanceTo(state, std::min(duration, k * chunk));  // k·chunk: no drift
+                progress.update(state.getTime(), wall());
+            }
+        } else {
+            integ = makeIntegrator(sc.integrator, robot.system(), summary.integrator);
+            stepper = std::make_unique<TimeStepper>(robot.system(), *integ);
+            stepper->initialize(state);
+            stepping = true;
+            for (long k = 1; integ->getTime() < duration - 1e-12 && !integ->isSimulationOver(); ++k) {
+                stepper->stepTo(std::min(duration, k * chunk));
+                progress.update(integ->getTime(), wall());
+            }
         }
     } catch (const InputError&) {
         throw;  // bad input found at a tick (a pose out of reach) stays bad input
@@ -426,14 +446,14 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
         // a failed step or tick (Simbody could not advance, or the state went non-finite): the
         // run ends here with what it has, and says so — runScenario never throws for it
         summary.diverged = true;
-        summary.diverge_time_s = stepping ? integ->getTime() : state.getTime();
+        summary.diverge_time_s = now();
         summary.diverge_reason = e.what();
     }
     progress.done();
     summary.wall_time_s = wall();
-    summary.duration_s = stepping ? integ->getTime() : state.getTime();
+    summary.duration_s = now();
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
-    summary.steps = stepping ? integ->getNumStepsTaken() : 0;
+    summary.steps = fixed ? fixed->steps() : integ ? integ->getNumStepsTaken() : 0;
     if (sc.motion == MotionKind::ZmpControl)
         summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmp_t, recorder.zmp, summary.duration_s - sc.settle_s);
     if (frames) {

@@ -102,9 +102,14 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
                                                model.contact);
         Force::Custom(forces_, contact);
         contact_ = contact;
-        system_.addEventHandler(new ContactAnchorHandler(*contact, 1.0 / model.contact.anchor_update_hz));
+        addPeriodicHandler(new ContactAnchorHandler(*contact, 1.0 / model.contact.anchor_update_hz));
     }
     system_.realizeTopology();
+}
+
+void Humanoid::addPeriodicHandler(PeriodicEventHandler* handler) {
+    system_.addEventHandler(handler);
+    periodic_.push_back(handler);
 }
 
 const MobilizedBody& Humanoid::body(const std::string& link) const {

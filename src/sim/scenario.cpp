@@ -178,8 +178,9 @@ Scenario loadScenario(const std::string& path) {
     if (auto integ = top.optional("integrator")) {
         YamlMap m(*integ);
         const std::string t = m.required("type").asChoice(
-            {"runge_kutta_merson", "runge_kutta_3", "runge_kutta_2", "semi_explicit_euler_2", "verlet"});
-        s.integrator.type = t == "runge_kutta_merson"  ? IntegratorType::RungeKuttaMerson
+            {"heun", "runge_kutta_merson", "runge_kutta_3", "runge_kutta_2", "semi_explicit_euler_2", "verlet"});
+        s.integrator.type = t == "heun"                ? IntegratorType::Heun
+                            : t == "runge_kutta_merson"  ? IntegratorType::RungeKuttaMerson
                             : t == "runge_kutta_3"     ? IntegratorType::RungeKutta3
                             : t == "runge_kutta_2"     ? IntegratorType::RungeKutta2
                             : t == "semi_explicit_euler_2" ? IntegratorType::SemiExplicitEuler2

@@ -40,6 +40,11 @@ public:
     Support support() const { return support_; }
     /// The soles' contact (Ground support only, else nullptr); patch 0 left, 1 right.
     const GroundContactForce* contact() const { return contact_; }
+    /// Gives the system a periodic event handler (the system owns it) and lists it.
+    void addPeriodicHandler(SimTK::PeriodicEventHandler* handler);
+    /// Every periodic handler the system holds (the contact anchors', then those added), in
+    /// the order added: what a fixed-step integration must call (heun_stepper.h).
+    const std::vector<const SimTK::PeriodicEventHandler*>& periodicHandlers() const { return periodic_; }
     const SimTK::MobilizedBody& foot(bool left) const { return body(left ? "l_foot" : "r_foot"); }
     /// Lowest point of a link that is not a foot or an ankle link — the corners of its URDF box —
     /// (the fall rule's "touches the ground") [m].
@@ -84,6 +89,7 @@ private:
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
     const ActuatedJointsForce* joints_ = nullptr;  ///< owned by forces_
     const GroundContactForce* contact_ = nullptr;
+    std::vector<const SimTK::PeriodicEventHandler*> periodic_;
 };
 
 }  // namespace hydroleg

@@ -17,7 +17,7 @@ enum class Support { FixedPelvis, Ground };
 
 enum class MotionKind { WalkingGait, PelvisMotion, PelvisStep, ZmpControl, GroundWalking };
 
-enum class IntegratorType { RungeKuttaMerson, RungeKutta3, RungeKutta2, SemiExplicitEuler2, Verlet };
+enum class IntegratorType { Heun, RungeKuttaMerson, RungeKutta3, RungeKutta2, SemiExplicitEuler2, Verlet };
 
 struct IntegratorConfig {
     IntegratorType type = IntegratorType::RungeKuttaMerson;

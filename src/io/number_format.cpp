@@ -23,6 +23,11 @@ constexpr long double kPow10[] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L
                                   1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
 constexpr int kMaxShift = 27;
 
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 // a·10^shift with one rounding (relative error ≤ 2^-64), or NaN when 10^|shift| is not exact.
 long double scaled(double a, int shift) {
     if (shift > kMaxShift || shift < -kMaxShift) return std::numeric_limits<long double>::quiet_NaN();
@@ -46,7 +51,7 @@ char* formatSignificant9(char* out, double v) {
     std::uint64_t bits;
     std::memcpy(&bits, &a, sizeof bits);
     const int bexp = static_cast<int>(bits >> 52) - 1023;  // a = 1.f·2^bexp (subnormals: below, exact path)
-    int e = static_cast<int>(std::floor(bexp * 0.30102999566398120));
+    int e = (bexp * 78913) >> 18;  // floor(bexp·log10 2) for |bexp| < 2600 (an arithmetic shift floors)
     long double m = scaled(a, kDigits - 1 - e);
     if (!(m == m)) return exactFormat(out, v);
     if (m >= kPow10[kDigits]) m = scaled(a, kDigits - 1 - ++e);
@@ -55,14 +60,16 @@ char* formatSignificant9(char* out, double v) {
     // Round to an integer. m carries a relative error ≤ 2^-64 (≤ 6e-11 absolute here), so only
     // a value this close to a rounding midpoint could round the wrong way: those take the
     // exact path (about one value in a million).
-    std::uint64_t digits = static_cast<std::uint64_t>(m);  // m > 0: truncation is floor
+    std::int64_t digits = static_cast<std::int64_t>(m);  // 0 < m < 1e9: truncation is floor
     const long double frac = m - static_cast<long double>(digits);
     if (frac > 0.5L - 1e-6L && frac < 0.5L + 1e-6L) return exactFormat(out, v);
     if (frac > 0.5L) ++digits;
-    if (digits == 1000000000u) digits = 100000000u, ++e;  // 9.999999995e… rounds up a decade
+    if (digits == 1000000000) digits = 100000000, ++e;  // 9.999999995e… rounds up a decade
 
-    char d[kDigits];
-    for (int i = kDigits - 1; i >= 0; --i) d[i] = static_cast<char>('0' + digits % 10), digits /= 10;
+    char d[kDigits];  // the nine digits: the first, then four pairs from a table
+    d[0] = static_cast<char>('0' + digits / 100000000);
+    std::int64_t rest = digits % 100000000;
+    for (int pair = 3; pair >= 0; --pair, rest /= 100) std::memcpy(d + 1 + 2 * pair, kPairs + 2 * (rest % 100), 2);
     int n = kDigits;  // significant digits left once trailing zeros go (as %g drops them)
     while (n > 1 && d[n - 1] == '0') --n;
 

@@ -32,14 +32,14 @@ void CsvWriter::writeRow(const std::vector<double>& row) {
     if (row.size() != columns_)
         throw std::invalid_argument("CSV row has " + std::to_string(row.size()) +
                                     " values, header has " + std::to_string(columns_));
-    line_.clear();
-    char buf[32];
+    line_.resize(33 * row.size() + 1);  // ≤ 32 characters a number, its comma, the newline
+    char* p = line_.data();
     for (std::size_t i = 0; i < row.size(); ++i) {
-        if (i) line_ += ',';
-        line_.append(buf, formatSignificant9(buf, row[i]));
+        if (i) *p++ = ',';
+        p = formatSignificant9(p, row[i]);
     }
-    line_ += '\n';
-    std::fputs(line_.c_str(), file_);
+    *p++ = '\n';
+    std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);
 }
 
 void CsvWriter::flush() { std::fflush(file_); }

@@ -42,6 +42,7 @@ if(HYDROLEG_SYSTEM_SIMBODY)
 else()
   unset(Simbody_DIR CACHE)  # never a Simbody found by an earlier configure elsewhere
   find_package(Simbody REQUIRED PATHS "${HYDROLEG_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
+  set(Simbody_LIBRARIES ${Simbody_STATIC_LIBRARIES})  # build-simbody.sh builds only these
   add_compile_definitions(NDEBUG)
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

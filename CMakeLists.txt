@@ -8,8 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # Simbody comes from scripts/build-simbody.sh (make build runs it): Debian's 3.7 source built
-# with NDEBUG into .deps/simbody/, 1.7x faster than Debian's libsimbody, which is built without
-# NDEBUG (docs/performance.md). Some Simbody classes (StateImpl's cache entries) change layout
+# with NDEBUG as static libraries into .deps/simbody/, 1.9x faster than Debian's libsimbody,
+# which is built without NDEBUG (docs/performance.md). Some Simbody classes (StateImpl's cache entries) change layout
 # with NDEBUG, so hydroleg must define it exactly when its Simbody did: with our build, always;
 # with -DHYDROLEG_SYSTEM_SIMBODY=ON (Debian's libsimbody-dev), never — defining it there makes
 # Simbody crash in realizeTopology. Release is -O2 either way; Eigen's asserts are off separately.

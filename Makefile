@@ -16,7 +16,7 @@ BENCH_RUNS ?= 5
 deps:
 	bash scripts/install-deps.sh
 
-# Simbody built from Debian's source with NDEBUG into .deps/simbody (once; ~8 min on 2 cores)
+# Simbody built from Debian's source with NDEBUG, static, into .deps/simbody (once; 5-8 min on 2 cores)
 simbody: deps
 	bash scripts/build-simbody.sh
 
@@ -31,7 +31,7 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
-# silences leaks inside Debian's uninstrumented Simbody only).
+# silences leaks inside the uninstrumented Simbody only).
 test-sanitize: simbody
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)

@@ -13,6 +13,13 @@ using namespace SimTK;
 namespace {
 constexpr double kMinStep = 1e-9;  // [s] below this a step that misses the accuracy is a failure
 
+// sqrt(Σ (eᵢ·wᵢ)² / n), 0 for n = 0: Simbody's weighted RMS norm
+template <class E, class W>
+double weightedRms(const E& e, const W& w, int n) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += (e(i) * w(i)) * (e(i) * w(i));
+    return n ? std::sqrt(sum / n) : 0;
+}
 }  // namespace
 
 HeunStepper::HeunStepper(const MultibodySystem& system, const State& s, double accuracy)
@@ -90,27 +97,15 @@ double HeunStepper::attempt(State& s, double t1) {
 double HeunStepper::errorNorm(const State& s, double h) {
     const int nq = s.getNQ(), nu = s.getNU(), nz = s.getNZ();
     // error = h/2·(f1 − f0), slot by slot: q's (mapped to u space by N⁺), then u's, then z's
+    const auto err = [&](int i) { return 0.5 * h * (f1_[i] - f0_[i]); };
     dq_.resize(nq);
-    for (int i = 0; i < nq; ++i) dq_[i] = 0.5 * h * (f1_[i] - f0_[i]);
+    for (int i = 0; i < nq; ++i) dq_[i] = err(i);
     du_.resize(nu);
     system_.multiplyByNPInv(s, dq_, du_);
-    double q_norm = 0;
-    {
-        const Vector& wu = s.getUWeights();
-        double sum = 0;
-        for (int i = 0; i < nu; ++i) sum += (du_[i] * wu[i]) * (du_[i] * wu[i]);
-        q_norm = nu ? std::sqrt(sum / nu) : 0;
-    }
-    double u_sum = 0, z_sum = 0;
-    for (int i = 0; i < nu; ++i) {
-        const double d = 0.5 * h * (f1_[nq + i] - f0_[nq + i]) * u_scale_[i];
-        u_sum += d * d;
-    }
-    for (int i = 0; i < nz; ++i) {
-        const double d = 0.5 * h * (f1_[nq + nu + i] - f0_[nq + nu + i]) * z_scale_[i];
-        z_sum += d * d;
-    }
-    const double u_norm = nu ? std::sqrt(u_sum / nu) : 0, z_norm = nz ? std::sqrt(z_sum / nz) : 0;
+    const Vector& wu = s.getUWeights();
+    const double q_norm = weightedRms([&](int i) { return du_[i]; }, [&](int i) { return wu[i]; }, nu);
+    const double u_norm = weightedRms([&](int i) { return err(nq + i); }, [&](int i) { return u_scale_[i]; }, nu);
+    const double z_norm = weightedRms([&](int i) { return err(nq + nu + i); }, [&](int i) { return z_scale_[i]; }, nz);
     return std::max({q_norm, u_norm, z_norm});
 }
 
@@ -120,10 +115,10 @@ HeunIntegration::HeunIntegration(const MultibodySystem& system, std::vector<cons
     if (!(max_step_s > 0)) throw std::invalid_argument("HeunIntegration: max_step_s must be > 0");
 }
 
-bool HeunIntegration::handleEventsAt(State& s, double t, bool include_current) {
+bool HeunIntegration::handleEventsAt(State& s, double t) {
     bool terminate = false;
     for (const PeriodicEventHandler* h : handlers_) {
-        if (h->getNextEventTime(s, include_current) != t) continue;
+        if (h->getNextEventTime(s, true) != t) continue;  // its event is not now
         bool stop = false;
         h->handleEvent(s, 1e-6, stop);  // (the accuracy is for projections; ours do none)
         terminate = terminate || stop;
@@ -140,7 +135,7 @@ bool HeunIntegration::advanceTo(State& s, double t_end) {
     auto handleDueEvents = [&] {  // the events at the state's time, once
         if (s.getTime() == last_event_time_) return true;
         last_event_time_ = s.getTime();
-        return handleEventsAt(s, s.getTime(), true);
+        return handleEventsAt(s, s.getTime());
     };
     if (!handleDueEvents()) return false;
     while (s.getTime() < t_end - kSame) {

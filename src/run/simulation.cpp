@@ -415,19 +415,19 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     // `state` itself. Either way these say where the run is.
     std::unique_ptr<Integrator> integ;
     std::unique_ptr<TimeStepper> stepper;
-    std::unique_ptr<HeunIntegration> fixed;
+    std::unique_ptr<HeunIntegration> heun;
     bool stepping = false;  // the integration holds the run's state
     auto now = [&] { return integ && stepping ? integ->getTime() : state.getTime(); };
     try {
         handler->update(state);  // first tick at t = 0, before any integration
         if (sc.integrator.type == IntegratorType::Heun) {
             summary.integrator = "heun";
-            fixed = std::make_unique<HeunIntegration>(robot.system(), robot.periodicHandlers(),
-                                                           sc.integrator.max_step_s, sc.integrator.accuracy, state);
+            heun = std::make_unique<HeunIntegration>(robot.system(), robot.periodicHandlers(),
+                                                     sc.integrator.max_step_s, sc.integrator.accuracy, state);
             stepping = true;
-            bool go = fixed->initialize(state);
+            bool go = heun->initialize(state);
             for (long k = 1; go && state.getTime() < duration - 1e-12; ++k) {
-                go = fixed->advanceTo(state, std::min(duration, k * chunk));  // k·chunk: no drift
+                go = heun->advanceTo(state, std::min(duration, k * chunk));  // k·chunk: no drift
                 progress.update(state.getTime(), wall());
             }
         } else {
@@ -453,7 +453,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     summary.wall_time_s = wall();
     summary.duration_s = now();
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
-    summary.steps = fixed ? fixed->steps() : integ ? integ->getNumStepsTaken() : 0;
+    summary.steps = heun ? heun->steps() : integ ? integ->getNumStepsTaken() : 0;
     if (sc.motion == MotionKind::ZmpControl)
         summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmp_t, recorder.zmp, summary.duration_s - sc.settle_s);
     if (frames) {

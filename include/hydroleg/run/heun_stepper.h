@@ -68,7 +68,8 @@ public:
     long rejected() const { return stepper_.rejected(); }
 
 private:
-    bool handleEventsAt(SimTK::State& s, double t, bool include_current);
+    /// Calls the handlers whose event is at t (the state's time), in order; false on a stop.
+    bool handleEventsAt(SimTK::State& s, double t);
 
     HeunStepper stepper_;
     std::vector<const SimTK::PeriodicEventHandler*> handlers_;

@@ -12,7 +12,8 @@ endif()
 # which is built without NDEBUG (docs/performance.md). Some Simbody classes (StateImpl's cache entries) change layout
 # with NDEBUG, so hydroleg must define it exactly when its Simbody did: with our build, always;
 # with -DHYDROLEG_SYSTEM_SIMBODY=ON (Debian's libsimbody-dev), never — defining it there makes
-# Simbody crash in realizeTopology. Release is -O2 either way; Eigen's asserts are off separately.
+# Simbody crash in realizeTopology. hydroleg's Release is -O2 (-O3 bought it 0.8 %; our Simbody is -O3);
+# Eigen's asserts are off separately.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (NDEBUG follows Simbody, see above)" FORCE)
 option(HYDROLEG_SYSTEM_SIMBODY "use the system's Simbody (Debian's, built without NDEBUG)" OFF)
 set(HYDROLEG_SIMBODY_PREFIX "${CMAKE_SOURCE_DIR}/.deps/simbody" CACHE PATH "where build-simbody.sh installed Simbody")

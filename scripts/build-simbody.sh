@@ -19,7 +19,12 @@ SHA256=c2e2a3e7def05ba4fda4b216d04d41bdc6477c0cfcec20bfce98c1005532dfb6
 JOBS="${JOBS:-$(nproc)}"
 # Static libraries only: no dynamic symbol lookups at start-up and no PLT calls into Simbody
 # (the in-air run 12 % faster than against the same Simbody as shared libraries).
-CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
+# -O3 instead of the -O2 that Simbody's Release type forces (its CMakeLists sets the Release
+# flags with FORCE, so the build type is None and the flags are ours): the in-air run 21 % fewer
+# instructions and 22 % less wall time, trajectories byte-identical (no -march, no fast-math:
+# the same IEEE operations in the same order; docs/performance.md).
+CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O3 -DNDEBUG" "-DCMAKE_C_FLAGS=-O3 -DNDEBUG"
+            -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
             -DBUILD_VISUALIZER=OFF -DINSTALL_DOCS=OFF -DBUILD_STATIC_LIBRARIES=ON
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DCMAKE_INSTALL_LIBDIR=lib)
 STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]}"

@@ -206,7 +206,7 @@ TEST_CASE("a plan run by GNU parallel, collected piecewise, gives the in-process
 TEST_CASE("a signal to a child sweep keeps the finished cells, marks the rest not run, exits 130") {
     const fs::path d = test::scratchDir("sweep_signal");
     const std::string cmd = std::string(HYDROLEG_BINARY) + " sweep " + kSource +
-                            "/scenarios/side_to_side_switching.yaml --duration 4 --threads 1 --out " +
+                            "/scenarios/side_to_side_switching.yaml --duration 20 --threads 1 --out " +  // long enough to still run at the signal
                             d.string() + " > /dev/null 2>&1 & pid=$!; while [ ! -e " + d.string() + "/sweep.json ]; do sleep 0.05; done; " +
                             "sleep 0.5; kill -INT $pid; wait $pid; exit $?";
     const int status = std::system(("bash -c '" + cmd + "'").c_str());

@@ -16,7 +16,12 @@ GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, cons
                                          const LegGeometry& right, double sole_center_x,
                                          const Eigen::Vector3d& pelvis_start, double g,
                                          const MassCentreFn& mass_centre)
-    : p_(params), left_(left), right_(right), pelvis_start_(pelvis_start) {
+    : p_(params),
+      left_(left),
+      right_(right),
+      pelvis_start_(pelvis_start),
+      stabilizer_(StabilizerGains{params.stabilizer_gain, params.stabilizer_time_s, params.stabilizer_com_gain,
+                                  params.stabilizer_com_time_s}) {
     const Eigen::Vector2d l0 = (pelvis_start + left.hip_in_pelvis).head<2>();
     const Eigen::Vector2d r0 = (pelvis_start + right.hip_in_pelvis).head<2>();
     plan_ = planFootsteps(p_, l0, r0, sole_center_x);
@@ -116,7 +121,7 @@ JointTargets GroundWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shif
 }
 
 JointTargets GroundWalkingMotion::targets(double t) const {
-    const Eigen::Vector2d shift = shift_;
+    const Eigen::Vector2d shift = stabilizer_.shift();
     JointTargets out = anglesAt(std::max(t, 0.0), shift);
     if (!out.reachable()) {  // the flags are those of the angles at t itself
         std::ostringstream msg;
@@ -131,18 +136,14 @@ void GroundWalkingMotion::observe(double t, const MotionFeedback& in, MotionAnno
     const Eigen::Vector2d ref = zmpRef(std::max(t, 0.0));
     out.zmp_ref_x = ref.x();
     out.zmp_ref_y = ref.y();
-    if (t <= 0 || p_.stabilizer_gain == 0) return;
+    if (t <= 0 || !stabilizer_.active()) return;
     const double dt = last_t_ > -1e8 ? t - last_t_ : 0.0;
     last_t_ = t;
     if (!in.zmp_valid || dt <= 0) return;
-    // low-pass the ZMP error and shift the pelvis by gain × it. With the shipped negative gain the
-    // pelvis follows the measured ZMP where it runs past the reference towards a sole's edge
-    // (the real robot's mass centre lags, then overshoots the cart-table plan); found by trial,
-    // docs/walking.md
-    const Eigen::Vector2d e = zmpRef(t) - in.zmp_world;
-    const double a = 1 - std::exp(-dt / p_.stabilizer_time_s);
-    err_filt_ += a * (e - err_filt_);
-    shift_ = p_.stabilizer_gain * err_filt_;
+    // With the shipped negative ZMP gain the pelvis follows the measured ZMP where it runs past
+    // the reference towards a sole's edge (the real robot's mass centre lags, then overshoots the
+    // cart-table plan); found by trial, docs/walking.md
+    stabilizer_.update(dt, zmpRef(t) - in.zmp_world, comPlan(t) - in.com_world);
 }
 
 }  // namespace hydroleg

@@ -59,6 +59,7 @@ bool JointControllerHandler::update(State& s) const {
     feedback.zmp_valid = sample.zmp_valid;
     feedback.zmp_y = sample.zmp_y;
     feedback.zmp_world = sample.zmp_world;
+    feedback.com_world = sample.com.head<2>();
     motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(t - settle_s_);
     if (!target.reachable()) {  // a feedback motion's pose, known only now: the run ends here

@@ -59,6 +59,8 @@ void readGroundWalking(YamlMap& m, GroundWalkingParams& w) {
     if (auto f = m.optional("r_jerk")) w.r_jerk = f->asDouble(1e-12, 1e3);
     if (auto f = m.optional("stabilizer_gain")) w.stabilizer_gain = f->asDouble(-10, 10);
     if (auto f = m.optional("stabilizer_time_s")) w.stabilizer_time_s = f->asDouble(1e-3, 10);
+    if (auto f = m.optional("stabilizer_com_gain")) w.stabilizer_com_gain = f->asDouble(-10, 10);
+    if (auto f = m.optional("stabilizer_com_time_s")) w.stabilizer_com_time_s = f->asDouble(1e-3, 10);
 }
 
 void readZmpControl(YamlMap& m, ZmpControlParams& z) {

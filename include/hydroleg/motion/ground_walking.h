@@ -5,11 +5,12 @@
 // their swing paths flat; the leg IK gives the joints. A pose out of reach is an error naming the
 // time and the leg, checked over the whole walk when the motion is built.
 //
-// Closed loop: observe() feeds the measured ZMP to a stabilizer that shifts the pelvis against
-// the low-passed ZMP error (params.stabilizer_gain, 0 = open loop).
+// Closed loop: observe() feeds the measured ZMP and mass centre to the stabilizer of
+// control/walking_stabilizer.h, which shifts the pelvis (params.stabilizer_*; 0 = open loop).
 #pragma once
 
 #include "hydroleg/control/preview_control.h"
+#include "hydroleg/control/walking_stabilizer.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
 
@@ -55,7 +56,7 @@ private:
     std::vector<Eigen::Vector3d> cx_, cy_;   ///< cart states per sample
     std::vector<double> ux_, uy_;            ///< their jerks
     std::vector<Eigen::Vector2d> pelvis_xy_; ///< pelvis per sample
-    mutable Eigen::Vector2d shift_ = Eigen::Vector2d::Zero(), err_filt_ = Eigen::Vector2d::Zero();
+    mutable WalkingStabilizer stabilizer_;
     mutable double last_t_ = -1e9;
 };
 

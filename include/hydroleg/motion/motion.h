@@ -77,6 +77,7 @@ struct MotionFeedback {
     bool zmp_valid = false;
     double zmp_y = 0;  ///< measured ZMP y in the ZMP frame [m]
     Eigen::Vector2d zmp_world = Eigen::Vector2d::Zero();  ///< the measured ZMP in world x, y [m]
+    Eigen::Vector2d com_world = Eigen::Vector2d::Zero();  ///< the whole robot's mass centre, world x, y [m]
 };
 
 /// What a feedback motion reports back for the log (NaN where it has nothing to say).

@@ -20,8 +20,7 @@ GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, cons
       left_(left),
       right_(right),
       pelvis_start_(pelvis_start),
-      stabilizer_(StabilizerGains{params.stabilizer_gain, params.stabilizer_time_s, params.stabilizer_com_gain,
-                                  params.stabilizer_com_time_s}) {
+      stabilizer_(params.stabilizer) {
     const Eigen::Vector2d l0 = (pelvis_start + left.hip_in_pelvis).head<2>();
     const Eigen::Vector2d r0 = (pelvis_start + right.hip_in_pelvis).head<2>();
     plan_ = planFootsteps(p_, l0, r0, sole_center_x);
@@ -143,7 +142,7 @@ void GroundWalkingMotion::observe(double t, const MotionFeedback& in, MotionAnno
     // With the shipped negative ZMP gain the pelvis follows the measured ZMP where it runs past
     // the reference towards a sole's edge (the real robot's mass centre lags, then overshoots the
     // cart-table plan); found by trial, docs/walking.md
-    stabilizer_.update(dt, zmpRef(t) - in.zmp_world, comPlan(t) - in.com_world);
+    stabilizer_.update(dt, ref - in.zmp_world, comPlan(t) - in.com_world);  // (t > 0 here: ref is zmpRef(t))
 }
 
 }  // namespace hydroleg

@@ -57,10 +57,10 @@ void readGroundWalking(YamlMap& m, GroundWalkingParams& w) {
     if (auto f = m.optional("preview_s")) w.preview_s = f->asDouble(0.05, 10);
     if (auto f = m.optional("q_error")) w.q_error = f->asDouble(1e-9, 1e9);
     if (auto f = m.optional("r_jerk")) w.r_jerk = f->asDouble(1e-12, 1e3);
-    if (auto f = m.optional("stabilizer_gain")) w.stabilizer_gain = f->asDouble(-10, 10);
-    if (auto f = m.optional("stabilizer_time_s")) w.stabilizer_time_s = f->asDouble(1e-3, 10);
-    if (auto f = m.optional("stabilizer_com_gain")) w.stabilizer_com_gain = f->asDouble(-10, 10);
-    if (auto f = m.optional("stabilizer_com_time_s")) w.stabilizer_com_time_s = f->asDouble(1e-3, 10);
+    if (auto f = m.optional("stabilizer_gain")) w.stabilizer.zmp_gain = f->asDouble(-10, 10);
+    if (auto f = m.optional("stabilizer_time_s")) w.stabilizer.zmp_time_s = f->asDouble(1e-3, 10);
+    if (auto f = m.optional("stabilizer_com_gain")) w.stabilizer.com_gain = f->asDouble(-10, 10);
+    if (auto f = m.optional("stabilizer_com_time_s")) w.stabilizer.com_time_s = f->asDouble(1e-3, 10);
 }
 
 void readZmpControl(YamlMap& m, ZmpControlParams& z) {

@@ -10,7 +10,6 @@
 #pragma once
 
 #include "hydroleg/control/preview_control.h"
-#include "hydroleg/control/walking_stabilizer.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
 

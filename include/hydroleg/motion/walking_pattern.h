@@ -10,6 +10,8 @@
 // (`end_s`) brings the ZMP back between the feet, where the walk ends standing.
 #pragma once
 
+#include "hydroleg/control/walking_stabilizer.h"
+
 #include <Eigen/Dense>
 
 #include <optional>
@@ -30,11 +32,9 @@ struct GroundWalkingParams {
     // the ZMP preview controller: Kajita's weights; a 2.0 s window (his 1.6 s leaves 21 mm of ZMP
     // error on the cart-table where the walk stops, 2.0 s 9 mm: tests/control/test_preview_control.cpp)
     double preview_s = 2.0, q_error = 1.0, r_jerk = 1e-6, sample_s = 0.005;
-    // the stabilizer (control/walking_stabilizer.h): the pelvis shifted by gain × the ZMP error
-    // (reference − measured, world), low-passed at stabilizer_time_s, plus com_gain × the mass
-    // centre's error (plan − measured), low-passed at stabilizer_com_time_s; 0, 0 = open loop
-    double stabilizer_gain = 0.0, stabilizer_time_s = 0.2;
-    double stabilizer_com_gain = 0.0, stabilizer_com_time_s = 0.5;
+    // the stabilizer (control/walking_stabilizer.h; the scenario's stabilizer_gain,
+    // stabilizer_time_s, stabilizer_com_gain, stabilizer_com_time_s); both gains 0 = open loop
+    StabilizerGains stabilizer;
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

@@ -14,11 +14,12 @@ motion:
   foot_lift_m: 0.04
   leg_height_m: 0.70
   stabilizer_gain: -0.4        # pelvis shift per metre of ZMP error, low-passed (docs/walking.md)
-  stabilizer_time_s: 0.2
+  stabilizer_time_s: 0.5       # with the feed-forward; 0.2 s (walking_ground_eq5.yaml) leaves 0.0067 / 0.0029 rad in stance
 controller:
   rate_hz: 1000
   gain_switching: false         # middle gains fixed on both legs
   fixed_mode: middle
+  feedforward: true            # eq. (5) plus the plan's inverse dynamics and rates, in place of k4 (docs/walking.md)
 integrator:
   type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
   accuracy: 1.0e-2

@@ -32,6 +32,10 @@ double torqueRate(const ActuatorParams& p, double theta, double theta_dot, doubl
     return -C * C * p.a * theta_dot - p.b * tau + C * p.c * u;
 }
 
+double holdingValve(const ActuatorParams& p, double theta, double tau) {
+    return p.b * tau / (momentArm(p, theta) * p.c);
+}
+
 double lockedStepResponse(const ActuatorParams& p, double u, double tau0, double t) {
     const double tau_inf = p.c * u / p.b;
     return tau_inf + (tau0 - tau_inf) * std::exp(-p.b * t);

@@ -68,4 +68,12 @@ double stateFeedback(const GainRow& k, double theta_desired, double theta, doubl
     return k.k1 * (theta_desired - theta) - k.k2 * theta_dot - k.k3 * tau + k.k4 * theta_desired;
 }
 
+double loadFeedforward(const GainRow& k, const ActuatorParams& p, double theta, double tau_load) {
+    return holdingValve(p, theta, tau_load) + k.k3 * tau_load;
+}
+
+double rateFeedforward(const GainRow& k, const ActuatorParams& p, double theta, double rate_planned) {
+    return (momentArm(p, theta) * p.a / p.c + k.k2) * rate_planned;
+}
+
 }  // namespace hydroleg

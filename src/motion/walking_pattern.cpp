@@ -125,4 +125,14 @@ Eigen::Vector2d zmpReference(const FootstepPlan& plan, double t) {
     return soleCentre(plan, 0.5 * (standingAt(plan, true, plan.end_s) + standingAt(plan, false, plan.end_s)));
 }
 
+std::array<double, 2> supportShares(const FootstepPlan& plan, double t) {
+    if (swingAt(plan, true, t)) return {0.0, 1.0};
+    if (swingAt(plan, false, t)) return {1.0, 0.0};
+    const Eigen::Vector2d l = soleCentre(plan, standingAt(plan, true, t));
+    const Eigen::Vector2d r = soleCentre(plan, standingAt(plan, false, t));
+    const Eigen::Vector2d rl = l - r;
+    const double alpha = std::clamp((zmpReference(plan, t) - r).dot(rl) / rl.squaredNorm(), 0.0, 1.0);
+    return {alpha, 1.0 - alpha};
+}
+
 }  // namespace hydroleg

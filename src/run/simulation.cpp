@@ -36,7 +36,7 @@ public:
     Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
              double boundary_fraction, bool annotated, const RobotModel& model)
         : settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), annotated_(annotated), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
-          ground_(ground), sole_half_length_(0.5 * model.feet.sole_length_m),
+          ground_(ground), feedforward_(sc.controller.feedforward), sole_half_length_(0.5 * model.feet.sole_length_m),
           sole_half_width_(0.5 * model.feet.sole_width_m) {
         for (auto& j : summary_.joints) {
             j.des_min = std::numeric_limits<double>::infinity();
@@ -221,6 +221,8 @@ private:
             row_.push_back(s.annotation.zmp_ref_x);
             row_.push_back(s.annotation.zmp_ref_y);
         }
+        if (feedforward_)
+            for (int i = 0; i < kNumJoints; ++i) row_.push_back(s.tau_plan[i]);
         csv_->writeRow(row_);
         ++summary_.rows;
     }
@@ -232,6 +234,7 @@ private:
     CsvWriter* csv_;
     RunSummary& summary_;
     bool ground_;
+    bool feedforward_;
     double sole_half_length_, sole_half_width_;
     bool walk_started_ = false;
     double walk_x0_ = 0, last_switch_t_ = -1;
@@ -380,11 +383,13 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                              sc.controller.paper_knee_gains,
                                              sc.controller.gain_switching);
     plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
+    plan.feedforward = sc.controller.feedforward;
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())
         csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
-                                          trajectoryHeader(motion->annotates(), sc.support == Support::Ground));
+                                          trajectoryHeader(motion->annotates(), sc.support == Support::Ground,
+                                                           sc.controller.feedforward));
     summary.settle_s = sc.settle_s;
     Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
                       motion->annotates(), model);

@@ -4,7 +4,7 @@
 
 namespace hydroleg {
 
-std::vector<std::string> trajectoryHeader(bool annotated, bool ground) {
+std::vector<std::string> trajectoryHeader(bool annotated, bool ground, bool feedforward) {
     std::vector<std::string> h = {"time"};
     for (const auto& j : jointNames())
         for (const char* suffix : {"_des", "_pos", "_vel", "_tau", "_u"}) h.push_back(j + suffix);
@@ -18,6 +18,8 @@ std::vector<std::string> trajectoryHeader(bool annotated, bool ground) {
         for (const char* c : {"l_contact", "r_contact", "l_foot_x", "l_foot_y", "r_foot_x", "r_foot_y", "com_x",
                               "com_y", "zmp_world_x", "zmp_world_y", "zmp_ref_x", "zmp_ref_y"})
             h.push_back(c);
+    if (feedforward)
+        for (const auto& j : jointNames()) h.push_back(j + "_tau_ff");
     return h;
 }
 

@@ -78,18 +78,32 @@ bool JointControllerHandler::update(State& s) const {
     }
     sample.l_blend = l_blend_;
     sample.r_blend = r_blend_;
+    // The plan's feed-forward (beyond the paper, controller.feedforward): the inverse dynamics of
+    // the planned accelerations, and the planned rates; it takes over k4's job (the steady load).
+    std::optional<PlannedMotion> planned;
+    std::array<double, kNumJoints> tau_plan{};
+    if (plan_.feedforward && (planned = motion_.planned(t - settle_s_)))
+        tau_plan = robot_.supportTorques(s, planned->share, planned->pelvis_accel, planned->accel);
     for (int i = 0; i < kNumJoints; ++i) {
         const ActuatedJoint& act = robot_.actuator(i);
         const double theta = act.getAngle(s), rate = act.getRate(s), tau = act.getTorque(s);
-        const GainRow k = blendGains(plan_.gains[i], i < kJointsPerLeg ? sample.l_blend
-                                                                       : sample.r_blend);
-        act.setValve(s, stateFeedback(k, target.q[i], theta, rate, tau));
+        GainRow k = blendGains(plan_.gains[i], i < kJointsPerLeg ? sample.l_blend : sample.r_blend);
+        double u;
+        if (planned) {
+            k.k4 = 0;
+            u = stateFeedback(k, target.q[i], theta, rate, tau) + loadFeedforward(k, act.params(), theta, tau_plan[i]) +
+                rateFeedforward(k, act.params(), theta, planned->rate[i]);
+        } else {
+            u = stateFeedback(k, target.q[i], theta, rate, tau);
+        }
+        act.setValve(s, u);
         sample.des[i] = target.q[i];
         sample.pos[i] = theta;
         sample.vel[i] = rate;
         sample.tau[i] = tau;
         sample.u[i] = act.getValve(s);
         sample.k1[i] = k.k1;
+        sample.tau_plan[i] = tau_plan[i];
     }
     sample.state = &s;
     return observer_ ? observer_->onTick(sample) : true;

@@ -185,6 +185,56 @@ std::array<double, kNumJoints> Humanoid::holdingTorques(const State& s_in) const
     return out;
 }
 
+std::array<double, kNumJoints> Humanoid::supportTorques(const State& s, const std::array<double, 2>& share,
+                                                        const ::Eigen::Vector3d& pelvis_accel,
+                                                        const std::array<double, kNumJoints>& joint_accel) const {
+    const double g = model_.gravity_mps2;
+    Vector_<SpatialVec> forces(matter_.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+    for (MobilizedBodyIndex b(1); b < matter_.getNumBodies(); ++b) {
+        const MobilizedBody& mb = matter_.getMobilizedBody(b);
+        const MassProperties& mp = mb.getBodyMassProperties(s);
+        const Vec3 arm = mb.getBodyRotation(s) * mp.getMassCenter();  // origin → mass centre, ground
+        const Vec3 weight(0, 0, -mp.getMass() * g);
+        forces[b] = SpatialVec(arm % weight, weight);
+    }
+    Vector udot(s.getNU(), Real(0));
+    for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].updOneFromUPartition(s, 0, udot) = joint_accel[i];
+    const MobilizedBody& pel = pelvis();
+    if (support_ == Support::Ground) {  // the free joint's u: angular velocity, then the origin's velocity
+        for (int k = 0; k < 3; ++k) pel.updOneFromUPartition(s, 3 + k, udot) = pelvis_accel[k];
+    }
+    Vector residual;
+    const Vector no_mobility_forces(s.getNU(), Real(0));
+    matter_.calcResidualForceIgnoringConstraints(s, no_mobility_forces, forces, udot, residual);
+    if (support_ == Support::Ground) {
+        // What the free joint still needs (moment about the pelvis origin, force) is the ground's
+        // push W. It goes to the feet by the shares: force share·F at each sole centre, and
+        // share·(W's moment about the shares' centre of pressure c) — together exactly W.
+        const Vec3 M_pelvis(residual[pel.getFirstUIndex(s) + 0], residual[pel.getFirstUIndex(s) + 1],
+                            residual[pel.getFirstUIndex(s) + 2]);
+        const Vec3 F(residual[pel.getFirstUIndex(s) + 3], residual[pel.getFirstUIndex(s) + 4],
+                     residual[pel.getFirstUIndex(s) + 5]);
+        const Vec3 sole(model_.feet.sole_center_x_m, 0, -model_.feet.ankle_height_m);
+        std::array<Vec3, 2> at;
+        Vec3 c(0);
+        for (int f = 0; f < 2; ++f) {
+            at[f] = foot(f == 0).findStationLocationInGround(s, sole);
+            c += share[f] * at[f];
+        }
+        const Vec3 M_c = M_pelvis + (pel.getBodyOriginLocation(s) - c) % F;
+        for (int f = 0; f < 2; ++f) {
+            const MobilizedBody& mb = foot(f == 0);
+            const Vec3 push = share[f] * F;
+            forces[mb.getMobilizedBodyIndex()] +=
+                SpatialVec(share[f] * M_c + (at[f] - mb.getBodyOriginLocation(s)) % push, push);
+        }
+        matter_.calcResidualForceIgnoringConstraints(s, no_mobility_forces, forces, udot, residual);
+    }
+    std::array<double, kNumJoints> out{};
+    for (int i = 0; i < kNumJoints; ++i) out[i] = joint_bodies_[i].getOneFromUPartition(s, 0, residual);
+    return out;
+}
+
 std::array<double, kNumJoints> Humanoid::lockedInertias(const State& s_in) const {
     State s = s_in;
     system_.realize(s, Stage::Position);

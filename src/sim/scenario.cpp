@@ -175,6 +175,11 @@ Scenario loadScenario(const std::string& path) {
         if (auto k = c.optional("knee_gains"))
             s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
         if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
+        if (auto f = c.optional("feedforward")) {
+            s.controller.feedforward = f->asBool();
+            if (s.controller.feedforward && s.motion != MotionKind::GroundWalking)
+                f->fail("the feed-forward needs a planned motion's rates and support: it needs motion.type ground_walking");
+        }
         c.finish();
     }
     if (auto integ = top.optional("integrator")) {

@@ -36,6 +36,15 @@ TEST_CASE("moment-arm form scales flow by C^2 and valve gain by C") {
           doctest::Approx(-C2 * C2 * p.a * 0.2 - p.b * 5.0 + C2 * p.c * 300.0));
 }
 
+TEST_CASE("the holding valve keeps a joint at rest at its torque, with and without a moment arm") {
+    ActuatorParams p = otherJoints();
+    CHECK(holdingValve(p, 0.3, 60.0) == doctest::Approx(14.14 * 60.0 / 1.97).epsilon(1e-14));
+    CHECK(std::abs(torqueRate(p, 0.3, 0.0, 60.0, holdingValve(p, 0.3, 60.0))) < 1e-12);
+    p.arm_c0 = 1.2;
+    p.arm_c1 = -0.5;
+    CHECK(std::abs(torqueRate(p, 0.7, 0.0, -45.0, holdingValve(p, 0.7, -45.0))) < 1e-12);
+}
+
 TEST_CASE("valve command saturates at the D/A limit") {
     const ActuatorParams p = otherJoints();
     CHECK(saturateValve(p, 40000) == 32000);

@@ -77,3 +77,68 @@ TEST_CASE("gain modes parse by name and reject others") {
                          "unknown gain mode 'medium' (expected low, middle or high)",
                          std::invalid_argument);
 }
+
+namespace {
+// One joint with the ankle's actuator (eq. 3) driving a stance-like load — the robot's 80 kg at
+// 0.8 m, 50 kg·m², damped by 200 N·m·s/rad so that it settles within the run — I θ̈ = τ − c_d·θ̇ −
+// load, under eq. (5) held for 1 ms ticks, integrated by RK4 at 0.05 ms; the target θd(t) = 0.2 +
+// ω·t, the joint starting 0.01 rad behind it at rest with no torque. Returns the error θd − θ at
+// the last tick (10 s).
+struct JointRun {
+    double omega = 0, load = 0, tau_ff = 0;
+    bool feedforward = false;
+};
+double trackingError(const JointRun& r) {
+    ActuatorParams p;  // paper eq. (4), ankle joints
+    p.a = 3078.9, p.b = 4.43, p.c = 1.44, p.u_max = 1e12;
+    const double inv_I = 1.0 / 50, damping = 200;
+    GainRow k{3.1542e+06, 467.557, 401.684, 0};  // the model's ankle pitch high row, k4 = 0
+    double th = 0.19, w = 0, tau = 0;
+    const double dt = 5e-5;
+    double e = 0;
+    for (int tick = 0; tick < 10000; ++tick) {
+        const double t = tick * 1e-3, thd = 0.2 + r.omega * t;
+        e = thd - th;
+        double u = stateFeedback(k, thd, th, w, tau);
+        if (r.feedforward) u += loadFeedforward(k, p, th, r.tau_ff) + rateFeedforward(k, p, th, r.omega);
+        for (int sub = 0; sub < 20; ++sub) {
+            auto f = [&](double th_, double w_, double tau_, double out[3]) {
+                out[0] = w_;
+                out[1] = inv_I * (tau_ - damping * w_ - r.load);
+                out[2] = torqueRate(p, th_, w_, tau_, u);
+            };
+            double k1[3], k2[3], k3[3], k4[3];
+            f(th, w, tau, k1);
+            f(th + dt / 2 * k1[0], w + dt / 2 * k1[1], tau + dt / 2 * k1[2], k2);
+            f(th + dt / 2 * k2[0], w + dt / 2 * k2[1], tau + dt / 2 * k2[2], k3);
+            f(th + dt * k3[0], w + dt * k3[1], tau + dt * k3[2], k4);
+            th += dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
+            w += dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
+            tau += dt / 6 * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2]);
+        }
+    }
+    return e;
+}
+}  // namespace
+
+TEST_CASE("under a steady load eq. (5) sags by (b/c + k3)·τ/k1, and the load feed-forward takes the sag away") {
+    const double b_c = 4.43 / 1.44, k1 = 3.1542e+06, k3 = 401.684;
+    JointRun loaded;
+    loaded.load = 60;  // N·m, about the stance ankle's in walking
+    const double sag = (b_c + k3) * 60 / k1;  // 0.0077 rad: the quasi-static split of DESIGN
+    CHECK(trackingError(loaded) == doctest::Approx(sag).epsilon(1e-6));
+    loaded.feedforward = true;
+    loaded.tau_ff = 60;
+    CHECK(std::abs(trackingError(loaded)) < 5e-10);  // observed 3.5e-11
+}
+
+TEST_CASE("on a ramp eq. (5) lags by the flow term, and the rate and load feed-forwards take it away") {
+    const double a_c = 3078.9 / 1.44, b_c = 4.43 / 1.44, k1 = 3.1542e+06, k2 = 467.557, k3 = 401.684;
+    JointRun ramp;
+    ramp.omega = 0.5;  // rad/s; the damping's 200·ω is the only load
+    const double lag = ((a_c + k2) * 0.5 + (b_c + k3) * 200 * 0.5) / k1;  // 0.013 rad
+    CHECK(trackingError(ramp) == doctest::Approx(lag).epsilon(1e-3));
+    ramp.feedforward = true;
+    ramp.tau_ff = 200 * 0.5;
+    CHECK(std::abs(trackingError(ramp)) < 2e-9);  // observed 1.6e-10, of a 0.013 rad lag
+}

@@ -85,3 +85,29 @@ TEST_CASE("the swing foot leaves and lands flat with zero velocity, at the plann
     CHECK(plannedContact(plan, s.left, s.lift_s - 0.01));
     CHECK_FALSE(plannedContact(plan, s.left, s.lift_s + 0.01));
 }
+
+TEST_CASE("the support shares: all on the stance foot in single support, the ZMP reference's split in double, continuous") {
+    const FootstepPlan plan = nominal();
+    double worst_jump = 0, worst_cop = 0;
+    std::array<double, 2> prev = supportShares(plan, 0.0);
+    for (double t = 0; t <= plan.end_s; t += 1e-3) {
+        const std::array<double, 2> s = supportShares(plan, t);
+        CHECK(s[0] + s[1] == doctest::Approx(1.0).epsilon(1e-15));
+        CHECK(s[0] >= 0.0);
+        CHECK(s[1] >= 0.0);
+        for (bool left : {true, false})
+            if (!plannedContact(plan, left, t)) CHECK(s[left ? 0 : 1] == 0.0);
+        if (plannedContact(plan, true, t) && plannedContact(plan, false, t)) {
+            // the two sole centres' combined centre of pressure is the ZMP reference (on their line)
+            const Eigen::Vector3d l = footAt(plan, true, t, 0), r = footAt(plan, false, t, 0);
+            const Vector2d cop = s[0] * (l.head<2>() + Vector2d(0.05, 0)) + s[1] * (r.head<2>() + Vector2d(0.05, 0));
+            worst_cop = std::max(worst_cop, (cop - zmpReference(plan, t)).norm());
+        }
+        worst_jump = std::max(worst_jump, std::abs(s[0] - prev[0]));
+        prev = s;
+    }
+    CHECK(worst_cop < 1e-12);
+    // a 0.2 s double support along the quintic smoothstep: peak slope 1.875 / 0.2 s, 9.4e-3 a ms
+    CHECK(worst_jump < 0.0095);
+    CHECK(worst_jump > 0.009);
+}

@@ -442,8 +442,19 @@ TEST_CASE("walking on the ground: two steps, the load moving from leg to leg, an
     CHECK(s.blend_crossings[0].count() >= 1);  // the stance leg went high, the swing leg low
     const CsvTable csv = readCsv((d / "trajectory.csv").string());
     for (const char* c : {"l_contact", "r_contact", "l_foot_x", "r_foot_y", "com_x", "com_y", "zmp_world_x",
-                          "zmp_ref_y"})
+                          "zmp_ref_y", "l_ankle_pitch_tau_ff"})
         CHECK(csv.column(c) >= 0);
+    // The feed-forward carries the stance leg's load: Table III's class in single support
+    // (observed 0.0017 / 0.0010 rad), where eq. (5) alone sags under it (0.0080 / 0.0040)
+    CHECK(s.walking->worst()[0] <= 0.01);
+    CHECK(s.walking->worst()[1] <= 0.003);
+    Loaded eq5 = onGround("walking_ground_eq5.yaml");
+    eq5.sc.walking.steps = 2;
+    const RunSummary e = runQuiet(eq5, duration);
+    CHECK_FALSE(e.fell);
+    REQUIRE(e.walking.has_value());
+    CHECK(e.walking->worst()[0] >= 3 * s.walking->worst()[0]);
+    CHECK(e.walking->worst()[1] >= 3 * s.walking->worst()[1]);
     CHECK(csv.at("l_contact").back() == 1);  // standing on both feet at the end
     CHECK(csv.at("r_contact").back() == 1);
     double lifted = 1;

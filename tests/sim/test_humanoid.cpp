@@ -180,3 +180,79 @@ TEST_CASE("the fall rule sees a kneeling robot: a shank's box below the ground w
     CHECK(lowestOrigin(s) == doctest::Approx(0.01).epsilon(1e-6));
     CHECK(robot.lowestNonFootHeight(s) < 0.0);  // the links' boxes reach through the ground
 }
+
+namespace {
+// The weight moment m·g·((c − p) × ẑ) about joint j's axis, summed over the leg links from
+// `first` to `last` of jointNames()' chain order (each link carried by the joint of that index).
+double weightMoment(const Humanoid& robot, const SimTK::State& s, int j, int first, int last) {
+    const SimTK::MobilizedBody& child = robot.jointBody(j);
+    const SimTK::Vec3 p = child.getBodyOriginLocation(s);  // link frames sit at the joint centres
+    const Eigen::Vector3d a = model().tree.joint(jointNames()[j]).axis;
+    const SimTK::Vec3 axis = child.getBodyRotation(s) * SimTK::Vec3(a.x(), a.y(), a.z());
+    double moment = 0;
+    for (int b = first; b <= last; ++b) {
+        const SimTK::MobilizedBody& mb = robot.jointBody(b);
+        const SimTK::Vec3 c = mb.findStationLocationInGround(s, mb.getBodyMassCenterStation(s));
+        moment += mb.getBodyMass(s) * model().gravity_mps2 * SimTK::dot(axis, (c - p) % SimTK::Vec3(0, 0, 1));
+    }
+    return moment;
+}
+}  // namespace
+
+TEST_CASE("support torques, standing on the left foot: each joint carries the weight of what is above it") {
+    // At rest, all of the weight on the left sole: the left leg's joint j must hold up everything
+    // that is not below it — its torque is the weight moment of the pelvis, the right leg and the
+    // left links above j, −Σ m·g·((c − p_j) × ẑ)·axis (the ground pushes the robot's weight up
+    // through its mass centre); the right leg's joint j holds only the links below it.
+    Humanoid robot(model(), Support::Ground, 0);
+    robot.system().realizeTopology();
+    std::array<double, kNumJoints> q{};
+    for (int side = 0; side < 2; ++side) {  // a bent stance, turned a little in every joint
+        const int o = side * kJointsPerLeg;
+        q[o + 0] = 0.05, q[o + 1] = 0.04, q[o + 2] = -0.45, q[o + 3] = 0.8, q[o + 4] = -0.03,
+        q[o + 5] = -0.33, q[o + 6] = -0.05;
+    }
+    q[kJointsPerLeg + 2] = -0.1;  // the right leg forward, off the ground
+    SimTK::State s = robot.makeStandingState(q);
+    s.updU() = 0;
+    robot.system().realize(s, SimTK::Stage::Velocity);
+    const auto tau = robot.supportTorques(s, {1.0, 0.0}, Eigen::Vector3d::Zero(), {});
+    const SimTK::MobilizedBody& pel = robot.pelvis();
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+        CAPTURE(jointNames()[j]);
+        // everything not beyond j: the pelvis, the right leg, the left links j−1 … 0 above it
+        SimTK::Vec3 p = robot.jointBody(j).getBodyOriginLocation(s);
+        const Eigen::Vector3d a = model().tree.joint(jointNames()[j]).axis;
+        const SimTK::Vec3 axis = robot.jointBody(j).getBodyRotation(s) * SimTK::Vec3(a.x(), a.y(), a.z());
+        const SimTK::Vec3 cp = pel.findStationLocationInGround(s, pel.getBodyMassCenterStation(s));
+        double above = pel.getBodyMass(s) * model().gravity_mps2 * SimTK::dot(axis, (cp - p) % SimTK::Vec3(0, 0, 1));
+        above += weightMoment(robot, s, j, kJointsPerLeg, kNumJoints - 1);
+        if (j > 0) above += weightMoment(robot, s, j, 0, j - 1);
+        CHECK(tau[j] == doctest::Approx(-above).epsilon(1e-11).scale(1.0));
+        const int r = kJointsPerLeg + j;  // the swinging right leg
+        CHECK(tau[r] == doctest::Approx(weightMoment(robot, s, r, r, kNumJoints - 1)).epsilon(1e-11).scale(1.0));
+    }
+    CHECK(std::abs(tau[jointIndex("l_knee_pitch")]) > 100);  // the stance knee carries the robot
+}
+
+TEST_CASE("support torques are an inverse dynamics: applied, they give back the planned accelerations") {
+    // The pelvis welded: no ground push, the torques are M·q̈ + c(q, q̇) − g(q); Simbody's forward
+    // dynamics (the articulated-body pass, another algorithm than the residual's) must return q̈.
+    Humanoid robot(model(), Support::FixedPelvis, 1.2);
+    std::array<double, kNumJoints> q{}, accel{};
+    for (int i = 0; i < kNumJoints; ++i) {
+        q[i] = 0.1 * std::sin(1.3 * i + 0.4);
+        accel[i] = 3.0 * std::cos(0.7 * i + 0.2);
+    }
+    q[jointIndex("l_knee_pitch")] = q[jointIndex("r_knee_pitch")] = 0.6;
+    SimTK::State s = robot.makeState(q);
+    for (int i = 0; i < kNumJoints; ++i) robot.jointBody(i).setOneU(s, 0, 0.0);  // no damping force
+    robot.system().realize(s, SimTK::Stage::Velocity);
+    const auto tau = robot.supportTorques(s, {0.5, 0.5}, Eigen::Vector3d::Zero(), accel);
+    for (int i = 0; i < kNumJoints; ++i) robot.actuator(i).setTorque(s, tau[i]);
+    robot.system().realize(s, SimTK::Stage::Acceleration);
+    for (int i = 0; i < kNumJoints; ++i) {
+        CAPTURE(jointNames()[i]);
+        CHECK(robot.jointBody(i).getOneUDot(s, 0) == doctest::Approx(accel[i]).epsilon(1e-11).scale(1.0));
+    }
+}

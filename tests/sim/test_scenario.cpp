@@ -237,3 +237,14 @@ TEST_CASE("model file: the friction anchors' rate is a contact constant, at leas
     CAPTURE(error);
     CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: contact\\.anchor_update_hz: .*100")));
 }
+
+TEST_CASE("the feed-forward loads for a walk and is refused, with file, line and key, for a motion without a plan") {
+    Scratch sc;
+    const Scenario w = loadScenario(kSource + "/scenarios/walking_ground.yaml");
+    CHECK(w.controller.feedforward);
+    CHECK_FALSE(loadScenario(kSource + "/scenarios/walking_ground_eq5.yaml").controller.feedforward);
+    const std::string p = sc.write("ff.yaml", replaceLine(validScenarioText(), "fixed_mode: low}",
+                                                          "fixed_mode: low, feedforward: true}"));
+    CHECK(errorOf(p) == p + ":7:82: controller.feedforward: the feed-forward needs a planned motion's rates "
+                            "and support: it needs motion.type ground_walking");
+}

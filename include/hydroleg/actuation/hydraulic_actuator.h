@@ -33,6 +33,10 @@ double momentArm(const ActuatorParams& p, double theta);
 /// tau_dot for the given joint state, torque and (already saturated) valve command.
 double torqueRate(const ActuatorParams& p, double theta, double theta_dot, double tau, double u);
 
+/// The valve command that holds torque `tau` on a joint at rest: tau_dot = 0 at theta_dot = 0,
+/// u = b·tau / (C(theta)·c) [D/A units, unsaturated].
+double holdingValve(const ActuatorParams& p, double theta, double tau);
+
 /// Closed-form torque of a joint held still (theta_dot = 0, C = 1) under a constant valve command
 /// u from initial torque tau0: tau(t) = c·u/b + (tau0 − c·u/b)·exp(−b·t). The reference the
 /// actuator tests integrate against.

@@ -8,6 +8,8 @@
 // s in [-1, 1] (-1 low, 0 middle, +1 high), each gain linearly, as section III.C describes.
 #pragma once
 
+#include "hydroleg/actuation/hydraulic_actuator.h"
+
 #include <array>
 #include <string>
 
@@ -44,5 +46,18 @@ double modeWeight(GainMode mode, double s);
 /// Eq. (5): valve command before saturation [D/A units].
 double stateFeedback(const GainRow& k, double theta_desired, double theta, double theta_dot,
                      double tau);
+
+/// A load feed-forward added to eq. (5) (beyond the paper): the valve command that makes a joint
+/// at rest on its target carry the torque `tau_load` without error — the holding command
+/// b·τ/(C·c) plus the k3·τ that eq. (5)'s torque feedback takes away. Eq. (5)'s quasi-static
+/// error e ≈ [(a/c + k2)·θ̇ + (b/c + k3)·τ − k4·θd] / k1 then carries (b/c + k3)·(τ − tau_load)
+/// in place of its load term [D/A units].
+double loadFeedforward(const GainRow& k, const ActuatorParams& p, double theta, double tau_load);
+
+/// A rate feed-forward added to eq. (5) (beyond the paper): the valve flow C·a·θ̇d/c that moves the
+/// joint at the planned rate θ̇d with the torque unchanged, plus k2·θ̇d, so that eq. (5)'s damping
+/// acts on the rate error θ̇ − θ̇d; the flow term of the error above then carries (θ̇ − θ̇d)
+/// [D/A units].
+double rateFeedforward(const GainRow& k, const ActuatorParams& p, double theta, double rate_planned);
 
 }  // namespace hydroleg

@@ -14,6 +14,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace hydroleg {
 
@@ -90,6 +91,15 @@ struct MotionAnnotation {
     double zmp_ref_y = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// A planned motion's rates, accelerations and ground support at one time, for the feed-forward
+/// (controller.feedforward): the joints' planned rates and accelerations, the pelvis origin's
+/// planned acceleration (world) and each foot's share of the robot's weight.
+struct PlannedMotion {
+    std::array<double, kNumJoints> rate{}, accel{};  ///< [rad/s], [rad/s²]
+    Eigen::Vector3d pelvis_accel = Eigen::Vector3d::Zero();  ///< [m/s²]
+    std::array<double, 2> share{0.5, 0.5};  ///< left, right; they sum to 1
+};
+
 class Motion {
 public:
     virtual ~Motion() = default;
@@ -102,6 +112,9 @@ public:
     virtual bool annotates() const { return false; }
     /// Whether targets(t) depends on time alone (then its poses can be checked before a run).
     virtual bool openLoop() const { return true; }
+    /// The plan's rates, accelerations and support at motion time t, for motions that plan them
+    /// (walking); called after targets(t) in the same tick.
+    virtual std::optional<PlannedMotion> planned(double /*t*/) const { return std::nullopt; }
 };
 
 /// The first motion time in [0, duration_s], sampled every step_s (and at duration_s), at which

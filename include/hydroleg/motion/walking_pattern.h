@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -69,6 +70,13 @@ Eigen::Vector3d footAt(const FootstepPlan& plan, bool left, double t, double foo
 
 /// Whether the plan has this foot on the ground at time t.
 bool plannedContact(const FootstepPlan& plan, bool left, double t);
+
+/// Each foot's share of the robot's weight the plan asks of it at time t ({left, right}, summing
+/// to 1): all of it on the stance foot in single support; in double support the split that puts
+/// the two sole centres' combined centre of pressure at the ZMP reference's projection onto the
+/// line between them (clamped to [0, 1]). Continuous in t, as the ZMP reference is: at each
+/// lift-off and touchdown the reference sits on the stance sole's centre.
+std::array<double, 2> supportShares(const FootstepPlan& plan, double t);
 
 /// The ZMP reference: from plan.zmp_start to the first stance sole over the initial double
 /// support, at the stance sole's centre in single support, along a quintic smoothstep from one

@@ -12,7 +12,8 @@ namespace hydroleg {
 /// `annotated` (feedback and identification motions) adds the commanded pelvis offset, the
 /// reference ZMP and the ZMP observer's lean estimates; `ground` (support: ground) adds each sole's
 /// contact (0/1, force hysteresis) and centre in the world, the whole robot's mass centre, the
-/// measured ZMP in the world and the motion's reference ZMP (walking; nan otherwise).
-std::vector<std::string> trajectoryHeader(bool annotated = false, bool ground = false);
+/// measured ZMP in the world and the motion's reference ZMP (walking; nan otherwise);
+/// `feedforward` (controller.feedforward) adds each joint's planned torque, <joint>_tau_ff.
+std::vector<std::string> trajectoryHeader(bool annotated = false, bool ground = false, bool feedforward = false);
 
 }  // namespace hydroleg

@@ -23,6 +23,7 @@ struct TickSample {
     double time = 0;
     std::array<double, kNumJoints> des{}, pos{}, vel{}, tau{}, u{};
     std::array<double, kNumJoints> k1{};  ///< the blended k1 applied at this tick
+    std::array<double, kNumJoints> tau_plan{};  ///< the feed-forward's planned torques (0 without it) [N·m]
     double l_blend = 0, r_blend = 0;  ///< gain blend per leg, −1 low … +1 high
     SimTK::Vec3 pelvis{0, 0, 0};      ///< pelvis origin in ground [m]
     bool zmp_valid = false;           ///< false in the air or with (almost) no sole load
@@ -74,6 +75,10 @@ struct ControlPlan {
     /// First-order low-pass on the ZMP the scheduler reads (0: the raw ZMP) [s]; the CSV keeps
     /// the raw ZMP.
     double scheduler_filter_s = 0;
+    /// Beyond the paper, for motions that plan their rates and support (walking): eq. (5) with k4
+    /// replaced by the plan's feed-forward, loadFeedforward() of Humanoid::supportTorques and
+    /// rateFeedforward() of the planned rates.
+    bool feedforward = false;
 };
 
 /// Builds the plan from the model's gain table (Table II on the knees if asked).

@@ -71,6 +71,17 @@ public:
     /// dynamics M·0 + c(q, 0) − g(q) from Simbody, for the 14 actuated mobilities.
     std::array<double, kNumJoints> holdingTorques(const SimTK::State& s) const;
 
+    /// Joint torques that realise planned accelerations at the state's posture and rates
+    /// (Simbody's inverse dynamics with gravity): the joints' `joint_accel` and the pelvis origin's
+    /// `pelvis_accel` (no turn). On the ground the free joint's share of that inverse dynamics — the
+    /// push W the ground must give — goes to the feet by `share` (left, right; summing to 1): force
+    /// share·F at each sole centre and share of W's moment about their centre of pressure, so the
+    /// stance leg carries the robot and the swing leg's reaction, and the swing leg its own motion
+    /// [N·m]. `s` realized to Velocity; the call leaves it as it was.
+    std::array<double, kNumJoints> supportTorques(const SimTK::State& s, const std::array<double, 2>& share,
+                                                  const ::Eigen::Vector3d& pelvis_accel,
+                                                  const std::array<double, kNumJoints>& joint_accel) const;
+
     /// Diagonal of the mass matrix at s: each joint's inertia with the others locked [kg·m²].
     std::array<double, kNumJoints> lockedInertias(const SimTK::State& s) const;
 

@@ -31,6 +31,7 @@ struct ControllerConfig {
     GainMode fixed_mode = GainMode::Low;
     bool paper_knee_gains = false;  ///< run Table II verbatim on both knees
     double scheduler_filter_s = 0;  ///< time constant of the low-pass on the scheduler's ZMP [s]
+    bool feedforward = false;  ///< eq. (5) plus the plan's load and rate feed-forward (walking)
 };
 
 /// A camera that follows the robot: placed relative to the pelvis (scenario

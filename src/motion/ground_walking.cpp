@@ -131,7 +131,7 @@ JointTargets GroundWalkingMotion::targets(double t) const {
     return out;
 }
 
-std::optional<PlannedMotion> GroundWalkingMotion::planned(double t) const {
+std::optional<PlannedMotion> GroundWalkingMotion::planned(double t, const JointTargets& now) const {
     PlannedMotion out;
     out.share = supportShares(plan_, std::max(t, 0.0));
     if (t <= 0) return out;  // standing still before the motion
@@ -139,8 +139,7 @@ std::optional<PlannedMotion> GroundWalkingMotion::planned(double t) const {
     // low-passed; adding its rate moved the nominal walk's stance errors by under 3 %)
     constexpr double h = 1e-3;
     const Eigen::Vector2d shift = stabilizer_.shift();
-    const JointTargets before = anglesAt(std::max(t - h, 0.0), shift), now = anglesAt(t, shift),
-                       after = anglesAt(t + h, shift);
+    const JointTargets before = anglesAt(std::max(t - h, 0.0), shift), after = anglesAt(t + h, shift);
     for (int i = 0; i < kNumJoints; ++i) {
         out.rate[i] = (after.q[i] - before.q[i]) / (2 * h);
         out.accel[i] = (after.q[i] - 2 * now.q[i] + before.q[i]) / (h * h);

@@ -82,7 +82,7 @@ bool JointControllerHandler::update(State& s) const {
     // the planned accelerations, and the planned rates; it takes over k4's job (the steady load).
     std::optional<PlannedMotion> planned;
     std::array<double, kNumJoints> tau_plan{};
-    if (plan_.feedforward && (planned = motion_.planned(t - settle_s_)))
+    if (plan_.feedforward && (planned = motion_.planned(t - settle_s_, target)))
         tau_plan = robot_.supportTorques(s, planned->share, planned->pelvis_accel, planned->accel);
     for (int i = 0; i < kNumJoints; ++i) {
         const ActuatedJoint& act = robot_.actuator(i);

@@ -35,9 +35,9 @@ public:
     bool annotates() const override { return false; }
     bool openLoop() const override { return false; }  // the stabilizer shifts the pelvis
     /// The plan's joint rates and accelerations (central differences over ±1 ms of the targets at
-    /// the stabilizer's present shift), the pelvis plan's acceleration and the feet's shares of the
-    /// weight (supportShares).
-    std::optional<PlannedMotion> planned(double t) const override;
+    /// the stabilizer's present shift, `now` their middle), the pelvis plan's acceleration and the
+    /// feet's shares of the weight (supportShares).
+    std::optional<PlannedMotion> planned(double t, const JointTargets& now) const override;
 
     const FootstepPlan& plan() const { return plan_; }
     const GroundWalkingParams& params() const { return p_; }

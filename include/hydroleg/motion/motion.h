@@ -113,8 +113,10 @@ public:
     /// Whether targets(t) depends on time alone (then its poses can be checked before a run).
     virtual bool openLoop() const { return true; }
     /// The plan's rates, accelerations and support at motion time t, for motions that plan them
-    /// (walking); called after targets(t) in the same tick.
-    virtual std::optional<PlannedMotion> planned(double /*t*/) const { return std::nullopt; }
+    /// (walking); `now` is what targets(t) returned this tick.
+    virtual std::optional<PlannedMotion> planned(double /*t*/, const JointTargets& /*now*/) const {
+        return std::nullopt;
+    }
 };
 
 /// The first motion time in [0, duration_s], sampled every step_s (and at duration_s), at which

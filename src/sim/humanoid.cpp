@@ -210,10 +210,9 @@ std::array<double, kNumJoints> Humanoid::supportTorques(const State& s, const st
         // What the free joint still needs (moment about the pelvis origin, force) is the ground's
         // push W. It goes to the feet by the shares: force share·F at each sole centre, and
         // share·(W's moment about the shares' centre of pressure c) — together exactly W.
-        const Vec3 M_pelvis(residual[pel.getFirstUIndex(s) + 0], residual[pel.getFirstUIndex(s) + 1],
-                            residual[pel.getFirstUIndex(s) + 2]);
-        const Vec3 F(residual[pel.getFirstUIndex(s) + 3], residual[pel.getFirstUIndex(s) + 4],
-                     residual[pel.getFirstUIndex(s) + 5]);
+        const int u0 = pel.getFirstUIndex(s);
+        const Vec3 M_pelvis(residual[u0], residual[u0 + 1], residual[u0 + 2]);
+        const Vec3 F(residual[u0 + 3], residual[u0 + 4], residual[u0 + 5]);
         const Vec3 sole(model_.feet.sole_center_x_m, 0, -model_.feet.ankle_height_m);
         std::array<Vec3, 2> at;
         Vec3 c(0);

@@ -153,8 +153,10 @@ std::vector<Eigen::Vector3d> RobotModel::solePoints() const {
     return pts;
 }
 
+Eigen::Vector3d RobotModel::soleCentre() const { return {feet.sole_center_x_m, 0.0, -feet.ankle_height_m}; }
+
 Eigen::Vector3d RobotModel::soleSensor() const {
-    return {feet.sole_center_x_m, 0.0, -feet.ankle_height_m + feet.sensor_height_m};
+    return soleCentre() + Eigen::Vector3d(0, 0, feet.sensor_height_m);
 }
 
 LegGeometry RobotModel::legGeometry(bool left) const {

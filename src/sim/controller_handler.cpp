@@ -88,14 +88,10 @@ bool JointControllerHandler::update(State& s) const {
         const ActuatedJoint& act = robot_.actuator(i);
         const double theta = act.getAngle(s), rate = act.getRate(s), tau = act.getTorque(s);
         GainRow k = blendGains(plan_.gains[i], i < kJointsPerLeg ? sample.l_blend : sample.r_blend);
-        double u;
-        if (planned) {
-            k.k4 = 0;
-            u = stateFeedback(k, target.q[i], theta, rate, tau) + loadFeedforward(k, act.params(), theta, tau_plan[i]) +
-                rateFeedforward(k, act.params(), theta, planned->rate[i]);
-        } else {
-            u = stateFeedback(k, target.q[i], theta, rate, tau);
-        }
+        if (planned) k.k4 = 0;
+        double u = stateFeedback(k, target.q[i], theta, rate, tau);
+        if (planned)
+            u = u + loadFeedforward(k, act.params(), theta, tau_plan[i]) + rateFeedforward(k, act.params(), theta, planned->rate[i]);
         act.setValve(s, u);
         sample.des[i] = target.q[i];
         sample.pos[i] = theta;
@@ -130,7 +126,7 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.l_foot_fz = wl.force.z();
     sample.r_foot_fz = wr.force.z();
     sample.contact = {contact_state_[0].update(wl.force.z()), contact_state_[1].update(wr.force.z())};
-    const Vec3 sole(robot_.model().feet.sole_center_x_m, 0, -robot_.model().feet.ankle_height_m);
+    const Vec3 sole = toVec3(robot_.model().soleCentre());
     for (int f = 0; f < 2; ++f) {
         const Vec3 c = robot_.foot(f == 0).findStationLocationInGround(s, sole);
         sample.sole_centre[f] = ::Eigen::Vector2d(c[0], c[1]);

@@ -39,7 +39,7 @@ Body::Rigid makeBody(const UrdfLink& link) {
 Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m)
     : model_(model), support_(support), matter_(system_), forces_(system_) {
     const UrdfTree& tree = model.tree;
-    Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
+    gravity_ = Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
 
     const UrdfLink& root = tree.link(tree.root);
     if (support == Support::FixedPelvis)
@@ -188,15 +188,7 @@ std::array<double, kNumJoints> Humanoid::holdingTorques(const State& s_in) const
 std::array<double, kNumJoints> Humanoid::supportTorques(const State& s, const std::array<double, 2>& share,
                                                         const ::Eigen::Vector3d& pelvis_accel,
                                                         const std::array<double, kNumJoints>& joint_accel) const {
-    const double g = model_.gravity_mps2;
-    Vector_<SpatialVec> forces(matter_.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
-    for (MobilizedBodyIndex b(1); b < matter_.getNumBodies(); ++b) {
-        const MobilizedBody& mb = matter_.getMobilizedBody(b);
-        const MassProperties& mp = mb.getBodyMassProperties(s);
-        const Vec3 arm = mb.getBodyRotation(s) * mp.getMassCenter();  // origin → mass centre, ground
-        const Vec3 weight(0, 0, -mp.getMass() * g);
-        forces[b] = SpatialVec(arm % weight, weight);
-    }
+    Vector_<SpatialVec> forces = gravity_.getBodyForces(s);  // Simbody's, cached at Position
     Vector udot(s.getNU(), Real(0));
     for (int i = 0; i < kNumJoints; ++i) joint_bodies_[i].updOneFromUPartition(s, 0, udot) = joint_accel[i];
     const MobilizedBody& pel = pelvis();
@@ -213,7 +205,7 @@ std::array<double, kNumJoints> Humanoid::supportTorques(const State& s, const st
         const int u0 = pel.getFirstUIndex(s);
         const Vec3 M_pelvis(residual[u0], residual[u0 + 1], residual[u0 + 2]);
         const Vec3 F(residual[u0 + 3], residual[u0 + 4], residual[u0 + 5]);
-        const Vec3 sole(model_.feet.sole_center_x_m, 0, -model_.feet.ankle_height_m);
+        const Vec3 sole = toVec3(model_.soleCentre());
         std::array<Vec3, 2> at;
         Vec3 c(0);
         for (int f = 0; f < 2; ++f) {

@@ -111,7 +111,9 @@ struct RobotModel {
     double standardAngle(const std::string& joint_name) const;
     /// Contact points of one sole in the foot (ankle) frame: a grid over the sole's corners.
     std::vector<Eigen::Vector3d> solePoints() const;
-    /// The sole sensor's origin in the foot (ankle) frame.
+    /// The sole's centre (on its underside) in the foot (ankle) frame.
+    Eigen::Vector3d soleCentre() const;
+    /// The sole sensor's origin in the foot (ankle) frame: above the sole's centre.
     Eigen::Vector3d soleSensor() const;
 };
 

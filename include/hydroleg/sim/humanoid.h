@@ -100,6 +100,7 @@ private:
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
     const ActuatedJointsForce* joints_ = nullptr;  ///< owned by forces_
     const GroundContactForce* contact_ = nullptr;
+    SimTK::Force::Gravity gravity_;
     std::vector<const SimTK::PeriodicEventHandler*> periodic_;
 };
 

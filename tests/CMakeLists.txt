@@ -9,7 +9,7 @@ add_executable(hydroleg_tests
   contact/test_contact_force.cpp contact/test_ground_contact.cpp contact/test_sole_pad.cpp contact/test_touchdown.cpp contact/test_zmp.cpp
   motion/test_leg_ik.cpp motion/test_motion.cpp motion/test_walking_pattern.cpp
   estimation/test_base_estimator.cpp
-  sim/test_humanoid.cpp sim/test_scenario.cpp
+  sim/test_believed_state.cpp sim/test_humanoid.cpp sim/test_scenario.cpp
   render/test_render.cpp
   run/test_heun_stepper.cpp run/test_simulation.cpp run/test_trajectory_columns.cpp run/test_walking_metrics.cpp
   analysis/test_bode.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp

@@ -40,42 +40,42 @@ trials:
     blend_crossings.right: 0
   side_to_side_switching:
     fell: false
-    worst_max_abs_error_rad: 0.00268456
-    worst_mean_abs_error_rad: 0.000966997
-    zmp_y_range_m.0: -0.110809
-    zmp_y_range_m.1: 0.110094
+    worst_max_abs_error_rad: 0.00268436
+    worst_mean_abs_error_rad: 0.000966935
+    zmp_y_range_m.0: -0.110805
+    zmp_y_range_m.1: 0.11009
     blend_crossings.left: 8
     blend_crossings.right: 8
   side_to_side_switching_fast:
     fell: false
-    worst_max_abs_error_rad: 0.00293085
-    worst_mean_abs_error_rad: 0.00107112
-    zmp_y_range_m.0: -0.115238
-    zmp_y_range_m.1: 0.111884
+    worst_max_abs_error_rad: 0.00293109
+    worst_mean_abs_error_rad: 0.00107113
+    zmp_y_range_m.0: -0.115244
+    zmp_y_range_m.1: 0.111873
     blend_crossings.left: 10
     blend_crossings.right: 10
   side_to_side_switching_lossless_soles:
     fell: false
-    worst_max_abs_error_rad: 0.00421653
-    worst_mean_abs_error_rad: 0.00120073
-    zmp_y_range_m.0: -0.118409
-    zmp_y_range_m.1: 0.130702
+    worst_max_abs_error_rad: 0.00421839
+    worst_mean_abs_error_rad: 0.00120136
+    zmp_y_range_m.0: -0.118347
+    zmp_y_range_m.1: 0.130729
     blend_crossings.left: 22
     blend_crossings.right: 22
   side_to_side_switching_slow:
     fell: false
     worst_max_abs_error_rad: 0.00145087
-    worst_mean_abs_error_rad: 0.000655866
-    zmp_y_range_m.0: -0.0444714
-    zmp_y_range_m.1: 0.0443566
+    worst_mean_abs_error_rad: 0.000655807
+    zmp_y_range_m.0: -0.0444726
+    zmp_y_range_m.1: 0.0443582
     blend_crossings.left: 3
     blend_crossings.right: 3
   side_to_side_switching_soft_ground:
     fell: false
-    worst_max_abs_error_rad: 0.00281508
-    worst_mean_abs_error_rad: 0.0012284
-    zmp_y_range_m.0: -0.115404
-    zmp_y_range_m.1: 0.105777
+    worst_max_abs_error_rad: 0.00281528
+    worst_mean_abs_error_rad: 0.00122859
+    zmp_y_range_m.0: -0.115407
+    zmp_y_range_m.1: 0.105776
     blend_crossings.left: 8
     blend_crossings.right: 8
   up_down:
@@ -88,110 +88,110 @@ trials:
     blend_crossings.right: 0
   walking_ground:
     fell: false
-    worst_max_abs_error_rad: 0.00495015
-    worst_mean_abs_error_rad: 0.00108419
-    zmp_y_range_m.0: -0.251345
-    zmp_y_range_m.1: 0.250389
+    worst_max_abs_error_rad: 0.0049587
+    worst_mean_abs_error_rad: 0.00108303
+    zmp_y_range_m.0: -0.2515
+    zmp_y_range_m.1: 0.250661
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 8
-    walking.distance_m: 2.11194
+    walking.distance_m: 2.11502
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0299907
-    walking.max_foot_slip_m: 0.000301349
-    walking.peak_foot_fz_N: 833.385
-    walking.stance_max_abs_error_rad: 0.00495015
-    walking.stance_worst_mean_abs_error_rad: 0.00235679
-    walking.swing_max_abs_error_rad: 0.00368629
+    walking.min_zmp_margin_m: 0.0299844
+    walking.max_foot_slip_m: 0.000303398
+    walking.peak_foot_fz_N: 833.344
+    walking.stance_max_abs_error_rad: 0.0049587
+    walking.stance_worst_mean_abs_error_rad: 0.00235274
+    walking.swing_max_abs_error_rad: 0.00351172
   walking_ground_eq5:
     fell: false
-    worst_max_abs_error_rad: 0.0160479
-    worst_mean_abs_error_rad: 0.00345435
-    zmp_y_range_m.0: -0.235901
-    zmp_y_range_m.1: 0.22636
+    worst_max_abs_error_rad: 0.0157898
+    worst_mean_abs_error_rad: 0.00362047
+    zmp_y_range_m.0: -0.234573
+    zmp_y_range_m.1: 0.22568
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 5
-    walking.distance_m: 2.21697
+    walking.distance_m: 2.21615
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 8.82568e-06
-    walking.max_foot_slip_m: 0.00416196
-    walking.peak_foot_fz_N: 946.582
-    walking.stance_max_abs_error_rad: 0.0126569
-    walking.stance_worst_mean_abs_error_rad: 0.00639774
-    walking.swing_max_abs_error_rad: 0.0160479
+    walking.min_zmp_margin_m: 3.41149e-05
+    walking.max_foot_slip_m: 0.00425136
+    walking.peak_foot_fz_N: 945.001
+    walking.stance_max_abs_error_rad: 0.0125079
+    walking.stance_worst_mean_abs_error_rad: 0.00625028
+    walking.swing_max_abs_error_rad: 0.0157898
   walking_ground_eq5_fixed:
     fell: false
-    worst_max_abs_error_rad: 0.0265986
-    worst_mean_abs_error_rad: 0.00633726
-    zmp_y_range_m.0: -0.207232
-    zmp_y_range_m.1: 0.214053
+    worst_max_abs_error_rad: 0.0266423
+    worst_mean_abs_error_rad: 0.00636689
+    zmp_y_range_m.0: -0.207271
+    zmp_y_range_m.1: 0.214203
     blend_crossings.left: 0
     blend_crossings.right: 0
     walking.touchdowns: 10
     walking.bounces: 12
-    walking.distance_m: 2.09579
+    walking.distance_m: 2.09798
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.00591128
-    walking.max_foot_slip_m: 0.00226088
-    walking.peak_foot_fz_N: 873.724
-    walking.stance_max_abs_error_rad: 0.0234981
-    walking.stance_worst_mean_abs_error_rad: 0.0141547
-    walking.swing_max_abs_error_rad: 0.0265986
+    walking.min_zmp_margin_m: 0.0060619
+    walking.max_foot_slip_m: 0.00208029
+    walking.peak_foot_fz_N: 874.329
+    walking.stance_max_abs_error_rad: 0.0235057
+    walking.stance_worst_mean_abs_error_rad: 0.0141594
+    walking.swing_max_abs_error_rad: 0.0266423
   walking_ground_fixed:
     fell: false
-    worst_max_abs_error_rad: 0.0062328
-    worst_mean_abs_error_rad: 0.0011586
-    zmp_y_range_m.0: -0.257163
-    zmp_y_range_m.1: 0.256596
+    worst_max_abs_error_rad: 0.00622408
+    worst_mean_abs_error_rad: 0.00115414
+    zmp_y_range_m.0: -0.25723
+    zmp_y_range_m.1: 0.256434
     blend_crossings.left: 0
     blend_crossings.right: 0
     walking.touchdowns: 10
     walking.bounces: 1
-    walking.distance_m: 2.12011
+    walking.distance_m: 2.1193
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0301782
-    walking.max_foot_slip_m: 0.00028789
-    walking.peak_foot_fz_N: 830.908
-    walking.stance_max_abs_error_rad: 0.0062328
-    walking.stance_worst_mean_abs_error_rad: 0.00282596
-    walking.swing_max_abs_error_rad: 0.00350506
+    walking.min_zmp_margin_m: 0.0301861
+    walking.max_foot_slip_m: 0.000289931
+    walking.peak_foot_fz_N: 828.605
+    walking.stance_max_abs_error_rad: 0.00622408
+    walking.stance_worst_mean_abs_error_rad: 0.00281603
+    walking.swing_max_abs_error_rad: 0.00348387
   zmp_control:
     fell: false
-    worst_max_abs_error_rad: 0.00138175
-    worst_mean_abs_error_rad: 0.00058718
-    zmp_y_range_m.0: -0.0515072
-    zmp_y_range_m.1: 0.0623379
+    worst_max_abs_error_rad: 0.00138182
+    worst_mean_abs_error_rad: 0.000587167
+    zmp_y_range_m.0: -0.0515137
+    zmp_y_range_m.1: 0.0623426
     blend_crossings.left: 1
     blend_crossings.right: 1
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.000178934
-    zmp_steps.0.opposite_swing_m: 0.0130699
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.000356747
-    zmp_steps.1.opposite_swing_m: 0.0223379
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.000156571
-    zmp_steps.2.opposite_swing_m: 0.0115072
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.000178332
+    zmp_steps.0.opposite_swing_m: 0.0130672
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.000356354
+    zmp_steps.1.opposite_swing_m: 0.0223426
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.000156301
+    zmp_steps.2.opposite_swing_m: 0.0115137
   zmp_control_fixed_gains:
     fell: false
-    worst_max_abs_error_rad: 0.00281649
+    worst_max_abs_error_rad: 0.00281648
     worst_mean_abs_error_rad: 0.00115158
-    zmp_y_range_m.0: -0.0523114
-    zmp_y_range_m.1: 0.0640111
+    zmp_y_range_m.0: -0.0523122
+    zmp_y_range_m.1: 0.0640122
     blend_crossings.left: 0
     blend_crossings.right: 0
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.000113554
-    zmp_steps.0.opposite_swing_m: 0.0123813
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.000226642
-    zmp_steps.1.opposite_swing_m: 0.0240111
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.000112874
-    zmp_steps.2.opposite_swing_m: 0.0123114
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.000113317
+    zmp_steps.0.opposite_swing_m: 0.012382
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.000226166
+    zmp_steps.1.opposite_swing_m: 0.0240122
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.00011263
+    zmp_steps.2.opposite_swing_m: 0.0123122
   zmp_identify:
     fell: false
-    worst_max_abs_error_rad: 0.00173844
-    worst_mean_abs_error_rad: 0.000434758
-    zmp_y_range_m.0: -0.0479266
-    zmp_y_range_m.1: 0.0749857
+    worst_max_abs_error_rad: 0.00173856
+    worst_mean_abs_error_rad: 0.000434568
+    zmp_y_range_m.0: -0.0479358
+    zmp_y_range_m.1: 0.075003
     blend_crossings.left: 3
     blend_crossings.right: 3
   zmp_identify_fixed_gains:
@@ -204,9 +204,9 @@ trials:
     blend_crossings.right: 0
   zmp_identify_lossless_soles:
     fell: false
-    worst_max_abs_error_rad: 0.00238275
-    worst_mean_abs_error_rad: 0.000841595
-    zmp_y_range_m.0: -0.0804424
-    zmp_y_range_m.1: 0.0883438
+    worst_max_abs_error_rad: 0.00237901
+    worst_mean_abs_error_rad: 0.000841337
+    zmp_y_range_m.0: -0.0804155
+    zmp_y_range_m.1: 0.0882994
     blend_crossings.left: 10
     blend_crossings.right: 10

@@ -301,8 +301,11 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     summary.scenario = sc.name;
     const double duration = opts.duration_override.value_or(sc.duration_s);
 
+    // The controller's model of the robot, the model file's whatever the scenario does to the
+    // plant: the walk plans on it and the controller evaluates its believed state on it.
+    const Humanoid nominal(base_model, sc.support, sc.pelvis_height_m);
     Humanoid robot(model, sc.support, sc.pelvis_height_m);
-    const std::unique_ptr<Motion> motion = makeMotion(sc, model, robot);
+    const std::unique_ptr<Motion> motion = makeMotion(sc, base_model, nominal);
     if (motion->openLoop()) {  // a pose out of reach is bad input, found before the run
         // every 10 ms: 0.3 ms of IK per simulated second (at every 1 ms tick it was 2.6 ms, 2-3 %
         // of a run); a shorter excursion is still caught at its tick (controller_handler.cpp)
@@ -330,7 +333,8 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     observers.add(&recorder);
 
     plan.type = sc.controller.type;
-    auto* handler = new JointControllerHandler(robot, *motion, makeController(plan, base_model, sc.controller.rate_hz),
+    auto* handler = new JointControllerHandler(robot, nominal, *motion,
+                                               makeController(plan, base_model, sc.controller.rate_hz),
                                                sc.controller.rate_hz,
                                                sc.settle_s, &observers, sc.sensors);
     robot.addPeriodicHandler(handler);  // the system owns the handler

@@ -67,6 +67,15 @@ std::vector<TrajectoryColumn> makeColumns() {
         for (int k = 0; k < 3; ++k)
             add(side + "m" + "xyz"[k], W::GroundState, [](const TickSample& s, int a) { return s.soles[a / 3].moment[a % 3]; }, 3 * f + k);
     }
+    // the base-state estimator's pelvis, beside the truth above (what the controller believes)
+    for (int k = 0; k < 3; ++k)
+        add(std::string("est_pelvis_") + "xyz"[k], W::GroundState, [](const TickSample& s, int a) { return s.estimate.position[a]; }, k);
+    add("est_pelvis_qw", W::GroundState, [](const TickSample& s, int) { return s.estimate.orientation.w(); });
+    add("est_pelvis_qx", W::GroundState, [](const TickSample& s, int) { return s.estimate.orientation.x(); });
+    add("est_pelvis_qy", W::GroundState, [](const TickSample& s, int) { return s.estimate.orientation.y(); });
+    add("est_pelvis_qz", W::GroundState, [](const TickSample& s, int) { return s.estimate.orientation.z(); });
+    for (int k = 0; k < 3; ++k)
+        add(std::string("est_pelvis_v") + "xyz"[k], W::GroundState, [](const TickSample& s, int a) { return s.estimate.velocity[a]; }, k);
     return c;
 }
 

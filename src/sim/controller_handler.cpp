@@ -15,6 +15,7 @@ using namespace SimTK;
 
 namespace {
 Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+::Eigen::Vector3d toEigen(const Vec3& v) { return ::Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
 ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
@@ -49,7 +50,7 @@ std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotM
     throw std::logic_error("makeController: unknown controller type");
 }
 
-JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Motion& motion,
+JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Humanoid& nominal, const Motion& motion,
                                                std::unique_ptr<Controller> controller, double rate_hz,
                                                double settle_s, TickObserver* observer, const SensorConfig& sensors)
     : PeriodicEventHandler(1.0 / rate_hz),
@@ -61,10 +62,13 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Moti
       contact_state_{ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true),
                      ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true)},
       sensors_(sensors, 1.0 / rate_hz),
+      believed_(nominal),
       sensed_contact_{ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true),
                       ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true)},
       tick_s_(1.0 / rate_hz) {
     if (!controller_) throw std::invalid_argument("JointControllerHandler: no controller");
+    if (nominal.support() != robot.support())
+        throw std::invalid_argument("JointControllerHandler: the nominal model's support differs from the plant's");
 }
 
 bool JointControllerHandler::update(State& s) const {
@@ -83,9 +87,15 @@ bool JointControllerHandler::update(State& s) const {
         truth.rate[i] = act.getRate(s);
         truth.torque[i] = act.getTorque(s);
     }
-    for (int f = 0; f < 2; ++f) truth.sole_force[f] = sample.soles[f].force, truth.sole_torque[f] = sample.soles[f].moment;
     const bool ground = robot_.contact() != nullptr;
-    if (ground) {  // the pelvis IMU: the rate in its own frame, the tick's mean acceleration less gravity
+    if (ground) {
+        // The sole sensors measure in their feet's frames.
+        for (int f = 0; f < 2; ++f) {
+            const Rotation& R = robot_.foot(f == 0).getBodyRotation(s);
+            truth.sole_force[f] = toEigen(~R * toVec3(sample.soles[f].force));
+            truth.sole_torque[f] = toEigen(~R * toVec3(sample.soles[f].moment));
+        }
+        // The pelvis IMU: the rate in its own frame, the tick's mean acceleration less gravity.
         const ::Eigen::Matrix3d R = sample.pelvisOrientation().toRotationMatrix();
         const ::Eigen::Vector3d accel = estimator_ ? ::Eigen::Vector3d((sample.pelvis_vel - last_pelvis_vel_) / tick_s_)
                                                    : ::Eigen::Vector3d::Zero();
@@ -95,7 +105,7 @@ bool JointControllerHandler::update(State& s) const {
     }
     SensorReadings read;
     sensors_.read(truth, read);
-    if (ground) {  // the base-state estimator, beside the controller: started where the robot stands
+    if (ground) {  // the base-state estimator: started where the robot stands
         const std::array<bool, 2> on = {sensed_contact_[0].update(read.sole_force[0].z()),
                                         sensed_contact_[1].update(read.sole_force[1].z())};
         if (!estimator_) {
@@ -112,20 +122,20 @@ bool JointControllerHandler::update(State& s) const {
         sample.estimate_valid = true;
         sample.estimate = estimator_->estimate();
     }
-    // The ZMP the controller and a feedback motion see: from the sole sensors' readings (ideal:
-    // the recorded one). Still from the simulator: the feet's placement that frames it, and the
-    // mass centre: the base-state estimator above runs beside the controller, which does not read it yet.
-    ZmpReading zmp{sample.zmp_valid, sample.zmp_x, sample.zmp_y, sample.zmp_D, sample.zmp_world};
-    if (!sensors_.ideal() && ground) {
-        std::array<FootWrench, 2> sensed = sample.soles;
-        for (int f = 0; f < 2; ++f) sensed[f].force = read.sole_force[f], sensed[f].moment = read.sole_torque[f];
-        zmp = zmpReading(sensed, robot_.foot(true).getBodyOriginLocation(s), robot_.foot(false).getBodyOriginLocation(s));
+    // From here on the controller and a feedback motion see the robot as it believes it is: the
+    // nominal model at the estimate and the readings (sim/believed_state.h).
+    believed_.update(estimator_ ? &estimator_->estimate() : nullptr, read);
+    ZmpReading zmp;
+    if (ground) {
+        const std::array<FootWrench, 2> sensed = {believed_.soleWrench(0, read.sole_force[0], read.sole_torque[0]),
+                                                  believed_.soleWrench(1, read.sole_force[1], read.sole_torque[1])};
+        zmp = zmpReading(sensed, believed_.footOrigin(0), believed_.footOrigin(1));
     }
     MotionFeedback feedback;
     feedback.zmp_valid = zmp.valid;
     feedback.zmp_y = zmp.y;
     feedback.zmp_world = zmp.world;
-    feedback.com_world = sample.com.head<2>();
+    if (ground && motion_.readsMassCentre()) feedback.com_world = believed_.massCentre().head<2>();
     motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(t - settle_s_);
     if (!target.reachable()) {  // a feedback motion's pose, known only now: the run ends here
@@ -149,7 +159,7 @@ bool JointControllerHandler::update(State& s) const {
     PlannedFeedforward ff;
     if (controller_->wantsPlan()) {
         if (const std::optional<PlannedMotion> planned = motion_.planned(t - settle_s_, target)) {
-            ff.torque = robot_.supportTorques(s, planned->share, planned->pelvis_accel, planned->accel);
+            ff.torque = believed_.supportTorques(planned->share, planned->pelvis_accel, planned->accel);
             ff.rate = planned->rate;
             in.plan = &ff;
         }
@@ -209,7 +219,7 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     }
     const Vec3 com = robot_.matter().calcSystemMassCenterLocationInGround(s);
     sample.com = ::Eigen::Vector3d(com[0], com[1], com[2]);
-    const ZmpReading zmp = zmpReading(sample.soles, la, ra);
+    const ZmpReading zmp = zmpReading(sample.soles, toEigen(la), toEigen(ra));
     if (!zmp.valid) return;
     sample.zmp_valid = true;
     sample.zmp_x = zmp.x;
@@ -219,12 +229,13 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
 }
 
 JointControllerHandler::ZmpReading JointControllerHandler::zmpReading(const std::array<FootWrench, 2>& soles,
-                                                                      const Vec3& la, const Vec3& ra) const {
+                                                                      const ::Eigen::Vector3d& la,
+                                                                      const ::Eigen::Vector3d& ra) const {
     ZmpReading out;
     out.x = out.y = std::numeric_limits<double>::quiet_NaN();
     const auto zmp = zmpFromWrenches(soles[0], soles[1], 0.0, robot_.model().min_zmp_load_N);
     if (!zmp) return out;
-    const ZmpFrame frame = makeZmpFrame(::Eigen::Vector3d(la[0], la[1], la[2]), ::Eigen::Vector3d(ra[0], ra[1], ra[2]));
+    const ZmpFrame frame = makeZmpFrame(la, ra);
     const ::Eigen::Vector2d p = frame.toFrame(*zmp);
     out.valid = true;
     out.x = p.x();

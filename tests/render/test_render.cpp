@@ -144,6 +144,7 @@ TEST_CASE("renderer: a box is drawn where the camera projection puts it, the res
 
 TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mode, the overlays") {
     const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+    const Humanoid nominal(model, Support::Ground, 0);
     Humanoid robot(model, Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
@@ -157,7 +158,7 @@ TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mod
             return true;
         }
     } capture;
-    auto* handler = new JointControllerHandler(robot, motion, makeController(plan, model, 1000), 1000, 0, &capture);
+    auto* handler = new JointControllerHandler(robot, nominal, motion, makeController(plan, model, 1000), 1000, 0, &capture);
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
     const RobotSceneBuilder builder(robot, CameraConfig{});

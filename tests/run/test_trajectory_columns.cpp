@@ -35,6 +35,9 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
     s.soles[1].force = Eigen::Vector3d(10, 11, 12);
     s.soles[1].moment = Eigen::Vector3d(13, 14, 15);
     s.annotation.zmp_y_ref = 0.04;
+    s.estimate.position = Eigen::Vector3d(0.11, 0.21, 0.31);
+    s.estimate.orientation = Eigen::Quaterniond(0.5, -0.5, 0.5, 0.5);
+    s.estimate.velocity = Eigen::Vector3d(7.5, 8.5, 9.5);
     for (int bits = 0; bits < 8; ++bits) {
         const bool annotated = bits & 1, ground = bits & 2, ff = bits & 4;
         CAPTURE(bits);
@@ -45,7 +48,7 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
         CHECK(names.size() == header.size());
         CHECK(header.front() == "time");
         CHECK(header[1] == "l_hip_yaw_des");
-        CHECK(header.size() == 1 + 5 * kNumJoints + 11 + (annotated ? 4 : 0) + (ground ? 12 + 22 : 0) +
+        CHECK(header.size() == 1 + 5 * kNumJoints + 11 + (annotated ? 4 : 0) + (ground ? 12 + 22 + 10 : 0) +
                                    (ff ? kNumJoints : 0));
         CHECK(valueOf(cols, "time", s) == 1.25);
         CHECK(valueOf(cols, "l_knee_pitch_des", s) == 0.03);
@@ -62,8 +65,13 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
             CHECK(valueOf(cols, "pelvis_wx", s) == -1.0);
             CHECK(valueOf(cols, "r_sole_fy", s) == 11.0);
             CHECK(valueOf(cols, "r_sole_mz", s) == 15.0);
-            // the full state comes last, after every column that existed before it
-            CHECK(header.back() == "r_sole_mz");
+            CHECK(valueOf(cols, "est_pelvis_y", s) == 0.21);
+            CHECK(valueOf(cols, "est_pelvis_qw", s) == 0.5);
+            CHECK(valueOf(cols, "est_pelvis_qx", s) == -0.5);
+            CHECK(valueOf(cols, "est_pelvis_vz", s) == 9.5);
+            // the full state, then the estimate, come last, after every column that existed before
+            CHECK(header[header.size() - 11] == "r_sole_mz");
+            CHECK(header.back() == "est_pelvis_vz");
         }
         CHECK(names.count("l_knee_pitch_tau_ff") == ff);
         if (ff) CHECK(valueOf(cols, "l_knee_pitch_tau_ff", s) == 9.0);

@@ -125,12 +125,13 @@ TEST_CASE("makeState starts every actuator at its holding torque") {
 TEST_CASE("standing at rest on the ground: actuator torques equal Simbody's inverse dynamics") {
     // Stand under eq. (5) for 2 s, then compare each actuator's torque with the torque that
     // holds that very state still (M·0 + c − g − contact forces), from Simbody itself.
+    const Humanoid nominal(model(), Support::Ground, 0);
     Humanoid robot(model(), Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
     const PelvisMotion motion(still, model().legGeometry(true), model().legGeometry(false));
     const ControlPlan plan = makeControlPlan(model(), GainMode::Middle, false);
-    auto* handler = new JointControllerHandler(robot, motion, makeController(plan, model(), 1000), 1000, 0, nullptr);
+    auto* handler = new JointControllerHandler(robot, nominal, motion, makeController(plan, model(), 1000), 1000, 0, nullptr);
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
     SimTK::State s = robot.makeStandingState(motion.targets(0).q);

@@ -34,6 +34,7 @@ public:
     void observe(double t, const MotionFeedback& in, MotionAnnotation& out) const override;
     bool annotates() const override { return false; }
     bool openLoop() const override { return false; }  // the stabilizer shifts the pelvis
+    bool readsMassCentre() const override { return true; }  // the stabilizer's CoM error
     /// The plan's joint rates and accelerations (central differences over ±1 ms of the targets at
     /// the stabilizer's present shift, `now` their middle), the pelvis plan's acceleration and the
     /// feet's shares of the weight (supportShares).

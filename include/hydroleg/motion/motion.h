@@ -70,13 +70,14 @@ private:
     double half_width_;
 };
 
-/// Anything that gives desired joint targets over time.
-/// What a feedback motion sees of the robot at a tick (the controller samples it first).
+/// What a feedback motion sees of the robot at a tick: what the robot believes from its own
+/// sensors and base-state estimate (sim/believed_state.h), never the simulator's truth.
 struct MotionFeedback {
     bool zmp_valid = false;
-    double zmp_y = 0;  ///< measured ZMP y in the ZMP frame [m]
-    Eigen::Vector2d zmp_world = Eigen::Vector2d::Zero();  ///< the measured ZMP in world x, y [m]
-    Eigen::Vector2d com_world = Eigen::Vector2d::Zero();  ///< the whole robot's mass centre, world x, y [m]
+    double zmp_y = 0;  ///< the sole sensors' ZMP y in the ZMP frame [m]
+    Eigen::Vector2d zmp_world = Eigen::Vector2d::Zero();  ///< that ZMP in the estimated world x, y [m]
+    /// The mass centre in the estimated world x, y [m] (only for a motion that readsMassCentre())
+    Eigen::Vector2d com_world = Eigen::Vector2d::Zero();
 };
 
 /// What a feedback motion reports back for the log (NaN where it has nothing to say).
@@ -98,6 +99,7 @@ struct PlannedMotion {
     std::array<double, 2> share{0.5, 0.5};  ///< left, right; they sum to 1
 };
 
+/// Anything that gives desired joint targets over time.
 class Motion {
 public:
     virtual ~Motion() = default;
@@ -110,6 +112,9 @@ public:
     virtual bool annotates() const { return false; }
     /// Whether targets(t) depends on time alone (then its poses can be checked before a run).
     virtual bool openLoop() const { return true; }
+    /// Whether observe() reads MotionFeedback::com_world (evaluating it costs a realization of
+    /// the controller's model a tick, so only a motion that reads it gets it).
+    virtual bool readsMassCentre() const { return false; }
     /// The plan's rates, accelerations and support at motion time t, for motions that plan them
     /// (walking); `now` is what targets(t) returned this tick.
     virtual std::optional<PlannedMotion> planned(double /*t*/, const JointTargets& /*now*/) const {

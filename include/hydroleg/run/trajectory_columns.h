@@ -35,7 +35,8 @@ const std::vector<TrajectoryColumn>& trajectoryColumns();
 /// `ground` adds each sole's contact (0/1, force hysteresis) and centre in the world, the mass
 /// centre, the ZMP in the world and the motion's reference ZMP, and, last, the pelvis's
 /// orientation (quaternion w, x, y, z), linear and angular velocity in the world, and each sole
-/// sensor's force and moment in the world; `feedforward` adds each joint's planned torque.
+/// sensor's force and moment in the world, then the base-state estimator's pelvis position,
+/// orientation and velocity; `feedforward` adds each joint's planned torque.
 std::vector<const TrajectoryColumn*> activeColumns(bool annotated, bool ground, bool feedforward);
 
 /// The names of activeColumns, in order.

@@ -7,6 +7,7 @@
 // detection). The controller is chosen by controller.type (makeController); eq. (5) is the default.
 #pragma once
 
+#include "hydroleg/sim/believed_state.h"
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/control/controller.h"
@@ -58,7 +59,9 @@ struct TickSample {
     Eigen::Vector3d pelvis_vel = Eigen::Vector3d::Zero(), pelvis_angvel = Eigen::Vector3d::Zero();
     /// On the ground: the base-state estimator's view of the pelvis, from the IMU, the joint
     /// readings and the sole sensors' contacts (estimation/base_estimator.h); beside the truth
-    /// above, for summary.json's estimator block. The controller does not read it yet.
+    /// above, for summary.json's estimator block and the CSV's est_* columns. What the controller
+    /// derives from the base (the ZMP's frame, the world ZMP, the mass centre, the feed-forward)
+    /// comes from it.
     bool estimate_valid = false;
     BaseEstimate estimate;
     double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)
@@ -118,7 +121,10 @@ class JointControllerHandler : public SimTK::PeriodicEventHandler {
 public:
     /// The motion starts at `settle_s`; before that the targets hold the start posture.
     /// `sensors`: what the controller and a feedback motion read (ideal: the plant's values).
-    JointControllerHandler(const Humanoid& robot, const Motion& motion, std::unique_ptr<Controller> controller,
+    /// `robot` is the plant; `nominal` the controller's model of it (the model file's), whose
+    /// system serves only to evaluate the believed state (sim/believed_state.h).
+    JointControllerHandler(const Humanoid& robot, const Humanoid& nominal, const Motion& motion,
+                           std::unique_ptr<Controller> controller,
                            double rate_hz, double settle_s, TickObserver* observer,
                            const SensorConfig& sensors = SensorConfig());
 
@@ -137,7 +143,8 @@ private:
     };
     /// The ZMP of two sole wrenches, framed by the feet's origins `la`, `ra`: the recorded one
     /// from the plant's wrenches, the controller's from the sole sensors' readings.
-    ZmpReading zmpReading(const std::array<FootWrench, 2>& soles, const SimTK::Vec3& la, const SimTK::Vec3& ra) const;
+    ZmpReading zmpReading(const std::array<FootWrench, 2>& soles, const Eigen::Vector3d& la,
+                          const Eigen::Vector3d& ra) const;
 
     const Humanoid& robot_;
     const Motion& motion_;
@@ -149,6 +156,7 @@ private:
     mutable std::array<ContactHysteresis, 2> contact_state_;  ///< each sole's touchdown state
     mutable SensorSuite sensors_;             ///< the sensors' noise streams, filters and delay line
     mutable std::optional<BaseEstimator> estimator_;  ///< on the ground, from the first tick
+    mutable BelievedState believed_;          ///< the nominal model at the estimate and the readings
     mutable std::array<ContactHysteresis, 2> sensed_contact_;  ///< the soles by their sensors' readings
     mutable Eigen::Vector3d last_pelvis_vel_ = Eigen::Vector3d::Zero();  ///< for the IMU's acceleration
     double tick_s_;

@@ -40,41 +40,41 @@ trials:
     blend_crossings.right: 0
   side_to_side_switching:
     fell: false
-    worst_max_abs_error_rad: 0.00268436
-    worst_mean_abs_error_rad: 0.000966935
+    worst_max_abs_error_rad: 0.00268433
+    worst_mean_abs_error_rad: 0.000966881
     zmp_y_range_m.0: -0.110805
     zmp_y_range_m.1: 0.11009
     blend_crossings.left: 8
     blend_crossings.right: 8
   side_to_side_switching_fast:
     fell: false
-    worst_max_abs_error_rad: 0.00293109
-    worst_mean_abs_error_rad: 0.00107113
-    zmp_y_range_m.0: -0.115244
-    zmp_y_range_m.1: 0.111873
+    worst_max_abs_error_rad: 0.00293103
+    worst_mean_abs_error_rad: 0.00107107
+    zmp_y_range_m.0: -0.115243
+    zmp_y_range_m.1: 0.111871
     blend_crossings.left: 10
     blend_crossings.right: 10
   side_to_side_switching_lossless_soles:
     fell: false
-    worst_max_abs_error_rad: 0.00421839
-    worst_mean_abs_error_rad: 0.00120136
-    zmp_y_range_m.0: -0.118347
-    zmp_y_range_m.1: 0.130729
+    worst_max_abs_error_rad: 0.00421668
+    worst_mean_abs_error_rad: 0.0012006
+    zmp_y_range_m.0: -0.118353
+    zmp_y_range_m.1: 0.130708
     blend_crossings.left: 22
     blend_crossings.right: 22
   side_to_side_switching_slow:
     fell: false
     worst_max_abs_error_rad: 0.00145087
-    worst_mean_abs_error_rad: 0.000655807
-    zmp_y_range_m.0: -0.0444726
-    zmp_y_range_m.1: 0.0443582
+    worst_mean_abs_error_rad: 0.000655805
+    zmp_y_range_m.0: -0.0444728
+    zmp_y_range_m.1: 0.0443584
     blend_crossings.left: 3
     blend_crossings.right: 3
   side_to_side_switching_soft_ground:
     fell: false
-    worst_max_abs_error_rad: 0.00281528
-    worst_mean_abs_error_rad: 0.00122859
-    zmp_y_range_m.0: -0.115407
+    worst_max_abs_error_rad: 0.0028151
+    worst_mean_abs_error_rad: 0.00122848
+    zmp_y_range_m.0: -0.115405
     zmp_y_range_m.1: 0.105776
     blend_crossings.left: 8
     blend_crossings.right: 8
@@ -88,110 +88,110 @@ trials:
     blend_crossings.right: 0
   walking_ground:
     fell: false
-    worst_max_abs_error_rad: 0.0049587
-    worst_mean_abs_error_rad: 0.00108303
-    zmp_y_range_m.0: -0.2515
-    zmp_y_range_m.1: 0.250661
+    worst_max_abs_error_rad: 0.00496166
+    worst_mean_abs_error_rad: 0.00108647
+    zmp_y_range_m.0: -0.251346
+    zmp_y_range_m.1: 0.250457
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 8
-    walking.distance_m: 2.11502
+    walking.distance_m: 2.11364
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0299844
-    walking.max_foot_slip_m: 0.000303398
-    walking.peak_foot_fz_N: 833.344
-    walking.stance_max_abs_error_rad: 0.0049587
-    walking.stance_worst_mean_abs_error_rad: 0.00235274
-    walking.swing_max_abs_error_rad: 0.00351172
+    walking.min_zmp_margin_m: 0.0300963
+    walking.max_foot_slip_m: 0.000304663
+    walking.peak_foot_fz_N: 833.068
+    walking.stance_max_abs_error_rad: 0.00496166
+    walking.stance_worst_mean_abs_error_rad: 0.00235459
+    walking.swing_max_abs_error_rad: 0.00352033
   walking_ground_eq5:
     fell: false
-    worst_max_abs_error_rad: 0.0157898
-    worst_mean_abs_error_rad: 0.00362047
-    zmp_y_range_m.0: -0.234573
-    zmp_y_range_m.1: 0.22568
+    worst_max_abs_error_rad: 0.0159586
+    worst_mean_abs_error_rad: 0.00359283
+    zmp_y_range_m.0: -0.235026
+    zmp_y_range_m.1: 0.225369
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 5
-    walking.distance_m: 2.21615
+    walking.distance_m: 2.21636
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 3.41149e-05
-    walking.max_foot_slip_m: 0.00425136
-    walking.peak_foot_fz_N: 945.001
-    walking.stance_max_abs_error_rad: 0.0125079
-    walking.stance_worst_mean_abs_error_rad: 0.00625028
-    walking.swing_max_abs_error_rad: 0.0157898
+    walking.min_zmp_margin_m: 3.6281e-05
+    walking.max_foot_slip_m: 0.00418068
+    walking.peak_foot_fz_N: 944.182
+    walking.stance_max_abs_error_rad: 0.012565
+    walking.stance_worst_mean_abs_error_rad: 0.00634918
+    walking.swing_max_abs_error_rad: 0.0159586
   walking_ground_eq5_fixed:
     fell: false
-    worst_max_abs_error_rad: 0.0266423
-    worst_mean_abs_error_rad: 0.00636689
-    zmp_y_range_m.0: -0.207271
-    zmp_y_range_m.1: 0.214203
+    worst_max_abs_error_rad: 0.026653
+    worst_mean_abs_error_rad: 0.00630368
+    zmp_y_range_m.0: -0.206703
+    zmp_y_range_m.1: 0.213872
     blend_crossings.left: 0
     blend_crossings.right: 0
     walking.touchdowns: 10
     walking.bounces: 12
-    walking.distance_m: 2.09798
+    walking.distance_m: 2.09668
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0060619
-    walking.max_foot_slip_m: 0.00208029
-    walking.peak_foot_fz_N: 874.329
-    walking.stance_max_abs_error_rad: 0.0235057
-    walking.stance_worst_mean_abs_error_rad: 0.0141594
-    walking.swing_max_abs_error_rad: 0.0266423
+    walking.min_zmp_margin_m: 0.0058889
+    walking.max_foot_slip_m: 0.00235678
+    walking.peak_foot_fz_N: 875.375
+    walking.stance_max_abs_error_rad: 0.0234874
+    walking.stance_worst_mean_abs_error_rad: 0.0141603
+    walking.swing_max_abs_error_rad: 0.026653
   walking_ground_fixed:
     fell: false
-    worst_max_abs_error_rad: 0.00622408
-    worst_mean_abs_error_rad: 0.00115414
-    zmp_y_range_m.0: -0.25723
-    zmp_y_range_m.1: 0.256434
+    worst_max_abs_error_rad: 0.00623127
+    worst_mean_abs_error_rad: 0.00115665
+    zmp_y_range_m.0: -0.257097
+    zmp_y_range_m.1: 0.256291
     blend_crossings.left: 0
     blend_crossings.right: 0
     walking.touchdowns: 10
     walking.bounces: 1
-    walking.distance_m: 2.1193
+    walking.distance_m: 2.11846
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0301861
-    walking.max_foot_slip_m: 0.000289931
-    walking.peak_foot_fz_N: 828.605
-    walking.stance_max_abs_error_rad: 0.00622408
-    walking.stance_worst_mean_abs_error_rad: 0.00281603
-    walking.swing_max_abs_error_rad: 0.00348387
+    walking.min_zmp_margin_m: 0.0302959
+    walking.max_foot_slip_m: 0.000291272
+    walking.peak_foot_fz_N: 829.297
+    walking.stance_max_abs_error_rad: 0.00623127
+    walking.stance_worst_mean_abs_error_rad: 0.00281759
+    walking.swing_max_abs_error_rad: 0.0034783
   zmp_control:
     fell: false
-    worst_max_abs_error_rad: 0.00138182
-    worst_mean_abs_error_rad: 0.000587167
-    zmp_y_range_m.0: -0.0515137
-    zmp_y_range_m.1: 0.0623426
+    worst_max_abs_error_rad: 0.00138181
+    worst_mean_abs_error_rad: 0.000587166
+    zmp_y_range_m.0: -0.0515134
+    zmp_y_range_m.1: 0.0623422
     blend_crossings.left: 1
     blend_crossings.right: 1
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.000178332
-    zmp_steps.0.opposite_swing_m: 0.0130672
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.000356354
-    zmp_steps.1.opposite_swing_m: 0.0223426
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.000156301
-    zmp_steps.2.opposite_swing_m: 0.0115137
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.00017835
+    zmp_steps.0.opposite_swing_m: 0.0130667
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.000356348
+    zmp_steps.1.opposite_swing_m: 0.0223422
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.00015627
+    zmp_steps.2.opposite_swing_m: 0.0115134
   zmp_control_fixed_gains:
     fell: false
-    worst_max_abs_error_rad: 0.00281648
-    worst_mean_abs_error_rad: 0.00115158
-    zmp_y_range_m.0: -0.0523122
-    zmp_y_range_m.1: 0.0640122
+    worst_max_abs_error_rad: 0.00281649
+    worst_mean_abs_error_rad: 0.00115159
+    zmp_y_range_m.0: -0.0523123
+    zmp_y_range_m.1: 0.0640124
     blend_crossings.left: 0
     blend_crossings.right: 0
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.000113317
-    zmp_steps.0.opposite_swing_m: 0.012382
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.000226166
-    zmp_steps.1.opposite_swing_m: 0.0240122
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.00011263
-    zmp_steps.2.opposite_swing_m: 0.0123122
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.000113339
+    zmp_steps.0.opposite_swing_m: 0.0123821
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.000226179
+    zmp_steps.1.opposite_swing_m: 0.0240124
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.000112602
+    zmp_steps.2.opposite_swing_m: 0.0123123
   zmp_identify:
     fell: false
-    worst_max_abs_error_rad: 0.00173856
-    worst_mean_abs_error_rad: 0.000434568
-    zmp_y_range_m.0: -0.0479358
-    zmp_y_range_m.1: 0.075003
+    worst_max_abs_error_rad: 0.00173857
+    worst_mean_abs_error_rad: 0.000434514
+    zmp_y_range_m.0: -0.0479346
+    zmp_y_range_m.1: 0.0750047
     blend_crossings.left: 3
     blend_crossings.right: 3
   zmp_identify_fixed_gains:
@@ -204,9 +204,9 @@ trials:
     blend_crossings.right: 0
   zmp_identify_lossless_soles:
     fell: false
-    worst_max_abs_error_rad: 0.00237901
-    worst_mean_abs_error_rad: 0.000841337
-    zmp_y_range_m.0: -0.0804155
-    zmp_y_range_m.1: 0.0882994
+    worst_max_abs_error_rad: 0.00237857
+    worst_mean_abs_error_rad: 0.000841271
+    zmp_y_range_m.0: -0.0804117
+    zmp_y_range_m.1: 0.0882928
     blend_crossings.left: 10
     blend_crossings.right: 10

@@ -1,5 +1,6 @@
 #include "hydroleg/estimation/base_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,8 @@ void BaseEstimatorParams::validate() const {
     req(std::isfinite(velocity_gain_per_s2) && velocity_gain_per_s2 >= 0, "velocity_gain_per_s2");
     req(std::isfinite(gravity_mps2) && gravity_mps2 > 0, "gravity_mps2");
     req(std::isfinite(acceleration_filter_s) && acceleration_filter_s > 0, "acceleration_filter_s");
+    req(sole_point.allFinite(), "sole_point");
+    req(std::isfinite(pad_compliance_m_per_N) && pad_compliance_m_per_N >= 0, "pad_compliance_m_per_N");
 }
 
 BaseEstimator::BaseEstimator(const BaseEstimatorParams& p, const LegGeometry& left, const LegGeometry& right,
@@ -41,8 +44,16 @@ Eigen::Vector3d BaseEstimator::ankleInPelvis(int foot, const std::array<double, 
     return legForwardKinematics(legs_[foot], q).ankle;
 }
 
+Eigen::Vector3d BaseEstimator::solePointInPelvis(int foot, const std::array<double, kNumJoints>& angles) const {
+    LegAngles q;
+    for (int k = 0; k < kJointsPerLeg; ++k) q[k] = angles[foot * kJointsPerLeg + k];
+    const FootPose pose = legForwardKinematics(legs_[foot], q);
+    return pose.ankle + pose.R * p_.sole_point;
+}
+
 void BaseEstimator::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& f,
-                           const std::array<double, kNumJoints>& angles, const std::array<bool, 2>& contact) {
+                           const std::array<double, kNumJoints>& angles, const std::array<bool, 2>& contact,
+                           const std::array<double, 2>& load_N) {
     const double g = p_.gravity_mps2;
     // 1. predict
     x_.orientation = (x_.orientation * expMap(gyro * dt_)).normalized();
@@ -68,9 +79,10 @@ void BaseEstimator::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& f
             was_on_[foot] = false;
             continue;
         }
-        const Eigen::Vector3d r = ankleInPelvis(foot, angles);
-        if (!was_on_[foot]) anchor_[foot] = x_.position + Rc * r, was_on_[foot] = true;
-        innovation += (anchor_[foot] - Rc * r) - x_.position;
+        const Eigen::Vector3d c = Rc * solePointInPelvis(foot, angles);
+        const Eigen::Vector3d sink(0, 0, p_.pad_compliance_m_per_N * std::max(0.0, load_N[foot]));
+        if (!was_on_[foot]) anchor_[foot] = x_.position + c + sink, was_on_[foot] = true;
+        innovation += (anchor_[foot] - sink - c) - x_.position;
         ++standing;
     }
     if (standing > 0) {

@@ -1,6 +1,7 @@
 #include "hydroleg/sim/controller_handler.h"
 
 #include "hydroleg/control/eq5_controller.h"
+#include "hydroleg/contact/ground_contact.h"
 #include "hydroleg/contact/zmp.h"
 
 #include <algorithm>
@@ -17,6 +18,16 @@ namespace {
 Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 ::Eigen::Vector3d toEigen(const Vec3& v) { return ::Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
+
+BaseEstimatorParams estimatorParams(const RobotModel& nominal) {
+    BaseEstimatorParams p;
+    p.gravity_mps2 = nominal.gravity_mps2;
+    // the odometry anchors the sole's centre, sunk into its pads by the load: the model's pads
+    // in parallel under a held load (their relaxed stiffness)
+    p.sole_point = nominal.soleCentre();
+    p.pad_compliance_m_per_N = 1.0 / (nominal.solePoints().size() * padSprings(nominal.contact).relaxed_N_per_m);
+    return p;
+}
 
 ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
                             bool gain_switching) {
@@ -55,6 +66,7 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Huma
                                                double settle_s, TickObserver* observer, const SensorConfig& sensors)
     : PeriodicEventHandler(1.0 / rate_hz),
       robot_(robot),
+      nominal_(nominal),
       motion_(motion),
       controller_(std::move(controller)),
       settle_s_(settle_s),
@@ -113,11 +125,11 @@ bool JointControllerHandler::update(State& s) const {
             start.orientation = sample.pelvisOrientation();
             start.position = ::Eigen::Vector3d(sample.pelvis[0], sample.pelvis[1], sample.pelvis[2]);
             start.velocity = sample.pelvis_vel;
-            BaseEstimatorParams bp;
-            bp.gravity_mps2 = robot_.model().gravity_mps2;
-            estimator_.emplace(bp, robot_.model().legGeometry(true), robot_.model().legGeometry(false), tick_s_, start);
+            estimator_.emplace(estimatorParams(nominal_.model()), nominal_.model().legGeometry(true),
+                               nominal_.model().legGeometry(false), tick_s_, start);
         } else {
-            estimator_->update(read.gyro, read.specific_force, read.angle, on);
+            estimator_->update(read.gyro, read.specific_force, read.angle, on,
+                               {read.sole_force[0].z(), read.sole_force[1].z()});
         }
         sample.estimate_valid = true;
         sample.estimate = estimator_->estimate();

@@ -160,3 +160,46 @@ TEST_CASE("base estimator in the air: no feet to lean on, it dead-reckons the IM
     MESSAGE("in the air: final position " << e.final_position << " m");
     CHECK(e.final_position < 5e-3);  // observed 1.3 mm after 2 s: the acceleration's mid-tick sampling, integrated twice
 }
+
+TEST_CASE("base estimator on feet that sink into their pads as they load: the compliance keeps the landings from adding up") {
+    // The pelvis stands still at 0.70 m and shifts its weight from foot to foot at 0.5 Hz. Each
+    // sole sinks c·F into its pads under its load F; a foot whose load falls below 15 % of the
+    // weight lifts (its sensor says so), and lands again, 0.15·W·c deep, when the load returns.
+    constexpr double W = 800, c = 2e-5;  // 800 N, 0.02 mm/N: 16 mm under the whole weight
+    const double w = 2 * M_PI * 0.5;
+    auto load = [&](int f, double t) { return W * (0.5 + (f == 0 ? 0.45 : -0.45) * std::sin(w * t)); };
+    auto run_with = [&](double compliance) {
+        BaseEstimatorParams p;
+        p.pad_compliance_m_per_N = compliance;
+        p.sole_point = Eigen::Vector3d(0.03, 0, -0.08);  // a sole centre ahead of and below the ankle
+        const Eigen::Vector3d pelvis(0, 0, 0.70);
+        BaseEstimate start;
+        start.position = pelvis;
+        BaseEstimator est(p, leg(true), leg(false), kDt, start);
+        for (long k = 1; k <= 8000; ++k) {  // 8 s: four landings of each foot
+            const double t = k * kDt;
+            std::array<double, kNumJoints> q{};
+            std::array<bool, 2> on{};
+            std::array<double, 2> F{};
+            for (int f = 0; f < 2; ++f) {
+                F[f] = load(f, t);
+                on[f] = F[f] > 0.15 * W;
+                // the sole point sinks c·F below the ground (z = 0), so the ankle sits at 0.08 − c·F
+                FootPose target;
+                target.ankle = Eigen::Vector3d(-0.03, f == 0 ? 0.0889 : -0.0889, 0.08 - c * F[f]) - pelvis;
+                const LegIkResult ik = legInverseKinematics(leg(f == 0), target, 0.0);
+                REQUIRE(ik.reachable);
+                for (int j = 0; j < kJointsPerLeg; ++j) q[f * kJointsPerLeg + j] = ik.q[j];
+            }
+            est.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG), q, on, F);
+        }
+        return (est.estimate().position - pelvis).norm();
+    };
+    const double compliant = run_with(c), rigid = run_with(0);
+    MESSAGE("after 8 s: with the pads' compliance " << compliant << " m, rigid soles " << rigid << " m");
+    // rigid: each foot sinks up to 12.8 mm after it is anchored, and the next landing anchors on
+    // the estimate that sinking has lifted, so the error ratchets up landing by landing (observed
+    // 85 mm after eight); with the compliance the anchors hold exactly (observed 2.5e-16 m)
+    CHECK(rigid > 0.03);
+    CHECK(compliant < 1e-9);
+}

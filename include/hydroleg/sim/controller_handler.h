@@ -117,6 +117,10 @@ ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool p
 /// control/, one case here and one value of controller.type (sim/scenario.cpp).
 std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotModel& nominal, double rate_hz);
 
+/// The base-state estimator's settings for a nominal model: its gravity, the sole point it
+/// anchors and its pads' compliance.
+BaseEstimatorParams estimatorParams(const RobotModel& nominal);
+
 class JointControllerHandler : public SimTK::PeriodicEventHandler {
 public:
     /// The motion starts at `settle_s`; before that the targets hold the start posture.
@@ -147,6 +151,7 @@ private:
                           const Eigen::Vector3d& ra) const;
 
     const Humanoid& robot_;
+    const Humanoid& nominal_;
     const Motion& motion_;
     std::unique_ptr<Controller> controller_;  ///< its state is its own; step() is its only change
     double settle_s_;

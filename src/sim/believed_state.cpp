@@ -12,6 +12,7 @@ Eigen::Vector3d toEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]
 BelievedState::BelievedState(const Humanoid& nominal)
     : nominal_(nominal),
       legs_{nominal.model().legGeometry(true), nominal.model().legGeometry(false)},
+      tree_(nominal.model().tree, jointNames()),
       sole_sensor_(nominal.model().soleSensor()) {
     nominal_.system().realizeTopology();
     s_ = nominal_.system().getDefaultState();
@@ -74,7 +75,7 @@ const State& BelievedState::state(Stage stage) const {
 }
 
 Eigen::Vector3d BelievedState::massCentre() const {
-    return toEigen(nominal_.matter().calcSystemMassCenterLocationInGround(state(Stage::Position)));
+    return position_ + orientation_ * tree_.massCentre(angle_);
 }
 
 std::array<double, kNumJoints> BelievedState::supportTorques(const std::array<double, 2>& share,

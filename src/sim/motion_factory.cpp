@@ -1,6 +1,7 @@
 #include "hydroleg/sim/motion_factory.h"
 
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/model/tree_kinematics.h"
 #include "hydroleg/motion/ground_walking.h"
 #include "hydroleg/motion/zmp_motion.h"
 
@@ -35,9 +36,9 @@ std::unique_ptr<Motion> makeMotion(const Scenario& sc, const RobotModel& model, 
                 motion = std::make_unique<GroundWalkingMotion>(
                     sc.walking, left, right, model.feet.sole_center_x_m, ::Eigen::Vector3d(p0[0], p0[1], p0[2]),
                     model.gravity_mps2,
-                    [&robot, scratch = robot.system().getDefaultState()](
-                        const JointTargets& q, const ::Eigen::Vector3d& pelvis) mutable {
-                        return robot.massCentre(scratch, q.q, pelvis);
+                    [tree = TreeKinematics(model.tree, jointNames())](const JointTargets& q,
+                                                                       const ::Eigen::Vector3d& pelvis) {
+                        return ::Eigen::Vector3d(pelvis + tree.massCentre(q.q));  // the pelvis upright
                     });
             } catch (const std::invalid_argument& e) {
                 throw InputError(sc.file + ": motion: " + e.what());

@@ -4,6 +4,7 @@
 // own, computed by Simbody on the plant's system.
 #include "hydroleg/sim/believed_state.h"
 #include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/tree_kinematics.h"
 
 #include "approx.h"
 #include <doctest/doctest.h>
@@ -85,6 +86,11 @@ TEST_CASE("the believed state of the exact readings and estimate is the plant's 
         }
         const Eigen::Vector3d com = toEigen(plant.matter().calcSystemMassCenterLocationInGround(c.s));
         CHECK_ABS((believed.massCentre() - com).norm(), 0.0, 1e-12);
+        // the tree's kinematics alone, the pelvis upright at the origin, against Simbody's
+        SimTK::State scratch = plant.system().getDefaultState();
+        const TreeKinematics tree(model().tree, jointNames());
+        CHECK_ABS((tree.massCentre(c.read.angle) - plant.massCentre(scratch, c.read.angle, Eigen::Vector3d::Zero())).norm(),
+                  0.0, 1e-12);
         // the feed-forward: Simbody's inverse dynamics on the plant's own state (velocity terms
         // included, so the base's angular velocity from the gyro counts)
         std::array<double, kNumJoints> accel{};

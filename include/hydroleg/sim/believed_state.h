@@ -5,15 +5,16 @@
 // state: the feet that frame the ZMP, the sole sensors' wrenches turned into the world, the world
 // ZMP, the mass centre, and the feed-forward's inverse dynamics.
 //
-// The feet come from the legs' forward kinematics (motion/leg_ik.h, a few hundred flops a tick);
-// the mass centre and the inverse dynamics from the nominal model's own Simbody system, put in
-// that state only when one of them is asked for (a realization costs about as much as the
-// rest of the controller's tick). With the pelvis welded (in the air) the base is where the
+// The feet come from the legs' forward kinematics (motion/leg_ik.h) and the mass centre from the
+// tree's (model/tree_kinematics.h), a few hundred flops each; the inverse dynamics from the
+// nominal model's own Simbody system, put in that state only when asked (a realization costs
+// about a third of the rest of the controller's tick). With the pelvis welded (in the air) the base is where the
 // model puts it and only the joints come from the readings.
 #pragma once
 
 #include "hydroleg/contact/zmp.h"
 #include "hydroleg/estimation/base_estimator.h"
+#include "hydroleg/model/tree_kinematics.h"
 #include "hydroleg/motion/leg_ik.h"
 #include "hydroleg/sensors/sensor_suite.h"
 #include "hydroleg/sim/humanoid.h"
@@ -43,7 +44,7 @@ public:
     /// A sole sensor's reading (force and moment about the sensor, in the foot's frame) as the
     /// world-frame wrench the ZMP functions take, at the believed foot pose.
     FootWrench soleWrench(int foot, const Eigen::Vector3d& force, const Eigen::Vector3d& moment) const;
-    /// The whole robot's mass centre [m] (Simbody, the nominal model).
+    /// The whole robot's mass centre [m].
     Eigen::Vector3d massCentre() const;
     /// The feed-forward's inverse dynamics at the believed state (Humanoid::supportTorques).
     std::array<double, kNumJoints> supportTorques(const std::array<double, 2>& share,
@@ -55,6 +56,7 @@ public:
 private:
     const Humanoid& nominal_;
     std::array<LegGeometry, 2> legs_;
+    TreeKinematics tree_;
     Eigen::Vector3d sole_sensor_;                     ///< the sensor's origin in the foot frame [m]
     Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
     Eigen::Vector3d position_ = Eigen::Vector3d::Zero(), velocity_ = Eigen::Vector3d::Zero();

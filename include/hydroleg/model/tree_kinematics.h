@@ -1,0 +1,40 @@
+// The URDF tree's forward kinematics as plain Eigen: each link's pose in the root (pelvis) frame
+// for given actuated joint angles, and the whole robot's mass centre. The same tree Simbody
+// builds (sim/humanoid.cpp), at a fraction of a realization's cost, for what needs only the mass
+// centre: the walk's planner over thousands of poses, and the controller's believed state at
+// every tick (tests/sim/test_believed_state.cpp checks it against Simbody).
+#pragma once
+
+#include "hydroleg/model/robot_model.h"
+#include "hydroleg/util/joints.h"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace hydroleg {
+
+class TreeKinematics {
+public:
+    /// `actuated`: the actuated joints' names in angle order (jointNames()); the tree's other
+    /// revolute joints stay at 0.
+    TreeKinematics(const UrdfTree& tree, const std::array<std::string, kNumJoints>& actuated);
+    /// The whole robot's mass centre in the root link's frame [m].
+    Eigen::Vector3d massCentre(const std::array<double, kNumJoints>& q) const;
+
+private:
+    struct Joint {
+        int parent = 0;                          ///< link index of the parent
+        int angle = -1;                          ///< index into q (-1: held at 0)
+        Eigen::Isometry3d origin;                ///< the joint frame in the parent's
+        Eigen::Vector3d axis;                    ///< unit, joint frame
+    };
+    std::vector<Joint> joints_;                  ///< joints_[i] moves links[i + 1]
+    std::vector<double> mass_;
+    std::vector<Eigen::Vector3d> com_;           ///< in each link's frame
+    double total_mass_ = 0;
+};
+
+}  // namespace hydroleg

@@ -1,0 +1,50 @@
+#include "hydroleg/model/tree_kinematics.h"
+
+#include <stdexcept>
+
+namespace hydroleg {
+
+TreeKinematics::TreeKinematics(const UrdfTree& tree, const std::array<std::string, kNumJoints>& actuated) {
+    if (tree.links.size() != tree.joints.size() + 1)
+        throw std::invalid_argument("TreeKinematics: a tree has one joint per link but the root");
+    auto linkIndex = [&](const std::string& name) {
+        for (std::size_t i = 0; i < tree.links.size(); ++i)
+            if (tree.links[i].name == name) return int(i);
+        throw std::invalid_argument("TreeKinematics: no link " + name);
+    };
+    for (const UrdfLink& l : tree.links) {
+        mass_.push_back(l.mass);
+        com_.push_back(l.com);
+        total_mass_ += l.mass;
+    }
+    for (std::size_t i = 0; i < tree.joints.size(); ++i) {
+        const UrdfJoint& j = tree.joints[i];
+        if (linkIndex(j.child) != int(i) + 1) throw std::invalid_argument("TreeKinematics: links out of joint order");
+        Joint k;
+        k.parent = linkIndex(j.parent);
+        if (k.parent > int(i)) throw std::invalid_argument("TreeKinematics: a parent after its child");
+        k.origin = Eigen::Isometry3d::Identity();
+        k.origin.linear() = j.origin_R;
+        k.origin.translation() = j.origin_xyz;
+        k.axis = j.axis.normalized();
+        if (j.revolute)
+            for (std::size_t a = 0; a < actuated.size(); ++a)
+                if (actuated[a] == j.name) k.angle = int(a);
+        joints_.push_back(k);
+    }
+    if (!(total_mass_ > 0)) throw std::invalid_argument("TreeKinematics: the tree has no mass");
+}
+
+Eigen::Vector3d TreeKinematics::massCentre(const std::array<double, kNumJoints>& q) const {
+    std::vector<Eigen::Isometry3d> X(joints_.size() + 1, Eigen::Isometry3d::Identity());
+    Eigen::Vector3d sum = mass_[0] * com_[0];
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+        const Joint& j = joints_[i];
+        X[i + 1] = X[j.parent] * j.origin;
+        if (j.angle >= 0) X[i + 1].rotate(Eigen::AngleAxisd(q[j.angle], j.axis));
+        sum += mass_[i + 1] * (X[i + 1] * com_[i + 1]);
+    }
+    return sum / total_mass_;
+}
+
+}  // namespace hydroleg

@@ -1,6 +1,7 @@
 #include "hydroleg/analysis/bode.h"
 #include "hydroleg/io/file_write.h"
 
+#include "hydroleg/control/controller.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/io/external_tool.h"
 #include "hydroleg/analysis/frequency_response.h"
@@ -32,51 +33,57 @@ int jointIndexOf(const std::string& name) {
     return static_cast<int>(it - names.begin());
 }
 
-/// At each tick: the sine on the tested joint, eq. (5) holding the start posture on the others,
-/// and the tested joint's samples once the measurement window has begun.
-class SineValveHandler : public SimTK::PeriodicEventHandler {
+/// The experiment's controller, through the controller seam: the sine on the tested joint's
+/// valve, on the offset that holds its start torque, and eq. (5) holding the motion's targets
+/// (the start posture) on the others.
+class SineValveController final : public Controller {
 public:
-    SineValveHandler(const Humanoid& robot, int joint, double f_hz, double amplitude,
-                     double rate_hz, const std::array<double, kNumJoints>& q0,
-                     const std::array<GainRow, kNumJoints>& hold_gains, double t_measure)
-        : PeriodicEventHandler(1.0 / rate_hz), robot_(robot), joint_(joint), f_hz_(f_hz),
-          amplitude_(amplitude), rate_hz_(rate_hz), q0_(q0),
-          gains_(hold_gains), t_measure_(t_measure) {}
-
+    SineValveController(int joint, double f_hz, double amplitude, double rate_hz,
+                        const std::array<GainRow, kNumJoints>& hold_gains)
+        : joint_(joint), f_hz_(f_hz), amplitude_(amplitude), rate_hz_(rate_hz), gains_(hold_gains) {}
     /// The valve offset the sine rides on (it holds the joint's start torque).
     void setHoldValve(double u) { u_hold_ = u; }
 
-    void update(SimTK::State& s) const {
-        const double t = s.getTime();
-        robot_.system().realize(s, SimTK::Stage::Velocity);
-        for (int i = 0; i < kNumJoints; ++i) {
-            const ActuatedJoint& act = robot_.actuator(i);
-            if (i == joint_) {
-                act.setValve(s, u_hold_ + centredHoldSine(t, f_hz_, amplitude_, rate_hz_));
-            } else {
-                act.setValve(s, stateFeedback(gains_[i], q0_[i], act.getAngle(s), act.getRate(s),
-                                              act.getTorque(s)));
-            }
-        }
-        if (t >= t_measure_ - 1e-12) {
-            const ActuatedJoint& act = robot_.actuator(joint_);
-            time.push_back(t);
-            torque.push_back(act.getTorque(s));
-            excursion = std::max(excursion, std::abs(act.getAngle(s) - q0_[joint_]));
-        }
+    void step(const ControlInput& in, ControlOutput& out) override {
+        for (int i = 0; i < kNumJoints; ++i)
+            out.valve[i] = i == joint_ ? u_hold_ + centredHoldSine(in.time, f_hz_, amplitude_, rate_hz_)
+                                       : stateFeedback(gains_[i], in.target[i], in.angle[i], in.rate[i], in.torque[i]);
     }
-    void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { update(s); }
-
-    mutable std::vector<double> time, torque;
-    mutable double excursion = 0;
 
 private:
-    const Humanoid& robot_;
     int joint_;
-    double f_hz_, amplitude_, u_hold_ = 0, rate_hz_;
-    std::array<double, kNumJoints> q0_;
+    double f_hz_, amplitude_, rate_hz_, u_hold_ = 0;
     std::array<GainRow, kNumJoints> gains_;
-    double t_measure_;
+};
+
+/// The start posture, held.
+class HoldMotion final : public Motion {
+public:
+    explicit HoldMotion(const std::array<double, kNumJoints>& q) { target_.q = q; }
+    JointTargets targets(double) const override { return target_; }
+
+private:
+    JointTargets target_;
+};
+
+/// The tested joint's samples once the measurement window has begun.
+class TorqueLog final : public TickObserver {
+public:
+    TorqueLog(int joint, double q0, double t_measure) : joint_(joint), q0_(q0), t_measure_(t_measure) {}
+    bool onTick(const TickSample& s) override {
+        if (s.time >= t_measure_ - 1e-12) {
+            time.push_back(s.time);
+            torque.push_back(s.tau[joint_]);
+            excursion = std::max(excursion, std::abs(s.pos[joint_] - q0_));
+        }
+        return true;
+    }
+    std::vector<double> time, torque;
+    double excursion = 0;
+
+private:
+    int joint_;
+    double q0_, t_measure_;
 };
 
 struct OnePoint {
@@ -99,14 +106,19 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     std::array<GainRow, kNumJoints> hold{};
     for (int i = 0; i < kNumJoints; ++i) hold[i] = plan.gains[i].row(GainMode::Low);
 
-    auto* handler = new SineValveHandler(robot, joint, f, o.amplitude, o.rate_hz, q0, hold, t_measure);
+    const Humanoid nominal(model, Support::FixedPelvis, 1.0);
+    const HoldMotion motion(q0);
+    TorqueLog log(joint, q0[joint], t_measure);
+    auto sine = std::make_unique<SineValveController>(joint, f, o.amplitude, o.rate_hz, hold);
+    SineValveController& controller = *sine;
+    auto* handler = new JointControllerHandler(robot, nominal, motion, std::move(sine), o.rate_hz, 0.0, &log);
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
     SimTK::State s = robot.makeState(q0);  // actuators at the standard posture's holding torques
     const ActuatedJoint& act = robot.actuator(joint);
     const double tau0 = act.getTorque(s);
     const ActuatorParams& p = act.params();
-    handler->setHoldValve(p.b * tau0 / p.c);  // the valve that keeps τ₀ against the leak
+    controller.setHoldValve(p.b * tau0 / p.c);  // the valve that keeps τ₀ against the leak
     // Start on the own linear model's steady-state orbit: x(0) = Im(A·(jωI − A)⁻¹B).
     const std::complex<double> jw(0, 2 * M_PI * f);
     const Eigen::Matrix3cd M = jw * Eigen::Matrix3cd::Identity() - own.A.cast<std::complex<double>>();
@@ -123,8 +135,7 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     stepper.initialize(s);
     stepper.stepTo(t_end - 0.5 / o.rate_hz);
 
-    return {heldSineResponse(handler->time, handler->torque, f, o.amplitude, o.rate_hz),
-            handler->excursion};
+    return {heldSineResponse(log.time, log.torque, f, o.amplitude, o.rate_hz), log.excursion};
 }
 
 nlohmann::json bodeBlock(const std::vector<std::complex<double>>& h) {

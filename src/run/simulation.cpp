@@ -4,6 +4,7 @@
 #include "hydroleg/io/csv_writer.h"
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/run/heun_stepper.h"
+#include "hydroleg/run/run_observers.h"
 #include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/render/frame_recorder.h"
 #include "hydroleg/sim/humanoid.h"
@@ -25,197 +26,6 @@ namespace hydroleg {
 using namespace SimTK;
 
 namespace {
-
-// The fall rule (docs/architecture.md): a trial ends with the verdict "fell" when any tracking error passes
-// 0.3 rad, the pelvis drops more than 0.15 m below its start, or a link other than a foot (a corner of its box)
-// touches the ground.
-constexpr double kFallTrackingErrorRad = 0.3;
-constexpr double kFallPelvisDropM = 0.15;
-
-class Recorder final : public TickObserver {
-public:
-    Recorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
-             double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s)
-        : columns_(activeColumns(annotated, ground, sc.controller.feedforward)),
-          wall_limit_s_(wall_limit_s), settle_s_(sc.settle_s), boundary_fraction_(boundary_fraction), annotated_(annotated), log_every_(sc.output.log_every), csv_(csv), summary_(summary),
-          ground_(ground) {
-        for (auto& j : summary_.joints) {
-            j.des_min = std::numeric_limits<double>::infinity();
-            j.des_max = -std::numeric_limits<double>::infinity();
-        }
-        row_.reserve(columns_.size());
-        if (sc.motion == MotionKind::GroundWalking) {
-            walking_.emplace(model.feet.sole_length_m, model.feet.sole_width_m, model.contact_debounce_s);
-            summary_.walking = walking_->stats();
-        }
-    }
-
-    bool onTick(const TickSample& s) override {
-        bool finite = std::isfinite(s.time);
-        for (int i = 0; i < kNumJoints; ++i)
-            finite = finite && std::isfinite(s.pos[i]) && std::isfinite(s.vel[i]) &&
-                     std::isfinite(s.tau[i]);
-        if (!finite) {
-            if (csv_ && !flushCsv()) return false;
-            char msg[160];
-            std::snprintf(msg, sizeof msg,
-                          "simulation diverged at t = %.6f s (non-finite joint state)", s.time);
-            throw SimulationDiverged(msg);
-        }
-        if (csv_ && summary_.ticks % log_every_ == 0 && !writeRow(s)) return false;
-        if (wall_limit_s_ > 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() > wall_limit_s_) {
-            summary_.wall_limited = true;
-            ++summary_.ticks;
-            return false;
-        }
-        if (const int sig = interruptSignal()) {  // SIGINT / SIGTERM: stop at this tick, row written
-            summary_.interrupted = true;
-            summary_.interrupt_signal = sig;
-            ++summary_.ticks;
-            return false;
-        }
-        if (annotated_ && s.time >= settle_s_ - 1e-9) {
-            zmp_t.push_back(s.time - settle_s_);
-            zmp.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
-        }
-        if (summary_.ticks == 0) pelvis_start_z_ = s.pelvis[2];
-        ++summary_.ticks;
-        bool keep_going = true;
-        const auto fall = [&](const std::string& why) {
-            if (summary_.fell) return;
-            summary_.fell = true;
-            summary_.fall_time_s = s.time;
-            summary_.fall_reason = s.time < settle_s_ - 1e-9 ? "during settle, before the motion started: " + why : why;
-            keep_going = false;
-        };
-        if (ground_ && s.pelvis[2] < pelvis_start_z_ - kFallPelvisDropM)
-            fall("the pelvis dropped more than 0.15 m");
-        if (ground_ && s.lowest_non_foot_z < 0.0) fall("a link other than a foot touched the ground");
-        if (s.time >= settle_s_ - 1e-9) {
-            if (s.zmp_valid) {
-                // D of the stance the motion starts from (a fall moves the feet and D with them)
-                if (!summary_.zmp_seen) summary_.zmp_boundary_m = boundary_fraction_ * s.zmp_D;
-                summary_.zmp_y_min = summary_.zmp_seen ? std::min(summary_.zmp_y_min, s.zmp_y) : s.zmp_y;
-                summary_.zmp_y_max = summary_.zmp_seen ? std::max(summary_.zmp_y_max, s.zmp_y) : s.zmp_y;
-                summary_.zmp_seen = true;
-            }
-            if (motion_ticks_++ == 0) {
-                summary_.pelvis_min = summary_.pelvis_max = s.pelvis;
-                summary_.foot_start = s.foot_xy;
-            }
-            if (walking_) walkingTick(s);
-            if (s.estimate_valid) {
-                if (!summary_.estimator) summary_.estimator.emplace();
-                EstimatorStats& es = *summary_.estimator;
-                const ::Eigen::Vector3d p(s.pelvis[0], s.pelvis[1], s.pelvis[2]);
-                es.sum_position2 += (s.estimate.position - p).squaredNorm();
-                es.sum_velocity2 += (s.estimate.velocity - s.pelvis_vel).squaredNorm();
-                es.sum_tilt2 += std::pow(tiltError(s.estimate.orientation, s.pelvisOrientation()), 2);
-                ++es.samples;
-            }
-            summary_.blend_crossings[0].add(s.l_blend);
-            summary_.blend_crossings[1].add(s.r_blend);
-            for (int f = 0; f < 2; ++f)
-                summary_.foot_slip_m[f] =
-                    std::max(summary_.foot_slip_m[f], (s.foot_xy[f] - summary_.foot_start[f]).norm());
-            for (int k = 0; k < 3; ++k) {
-                summary_.pelvis_min[k] = std::min(summary_.pelvis_min[k], s.pelvis[k]);
-                summary_.pelvis_max[k] = std::max(summary_.pelvis_max[k], s.pelvis[k]);
-            }
-            for (int i = 0; i < kNumJoints; ++i) {
-                JointStats& j = summary_.joints[i];
-                const double signed_e = s.des[i] - s.pos[i];
-                const double e = std::abs(signed_e);
-                const double blend = i < kJointsPerLeg ? s.l_blend : s.r_blend;
-                for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High}) {
-                    if (!(s.k1[i] > 0)) break;
-                    const double x = modeWeight(m, blend) * s.des[i] / s.k1[i];
-                    j.k4_fit_ex[static_cast<int>(m)] += signed_e * x;
-                    j.k4_fit_xx[static_cast<int>(m)] += x * x;
-                }
-                j.max_abs_error = std::max(j.max_abs_error, e);
-                j.sum_abs_error += e;
-                ++j.samples;
-                j.des_min = std::min(j.des_min, s.des[i]);
-                j.des_max = std::max(j.des_max, s.des[i]);
-                j.addRoughness(s.u[i], s.vel[i]);
-                if (e > kFallTrackingErrorRad)
-                    fall("tracking error of joint " + jointNames()[i] + " passed 0.3 rad");
-            }
-        }
-        return keep_going;
-    }
-
-    /// Hands the walk's figures to the summary once the run has ended (however it ended).
-    void finish() {
-        if (walking_) summary_.walking = walking_->stats();
-    }
-
-    std::vector<double> zmp_t, zmp;  ///< motion time and measured ZMP y (annotated motions)
-
-private:
-    /// The walking metrics' view of one motion-phase tick.
-    void walkingTick(const TickSample& s) {
-        WalkingTick t;
-        t.time = s.time;
-        t.pelvis_x = s.pelvis[0];
-        t.contact = s.contact;
-        t.sole_centre = s.sole_centre;
-        t.sole_yaw = s.foot_yaw;
-        t.fz = {s.l_foot_fz, s.r_foot_fz};
-        t.zmp_valid = s.zmp_valid;
-        t.zmp = s.zmp_world;
-        for (int i = 0; i < kNumJoints; ++i) t.abs_error[i] = std::abs(s.des[i] - s.pos[i]);
-        walking_->add(t);
-    }
-
-    /// Hands the buffered rows to the file; false (the run to stop) when the write failed.
-    bool flushCsv() {
-        try {
-            csv_->flush();
-            return true;
-        } catch (const WriteError& e) {
-            outputFailed(e);
-            return false;
-        }
-    }
-
-    void outputFailed(const WriteError& e) {
-        summary_.output_error = e.what();
-        ++summary_.ticks;
-    }
-
-    /// One CSV row, its values read by the column table (run/trajectory_columns.h); false (the
-    /// run to stop, the error in the summary) when the write failed.
-    bool writeRow(const TickSample& s) {
-        row_.clear();
-        for (const TrajectoryColumn* c : columns_) row_.push_back(c->value(s, c->arg));
-        try {
-            csv_->writeRow(row_);
-        } catch (const WriteError& e) {
-            outputFailed(e);
-            return false;
-        }
-        ++summary_.rows;
-        return true;
-    }
-
-    std::vector<const TrajectoryColumn*> columns_;  ///< this run's CSV columns, in order
-    double wall_limit_s_;
-    std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
-    double settle_s_;
-    double boundary_fraction_;
-    bool annotated_;
-    long log_every_;
-    CsvWriter* csv_;
-    RunSummary& summary_;
-    bool ground_;
-    std::optional<WalkingMetrics> walking_;
-    double pelvis_start_z_ = 0;
-    long motion_ticks_ = 0;
-    std::vector<double> row_;
-};
 
 /// Progress on stderr: one rewritten line on a terminal, a line per 10% otherwise.
 class Progress {
@@ -327,7 +137,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                           trajectoryHeader(motion->annotates(), sc.support == Support::Ground,
                                                            sc.controller.feedforward));
     summary.settle_s = sc.settle_s;
-    Recorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
+    RunRecorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
                       motion->annotates(), model, opts.wall_limit_s);
     TickFanout observers;
     observers.add(&recorder);
@@ -403,7 +213,8 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
     summary.steps = heun ? heun->steps() : integ ? integ->getNumStepsTaken() : 0;
     if (sc.motion == MotionKind::ZmpControl)
-        summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmp_t, recorder.zmp, summary.duration_s - sc.settle_s);
+        summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmpTrace()->t, recorder.zmpTrace()->zmp_y,
+                                          summary.duration_s - sc.settle_s);
     if (frames) {
         summary.frames = frames->frames();
         summary.render_wall_s = frames->renderSeconds();

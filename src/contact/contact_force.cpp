@@ -10,7 +10,7 @@ using namespace SimTK;
 GroundContactForce::GroundContactForce(std::vector<Patch> patches, const ContactParams& params)
     : patches_(std::move(patches)), params_(params) {
     validate(params_);
-    springs_ = padSprings(params_);
+    law_ = makeContactLaw(params_);
     if (patches_.empty()) throw std::invalid_argument("ground contact: no contact patches");
     for (const Patch& p : patches_) {
         first_point_.push_back(num_points_);
@@ -32,7 +32,7 @@ double GroundContactForce::padArm(const State& s, int point) const {
 void GroundContactForce::realizeAcceleration(const State& s) const {
     const Vector& z = matter_->getZ(s);
     Vector& zdot = matter_->updZDot(s);
-    if (springs_.arm_N_per_m == 0) {  // a plain spring: the strokes stay 0
+    if (!law_->hasState()) {  // e.g. a plain spring: the states stay 0
         for (int j = 0; j < num_points_; ++j) zdot[arms_ix_ + j] = 0;
         return;
     }
@@ -43,7 +43,7 @@ void GroundContactForce::realizeAcceleration(const State& s) const {
         for (std::size_t k = 0; k < p.size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
             double rate = 0;
-            normalContactForce(params_, springs_, p[k].z(), v[k].z(), z[arms_ix_ + j], &rate);
+            law_->normalForce(p[k].z(), v[k].z(), z[arms_ix_ + j], &rate);
             zdot[arms_ix_ + j] = rate;
         }
     }
@@ -56,7 +56,7 @@ void GroundContactForce::relaxPads(State& s) const {
         pointKinematics(s, i, p, v);
         for (std::size_t k = 0; k < p.size(); ++k)
             z[arms_ix_ + first_point_[i] + static_cast<int>(k)] =
-                springs_.arm_N_per_m > 0 ? std::max(-p[k].z(), 0.0) : 0.0;
+                law_->restingState(-p[k].z());
     }
 }
 
@@ -104,7 +104,7 @@ void GroundContactForce::updateAnchors(State& s) const {
         for (std::size_t k = 0; k < ps[i].size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
             const ::Eigen::Vector2d next =
-                updatedAnchor(params_, springs_, ps[i][k], vs[i][k],
+                updatedAnchor(params_, *law_, ps[i][k], vs[i][k],
                               ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), padArm(s, j));
             a[2 * j] = next.x();
             a[2 * j + 1] = next.y();
@@ -136,7 +136,7 @@ FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec
     w.origin = ::Eigen::Vector3d(o[0], o[1], o[2]);
     for (std::size_t k = 0; k < p.size(); ++k) {
         const int j = first_point_[patch] + static_cast<int>(k);
-        const ::Eigen::Vector3d f = pointContactForce(params_, springs_, p[k], v[k],
+        const ::Eigen::Vector3d f = pointContactForce(params_, *law_, p[k], v[k],
                                                     ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), z[arms_ix_ + j]);
         w.force += f;
         w.moment += (p[k] - w.origin).cross(f);

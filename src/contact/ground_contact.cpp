@@ -1,9 +1,11 @@
 #include "hydroleg/contact/ground_contact.h"
 
+#include "hydroleg/contact/kelvin_voigt.h"
 #include "hydroleg/util/validation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace hydroleg {
 
@@ -11,7 +13,11 @@ void validate(const ContactParams& p) {
     const auto require = [](bool ok, const char* field, double v, const char* rule) {
         requireParam(ok, "contact", field, v, rule);
     };
-    validate(padMaterial(p));
+    if (p.law == ContactLawType::ZenerPad) validate(padMaterial(p));
+    require(std::isfinite(p.stiffness_N_per_m) && p.stiffness_N_per_m > 0, "stiffness_N_per_m",
+            p.stiffness_N_per_m, "must be > 0");
+    require(std::isfinite(p.damping_Ns_per_m) && p.damping_Ns_per_m >= 0, "damping_Ns_per_m",
+            p.damping_Ns_per_m, "must be >= 0");
     require(std::isfinite(p.dissipation_s_per_m) && p.dissipation_s_per_m >= 0,
             "dissipation_s_per_m", p.dissipation_s_per_m, "must be >= 0");
     require(std::isfinite(p.friction_coefficient) && p.friction_coefficient >= 0,
@@ -45,10 +51,25 @@ double normalContactForce(const ContactParams& c, const PadSprings& springs, dou
     return std::max(0.0, pad.force_N + hunt_crossley);
 }
 
-Eigen::Vector3d pointContactForce(const ContactParams& c, const PadSprings& springs,
-                                  const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                                  const Eigen::Vector2d& anchor, double arm) {
-    const double fn = normalContactForce(c, springs, p.z(), v.z(), arm);
+ZenerPadContact::ZenerPadContact(const ContactParams& c) : params_(c), springs_(padSprings(c)) {}
+
+double ZenerPadContact::normalForce(double z, double zdot, double state, double* state_rate) const {
+    return normalContactForce(params_, springs_, z, zdot, state, state_rate);
+}
+
+std::unique_ptr<ContactLaw> makeContactLaw(const ContactParams& c) {
+    switch (c.law) {
+        case ContactLawType::ZenerPad:
+            return std::make_unique<ZenerPadContact>(c);
+        case ContactLawType::KelvinVoigt:
+            return std::make_unique<KelvinVoigtContact>(c.stiffness_N_per_m, c.damping_Ns_per_m);
+    }
+    throw std::logic_error("makeContactLaw: unknown law");
+}
+
+Eigen::Vector3d pointContactForce(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,
+                                  const Eigen::Vector3d& v, const Eigen::Vector2d& anchor, double state) {
+    const double fn = law.normalForce(p.z(), v.z(), state);
     if (fn <= 0) return Eigen::Vector3d::Zero();
     Eigen::Vector2d ft = -(c.tangential_stiffness_N_per_m * (p.head<2>() - anchor) +
                            c.tangential_damping_Ns_per_m * v.head<2>());
@@ -59,13 +80,12 @@ Eigen::Vector3d pointContactForce(const ContactParams& c, const PadSprings& spri
 
 Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d& p,
                                   const Eigen::Vector3d& v, const Eigen::Vector2d& anchor) {
-    return pointContactForce(c, padSprings(c), p, v, anchor, 0.0);
+    return pointContactForce(c, *makeContactLaw(c), p, v, anchor, 0.0);
 }
 
-Eigen::Vector2d updatedAnchor(const ContactParams& c, const PadSprings& springs,
-                              const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                              const Eigen::Vector2d& anchor, double arm) {
-    const double fn = normalContactForce(c, springs, p.z(), v.z(), arm);
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,
+                              const Eigen::Vector3d& v, const Eigen::Vector2d& anchor, double state) {
+    const double fn = law.normalForce(p.z(), v.z(), state);
     if (fn <= 0) return p.head<2>();
     const Eigen::Vector2d s = p.head<2>() - anchor;
     const double max_stretch = c.friction_coefficient * fn / c.tangential_stiffness_N_per_m;
@@ -76,7 +96,7 @@ Eigen::Vector2d updatedAnchor(const ContactParams& c, const PadSprings& springs,
 
 Eigen::Vector2d updatedAnchor(const ContactParams& c, const Eigen::Vector3d& p,
                               const Eigen::Vector3d& v, const Eigen::Vector2d& anchor) {
-    return updatedAnchor(c, padSprings(c), p, v, anchor, 0.0);
+    return updatedAnchor(c, *makeContactLaw(c), p, v, anchor, 0.0);
 }
 
 }  // namespace hydroleg

@@ -91,6 +91,9 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const Mult
 
 RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     RobotModel m = model;
+    if (m.contact.law != ContactLawType::ZenerPad && (sc.ground.dissipation_s_per_m || sc.ground.loss_factor))
+        throw InputError(sc.file + ": ground: dissipation_s_per_m and loss_factor are the rubber pad's figures; " +
+                         model.file + "'s contact.law has none");
     if (sc.ground.stiffness_N_per_m) m.contact.stiffness_N_per_m = *sc.ground.stiffness_N_per_m;
     if (sc.ground.dissipation_s_per_m) m.contact.dissipation_s_per_m = *sc.ground.dissipation_s_per_m;
     if (sc.ground.friction_coefficient) m.contact.friction_coefficient = *sc.ground.friction_coefficient;

@@ -22,10 +22,10 @@ Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 BaseEstimatorParams estimatorParams(const RobotModel& nominal) {
     BaseEstimatorParams p;
     p.gravity_mps2 = nominal.gravity_mps2;
-    // the odometry anchors the sole's centre, sunk into its pads by the load: the model's pads
-    // in parallel under a held load (their relaxed stiffness)
+    // the odometry anchors the sole's centre, sunk into its pads by the load: the model's
+    // contact points in parallel under a held load (the pads' relaxed stiffness)
     p.sole_point = nominal.soleCentre();
-    p.pad_compliance_m_per_N = 1.0 / (nominal.solePoints().size() * padSprings(nominal.contact).relaxed_N_per_m);
+    p.pad_compliance_m_per_N = 1.0 / (nominal.solePoints().size() * makeContactLaw(nominal.contact)->heldStiffness());
     return p;
 }
 

@@ -142,7 +142,7 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
             lowest = std::min(lowest, foot(left).findStationLocationInGround(s, toVec3(p))[2]);
     // Both soles at the depth where 2·N relaxed pads carry the weight: m·g / (2·N·k_r).
     const double depth = model_.tree.totalMass() * model_.gravity_mps2 /
-                         (2.0 * pts.size() * contact_->springs().relaxed_N_per_m);
+                         (2.0 * pts.size() * contact_->law().heldStiffness());
     pelvis().setQToFitTransform(s, Transform(Vec3(0, 0, -lowest - depth)));
     system_.realize(s, Stage::Velocity);
     contact_->resetAnchors(s);

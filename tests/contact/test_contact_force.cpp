@@ -63,6 +63,18 @@ struct Box {
     }
 };
 
+/// The positive peaks of samples x(t), each placed by the parabola through its three samples.
+void positivePeaks(const std::vector<double>& t, const std::vector<double>& x, std::vector<double>& pt,
+                   std::vector<double>& px) {
+    for (std::size_t i = 1; i + 1 < x.size(); ++i)
+        if (x[i] > x[i - 1] && x[i] >= x[i + 1] && x[i] > 0) {
+            const double a = 0.5 * (x[i + 1] - 2 * x[i] + x[i - 1]), b = 0.5 * (x[i + 1] - x[i - 1]);
+            const double d = -b / (2 * a);
+            pt.push_back(t[i] + d * (t[i + 1] - t[i]));
+            px.push_back(x[i] + b * d + a * d * d);
+        }
+}
+
 }  // namespace
 
 TEST_CASE("a box resting on the compliant ground carries its weight at the predicted depth") {
@@ -102,7 +114,7 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
     rubber.dissipation_s_per_m = 0;      // the pads' loss alone
     rubber.friction_coefficient = 0.5;
     Box box(0, &rubber);
-    const PadSprings p = box.contact->springs();
+    const PadSprings p = padSprings(rubber);
     // set down touching the ground, at rest, pads relaxed: it sinks and rings about its rest depth
     State s = box.system.getDefaultState();
     box.body.setQToFitTranslation(s, Vec3(0, 0, 0.025));
@@ -131,14 +143,7 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
     REQUIRE(omega > 0);
     // the measured decay: successive peaks of the deflection
     std::vector<double> pt, px;
-    for (std::size_t i = 1; i + 1 < x.size(); ++i)
-        if (x[i] > x[i - 1] && x[i] >= x[i + 1] && x[i] > 0) {
-            // the parabola through the three samples around the peak
-            const double a = 0.5 * (x[i + 1] - 2 * x[i] + x[i - 1]), b = 0.5 * (x[i + 1] - x[i - 1]);
-            const double d = -b / (2 * a);
-            pt.push_back(t[i] + d * (t[i + 1] - t[i]));
-            px.push_back(x[i] + b * d + a * d * d);
-        }
+    positivePeaks(t, x, pt, px);
     REQUIRE(pt.size() >= 4);  // from the second peak on: the creep mode has died out
     const double measured_sigma = std::log(px[1] / px[3]) / (pt[3] - pt[1]);
     const double measured_omega = 4 * M_PI / (pt[3] - pt[1]);
@@ -150,4 +155,48 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
     box.system.realize(end, SimTK::Stage::Velocity);
     CHECK_REL(0.025 - box.body.getBodyOriginLocation(end)[2], rest, 1e-9);  // observed 1.6e-14
     CHECK_REL(box.contact->normalForce(end, 0), kMass * kG, 1e-5);
+}
+
+TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a damped oscillator, the state unused") {
+    ContactParams kv;
+    kv.law = ContactLawType::KelvinVoigt;
+    kv.stiffness_N_per_m = 2.5e5;
+    kv.damping_Ns_per_m = 20;  // per point: ζ = 8d / (2·√(8k·m)) = 0.0894
+    kv.friction_coefficient = 0.5;
+    Box box(0, &kv);
+    CHECK_FALSE(box.contact->law().hasState());
+    CHECK(box.contact->law().heldStiffness() == kv.stiffness_N_per_m);
+    // set down at 1.5 times its rest depth (0.049 mm), at rest: it rings down about the depth
+    const double K = 8 * kv.stiffness_N_per_m, D = 8 * kv.damping_Ns_per_m, rest = kMass * kG / K;
+    State s = box.system.getDefaultState();
+    box.body.setQToFitTranslation(s, Vec3(0, 0, 0.025 - 1.5 * rest));
+    box.system.realize(s, SimTK::Stage::Velocity);
+    box.contact->resetAnchors(s);
+    RungeKutta3Integrator integ(box.system);
+    integ.setAccuracy(1e-8);
+    integ.setMaximumStepSize(1e-5);
+    TimeStepper ts(box.system, integ);
+    ts.initialize(s);
+    std::vector<double> t, x;
+    for (int i = 1; i <= 3000; ++i) {  // 60 ms in 20 µs samples: four periods
+        ts.stepTo(i * 2e-5);
+        t.push_back(i * 2e-5);
+        x.push_back(0.025 - box.body.getBodyOriginLocation(integ.getState())[2] - rest);
+    }
+    // x'' + (D/m)·x' + (K/m)·x = 0 (half the rest depth never lifts it): decay σ = D / 2m,
+    // frequency ω = √(K/m − σ²)
+    const double sigma = D / (2 * kMass), omega = std::sqrt(K / kMass - sigma * sigma);
+    std::vector<double> pt, px;
+    positivePeaks(t, x, pt, px);
+    REQUIRE(pt.size() >= 3);
+    const double measured_sigma = std::log(px[0] / px[2]) / (pt[2] - pt[0]);
+    const double measured_omega = 4 * M_PI / (pt[2] - pt[0]);
+    CHECK_REL(measured_sigma, sigma, 2e-6);  // observed 1.9e-7
+    CHECK_REL(measured_omega, omega, 2e-7);  // observed 1.4e-8
+    ts.stepTo(2.0);  // e^(−σ·2 s) = 1e-7 of the start's offset left
+    State end = integ.getState();
+    box.system.realize(end, SimTK::Stage::Velocity);
+    CHECK_REL(0.025 - box.body.getBodyOriginLocation(end)[2], rest, 1e-6);
+    CHECK_REL(box.contact->normalForce(end, 0), kMass * kG, 1e-6);
+    CHECK(box.contact->padArm(end, 0) == 0);
 }

@@ -288,3 +288,27 @@ TEST_CASE("sensors: ideal without a block; a preset from models/sensor_presets.y
     const std::string preset = sc.write("s5.yaml", validScenarioText() + "sensors: {preset: perfect}\n");
     CHECK(errorOf(preset).find("sensors.preset") != std::string::npos);
 }
+
+TEST_CASE("model file: contact.law picks the normal law, each with its own figures only") {
+    {
+        Scratch sc;
+        CHECK(loadRobotModel((sc.dir / "models" / "hydroleg_humanoid.yaml").string()).contact.law ==
+              ContactLawType::ZenerPad);  // the default, without the key
+        const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  law: hertz\n"));
+        CAPTURE(error);
+        CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: contact\\.law: .*zener_pad.*kelvin_voigt")));
+    }
+    {
+        Scratch sc;
+        // kelvin_voigt with the pad's figures still there: the first of them is named
+        const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  law: kelvin_voigt\n  damping_Ns_per_m: 50\n"));
+        CAPTURE(error);
+        CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: .*loss_factor")));
+    }
+    {
+        Scratch sc;
+        const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  damping_Ns_per_m: 50\n"));
+        CAPTURE(error);  // a dashpot figure under the pad law
+        CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: .*damping_Ns_per_m")));
+    }
+}

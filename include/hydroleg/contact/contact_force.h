@@ -1,8 +1,9 @@
 // Simbody adapter for the ground contact of the soles: contact points fixed on bodies (the
 // corners and edges of each sole) pressed against the ground plane z = 0 by
-// hydroleg::pointContactForce, with their stick anchors as a discrete variable moved at every
-// tick by updateAnchors() and each point's rubber pad arm stroke (sole_pad.h) as a continuous
-// state (a Z variable, like the actuator torques). It also plays the soles' 6-axis force/torque sensors: sensorWrench()
+// hydroleg::pointContactForce with the model's contact law (contact_law.h), with their stick
+// anchors as a discrete variable moved at every tick by updateAnchors() and each point's law
+// state (the rubber pad's arm stroke, sole_pad.h) as a continuous state (a Z variable, like the
+// actuator torques). It also plays the soles' 6-axis force/torque sensors: sensorWrench()
 // sums the contact forces of one body into a force and a moment about the sensor's origin.
 #pragma once
 
@@ -11,6 +12,7 @@
 
 #include <Simbody.h>
 
+#include <memory>
 #include <vector>
 
 namespace hydroleg {
@@ -43,7 +45,8 @@ public:
 
     const std::vector<Patch>& patches() const { return patches_; }
     const ContactParams& params() const { return params_; }
-    const PadSprings& springs() const { return springs_; }
+    /// The normal law (contact.law) the points push with.
+    const ContactLaw& law() const { return *law_; }
     const SimTK::SimbodyMatterSubsystem& matterOf() const { return *matter_; }
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -64,7 +67,7 @@ private:
     std::vector<int> first_point_;  ///< index of each patch's first point in the anchor vector
     int num_points_ = 0;
     ContactParams params_;
-    PadSprings springs_;
+    std::unique_ptr<ContactLaw> law_;
     const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
     mutable SimTK::DiscreteVariableIndex anchors_ix_;  ///< 2 numbers (x, y) per point
     mutable SimTK::ZIndex arms_ix_;                    ///< first of num_points_ pad arm strokes

@@ -15,13 +15,23 @@
 // setting the design brief measured). The force is continuous in the state between ticks.
 #pragma once
 
+#include "hydroleg/contact/contact_law.h"
 #include "hydroleg/contact/sole_pad.h"
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+
 namespace hydroleg {
 
+/// The normal law of contact.law (contact_law.h).
+enum class ContactLawType {
+    ZenerPad,     ///< the rubber pad below with Hunt–Crossley dissipation (the default)
+    KelvinVoigt,  ///< a linear spring and dashpot (kelvin_voigt.h)
+};
+
 struct ContactParams {
+    ContactLawType law = ContactLawType::ZenerPad;
     double stiffness_N_per_m = 1e5;             ///< k per point: the pad's storage stiffness at
                                                 ///< reference_frequency_hz (with loss, else k)
     double loss_factor = 0;                     ///< the pad's η at reference_frequency_hz
@@ -33,6 +43,23 @@ struct ContactParams {
     double tangential_damping_Ns_per_m = 200;   ///< d_t per point
     double anchor_update_hz = 1000;             ///< rate the stick anchors are moved at (a model
                                                 ///< constant: not the controller's tick)
+    double damping_Ns_per_m = 0;                ///< kelvin_voigt only: the dashpot d per point
+};
+
+/// The default law: the rubber pad's Zener springs (its arm stroke the point's state) with
+/// Hunt–Crossley dissipation on the relaxed spring, normalContactForce below.
+class ZenerPadContact final : public ContactLaw {
+public:
+    explicit ZenerPadContact(const ContactParams& c);
+    double normalForce(double z, double zdot, double state, double* state_rate = nullptr) const override;
+    bool hasState() const override { return springs_.arm_N_per_m > 0; }
+    double restingState(double depth) const override { return hasState() ? std::max(depth, 0.0) : 0.0; }
+    double heldStiffness() const override { return springs_.relaxed_N_per_m; }
+    const PadSprings& springs() const { return springs_; }
+
+private:
+    ContactParams params_;
+    PadSprings springs_;
 };
 
 /// Throws std::invalid_argument naming the field when a parameter is out of range.
@@ -48,19 +75,17 @@ double normalContactForce(const ContactParams& c, const PadSprings& springs, dou
                           double arm, double* arm_rate = nullptr);
 
 /// Force of the ground on a point at p moving with v (world, ground plane z = 0), given its
-/// anchor and its pad's arm stroke.
-Eigen::Vector3d pointContactForce(const ContactParams& c, const PadSprings& springs,
-                                  const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                                  const Eigen::Vector2d& anchor, double arm);
-/// The same for a pad at rest (arm 0), springs computed here.
+/// anchor and its law's state: the law's normal force and the stick-and-slip friction.
+Eigen::Vector3d pointContactForce(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,
+                                  const Eigen::Vector3d& v, const Eigen::Vector2d& anchor, double state);
+/// The same for the parameters' law at rest (state 0), the law built here.
 Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d& p,
                                   const Eigen::Vector3d& v, const Eigen::Vector2d& anchor);
 
 /// The anchor after a tick: unloaded points re-seat under themselves; a loaded point whose
 /// spring would leave the friction cone slips until it sits on the cone's edge.
-Eigen::Vector2d updatedAnchor(const ContactParams& c, const PadSprings& springs,
-                              const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                              const Eigen::Vector2d& anchor, double arm);
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,
+                              const Eigen::Vector3d& v, const Eigen::Vector2d& anchor, double state);
 Eigen::Vector2d updatedAnchor(const ContactParams& c, const Eigen::Vector3d& p,
                               const Eigen::Vector3d& v, const Eigen::Vector2d& anchor);
 

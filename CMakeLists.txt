@@ -69,7 +69,7 @@ add_library(hydroleg_core STATIC
   src/contact/contact_force.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/zmp.cpp
   src/estimation/base_estimator.cpp
   src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp
-  src/model/robot_model.cpp src/model/tree_kinematics.cpp
+  src/model/gain_table.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
   src/sim/believed_state.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/motion_factory.cpp src/sim/scenario.cpp
   src/render/frame_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp

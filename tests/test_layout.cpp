@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Lowest first. cli/ (src only) sits above them all.
-const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "control", "contact",
-                                          "motion", "estimation", "model", "sim", "render", "run",
+const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "contact", "model",
+                                          "control", "motion", "estimation", "sim", "render", "run",
                                           "analysis", "plot", "cli"};
 
 int rank(const std::string& folder) {

@@ -9,31 +9,12 @@
 #pragma once
 
 #include "hydroleg/actuation/hydraulic_actuator.h"
+#include "hydroleg/model/gain_table.h"
 
 #include <array>
 #include <string>
 
 namespace hydroleg {
-
-/// One gain mode of one joint: {k1 [DA/rad], k2 [DA·s/rad], k3 [DA/(N·m)], k4 [DA/rad]}.
-struct GainRow {
-    double k1 = 0, k2 = 0, k3 = 0, k4 = 0;
-};
-
-enum class GainMode { Low, Middle, High };
-
-/// "low" | "middle" | "high" → GainMode; throws std::invalid_argument otherwise.
-GainMode parseGainMode(const std::string& name);
-const char* gainModeName(GainMode mode);
-/// Blend value of a fixed mode: low −1, middle 0, high +1.
-double blendOf(GainMode mode);
-
-/// The three modes of one joint.
-struct GainTable {
-    GainRow low, middle, high;
-    const GainRow& row(GainMode mode) const;
-    GainRow& row(GainMode mode);
-};
 
 /// Gains at blend s: s ≥ 0 → middle + s·(high − middle); s < 0 → middle + |s|·(low − middle).
 /// s is clamped to [-1, 1].

@@ -16,19 +16,14 @@
 // and reads the lean from a full-state observer fed by the measured ZMP.
 #pragma once
 
+#include "hydroleg/model/pendulum_params.h"
+
 #include <Eigen/Dense>
 
 #include <complex>
 #include <vector>
 
 namespace hydroleg {
-
-struct PendulumParams {
-    double mass_kg = 80, com_height_m = 0.8;
-    double stiffness_Nm_per_rad = 3e4, damping_Nms_per_rad = 100;
-    double pelvis_share = 1.0;  ///< α: COM shift per pelvis shift
-    double gravity_mps2 = 9.81;
-};
 
 struct PendulumModel {
     Eigen::Matrix3d A;

@@ -5,10 +5,10 @@
 
 #include "hydroleg/contact/ground_contact.h"
 #include "hydroleg/actuation/hydraulic_actuator.h"
-#include "hydroleg/control/joint_controller.h"
-#include "hydroleg/motion/leg_ik.h"
-#include "hydroleg/motion/motion.h"
-#include "hydroleg/control/zmp_pendulum.h"
+#include "hydroleg/model/gain_table.h"
+#include "hydroleg/model/leg_geometry.h"
+#include "hydroleg/model/pendulum_params.h"
+#include "hydroleg/util/joints.h"
 
 #include <Eigen/Dense>
 #include <array>

@@ -13,6 +13,8 @@
 // chain's signs).
 #pragma once
 
+#include "hydroleg/model/leg_geometry.h"
+
 #include <Eigen/Dense>
 #include <array>
 
@@ -20,12 +22,6 @@ namespace hydroleg {
 
 /// Leg joint vector in chain order: hip yaw, hip roll, hip pitch, knee, ankle yaw, pitch, roll.
 using LegAngles = std::array<double, 7>;
-
-struct LegGeometry {
-    Eigen::Vector3d hip_in_pelvis{0, 0, 0};  ///< hip joint centre in the pelvis frame [m]
-    double thigh_m = 0.38174;                ///< hip to knee (Table I upper leg) [m]
-    double shank_m = 0.38075;                ///< knee to ankle (Table I lower leg) [m]
-};
 
 /// Pose of the ankle-joint frame (attached to the foot) in the pelvis frame.
 struct FootPose {

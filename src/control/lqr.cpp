@@ -1,5 +1,7 @@
 #include "hydroleg/control/lqr.h"
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -103,6 +105,82 @@ LqrResult solveLqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, cons
     if (!out.P.allFinite() || !(out.poles.real().maxCoeff() < 0))
         throw std::runtime_error("LQR: no stabilising solution (closed loop not stable)");
     return out;
+}
+
+MatrixXd dareResidual(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
+                      const MatrixXd& P) {
+    const MatrixXd BtPA = B.transpose() * P * A;
+    return A.transpose() * P * A - P - BtPA.transpose() * (R + B.transpose() * P * B).ldlt().solve(BtPA) + Q;
+}
+
+MatrixXd solveDiscreteLyapunov(const MatrixXd& A, const MatrixXd& M) {
+    MatrixXd X = M, Ak = A;
+    for (int it = 0; it < 100; ++it) {
+        const MatrixXd step = Ak.transpose() * X * Ak;
+        X += step;
+        Ak = Ak * Ak;
+        if (!X.allFinite()) break;
+        // the largest entries (a Frobenius norm of huge entries overflows to inf ≤ inf)
+        if (step.cwiseAbs().maxCoeff() <= 1e-17 * X.cwiseAbs().maxCoeff()) return 0.5 * (X + X.transpose());
+    }
+    throw std::runtime_error("discrete Lyapunov equation: A is not Schur stable");
+}
+
+DlqrResult solveDlqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R) {
+    checkInputs(A, B, Q, R);
+    const Eigen::Index n = A.rows();
+    const MatrixXd I = MatrixXd::Identity(n, n);
+    DlqrResult out;
+    // doubling
+    MatrixXd Ak = A, G = B * R.ldlt().solve(B.transpose()), H = Q;
+    bool converged = false;
+    for (int it = 0; it < 60 && !converged; ++it) {
+        const Eigen::PartialPivLU<MatrixXd> W(I + G * H);
+        const MatrixXd WinvA = W.solve(Ak), WinvG = W.solve(G);
+        const MatrixXd H1 = H + Ak.transpose() * H * WinvA;
+        G = G + Ak * WinvG * Ak.transpose();
+        Ak = Ak * WinvA;
+        converged = (H1 - H).norm() <= 1e-15 * H1.norm();
+        H = 0.5 * (H1 + H1.transpose());
+        ++out.doubling_steps;
+        if (!H.allFinite()) break;
+    }
+    if (!converged || !H.allFinite())
+        throw std::runtime_error("discrete LQR: the doubling did not converge ((A, B) not stabilisable?)");
+    MatrixXd P = H;
+    auto gain = [&](const MatrixXd& X) {
+        return MatrixXd((R + B.transpose() * X * B).ldlt().solve(B.transpose() * X * A));
+    };
+    const double qnorm = std::max(Q.norm(), 1e-300);
+    double best = dareResidual(A, B, Q, R, P).norm() / qnorm;
+    // Hewer: P_{k+1} = (A − BK_k)' P_{k+1} (A − BK_k) + Q + K_k' R K_k
+    for (int it = 0; it < 10 && best > 1e-15; ++it) {
+        const MatrixXd K = gain(P);
+        const MatrixXd Ac = A - B * K;
+        if (Eigen::ComplexEigenSolver<MatrixXd>(Ac).eigenvalues().cwiseAbs().maxCoeff() >= 1) break;
+        const MatrixXd next = solveDiscreteLyapunov(Ac, Q + K.transpose() * R * K);
+        const double r = dareResidual(A, B, Q, R, next).norm() / qnorm;
+        if (!(r < best)) break;
+        P = next;
+        best = r;
+    }
+    out.P = P;
+    out.K = gain(P);
+    out.poles = Eigen::ComplexEigenSolver<MatrixXd>(A - B * out.K).eigenvalues();
+    out.relative_residual = best;
+    if (!out.K.allFinite() || !(out.poles.cwiseAbs().maxCoeff() < 1))
+        throw std::runtime_error("discrete LQR: no stabilising solution (closed loop not stable)");
+    return out;
+}
+
+void discretizeZoh(const MatrixXd& A, const MatrixXd& B, double dt, MatrixXd& Phi, MatrixXd& Gamma) {
+    const Eigen::Index n = A.rows(), m = B.cols();
+    MatrixXd X = MatrixXd::Zero(n + m, n + m);
+    X.topLeftCorner(n, n) = A * dt;
+    X.topRightCorner(n, m) = B * dt;
+    const MatrixXd E = X.exp();
+    Phi = E.topLeftCorner(n, n);
+    Gamma = E.topRightCorner(n, m);
 }
 
 }  // namespace hydroleg

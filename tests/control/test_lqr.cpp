@@ -89,3 +89,70 @@ TEST_CASE("bad LQR inputs are rejected") {
     A2 << 1, 0, 0, -1;
     CHECK_THROWS_AS(solveLqr(A2, B, MatrixXd::Identity(2, 2), m1(1)), std::runtime_error);
 }
+
+TEST_CASE("discrete LQR: the scalar DARE's closed form") {
+    // b²p² + (r − a²r − q·b²)·p − q·r = 0, its positive root
+    for (const auto& [a, b, q, r] : std::vector<std::array<double, 4>>{{0.9, 0.5, 2.0, 1.0}, {1.2, 0.1, 1e4, 0.1}, {-1.5, 2.0, 1.0, 3.0}}) {
+        const double B = r - a * a * r - q * b * b;
+        const double p = (-B + std::sqrt(B * B + 4 * b * b * q * r)) / (2 * b * b);
+        const DlqrResult res = solveDlqr(m1(a), m1(b), m1(q), m1(r));
+        CHECK_REL(res.P(0, 0), p, 2e-15);  // observed 1.3e-16
+        CHECK_REL(res.K(0, 0), a * b * p / (r + b * b * p), 2e-15);
+        CHECK(std::abs(res.poles(0)) < 1);
+    }
+}
+
+TEST_CASE("discrete LQR on the paper's joint models at 1 kHz: residual, stability, and the continuous design as dt → 0") {
+    for (const auto& [A, B] : paperModels()) {
+        MatrixXd Phi, Gamma;
+        discretizeZoh(A, B, 1e-3, Phi, Gamma);
+        const DlqrResult d = solveDlqr(Phi, Gamma, paperQ() * 1e-3, m1(0.1 * 1e-3));
+        CHECK(d.relative_residual < 1e-13);  // observed up to 7.7e-15 (Q spans 1e4..1e10)
+        CHECK(dareResidual(Phi, Gamma, paperQ() * 1e-3, m1(0.1 * 1e-3), d.P).norm() / (paperQ().norm() * 1e-3) < 1e-13);
+        CHECK(d.poles.cwiseAbs().maxCoeff() < 1);
+        // the sampled cost Σ (x'Qx + u'Ru)·dt tends to the continuous one: K_d → K_c, error O(dt)
+        const MatrixXd Kc = solveLqr(A, B, paperQ(), m1(0.1)).K;
+        auto gap = [&](double dt) {
+            MatrixXd P_, G_;
+            discretizeZoh(A, B, dt, P_, G_);
+            return (solveDlqr(P_, G_, paperQ() * dt, m1(0.1 * dt)).K - Kc).norm() / Kc.norm();
+        };
+        const double g4 = gap(1e-4), g5 = gap(1e-5);
+        MESSAGE("K_d against K_c: dt 1e-4 " << g4 << ", dt 1e-5 " << g5);
+        CHECK(g5 < 0.2 * g4);  // first order: ten times smaller dt, about ten times closer (observed 0.101)
+        CHECK(g5 < 0.005);     // observed 0.0027-0.0034
+    }
+}
+
+TEST_CASE("discrete LQR: a block-diagonal plant gives the blocks' own designs, and its Lyapunov solver") {
+    const auto models = paperModels();
+    MatrixXd A = MatrixXd::Zero(6, 6), B = MatrixXd::Zero(6, 2), Q = MatrixXd::Zero(6, 6), R = MatrixXd::Zero(2, 2);
+    std::array<MatrixXd, 2> Ks;
+    for (int k = 0; k < 2; ++k) {
+        MatrixXd Phi, Gamma;
+        discretizeZoh(models[k].first, models[k].second, 1e-3, Phi, Gamma);
+        A.block(3 * k, 3 * k, 3, 3) = Phi;
+        B.block(3 * k, k, 3, 1) = Gamma;
+        Q.block(3 * k, 3 * k, 3, 3) = paperQ() * 1e-3;
+        R(k, k) = 1e-4;
+        Ks[k] = solveDlqr(Phi, Gamma, paperQ() * 1e-3, m1(1e-4)).K;
+    }
+    const DlqrResult both = solveDlqr(A, B, Q, R);
+    for (int k = 0; k < 2; ++k) {
+        CHECK((both.K.block(k, 3 * k, 1, 3) - Ks[k]).norm() <= 1e-14 * Ks[k].norm());  // observed 6.9e-16
+        CHECK(both.K.block(k, 3 * (1 - k), 1, 3).norm() <= 1e-14 * Ks[k].norm());
+    }
+    const MatrixXd Ac = A - B * both.K, M = Q + both.K.transpose() * R * both.K;
+    const MatrixXd X = solveDiscreteLyapunov(Ac, M);
+    CHECK((Ac.transpose() * X * Ac + M - X).norm() <= 1e-16 * X.norm());  // observed 7.6e-18
+    CHECK((X - both.P).norm() <= 3e-14 * X.norm());  // the Riccati P is that Lyapunov's solution (2.3e-15)
+}
+
+TEST_CASE("discrete LQR: an unstabilisable plant and bad inputs are refused") {
+    MatrixXd A(2, 2), B(2, 1);
+    A << 1.1, 0, 0, 0.5;  // the unstable mode is not reached by u
+    B << 0, 1;
+    CHECK_THROWS_AS(solveDlqr(A, B, MatrixXd::Identity(2, 2), m1(1)), std::runtime_error);
+    CHECK_THROWS_AS(solveDlqr(A, B, MatrixXd::Identity(3, 3), m1(1)), std::invalid_argument);
+    CHECK_THROWS_AS(solveDiscreteLyapunov(A, MatrixXd::Identity(2, 2)), std::runtime_error);
+}

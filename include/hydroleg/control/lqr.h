@@ -33,4 +33,33 @@ Eigen::MatrixXd solveLyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C
 LqrResult solveLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                    const Eigen::MatrixXd& R);
 
+// Discrete-time LQR: the stabilising P of the discrete algebraic Riccati equation
+//   A'PA − P − A'PB (R + B'PB)⁻¹ B'PA + Q = 0
+// and K = (R + B'PB)⁻¹ B'PA, so that u_k = −K x_k minimises Σ x'Qx + u'Ru for x⁺ = A x + B u.
+// Method: the structure-preserving doubling algorithm (Chu, Fan, Lin & Wang, 2004: A_{k+1} =
+// A_k W⁻¹ A_k, G_{k+1} = G_k + A_k W⁻¹ G_k A_k', H_{k+1} = H_k + A_k' H_k W⁻¹ A_k, W = I + G_k H_k,
+// H → P quadratically), then Hewer's Newton steps (each a discrete Lyapunov equation, solved by
+// doubling) while they lower the residual, which is returned.
+struct DlqrResult {
+    Eigen::MatrixXd P, K;
+    Eigen::VectorXcd poles;          ///< eigenvalues of A − B K (inside the unit circle)
+    double relative_residual = 0.0;  ///< ‖dareResidual‖_F / ‖Q‖_F
+    int doubling_steps = 0;
+};
+
+/// A'PA − P − A'PB (R + B'PB)⁻¹ B'PA + Q.
+Eigen::MatrixXd dareResidual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                             const Eigen::MatrixXd& R, const Eigen::MatrixXd& P);
+
+/// X from X = A'XA + M (A Schur stable, M symmetric), by doubling: X ← X + A'XA, A ← A².
+Eigen::MatrixXd solveDiscreteLyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& M);
+
+/// Throws as solveLqr does; std::runtime_error when no stabilising solution is found.
+DlqrResult solveDlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                     const Eigen::MatrixXd& R);
+
+/// Exact zero-order-hold discretization of ẋ = A x + B u over dt: x⁺ = Φ x + Γ u.
+void discretizeZoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt, Eigen::MatrixXd& Phi,
+                   Eigen::MatrixXd& Gamma);
+
 }  // namespace hydroleg

@@ -12,7 +12,7 @@ add_executable(hydroleg_tests
   sim/test_believed_state.cpp sim/test_humanoid.cpp sim/test_scenario.cpp
   render/test_render.cpp
   run/test_heun_stepper.cpp run/test_run_observers.cpp run/test_simulation.cpp run/test_trajectory_columns.cpp run/test_walking_metrics.cpp
-  analysis/test_bode.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
+  analysis/test_bode.cpp analysis/test_linearize.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
   plot/test_plot.cpp plot/test_sweep_plot.cpp
   test_fuzz_regressions.cpp ${PROJECT_SOURCE_DIR}/fuzz/loader_probe.cpp
 )

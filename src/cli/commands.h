@@ -50,6 +50,7 @@ Command addGainsCommand(CLI::App& app);         // report.cpp
 Command addTuneCommand(CLI::App& app);          // tune.cpp
 Command addBodeCommand(CLI::App& app);          // bode.cpp
 Command addZmpIdentifyCommand(CLI::App& app);   // zmp_identify.cpp
+Command addLinearizeCommand(CLI::App& app);     // linearize.cpp
 Command addPlotCommand(CLI::App& app);          // plot.cpp
 
 }  // namespace hydroleg::cli

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     const std::vector<Command> commands = {
         addRunCommand(app),   addJointsCommand(app), addLqrCommand(app),
         addSweepCommand(app), addGainsCommand(app),  addTuneCommand(app),
-        addBodeCommand(app),  addZmpIdentifyCommand(app), addPlotCommand(app),
+        addBodeCommand(app),  addZmpIdentifyCommand(app), addLinearizeCommand(app), addPlotCommand(app),
     };
 
     try {

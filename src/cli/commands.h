@@ -4,6 +4,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <functional>
@@ -36,6 +38,17 @@ inline CLI::Validator finiteNumber(double lo, double hi, bool lo_open = false) {
 }
 /// A finite number > 0.
 inline CLI::Validator positiveNumber() { return finiteNumber(0.0, HUGE_VAL, true); }
+
+/// A matrix as JSON rows (the designs' and linearizations' A, B, Q, R, K).
+inline nlohmann::json matrixJson(const Eigen::MatrixXd& M) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < M.rows(); ++i) {
+        nlohmann::json r = nlohmann::json::array();
+        for (Eigen::Index j = 0; j < M.cols(); ++j) r.push_back(M(i, j));
+        rows.push_back(r);
+    }
+    return rows;
+}
 
 struct Command {
     CLI::App* app = nullptr;          ///< the parsed subcommand: true when given

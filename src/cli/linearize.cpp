@@ -1,10 +1,10 @@
 // hydroleg linearize SCENARIO [--time T] [--json]: the plant's linear model at the posture the
-// scenario's motion asks for at motion time T, held still (analysis/linearize.h), each joint's
+// scenario's motion asks for at motion time T, held still (sim/linearize.h), each joint's
 // diagonal beside eq. (1)'s row of its paper model and our locked-joint figures (hydroleg joints).
 #include "commands.h"
 
 #include "hydroleg/analysis/joint_report.h"
-#include "hydroleg/analysis/linearize.h"
+#include "hydroleg/sim/linearize.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/motion_factory.h"
@@ -25,16 +25,6 @@ struct LinearizeArgs {
     double time_s = 0;
     bool json = false;
 };
-
-nlohmann::json matrixJson(const Eigen::MatrixXd& M) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < M.rows(); ++i) {
-        nlohmann::json r = nlohmann::json::array();
-        for (Eigen::Index j = 0; j < M.cols(); ++j) r.push_back(M(i, j));
-        rows.push_back(r);
-    }
-    return rows;
-}
 
 int linearizeCommand(const LinearizeArgs& a) {
     const Scenario sc = loadScenario(a.scenario_path);

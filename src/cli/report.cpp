@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include "hydroleg/analysis/joint_report.h"
+#include "hydroleg/sim/mimo_design.h"
 #include "hydroleg/model/robot_model.h"
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@ namespace {
 struct ModelArgs {
     std::string model_path = kDefaultModel;
     bool json = false;
+    bool mimo = false;      ///< lqr only
     double rate_hz = 1000;  ///< gains only
 };
 
@@ -79,7 +81,42 @@ int gainsCommand(const ModelArgs& a) {
     return 0;
 }
 
+/// The per-leg MIMO designs (sim/mimo_design.h): the swing mode, from the plant held still
+/// in the air at the model's standard posture, at the controller's 1 kHz.
+int mimoCommand(const ModelArgs& a) {
+    const RobotModel model = loadRobotModel(a.model_path);
+    const Eigen::Vector3d w(model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2));
+    const std::array<LegLqrDesign, 2> designs = swingDesigns(model, 1e-3);
+    nlohmann::json out = nlohmann::json::object();
+    for (int leg = 0; leg < 2; ++leg) {
+        const LegLqrDesign& d = designs[leg];
+        nlohmann::json poles = nlohmann::json::array();
+        for (Eigen::Index k = 0; k < d.poles.size(); ++k) poles.push_back({d.poles(k).real(), d.poles(k).imag()});
+        const std::string name = leg == 0 ? "left" : "right";
+        out[name]["swing"] = {{"dt_s", d.dt_s}, {"A", matrixJson(d.A)}, {"B", matrixJson(d.B)},
+                              {"Q", matrixJson(d.Q)}, {"R", matrixJson(d.R)}, {"K", matrixJson(d.K)},
+                              {"poles", poles}, {"riccati_relative_residual", d.relative_residual},
+                              {"gain_coupling", d.coupling}};
+        if (!a.json) {
+            double slow = 1, fast = 0;
+            for (Eigen::Index k = 0; k < d.poles.size(); ++k)
+                slow = std::min(slow, 1 - std::abs(d.poles(k))), fast = std::max(fast, 1 - std::abs(d.poles(k)));
+            std::printf("%s leg, swing (in the air, standard posture), discrete at %g ms, Q = diag(%g, %g, %g)·dt, R = %g·dt\n"
+                        "  residual %.1e; gain coupling ‖K off-joint‖ / ‖K own-joint‖ = %.3f; pole radii %.5f … %.5f\n"
+                        "  own-joint gains [k_θ, k_θ̇, k_τ]:\n",
+                        name.c_str(), 1e3 * d.dt_s, w[0], w[1], w[2], model.lqr_R, d.relative_residual, d.coupling,
+                        1 - fast, 1 - slow);
+            for (int j = 0; j < kJointsPerLeg; ++j)
+                std::printf("    %-14s %12.1f %10.2f %8.3f\n", jointNames()[leg * kJointsPerLeg + j].c_str(),
+                            d.K(j, 3 * j), d.K(j, 3 * j + 1), d.K(j, 3 * j + 2));
+        }
+    }
+    if (a.json) std::cout << out.dump(1) << "\n";
+    return 0;
+}
+
 int lqrCommand(const ModelArgs& a) {
+    if (a.mimo) return mimoCommand(a);
     const RobotModel model = loadRobotModel(a.model_path);
     const nlohmann::json j = lqrJson(model);
     if (a.json) {
@@ -112,6 +149,7 @@ Command addLqrCommand(CLI::App& app) {
     auto a = std::make_shared<ModelArgs>();
     auto* sub = addModelCommand(app, "lqr", "LQR gains on the paper's five joint models", *a);
     sub->add_flag("--json", a->json, "print JSON");
+    sub->add_flag("--mimo", a->mimo, "the per-leg multi-joint designs on the coupled model (issue 24)");
     return {sub, [a] { return lqrCommand(*a); }};
 }
 

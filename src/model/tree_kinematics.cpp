@@ -35,16 +35,43 @@ TreeKinematics::TreeKinematics(const UrdfTree& tree, const std::array<std::strin
     if (!(total_mass_ > 0)) throw std::invalid_argument("TreeKinematics: the tree has no mass");
 }
 
-Eigen::Vector3d TreeKinematics::massCentre(const std::array<double, kNumJoints>& q) const {
-    std::vector<Eigen::Isometry3d> X(joints_.size() + 1, Eigen::Isometry3d::Identity());
-    Eigen::Vector3d sum = mass_[0] * com_[0];
+void TreeKinematics::linkPoses(const std::array<double, kNumJoints>& q, std::vector<Eigen::Isometry3d>& X) const {
+    X.assign(joints_.size() + 1, Eigen::Isometry3d::Identity());
     for (std::size_t i = 0; i < joints_.size(); ++i) {
         const Joint& j = joints_[i];
         X[i + 1] = X[j.parent] * j.origin;
         if (j.angle >= 0) X[i + 1].rotate(Eigen::AngleAxisd(q[j.angle], j.axis));
-        sum += mass_[i + 1] * (X[i + 1] * com_[i + 1]);
     }
+}
+
+Eigen::Vector3d TreeKinematics::massCentre(const std::array<double, kNumJoints>& q) const {
+    std::vector<Eigen::Isometry3d> X;
+    linkPoses(q, X);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t b = 0; b < X.size(); ++b) sum += mass_[b] * (X[b] * com_[b]);
     return sum / total_mass_;
+}
+
+std::array<double, kNumJoints> TreeKinematics::holdingTorques(const std::array<double, kNumJoints>& q,
+                                                              const Eigen::Vector3d& g) const {
+    std::vector<Eigen::Isometry3d> X;
+    linkPoses(q, X);
+    // each link's subtree: its mass and first mass moment, children folded into parents
+    std::vector<double> m(mass_);
+    std::vector<Eigen::Vector3d> s(X.size());
+    for (std::size_t b = 0; b < X.size(); ++b) s[b] = mass_[b] * (X[b] * com_[b]);
+    for (std::size_t i = joints_.size(); i-- > 0;) {
+        m[joints_[i].parent] += m[i + 1];
+        s[joints_[i].parent] += s[i + 1];
+    }
+    std::array<double, kNumJoints> tau{};
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+        const Joint& j = joints_[i];
+        if (j.angle < 0) continue;
+        const Eigen::Vector3d p = X[i + 1].translation(), axis = X[i + 1].linear() * j.axis;
+        tau[j.angle] = -axis.dot((s[i + 1] - m[i + 1] * p).cross(g));  // gravity's moment, held
+    }
+    return tau;
 }
 
 }  // namespace hydroleg

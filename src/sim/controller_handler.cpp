@@ -1,6 +1,8 @@
 #include "hydroleg/sim/controller_handler.h"
 
 #include "hydroleg/control/eq5_controller.h"
+#include "hydroleg/control/mimo_lqr_controller.h"
+#include "hydroleg/sim/mimo_design.h"
 #include "hydroleg/contact/ground_contact.h"
 #include "hydroleg/contact/zmp.h"
 
@@ -56,6 +58,21 @@ std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotM
             c.feedforward = plan.feedforward;
             c.tick_s = 1.0 / rate_hz;
             return std::make_unique<Eq5Controller>(c);
+        }
+        case ControllerType::MimoLqr: {
+            // the swing design on the nominal model, held still in the air at its standard posture
+            const std::array<LegLqrDesign, 2> designs = swingDesigns(nominal, 1.0 / rate_hz);
+            MimoLqrConfig c;
+            for (int leg = 0; leg < 2; ++leg) {
+                c.K[leg] = designs[leg].K;
+                c.mass_matrix[leg] = designs[leg].mass_matrix;
+            }
+            c.tree = std::make_shared<TreeKinematics>(nominal.tree, jointNames());
+            c.gravity = ::Eigen::Vector3d(0, 0, -nominal.gravity_mps2);
+            for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = nominal.actuator(jointNames()[i]);
+            c.feedforward = plan.feedforward;
+            c.tick_s = 1.0 / rate_hz;
+            return std::make_unique<MimoLqrController>(c);
         }
     }
     throw std::logic_error("makeController: unknown controller type");

@@ -229,7 +229,14 @@ Scenario loadScenario(const std::string& path) {
     }
     {
         YamlMap c(top.required("controller"));
-        if (auto t = c.optional("type")) t->asChoice({"eq5"});  // the only one yet: ControllerType::Eq5
+        if (auto t = c.optional("type")) {
+            if (t->asChoice({"eq5", "mimo_lqr"}) == "mimo_lqr") {
+                // its design has the swing leg's mode only: double support and stance are to come
+                if (s.support != Support::FixedPelvis)
+                    t->fail("mimo_lqr has only its swing design (the legs in the air) so far: it needs support: fixed_pelvis");
+                s.controller.type = ControllerType::MimoLqr;
+            }
+        }
         s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
         const YamlField sw = c.required("gain_switching");
         s.controller.gain_switching = sw.asBool();

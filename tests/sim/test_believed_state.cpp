@@ -123,3 +123,23 @@ TEST_CASE("the believed feet follow the estimate: a base estimate 1 cm off moves
     CHECK_ABS((believed.footOrigin(0) - expected).norm(), 0.0, 1e-12);
     CHECK(std::abs(believed.footOrigin(0).y() - left.y()) > 0.005);
 }
+
+TEST_CASE("the tree's holding torques against Simbody's inverse dynamics, the pelvis welded, at random postures") {
+    Humanoid robot(model(), Support::FixedPelvis, 1.0);
+    robot.system().realizeTopology();
+    const TreeKinematics tree(model().tree, jointNames());
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> angle(-0.5, 0.5);
+    for (int trial = 0; trial < 5; ++trial) {
+        std::array<double, kNumJoints> q{};
+        for (double& v : q) v = angle(rng);
+        SimTK::State s = robot.makeState(q);
+        robot.system().realize(s, SimTK::Stage::Position);
+        const auto expected = robot.holdingTorques(s);
+        const auto got = tree.holdingTorques(q, Eigen::Vector3d(0, 0, -model().gravity_mps2));
+        for (int i = 0; i < kNumJoints; ++i) {
+            CAPTURE(jointNames()[i]);
+            CHECK_ABS(got[i], expected[i], 1e-13 * (1 + std::abs(expected[i])));  // observed 8.9e-15 N·m
+        }
+    }
+}

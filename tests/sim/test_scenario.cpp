@@ -249,6 +249,23 @@ TEST_CASE("the feed-forward loads for a walk and is refused, with file, line and
                             "and support: it needs motion.type ground_walking");
 }
 
+TEST_CASE("controller.type: mimo_lqr loads in the air and is refused on the ground, with file, line and key") {
+    Scratch sc;
+    const std::string air = sc.write("m0.yaml", replaceLine(validScenarioText(), "controller: {rate_hz: 1000,",
+                                                            "controller: {type: mimo_lqr, rate_hz: 1000,"));
+    CHECK(loadScenario(air).controller.type == ControllerType::MimoLqr);
+    std::string ground = replaceLine(validScenarioText(), "support: fixed_pelvis\n", "support: ground\n");
+    ground = replaceLine(ground, "motion: {type: walking_gait, step_period_s: 1.0, step_length_m: 0.25}",
+                         "motion: {type: side_to_side, frequency_hz: 0.5, peak_to_peak_m: 0.1}");
+    ground = replaceLine(ground, "controller: {rate_hz: 1000,", "controller: {type: mimo_lqr, rate_hz: 1000,");
+    const std::string path = sc.write("m1.yaml", ground);
+    const std::string e = errorOf(path);
+    CAPTURE(e);
+    CHECK(e.rfind(path + ":7:", 0) == 0);
+    CHECK(e.find("controller.type") != std::string::npos);
+    CHECK(e.find("fixed_pelvis") != std::string::npos);
+}
+
 TEST_CASE("controller.type: eq5 (the default) loads; anything else is refused with file, line and key") {
     Scratch sc;
     CHECK(loadScenario(sc.write("t0.yaml", validScenarioText())).controller.type == ControllerType::Eq5);
@@ -261,7 +278,7 @@ TEST_CASE("controller.type: eq5 (the default) loads; anything else is refused wi
     CAPTURE(e);
     CHECK(e.rfind(bad + ":7:", 0) == 0);
     CHECK(e.find("controller.type") != std::string::npos);
-    CHECK(e.find("eq5") != std::string::npos);
+    CHECK(e.find("eq5, mimo_lqr") != std::string::npos);
 }
 
 TEST_CASE("sensors: ideal without a block; a preset from models/sensor_presets.yaml; a figure on top of ideal; bad keys named") {

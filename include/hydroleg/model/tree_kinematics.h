@@ -23,8 +23,15 @@ public:
     TreeKinematics(const UrdfTree& tree, const std::array<std::string, kNumJoints>& actuated);
     /// The whole robot's mass centre in the root link's frame [m].
     Eigen::Vector3d massCentre(const std::array<double, kNumJoints>& q) const;
+    /// The torques that hold the actuated joints still at q against gravity `g` (the root
+    /// frame's vector, e.g. (0, 0, −9.81) for an upright root) when the root is held [N·m]:
+    /// minus gravity's moment about each joint's axis of everything beyond it.
+    std::array<double, kNumJoints> holdingTorques(const std::array<double, kNumJoints>& q,
+                                                  const Eigen::Vector3d& g) const;
 
 private:
+    /// Each link's pose in the root frame at q.
+    void linkPoses(const std::array<double, kNumJoints>& q, std::vector<Eigen::Isometry3d>& X) const;
     struct Joint {
         int parent = 0;                          ///< link index of the parent
         int angle = -1;                          ///< index into q (-1: held at 0)

@@ -27,10 +27,12 @@ struct IntegratorConfig {
 };
 
 /// controller.type: which controller runs behind the seam (sim/controller_handler.h, makeController).
-enum class ControllerType { Eq5 };
+enum class ControllerType { Eq5, MimoLqr };
 
 struct ControllerConfig {
-    ControllerType type = ControllerType::Eq5;  ///< eq5: the paper's eq. (5) and its ZMP scheduler
+    /// eq5: the paper's eq. (5) and its ZMP scheduler; mimo_lqr: each leg's multi-joint LQR
+    /// (control/mimo_lqr_controller.h; in the air only, so far)
+    ControllerType type = ControllerType::Eq5;
     double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
     bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode
     GainMode fixed_mode = GainMode::Low;

@@ -1,4 +1,4 @@
-#include "hydroleg/analysis/linearize.h"
+#include "hydroleg/sim/linearize.h"
 
 #include <algorithm>
 #include <cmath>

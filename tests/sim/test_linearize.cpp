@@ -1,7 +1,7 @@
 // The plant's linearization against what is known of it: the actuator rows are eq. (1)'s
 // coefficients exactly; the rigid rows are Simbody's mass matrix (M·∂u̇/∂τ = I) and its gravity
 // stiffness (the diagonal of M·∂u̇/∂q); the two step sizes agree.
-#include "hydroleg/analysis/linearize.h"
+#include "hydroleg/sim/linearize.h"
 #include "hydroleg/model/robot_model.h"
 
 #include "approx.h"

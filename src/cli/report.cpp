@@ -86,26 +86,27 @@ int gainsCommand(const ModelArgs& a) {
 int mimoCommand(const ModelArgs& a) {
     const RobotModel model = loadRobotModel(a.model_path);
     const Eigen::Vector3d w(model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2));
-    const std::array<LegLqrDesign, 2> designs = swingDesigns(model, 1e-3);
     nlohmann::json out = nlohmann::json::object();
+    for (const auto& [mode, designs] : {std::make_pair("swing", swingDesigns(model, 1e-3)),
+                                        std::make_pair("double_support", doubleSupportDesigns(model, 1e-3))})
     for (int leg = 0; leg < 2; ++leg) {
         const LegLqrDesign& d = designs[leg];
         nlohmann::json poles = nlohmann::json::array();
         for (Eigen::Index k = 0; k < d.poles.size(); ++k) poles.push_back({d.poles(k).real(), d.poles(k).imag()});
         const std::string name = leg == 0 ? "left" : "right";
-        out[name]["swing"] = {{"dt_s", d.dt_s}, {"A", matrixJson(d.A)}, {"B", matrixJson(d.B)},
-                              {"Q", matrixJson(d.Q)}, {"R", matrixJson(d.R)}, {"K", matrixJson(d.K)},
-                              {"poles", poles}, {"riccati_relative_residual", d.relative_residual},
-                              {"gain_coupling", d.coupling}};
+        out[name][mode] = {{"dt_s", d.dt_s}, {"A", matrixJson(d.A)}, {"B", matrixJson(d.B)},
+                           {"Q", matrixJson(d.Q)}, {"R", matrixJson(d.R)}, {"K", matrixJson(d.K)},
+                           {"poles", poles}, {"riccati_relative_residual", d.relative_residual},
+                           {"gain_coupling", d.coupling}};
         if (!a.json) {
             double slow = 1, fast = 0;
             for (Eigen::Index k = 0; k < d.poles.size(); ++k)
                 slow = std::min(slow, 1 - std::abs(d.poles(k))), fast = std::max(fast, 1 - std::abs(d.poles(k)));
-            std::printf("%s leg, swing (in the air, standard posture), discrete at %g ms, Q = diag(%g, %g, %g)·dt, R = %g·dt\n"
+            std::printf("%s leg, %s (standard posture), discrete at %g ms, Q = diag(%g, %g, %g)·dt, R = %g·dt\n"
                         "  residual %.1e; gain coupling ‖K off-joint‖ / ‖K own-joint‖ = %.3f; pole radii %.5f … %.5f\n"
                         "  own-joint gains [k_θ, k_θ̇, k_τ]:\n",
-                        name.c_str(), 1e3 * d.dt_s, w[0], w[1], w[2], model.lqr_R, d.relative_residual, d.coupling,
-                        1 - fast, 1 - slow);
+                        name.c_str(), mode, 1e3 * d.dt_s, w[0], w[1], w[2], model.lqr_R, d.relative_residual,
+                        d.coupling, 1 - fast, 1 - slow);
             for (int j = 0; j < kJointsPerLeg; ++j)
                 std::printf("    %-14s %12.1f %10.2f %8.3f\n", jointNames()[leg * kJointsPerLeg + j].c_str(),
                             d.K(j, 3 * j), d.K(j, 3 * j + 1), d.K(j, 3 * j + 2));

@@ -66,16 +66,26 @@ LegLqrDesign designLegLqr(const Linearization& L, const SimTK::State& s, const H
     return d;
 }
 
-std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, double dt_s) {
-    Humanoid robot(model, Support::FixedPelvis, 1.0);
+namespace {
+std::array<LegLqrDesign, 2> designsAtStandard(const RobotModel& model, Support support, const char* mode, double dt_s) {
+    Humanoid robot(model, support, 1.0);
     robot.system().realizeTopology();
     std::array<double, kNumJoints> q{};
     for (int i = 0; i < kNumJoints; ++i) q[i] = model.standardAngle(jointNames()[i]);
     const SimTK::State s = holdingState(robot, q);
     const Linearization L = linearize(robot, s);
     const Eigen::Vector3d w(model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2));
-    return {designLegLqr(L, s, robot, 0, "swing", dt_s, w, model.lqr_R),
-            designLegLqr(L, s, robot, 1, "swing", dt_s, w, model.lqr_R)};
+    return {designLegLqr(L, s, robot, 0, mode, dt_s, w, model.lqr_R),
+            designLegLqr(L, s, robot, 1, mode, dt_s, w, model.lqr_R)};
+}
+}  // namespace
+
+std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, double dt_s) {
+    return designsAtStandard(model, Support::FixedPelvis, "swing", dt_s);
+}
+
+std::array<LegLqrDesign, 2> doubleSupportDesigns(const RobotModel& model, double dt_s) {
+    return designsAtStandard(model, Support::Ground, "double_support", dt_s);
 }
 
 }  // namespace hydroleg

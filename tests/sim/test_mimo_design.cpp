@@ -57,3 +57,16 @@ TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR
         CHECK((coupled.mass_matrix * Mut - Eigen::MatrixXd::Identity(kJointsPerLeg, kJointsPerLeg)).norm() < 1e-9);
     }
 }
+
+TEST_CASE("MIMO design standing on both soles: the closed chain through the ground couples the gains") {
+    const std::array<LegLqrDesign, 2> d = doubleSupportDesigns(model(), 1e-3);
+    for (int leg = 0; leg < 2; ++leg) {
+        MESSAGE("leg " << leg << ": gain coupling " << d[leg].coupling << ", residual " << d[leg].relative_residual);
+        CHECK(d[leg].relative_residual < 1e-12);  // observed 9.5e-14
+        CHECK(d[leg].poles.cwiseAbs().maxCoeff() < 1);
+        // observed 0.83, against 0.013 in the air: the feet on their pads tie the joints together
+        CHECK(d[leg].coupling > 0.4);
+    }
+    // the robot is symmetric: the two legs' designs are mirror images, alike in their coupling
+    CHECK_REL(d[0].coupling, d[1].coupling, 1e-6);
+}

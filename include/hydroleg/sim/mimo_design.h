@@ -45,5 +45,8 @@ LegLqrDesign designLegLqr(const Linearization& L, const SimTK::State& s, const H
 /// Both legs' swing designs on a model: its plant held still in the air at its standard
 /// posture, eq. (6)'s weights from its lqr block, at the period dt_s.
 std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, double dt_s);
+/// Both legs' double-support designs: the plant standing on both soles at its standard posture,
+/// each leg's model cut with the pelvis, the other leg and the pads held.
+std::array<LegLqrDesign, 2> doubleSupportDesigns(const RobotModel& model, double dt_s);
 
 }  // namespace hydroleg

@@ -36,16 +36,17 @@ TreeKinematics::TreeKinematics(const UrdfTree& tree, const std::array<std::strin
 }
 
 void TreeKinematics::linkPoses(const std::array<double, kNumJoints>& q, std::vector<Eigen::Isometry3d>& X) const {
-    X.assign(joints_.size() + 1, Eigen::Isometry3d::Identity());
+    X.resize(joints_.size() + 1);
+    X[0].setIdentity();
     for (std::size_t i = 0; i < joints_.size(); ++i) {
         const Joint& j = joints_[i];
         X[i + 1] = X[j.parent] * j.origin;
-        if (j.angle >= 0) X[i + 1].rotate(Eigen::AngleAxisd(q[j.angle], j.axis));
+        if (j.angle >= 0) X[i + 1].linear() *= Eigen::AngleAxisd(q[j.angle], j.axis).toRotationMatrix();
     }
 }
 
 Eigen::Vector3d TreeKinematics::massCentre(const std::array<double, kNumJoints>& q) const {
-    std::vector<Eigen::Isometry3d> X;
+    std::vector<Eigen::Isometry3d>& X = poses_;
     linkPoses(q, X);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (std::size_t b = 0; b < X.size(); ++b) sum += mass_[b] * (X[b] * com_[b]);
@@ -54,11 +55,13 @@ Eigen::Vector3d TreeKinematics::massCentre(const std::array<double, kNumJoints>&
 
 std::array<double, kNumJoints> TreeKinematics::holdingTorques(const std::array<double, kNumJoints>& q,
                                                               const Eigen::Vector3d& g) const {
-    std::vector<Eigen::Isometry3d> X;
+    std::vector<Eigen::Isometry3d>& X = poses_;
     linkPoses(q, X);
     // each link's subtree: its mass and first mass moment, children folded into parents
-    std::vector<double> m(mass_);
-    std::vector<Eigen::Vector3d> s(X.size());
+    std::vector<double>& m = subtree_mass_;
+    m = mass_;
+    std::vector<Eigen::Vector3d>& s = subtree_moment_;
+    s.resize(X.size());
     for (std::size_t b = 0; b < X.size(); ++b) s[b] = mass_[b] * (X[b] * com_[b]);
     for (std::size_t i = joints_.size(); i-- > 0;) {
         m[joints_[i].parent] += m[i + 1];

@@ -42,6 +42,10 @@ private:
     std::vector<double> mass_;
     std::vector<Eigen::Vector3d> com_;           ///< in each link's frame
     double total_mass_ = 0;
+    // reused by every call (one owner calls from one thread at a time): no allocation a tick
+    mutable std::vector<Eigen::Isometry3d> poses_;
+    mutable std::vector<double> subtree_mass_;
+    mutable std::vector<Eigen::Vector3d> subtree_moment_;
 };
 
 }  // namespace hydroleg

@@ -13,11 +13,14 @@ void validate(const ContactParams& p) {
     const auto require = [](bool ok, const char* field, double v, const char* rule) {
         requireParam(ok, "contact", field, v, rule);
     };
-    if (p.law == ContactLawType::ZenerPad) validate(padMaterial(p));
-    require(std::isfinite(p.stiffness_N_per_m) && p.stiffness_N_per_m > 0, "stiffness_N_per_m",
-            p.stiffness_N_per_m, "must be > 0");
-    require(std::isfinite(p.damping_Ns_per_m) && p.damping_Ns_per_m >= 0, "damping_Ns_per_m",
-            p.damping_Ns_per_m, "must be >= 0");
+    if (p.law == ContactLawType::ZenerPad) {
+        validate(padMaterial(p));  // the stiffness among the pad's figures
+    } else {
+        require(std::isfinite(p.stiffness_N_per_m) && p.stiffness_N_per_m > 0, "stiffness_N_per_m",
+                p.stiffness_N_per_m, "must be > 0");
+        require(std::isfinite(p.damping_Ns_per_m) && p.damping_Ns_per_m >= 0, "damping_Ns_per_m",
+                p.damping_Ns_per_m, "must be >= 0");
+    }
     require(std::isfinite(p.dissipation_s_per_m) && p.dissipation_s_per_m >= 0,
             "dissipation_s_per_m", p.dissipation_s_per_m, "must be >= 0");
     require(std::isfinite(p.friction_coefficient) && p.friction_coefficient >= 0,

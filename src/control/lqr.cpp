@@ -1,7 +1,5 @@
 #include "hydroleg/control/lqr.h"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -173,14 +171,5 @@ DlqrResult solveDlqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, co
     return out;
 }
 
-void discretizeZoh(const MatrixXd& A, const MatrixXd& B, double dt, MatrixXd& Phi, MatrixXd& Gamma) {
-    const Eigen::Index n = A.rows(), m = B.cols();
-    MatrixXd X = MatrixXd::Zero(n + m, n + m);
-    X.topLeftCorner(n, n) = A * dt;
-    X.topRightCorner(n, m) = B * dt;
-    const MatrixXd E = X.exp();
-    Phi = E.topLeftCorner(n, n);
-    Gamma = E.topRightCorner(n, m);
-}
 
 }  // namespace hydroleg

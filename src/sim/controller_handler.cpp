@@ -153,7 +153,8 @@ bool JointControllerHandler::update(State& s) const {
     }
     // From here on the controller and a feedback motion see the robot as it believes it is: the
     // nominal model at the estimate and the readings (sim/believed_state.h).
-    believed_.update(estimator_ ? &estimator_->estimate() : nullptr, read);
+    // (In the air only the plan's feed-forward reads it.)
+    if (ground || controller_->wantsPlan()) believed_.update(estimator_ ? &estimator_->estimate() : nullptr, read);
     ZmpReading zmp;
     if (ground) {
         const std::array<FootWrench, 2> sensed = {believed_.soleWrench(0, read.sole_force[0], read.sole_torque[0]),

@@ -1,6 +1,7 @@
 #include "hydroleg/sim/mimo_design.h"
 
 #include "hydroleg/control/lqr.h"
+#include "hydroleg/control/zoh.h"
 
 namespace hydroleg {
 

@@ -1,5 +1,6 @@
 // The Riccati solver against closed forms, its own residual, and the paper's joint models.
 #include "hydroleg/control/lqr.h"
+#include "hydroleg/control/zoh.h"
 
 #include "approx.h"
 #include <doctest/doctest.h>

@@ -58,7 +58,7 @@ TEST_CASE("linearization in the air: eq. (1)'s actuator rows, Simbody's mass mat
             if (k != L.rate[i] && k != L.torque[i] && k != L.angle[i]) others = std::max(others, std::abs(L.A(L.torque[i], k)));
         CHECK(others == 0);
         // the angle row: θ̇ = u
-        CHECK(L.A(L.angle[i], L.rate[i]) == doctest::Approx(1.0).epsilon(1e-12));
+        CHECK_REL(L.A(L.angle[i], L.rate[i]), 1.0, 1e-12);
         // the gravity stiffness: held still, a joint's own ∂(M·u̇)/∂θ is −∂(holding torque)/∂θ
         // (observed 1.7e-10 relative, 1.2e-11 N·m/rad absolute; both sides are differences)
         if (std::abs(kg[i]) > 1.0) CHECK_REL(-MQ(i, i), kg[i], 2e-9);

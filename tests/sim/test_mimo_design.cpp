@@ -4,6 +4,7 @@
 // linearization says.
 #include "hydroleg/sim/mimo_design.h"
 #include "hydroleg/control/lqr.h"
+#include "hydroleg/control/zoh.h"
 #include "hydroleg/model/robot_model.h"
 
 #include "approx.h"

@@ -58,8 +58,4 @@ Eigen::MatrixXd solveDiscreteLyapunov(const Eigen::MatrixXd& A, const Eigen::Mat
 DlqrResult solveDlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                      const Eigen::MatrixXd& R);
 
-/// Exact zero-order-hold discretization of ẋ = A x + B u over dt: x⁺ = Φ x + Γ u.
-void discretizeZoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt, Eigen::MatrixXd& Phi,
-                   Eigen::MatrixXd& Gamma);
-
 }  // namespace hydroleg

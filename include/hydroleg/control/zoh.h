@@ -19,4 +19,16 @@ void discretizeZoh(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<dou
     Gamma = E.template topRightCorner<N, M>();
 }
 
+/// The same for sizes known at run time (the per-leg MIMO designs).
+inline void discretizeZoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt, Eigen::MatrixXd& Phi,
+                          Eigen::MatrixXd& Gamma) {
+    const Eigen::Index n = A.rows(), m = B.cols();
+    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n + m, n + m);
+    X.topLeftCorner(n, n) = A * dt;
+    X.topRightCorner(n, m) = B * dt;
+    const Eigen::MatrixXd E = X.exp();
+    Phi = E.topLeftCorner(n, n);
+    Gamma = E.topRightCorner(n, m);
+}
+
 }  // namespace hydroleg

@@ -15,4 +15,21 @@ LegBlends scheduleGains(double zmp_y, double D, double boundary_fraction) {
     return {s, -s};
 }
 
+BlendSchedule::BlendSchedule(GainMode fixed_mode, bool switching, double boundary_fraction, double filter_s,
+                             double tick_s)
+    : switching_(switching),
+      boundary_fraction_(boundary_fraction),
+      filter_s_(filter_s),
+      tick_s_(tick_s),
+      blends_{blendOf(fixed_mode), blendOf(fixed_mode)} {}
+
+LegBlends BlendSchedule::update(bool zmp_valid, double zmp_y, double D) {
+    if (switching_ && zmp_valid) {
+        const double tf = filter_s_;
+        zmp_filtered_ = tf > 0 ? zmp_filtered_ + (1 - std::exp(-tick_s_ / tf)) * (zmp_y - zmp_filtered_) : zmp_y;
+        blends_ = scheduleGains(zmp_filtered_, D, boundary_fraction_);
+    }
+    return blends_;
+}
+
 }  // namespace hydroleg

@@ -2,6 +2,7 @@
 #include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/joint_controller.h"
 
+#include "approx.h"
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -61,4 +62,25 @@ TEST_CASE("blend crossings: one per switch between the low and high sides, the b
     BlendCrossings ringing;  // a sway with a ringing on top that reaches across twice more
     for (double b : {-1.0, 0.0, 0.6, -0.6, 0.7, 0.2, 1.0, 0.4, -0.2, -1.0}) ringing.add(b);
     CHECK(ringing.count() == 4);
+}
+
+TEST_CASE("BlendSchedule: the fixed mode without switching; with it, the ZMP's exact first-order step, held without a ZMP") {
+    BlendSchedule fixed(GainMode::High, false, 0.8, 0.0, 1e-3);
+    CHECK(fixed.update(true, 0.05, 0.1).left == 1.0);
+    CHECK(fixed.update(true, 0.05, 0.1).right == 1.0);
+    // a 20 ms filter: a step of the ZMP to 0.04 m (s = 0.04 / 0.08 = 0.5 unfiltered) reaches
+    // 0.04·(1 − e^(−k·1ms/20ms)) after k ticks
+    BlendSchedule sw(GainMode::Middle, true, 0.8, 0.02, 1e-3);
+    CHECK(sw.update(false, 0.04, 0.1).left == 0.0);  // no ZMP yet: the fixed mode's blend
+    LegBlends b;
+    for (int k = 1; k <= 20; ++k) b = sw.update(true, 0.04, 0.1);
+    const double y = 0.04 * (1 - std::exp(-20 * 1e-3 / 0.02));
+    CHECK_REL(b.left, y / 0.08, 1e-12);
+    CHECK_REL(b.right, -y / 0.08, 1e-12);
+    const LegBlends held = sw.update(false, -0.1, 0.1);  // the robot in the air: held
+    CHECK(held.left == b.left);
+    CHECK(held.right == b.right);
+    // unfiltered: the blend is the scheduler's at once
+    BlendSchedule raw(GainMode::Low, true, 0.8, 0.0, 1e-3);
+    CHECK_REL(raw.update(true, -0.02, 0.1).left, -0.25, 1e-12);
 }

@@ -7,6 +7,7 @@
 
 #include "hydroleg/actuation/hydraulic_actuator.h"
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/joint_controller.h"
 
 #include <array>
@@ -35,8 +36,7 @@ public:
 
 private:
     Eq5Config config_;
-    double l_blend_, r_blend_;   ///< the last scheduled blends, held without a ZMP
-    double zmp_filtered_ = 0;    ///< the scheduler's low-passed ZMP y [m]
+    BlendSchedule schedule_;
 };
 
 }  // namespace hydroleg

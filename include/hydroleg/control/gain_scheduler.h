@@ -6,6 +6,8 @@
 // low (it swings free); ZMP at the origin → both middle. blendGains() turns a blend into gains.
 #pragma once
 
+#include "hydroleg/model/gain_table.h"
+
 namespace hydroleg {
 
 struct LegBlends {
@@ -14,6 +16,22 @@ struct LegBlends {
 
 /// Throws std::invalid_argument unless D > 0 and boundary_fraction > 0.
 LegBlends scheduleGains(double zmp_y, double D, double boundary_fraction = 0.8);
+
+/// The scheduler as a controller runs it, tick by tick: with switching, the ZMP through an
+/// optional first-order low-pass (its exact step over one tick) and scheduleGains(), the last
+/// blends held while there is no ZMP (the robot in the air); without, the fixed mode's.
+class BlendSchedule {
+public:
+    BlendSchedule(GainMode fixed_mode, bool switching, double boundary_fraction, double filter_s, double tick_s);
+    /// One tick's blends.
+    LegBlends update(bool zmp_valid, double zmp_y, double D);
+
+private:
+    bool switching_;
+    double boundary_fraction_, filter_s_, tick_s_;
+    LegBlends blends_;
+    double zmp_filtered_ = 0;  ///< [m]
+};
 
 /// Counts a leg's switches between its low and high sides: one crossing each time the blend,
 /// having last been on one side of ±threshold (≤ −threshold or ≥ +threshold), reaches the other.

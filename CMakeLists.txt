@@ -65,7 +65,7 @@ add_library(hydroleg_core STATIC
   src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
   src/actuation/joint_stop.cpp
   src/sensors/sensor_models.cpp src/sensors/sensor_suite.cpp
-  src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/preview_control.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
+  src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/output_feedback.cpp src/control/preview_control.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
   src/contact/contact_force.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/zmp.cpp
   src/estimation/base_estimator.cpp
   src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp

@@ -21,6 +21,7 @@ struct ModelArgs {
     std::string model_path = kDefaultModel;
     bool json = false;
     bool mimo = false;      ///< lqr only
+    std::string designs = "anchored";  ///< lqr --mimo only
     double rate_hz = 1000;  ///< gains only
 };
 
@@ -81,16 +82,21 @@ int gainsCommand(const ModelArgs& a) {
     return 0;
 }
 
-/// The per-leg MIMO designs (sim/mimo_design.h): the swing mode, from the plant held still
-/// in the air at the model's standard posture, at the controller's 1 kHz.
+/// The per-leg MIMO designs (sim/mimo_design.h), the three modes at the controller's 1 kHz:
+/// swing from the plant held still in the air, double support and stance as --designs says.
 int mimoCommand(const ModelArgs& a) {
     const RobotModel model = loadRobotModel(a.model_path);
     const Eigen::Vector3d w(model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2));
     nlohmann::json out = nlohmann::json::object();
-    for (const auto& [mode, designs] : {std::make_pair("swing", swingDesigns(model, 1e-3)),
-                                        std::make_pair("double_support", doubleSupportDesigns(model, 1e-3))})
+    const MimoDesignKind kind = a.designs == "standing" ? MimoDesignKind::Standing
+                                : a.designs == "swing"  ? MimoDesignKind::Swing
+                                                        : MimoDesignKind::Anchored;
+    const ModeDesigns m = modeDesigns(model, 1e-3, kind);
+    for (const auto& [mode, designs] : {std::make_pair("swing", &m.swing),
+                                        std::make_pair("double_support", &m.double_support),
+                                        std::make_pair("stance", &m.stance)})
     for (int leg = 0; leg < 2; ++leg) {
-        const LegLqrDesign& d = designs[leg];
+        const LegLqrDesign& d = (*designs)[leg];
         nlohmann::json poles = nlohmann::json::array();
         for (Eigen::Index k = 0; k < d.poles.size(); ++k) poles.push_back({d.poles(k).real(), d.poles(k).imag()});
         const std::string name = leg == 0 ? "left" : "right";
@@ -98,19 +104,51 @@ int mimoCommand(const ModelArgs& a) {
                            {"Q", matrixJson(d.Q)}, {"R", matrixJson(d.R)}, {"K", matrixJson(d.K)},
                            {"poles", poles}, {"riccati_relative_residual", d.relative_residual},
                            {"gain_coupling", d.coupling}};
+        if (d.C.size() > 0) {  // a standing design: the whole plant seen through C, both legs' F
+            out[name][mode]["C"] = matrixJson(d.C);
+            out[name][mode]["F"] = matrixJson(d.F);
+            out[name][mode]["cost_start"] = d.cost_start;
+            out[name][mode]["cost"] = d.cost;
+        }
         if (!a.json) {
             double slow = 1, fast = 0;
             for (Eigen::Index k = 0; k < d.poles.size(); ++k)
                 slow = std::min(slow, 1 - std::abs(d.poles(k))), fast = std::max(fast, 1 - std::abs(d.poles(k)));
-            std::printf("%s leg, %s (standard posture), discrete at %g ms, Q = diag(%g, %g, %g)·dt, R = %g·dt\n"
-                        "  residual %.1e; gain coupling ‖K off-joint‖ / ‖K own-joint‖ = %.3f; pole radii %.5f … %.5f\n"
+            const std::string how = std::string(mode) == "swing" ? "in the air, the leg's own model"
+                                    : d.C.size() > 0 ? "the whole plant standing on its pads, output feedback"
+                                    : std::string(kind == MimoDesignKind::Swing ? "the swing design"
+                                                                                : "the leg anchored on a rigid sole");
+            std::printf("%s leg, %s (%s), discrete at %g ms, Q = diag(%g, %g, %g)·dt, R = %g·dt\n", name.c_str(), mode,
+                        how.c_str(), 1e3 * d.dt_s, w[0], w[1], w[2], model.lqr_R);
+            if (d.C.size() > 0)
+                std::printf("  cost tr(P·X0) %.4g from the swing gains, %.4g designed", d.cost_start, d.cost);
+            else
+                std::printf("  residual %.1e", d.relative_residual);
+            std::printf("; gain coupling ‖K off-joint‖ / ‖K own-joint‖ = %.3f; pole radii %.5f … %.5f\n"
                         "  own-joint gains [k_θ, k_θ̇, k_τ]:\n",
-                        name.c_str(), mode, 1e3 * d.dt_s, w[0], w[1], w[2], model.lqr_R, d.relative_residual,
                         d.coupling, 1 - fast, 1 - slow);
             for (int j = 0; j < kJointsPerLeg; ++j)
                 std::printf("    %-14s %12.1f %10.2f %8.3f\n", jointNames()[leg * kJointsPerLeg + j].c_str(),
                             d.K(j, 3 * j), d.K(j, 3 * j + 1), d.K(j, 3 * j + 2));
         }
+    }
+    // each mode's gains on both legs, closed on the whole plant standing at the standard posture
+    Humanoid ground(model, Support::Ground, 1.0);
+    ground.system().realizeTopology();
+    std::array<double, kNumJoints> q{};
+    for (int i = 0; i < kNumJoints; ++i) q[i] = model.standardAngle(jointNames()[i]);
+    const SimTK::State s = holdingState(ground, q);
+    if (!a.json)
+        std::printf("Each mode's gains on both legs (stance never runs on both), closed on the whole plant standing\n"
+                    "on its pads at the standard posture:\n");
+    for (const auto& [mode, designs] : {std::make_pair("swing", &m.swing),
+                                        std::make_pair("double_support", &m.double_support),
+                                        std::make_pair("stance", &m.stance)}) {
+        const StandingLoop loop = closeOnStandingPlant(ground, s, *designs, 1e-3);
+        out["standing_closed_loop"][mode] = {{"radius", loop.radius}, {"frequency_hz", loop.frequency_hz}};
+        if (!a.json)
+            std::printf("  %-15s largest |z| %.5f at %.1f Hz: %s\n", mode, loop.radius, loop.frequency_hz,
+                        loop.radius < 1 ? "stable" : "UNSTABLE");
     }
     if (a.json) std::cout << out.dump(1) << "\n";
     return 0;
@@ -151,6 +189,9 @@ Command addLqrCommand(CLI::App& app) {
     auto* sub = addModelCommand(app, "lqr", "LQR gains on the paper's five joint models", *a);
     sub->add_flag("--json", a->json, "print JSON");
     sub->add_flag("--mimo", a->mimo, "the per-leg multi-joint designs on the coupled model (issue 24)");
+    sub->add_option("--designs", a->designs, "with --mimo: how double support and stance are designed")
+        ->check(CLI::IsMember({"anchored", "standing", "swing"}))
+        ->capture_default_str();
     return {sub, [a] { return lqrCommand(*a); }};
 }
 

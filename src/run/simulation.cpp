@@ -133,6 +133,8 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                              sc.controller.gain_switching);
     plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
     plan.feedforward = sc.controller.feedforward;
+    plan.ground = sc.support == Support::Ground;
+    plan.mimo_designs = sc.controller.mimo_designs;
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())

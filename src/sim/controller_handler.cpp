@@ -60,13 +60,28 @@ std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotM
             return std::make_unique<Eq5Controller>(c);
         }
         case ControllerType::MimoLqr: {
-            // the swing design on the nominal model, held still in the air at its standard posture
-            const std::array<LegLqrDesign, 2> designs = swingDesigns(nominal, 1.0 / rate_hz);
+            // the designs on the nominal model at its standard posture: in the air every mode is
+            // the swing leg's; on the ground low swing, middle double support and high stance
             MimoLqrConfig c;
-            for (int leg = 0; leg < 2; ++leg) {
-                c.K[leg] = designs[leg].K;
-                c.mass_matrix[leg] = designs[leg].mass_matrix;
+            auto set = [&](int leg, GainMode mode, const LegLqrDesign& d) {
+                c.modes[leg][static_cast<int>(mode)] = {d.K, d.mass_matrix};
+            };
+            if (plan.ground) {
+                const ModeDesigns m = modeDesigns(nominal, 1.0 / rate_hz, plan.mimo_designs, plan.boundary_fraction);
+                for (int leg = 0; leg < 2; ++leg) {
+                    set(leg, GainMode::Low, m.swing[leg]);
+                    set(leg, GainMode::Middle, m.double_support[leg]);
+                    set(leg, GainMode::High, m.stance[leg]);
+                }
+            } else {
+                const std::array<LegLqrDesign, 2> swing = swingDesigns(nominal, 1.0 / rate_hz);
+                for (int leg = 0; leg < 2; ++leg)
+                    for (GainMode mode : {GainMode::Low, GainMode::Middle, GainMode::High}) set(leg, mode, swing[leg]);
             }
+            c.fixed_mode = plan.fixed_mode;
+            c.gain_switching = plan.gain_switching;
+            c.boundary_fraction = plan.boundary_fraction;
+            c.scheduler_filter_s = plan.scheduler_filter_s;
             c.tree = std::make_shared<TreeKinematics>(nominal.tree, jointNames());
             c.gravity = ::Eigen::Vector3d(0, 0, -nominal.gravity_mps2);
             for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = nominal.actuator(jointNames()[i]);
@@ -187,12 +202,23 @@ bool JointControllerHandler::update(State& s) const {
     // The plan's feed-forward (beyond the paper, controller.feedforward): the inverse dynamics of
     // the planned accelerations, and the planned rates; it takes over k4's job (the steady load).
     PlannedFeedforward ff;
-    if (controller_->wantsPlan()) {
-        if (const std::optional<PlannedMotion> planned = motion_.planned(t - settle_s_, target)) {
-            ff.torque = believed_.supportTorques(planned->share, planned->pelvis_accel, planned->accel);
-            ff.rate = planned->rate;
-            in.plan = &ff;
-        }
+    std::optional<PlannedMotion> planned;
+    if (controller_->wantsPlan()) planned = motion_.planned(t - settle_s_, target);
+    if (planned) {
+        ff.torque = believed_.supportTorques(planned->share, planned->pelvis_accel, planned->accel);
+        ff.rate = planned->rate;
+        in.plan = &ff;
+    } else if (ground && controller_->wantsSupport()) {
+        // standing still, the load shared as the believed mass centre sits between the feet
+        // (the statics of a body on two supports). Not as the sole sensors read it: that share
+        // follows every sway, so the torque reference gives way to it (up_down fell at 4.6 s).
+        const ::Eigen::Vector2d c = believed_.massCentre().head<2>(), fl = believed_.footOrigin(0).head<2>(),
+                                fr = believed_.footOrigin(1).head<2>();
+        const double left = std::clamp((c - fr).dot(fl - fr) / (fl - fr).squaredNorm(), 0.0, 1.0);
+        const std::array<double, 2> share{left, 1 - left};
+        ff.torque = believed_.supportTorques(share, ::Eigen::Vector3d::Zero(), std::array<double, kNumJoints>{});
+        ff.planned = false;
+        in.plan = &ff;
     }
     ControlOutput out;
     controller_->step(in, out);

@@ -230,12 +230,7 @@ Scenario loadScenario(const std::string& path) {
     {
         YamlMap c(top.required("controller"));
         if (auto t = c.optional("type")) {
-            if (t->asChoice({"eq5", "mimo_lqr"}) == "mimo_lqr") {
-                // its design has the swing leg's mode only: double support and stance are to come
-                if (s.support != Support::FixedPelvis)
-                    t->fail("mimo_lqr has only its swing design (the legs in the air) so far: it needs support: fixed_pelvis");
-                s.controller.type = ControllerType::MimoLqr;
-            }
+            if (t->asChoice({"eq5", "mimo_lqr"}) == "mimo_lqr") s.controller.type = ControllerType::MimoLqr;
         }
         s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
         const YamlField sw = c.required("gain_switching");
@@ -247,6 +242,13 @@ Scenario loadScenario(const std::string& path) {
         if (auto k = c.optional("knee_gains"))
             s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
         if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
+        if (auto f = c.optional("mimo_designs")) {
+            if (s.controller.type != ControllerType::MimoLqr) f->fail("mimo_designs is a key of controller.type: mimo_lqr");
+            const std::string k = f->asChoice({"swing", "anchored", "standing"});
+            s.controller.mimo_designs = k == "anchored"   ? MimoDesignKind::Anchored
+                                        : k == "standing" ? MimoDesignKind::Standing
+                                                          : MimoDesignKind::Swing;
+        }
         if (auto f = c.optional("feedforward")) {
             s.controller.feedforward = f->asBool();
             if (s.controller.feedforward && s.motion != MotionKind::GroundWalking)

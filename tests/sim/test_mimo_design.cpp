@@ -8,6 +8,8 @@
 #include "hydroleg/model/robot_model.h"
 
 #include "approx.h"
+#include <algorithm>
+#include <vector>
 #include <doctest/doctest.h>
 
 using namespace hydroleg;
@@ -59,15 +61,139 @@ TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR
     }
 }
 
-TEST_CASE("MIMO design standing on both soles: the closed chain through the ground couples the gains") {
-    const std::array<LegLqrDesign, 2> d = doubleSupportDesigns(model(), 1e-3);
+TEST_CASE("An anchored leg: its rate map keeps the foot still, its inertia is the kinetic energy's, its stiffness the inverse dynamics'") {
+    Humanoid robot(model(), Support::Ground, 1.0);
+    robot.system().realizeTopology();
+    std::array<double, kNumJoints> q{};
+    for (int i = 0; i < kNumJoints; ++i) q[i] = model().standardAngle(jointNames()[i]);
+    const SimTK::State s0 = robot.makeStandingState(q);
+    std::array<AnchoredLeg, 2> a;
     for (int leg = 0; leg < 2; ++leg) {
-        MESSAGE("leg " << leg << ": gain coupling " << d[leg].coupling << ", residual " << d[leg].relative_residual);
-        CHECK(d[leg].relative_residual < 1e-12);  // observed 9.5e-14
-        CHECK(d[leg].poles.cwiseAbs().maxCoeff() < 1);
-        // observed 0.83, against 0.013 in the air: the feet on their pads tie the joints together
-        CHECK(d[leg].coupling > 0.4);
+        CAPTURE(leg);
+        a[leg] = anchoredLeg(robot, s0, leg);
+        const AnchoredLeg& m = a[leg];
+        MESSAGE("leg " << leg << ": Hessian step residual " << m.step_residual);
+        CHECK(m.step_residual < 2e-6);  // observed 1.3e-7
+        CHECK((m.mass_matrix - m.mass_matrix.transpose()).norm() < 1e-12 * m.mass_matrix.norm());
+        CHECK((m.gravity_stiffness - m.gravity_stiffness.transpose()).norm() < 1e-6 * m.gravity_stiffness.norm());
+        // rates θ̇ through T: the foot stands still, and ½·θ̇ᵀ·M·θ̇ is Simbody's kinetic energy
+        SimTK::State s = s0;
+        Eigen::Matrix<double, kJointsPerLeg, 1> rate;
+        for (int j = 0; j < kJointsPerLeg; ++j) rate[j] = 0.3 - 0.07 * j;
+        const Eigen::VectorXd u = m.rate_map * rate;
+        for (int k = 0; k < s.getNU(); ++k) s.updU()[k] = u[k];
+        robot.system().realize(s, SimTK::Stage::Velocity);
+        const SimTK::SpatialVec V = robot.foot(leg == 0).getBodyVelocity(s);
+        CHECK(V[0].norm() + V[1].norm() < 1e-12);
+        const double ke = robot.matter().calcKineticEnergy(s);
+        CHECK_REL(0.5 * rate.dot(m.mass_matrix * rate), ke, 1e-14);  // observed 3.7e-16
+        // the gravity stiffness is the change of the torques that hold the robot on this one foot
+        // (Simbody's inverse dynamics, all of the load on it) over the poses that keep it planted
+        const double h = 1e-4;
+        Eigen::MatrixXd dtau(kJointsPerLeg, kJointsPerLeg);
+        const std::array<double, 2> share = leg == 0 ? std::array<double, 2>{1, 0} : std::array<double, 2>{0, 1};
+        for (int k = 0; k < kJointsPerLeg; ++k) {
+            std::array<double, kJointsPerLeg> p{}, n{};
+            p[k] = h, n[k] = -h;
+            SimTK::State sp = s0, sn = s0;
+            placeAnchored(robot, s0, leg, p, sp);
+            placeAnchored(robot, s0, leg, n, sn);
+            robot.system().realize(sp, SimTK::Stage::Velocity);
+            robot.system().realize(sn, SimTK::Stage::Velocity);
+            const auto tp = robot.supportTorques(sp, share, Eigen::Vector3d::Zero(), {});
+            const auto tn = robot.supportTorques(sn, share, Eigen::Vector3d::Zero(), {});
+            for (int j = 0; j < kJointsPerLeg; ++j)
+                dtau(j, k) = (tp[leg * kJointsPerLeg + j] - tn[leg * kJointsPerLeg + j]) / (2 * h);
+        }
+        const double err = (dtau - m.gravity_stiffness).cwiseAbs().maxCoeff() / m.gravity_stiffness.cwiseAbs().maxCoeff();
+        MESSAGE("leg " << leg << ": stiffness against the inverse dynamics' change " << err);
+        CHECK(err < 2e-6);  // observed 1.7e-7
+        // closed form for the ankle's two joints: turning joint j about its axis (point p,
+        // direction n) with the foot held swings everything inboard of it as one rigid body,
+        // whose potential's curvature is −m·g·(v_z − (n·v)·n_z), v from p to that body's centre
+        robot.system().realize(s0, SimTK::Stage::Position);
+        for (int j : {5, 6}) {
+            CAPTURE(j);
+            const SimTK::MobilizedBody& mj = robot.jointBody(leg * kJointsPerLeg + j);
+            const SimTK::Transform X_GM = mj.getBodyTransform(s0) * mj.getOutboardFrame(s0);
+            double m_still = 0;
+            SimTK::Vec3 mc_still(0);
+            std::vector<SimTK::MobilizedBodyIndex> still;
+            for (int k = j; k < kJointsPerLeg; ++k) still.push_back(robot.jointBody(leg * kJointsPerLeg + k).getMobilizedBodyIndex());
+            still.push_back(robot.foot(leg == 0).getMobilizedBodyIndex());
+            std::sort(still.begin(), still.end());
+            still.erase(std::unique(still.begin(), still.end()), still.end());
+            for (SimTK::MobilizedBodyIndex b : still) {
+                const SimTK::MobilizedBody& mb = robot.matter().getMobilizedBody(b);
+                m_still += mb.getBodyMass(s0);
+                mc_still += mb.getBodyMass(s0) * mb.findStationLocationInGround(s0, mb.getBodyMassCenterStation(s0));
+            }
+            const double mass = robot.matter().calcSystemMass(s0) - m_still;
+            const SimTK::Vec3 c = (robot.matter().calcSystemMass(s0) * robot.matter().calcSystemMassCenterLocationInGround(s0) - mc_still) / mass;
+            const SimTK::Vec3 v = c - X_GM.p();
+            const SimTK::UnitVec3 n = X_GM.z();
+            const double k = -mass * model().gravity_mps2 * (v[2] - SimTK::dot(n, v) * n[2]);
+            MESSAGE("leg " << leg << " joint " << j << ": " << m.gravity_stiffness(j, j) << " against " << k);
+            CHECK_REL(m.gravity_stiffness(j, j), k, 1e-6);  // observed 8.3e-8
+        }
     }
-    // the robot is symmetric: the two legs' designs are mirror images, alike in their coupling
-    CHECK_REL(d[0].coupling, d[1].coupling, 1e-6);
+    // the robot is symmetric: the two legs alike to the model's round-off
+    CHECK((a[0].mass_matrix.diagonal() - a[1].mass_matrix.diagonal()).cwiseAbs().maxCoeff() <
+          1e-9 * a[0].mass_matrix.norm());
+}
+
+TEST_CASE("MIMO designs in three modes, anchored: half the share half the plant; on the pads they ring at the tick rate") {
+    const ModeDesigns d = modeDesigns(model(), 1e-3, MimoDesignKind::Anchored);
+    for (int leg = 0; leg < 2; ++leg) {
+        CAPTURE(leg);
+        for (const LegLqrDesign* x : {&d.swing[leg], &d.double_support[leg], &d.stance[leg]}) {
+            MESSAGE("leg " << leg << " " << x->mode << ": gain coupling " << x->coupling << ", residual "
+                           << x->relative_residual);
+            CHECK(x->relative_residual < 1e-12);  // observed 9.3e-14
+            CHECK(x->poles.cwiseAbs().maxCoeff() < 1);
+        }
+        CHECK((d.double_support[leg].mass_matrix * 2 - d.stance[leg].mass_matrix).norm() <
+              1e-12 * d.stance[leg].mass_matrix.norm());
+        CHECK((d.double_support[leg].gravity_stiffness * 2 - d.stance[leg].gravity_stiffness).norm() <
+              1e-12 * d.stance[leg].gravity_stiffness.norm());
+        // carrying the body couples the joints more than swinging free does (0.22 against 0.013)
+        CHECK(d.stance[leg].coupling > 10 * d.swing[leg].coupling);
+    }
+    // the robot is symmetric: the right leg's gains are the left's mirrored
+    for (const auto* x : {&d.swing, &d.double_support, &d.stance})
+        CHECK(((*x)[1].K - mirrorLegGain((*x)[0].K)).norm() < 1e-6 * (*x)[0].K.norm());
+    // closed on the whole plant standing on its pads (the foot free to rock on them), the swing
+    // gains are stable and the anchored ones are not: the rigid sole they were designed on
+    // misses the foot's rocking, and their ankle rate gains (62155 against 143) drive it at
+    // 322 Hz (double support) and 383 Hz (stance) — docs/gains.md
+    Humanoid g(model(), Support::Ground, 1.0);
+    g.system().realizeTopology();
+    std::array<double, kNumJoints> q{};
+    for (int i = 0; i < kNumJoints; ++i) q[i] = model().standardAngle(jointNames()[i]);
+    const SimTK::State s = holdingState(g, q);
+    const StandingLoop sw = closeOnStandingPlant(g, s, d.swing, 1e-3), ds = closeOnStandingPlant(g, s, d.double_support, 1e-3),
+                       st = closeOnStandingPlant(g, s, d.stance, 1e-3);
+    MESSAGE("standing closed loop: swing " << sw.radius << ", double support " << ds.radius << " at " << ds.frequency_hz
+                                           << " Hz, stance " << st.radius << " at " << st.frequency_hz << " Hz");
+    CHECK(sw.radius < 1);
+    CHECK(ds.radius > 1.1);  // observed 1.172
+    CHECK(ds.frequency_hz > 250);
+    CHECK(st.radius > 1.3);  // observed 1.461
+}
+
+TEST_CASE("MIMO designs, standing: output feedback on the whole plant, stable, cheaper than the swing gains there") {
+    const ModeDesigns d = modeDesigns(model(), 1e-3, MimoDesignKind::Standing);
+    for (const LegLqrDesign* x : {&d.double_support[0], &d.stance[0]}) {
+        MESSAGE(x->mode << ": cost " << x->cost_start << " -> " << x->cost << ", radius "
+                        << x->poles.cwiseAbs().maxCoeff() << ", coupling " << x->coupling);
+        CHECK(x->poles.cwiseAbs().maxCoeff() < 1);
+        CHECK(x->cost < 0.9 * x->cost_start);  // observed 0.63 (double support) and 0.78 (stance)
+        CHECK((x->F.block(0, 0, kJointsPerLeg, 3 * kJointsPerLeg) - x->K).norm() == 0);  // K is F's left block
+    }
+    CHECK((d.double_support[1].F.block(kJointsPerLeg, 3 * kJointsPerLeg, kJointsPerLeg, 3 * kJointsPerLeg) -
+           d.double_support[1].K).norm() == 0);
+    // the stance design keeps the unloaded (right) leg on its swing gains; the right leg's stance
+    // is the left's mirrored
+    CHECK((d.stance[0].F.block(kJointsPerLeg, 3 * kJointsPerLeg, kJointsPerLeg, 3 * kJointsPerLeg) - d.swing[1].K).norm() == 0);
+    CHECK((d.stance[1].K - mirrorLegGain(d.stance[0].K)).norm() == 0);
 }

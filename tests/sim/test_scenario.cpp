@@ -249,7 +249,7 @@ TEST_CASE("the feed-forward loads for a walk and is refused, with file, line and
                             "and support: it needs motion.type ground_walking");
 }
 
-TEST_CASE("controller.type: mimo_lqr loads in the air and is refused on the ground, with file, line and key") {
+TEST_CASE("controller.type: mimo_lqr loads in the air and on the ground, with gain switching") {
     Scratch sc;
     const std::string air = sc.write("m0.yaml", replaceLine(validScenarioText(), "controller: {rate_hz: 1000,",
                                                             "controller: {type: mimo_lqr, rate_hz: 1000,"));
@@ -257,13 +257,14 @@ TEST_CASE("controller.type: mimo_lqr loads in the air and is refused on the grou
     std::string ground = replaceLine(validScenarioText(), "support: fixed_pelvis\n", "support: ground\n");
     ground = replaceLine(ground, "motion: {type: walking_gait, step_period_s: 1.0, step_length_m: 0.25}",
                          "motion: {type: side_to_side, frequency_hz: 0.5, peak_to_peak_m: 0.1}");
-    ground = replaceLine(ground, "controller: {rate_hz: 1000,", "controller: {type: mimo_lqr, rate_hz: 1000,");
-    const std::string path = sc.write("m1.yaml", ground);
-    const std::string e = errorOf(path);
-    CAPTURE(e);
-    CHECK(e.rfind(path + ":7:", 0) == 0);
-    CHECK(e.find("controller.type") != std::string::npos);
-    CHECK(e.find("fixed_pelvis") != std::string::npos);
+    ground = replaceLine(ground, "controller: {rate_hz: 1000, gain_switching: false",
+                         "controller: {type: mimo_lqr, rate_hz: 1000, gain_switching: true");
+    const Scenario g = loadScenario(sc.write("m1.yaml", ground));
+    CHECK(g.controller.type == ControllerType::MimoLqr);
+    CHECK(g.controller.gain_switching);
+    // every shipped MIMO trial loads
+    for (const char* t : {"in_air_walking", "up_down", "side_to_side_switching", "zmp_control", "walking_ground"})
+        CHECK(loadScenario(kSource + "/scenarios/mimo/" + t + ".yaml").controller.type == ControllerType::MimoLqr);
 }
 
 TEST_CASE("controller.type: eq5 (the default) loads; anything else is refused with file, line and key") {

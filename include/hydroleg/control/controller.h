@@ -21,6 +21,9 @@ namespace hydroleg {
 struct PlannedFeedforward {
     std::array<double, kNumJoints> torque{};  ///< [N·m]
     std::array<double, kNumJoints> rate{};    ///< [rad/s]
+    /// False for a motion without a plan on the ground: then `torque` is the support the believed
+    /// state needs standing still, shared as the sole sensors read the load, and `rate` is 0.
+    bool planned = true;
 };
 
 struct ControlInput {
@@ -46,6 +49,9 @@ public:
     virtual ~Controller() = default;
     /// Whether the handler should compute the plan's feed-forward for this controller.
     virtual bool wantsPlan() const { return false; }
+    /// Whether, on the ground and for a motion without a plan, it wants the support torques of
+    /// standing still instead (PlannedFeedforward::planned false).
+    virtual bool wantsSupport() const { return false; }
     /// One control tick: the commands for these readings. Called once a tick, in time order.
     virtual void step(const ControlInput& in, ControlOutput& out) = 0;
 };

@@ -5,17 +5,24 @@
 //   u = u_hold(τ_ref) − K·[θ − θd; θ̇ − θ̇d; τ − τ_ref] (joint-major)
 //
 // The steady state is a load feed-forward, not eq. (5)'s k4: τ_ref is the torque the desired
-// motion needs — the plan's feed-forward torque where the motion has one, else the nominal
-// model's holding torques at the desired angles (model/tree_kinematics.h, the pelvis upright)
-// plus the leg's inertia times the targets' second difference, τ_hold(θd) + M·θ̈d — and u_hold
+// motion needs — the plan's feed-forward torque where the motion has one; else, on the ground,
+// the support the believed state needs standing still (PlannedFeedforward::planned false), and
+// in the air the nominal model's holding torques at the desired angles (model/tree_kinematics.h,
+// the pelvis upright); either plus the leg's inertia times the targets' second difference,
+// τ_hold(θd) + M·θ̈d — and u_hold
 // the valve that holds τ_ref (holdingValve). θ̇d is the plan's rate, else the targets'
 // change over the last tick (the controller's state: the last targets and their rates): without it the design's rate
 // gains, 18577 against 217296 on the hip pitch, hold a moving joint back by k_θ̇/k_θ = 85 ms of
-// its motion (0.127 rad in the air). So far the design has one mode, the swing leg's (in the air).
+// its motion (0.127 rad in the air).
+//
+// Each leg has a design per gain mode (low: swing, middle: double support, high: stance; in the
+// air all three are the swing design), and K and M are blended from the ZMP as eq. (5)'s gain
+// rows are (BlendSchedule, modeWeight: continuous in the blend, so in time).
 #pragma once
 
 #include "hydroleg/actuation/hydraulic_actuator.h"
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/model/tree_kinematics.h"
 
 #include <Eigen/Dense>
@@ -25,24 +32,40 @@
 
 namespace hydroleg {
 
+/// One leg's design in one mode.
+struct MimoModeGains {
+    Eigen::MatrixXd K;            ///< 7 × 21, joint-major (θ, θ̇, τ)
+    Eigen::MatrixXd mass_matrix;  ///< 7 × 7: the inertia for θ̈d [kg·m²]
+};
+
 struct MimoLqrConfig {
-    std::array<Eigen::MatrixXd, 2> K;                  ///< per leg, 7 × 21, joint-major (θ, θ̇, τ)
+    /// [leg][mode], the mode indexed by GainMode (low, middle, high)
+    std::array<std::array<MimoModeGains, 3>, 2> modes;
     std::array<ActuatorParams, kNumJoints> actuators;  ///< the nominal model's
     std::shared_ptr<const TreeKinematics> tree;        ///< the nominal model's, for τ_hold(θd)
     Eigen::Vector3d gravity{0, 0, -9.81};              ///< in the pelvis frame [m/s²]
-    std::array<Eigen::MatrixXd, 2> mass_matrix;        ///< per leg, 7 × 7: the inertia for θ̈d
-    bool feedforward = false;                          ///< the plan's torques and rates, where there is a plan
-    double tick_s = 1e-3;                              ///< the control period [s]
+    GainMode fixed_mode = GainMode::Middle;
+    bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
+    double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
+    double scheduler_filter_s = 0;   ///< first-order low-pass on the scheduler's ZMP (0: raw) [s]
+    bool feedforward = false;        ///< the plan's torques and rates, where there is a plan
+    double tick_s = 1e-3;            ///< the control period [s]
 };
 
 class MimoLqrController final : public Controller {
 public:
     explicit MimoLqrController(const MimoLqrConfig& config);
     bool wantsPlan() const override { return config_.feedforward; }
+    bool wantsSupport() const override { return true; }
     void step(const ControlInput& in, ControlOutput& out) override;
 
 private:
+    using LegGain = Eigen::Matrix<double, kJointsPerLeg, 3 * kJointsPerLeg>;
+    using LegMass = Eigen::Matrix<double, kJointsPerLeg, kJointsPerLeg>;
     MimoLqrConfig config_;
+    std::array<std::array<LegGain, 3>, 2> K_;     ///< config_.modes' gains, fixed-size
+    std::array<std::array<LegMass, 3>, 2> mass_;  ///< and inertias
+    BlendSchedule schedule_;
     std::array<double, kNumJoints> last_target_{}, last_rate_{};
     int ticks_ = 0;
 };

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "hydroleg/sim/believed_state.h"
+#include "hydroleg/sim/mimo_design_kind.h"
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/control/controller.h"
@@ -106,6 +107,10 @@ struct ControlPlan {
     /// replaced by the plan's feed-forward, loadFeedforward() of Humanoid::supportTorques and
     /// rateFeedforward() of the planned rates.
     bool feedforward = false;
+    /// The robot stands on the ground: mimo_lqr's modes then take the designs of mimo_designs
+    /// (in the air every mode is the swing leg's).
+    bool ground = false;
+    MimoDesignKind mimo_designs = MimoDesignKind::Swing;
 };
 
 /// Builds the plan from the model's gain table (Table II on the knees if asked).

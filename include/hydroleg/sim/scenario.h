@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hydroleg/sensors/sensor_suite.h"
+#include "hydroleg/sim/mimo_design_kind.h"
 #include "hydroleg/control/joint_controller.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
@@ -31,8 +32,11 @@ enum class ControllerType { Eq5, MimoLqr };
 
 struct ControllerConfig {
     /// eq5: the paper's eq. (5) and its ZMP scheduler; mimo_lqr: each leg's multi-joint LQR
-    /// (control/mimo_lqr_controller.h; in the air only, so far)
+    /// (control/mimo_lqr_controller.h)
     ControllerType type = ControllerType::Eq5;
+    /// mimo_lqr on the ground: how its double-support and stance modes are designed
+    /// (controller.mimo_designs: swing, the default; anchored; standing — sim/mimo_design.h)
+    MimoDesignKind mimo_designs = MimoDesignKind::Swing;
     double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
     bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode
     GainMode fixed_mode = GainMode::Low;

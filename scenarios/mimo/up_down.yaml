@@ -1,0 +1,30 @@
+# Paper IV.C / Fig. 8: on the ground, the pelvis moves up and down 0.08 m peak to peak at
+# 0.5 Hz over feet that stay put, both legs in the middle gain mode.
+name: up_down_mimo
+model: ../../models/hydroleg_humanoid.yaml
+duration_s: 10.0
+settle_s: 1.5                  # settle the double-support stance first
+support: ground
+motion:
+  type: up_down
+  peak_to_peak_m: 0.08
+  frequency_hz: 0.5
+  leg_height_m: 0.70
+  ramp_s: 2.0
+controller:
+  type: mimo_lqr
+  rate_hz: 1000
+  gain_switching: false
+  fixed_mode: middle
+integrator:
+  type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
+  accuracy: 1.0e-2
+output:
+  log_every: 1
+  render:                      # frames frame_00001.png … (off with --no-render)
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -75, elevation_deg: 10, distance_m: 2.8}   # from the right side, where the knees bend
+compare_with: up_down

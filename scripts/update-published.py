@@ -39,6 +39,7 @@ def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     exe = os.path.join(build, "hydroleg")
     names = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios")) if f.endswith(".yaml"))
+    names += sorted("mimo/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", "mimo")) if f.endswith(".yaml"))
     lines = [
         "# The figures behind what README and docs/ publish of the shipped trials (trials.md, walking.md), as",
         "# summary.json paths, checked by tests/test_trials.cpp: every trial run full length, each number",
@@ -50,7 +51,7 @@ def main():
     ]
     with tempfile.TemporaryDirectory() as tmp:
         for n in names:
-            out = os.path.join(tmp, n)
+            out = os.path.join(tmp, n.replace("/", "_"))
             subprocess.run([exe, "run", os.path.join(ROOT, "scenarios", n + ".yaml"), "--no-render", "--quiet",
                             "--out", out], check=True, stdout=subprocess.DEVNULL)
             j = json.load(open(os.path.join(out, "summary.json")))

@@ -210,3 +210,55 @@ trials:
     zmp_y_range_m.1: 0.0882928
     blend_crossings.left: 10
     blend_crossings.right: 10
+  mimo/in_air_walking:
+    fell: false
+    worst_max_abs_error_rad: 0.0232358
+    worst_mean_abs_error_rad: 0.00694215
+  mimo/side_to_side_switching:
+    fell: false
+    worst_max_abs_error_rad: 0.0193411
+    worst_mean_abs_error_rad: 0.00565809
+    zmp_y_range_m.0: -0.098899
+    zmp_y_range_m.1: 0.112725
+    blend_crossings.left: 7
+    blend_crossings.right: 7
+  mimo/up_down:
+    fell: false
+    worst_max_abs_error_rad: 0.0158691
+    worst_mean_abs_error_rad: 0.00810496
+    zmp_y_range_m.0: -6.40506e-14
+    zmp_y_range_m.1: 6.53305e-14
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+  mimo/walking_ground:
+    fell: false
+    worst_max_abs_error_rad: 0.0467306
+    worst_mean_abs_error_rad: 0.00984148
+    zmp_y_range_m.0: -0.237974
+    zmp_y_range_m.1: 0.244132
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 0
+    walking.distance_m: 1.9205
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0232512
+    walking.max_foot_slip_m: 0.00198298
+    walking.peak_foot_fz_N: 893.729
+    walking.stance_max_abs_error_rad: 0.0225523
+    walking.stance_worst_mean_abs_error_rad: 0.0060787
+    walking.swing_max_abs_error_rad: 0.0441608
+  mimo/zmp_control:
+    fell: false
+    worst_max_abs_error_rad: 0.201671
+    worst_mean_abs_error_rad: 0.046256
+    zmp_y_range_m.0: -0.185983
+    zmp_y_range_m.1: 0.182516
+    blend_crossings.left: 832
+    blend_crossings.right: 832
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.0654378
+    zmp_steps.0.opposite_swing_m: 0.111695
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.0654898
+    zmp_steps.1.opposite_swing_m: 0.133374
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.0824308
+    zmp_steps.2.opposite_swing_m: 0.126702

@@ -106,7 +106,16 @@ HYDROLEG_TRIAL("walking_ground_fixed")
 HYDROLEG_TRIAL("walking_ground_eq5")
 HYDROLEG_TRIAL("walking_ground_eq5_fixed")
 
-TEST_CASE("every scenario in scenarios/ is a shipped trial here and in tests/published.yaml") {
+// the MIMO trials (issue 24): their published figures (docs/trials.md), not the integrator claim
+#define HYDROLEG_MIMO_TRIAL(name) \
+    TEST_CASE("shipped trial mimo/" name ": its published figures") { checkPublished("mimo/" name); }
+HYDROLEG_MIMO_TRIAL("in_air_walking")
+HYDROLEG_MIMO_TRIAL("up_down")
+HYDROLEG_MIMO_TRIAL("side_to_side_switching")
+HYDROLEG_MIMO_TRIAL("zmp_control")
+HYDROLEG_MIMO_TRIAL("walking_ground")
+
+TEST_CASE("every scenario in scenarios/ and scenarios/mimo/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
     int n = 0;
     for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios")) {
@@ -116,5 +125,13 @@ TEST_CASE("every scenario in scenarios/ is a shipped trial here and in tests/pub
         ++n;
     }
     CHECK(n == 20);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
-    CHECK(trials.size() == 20);
+    int m = 0;
+    for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios/mimo")) {
+        if (e.path().extension() != ".yaml") continue;
+        INFO(e.path().string());
+        CHECK(trials["mimo/" + e.path().stem().string()].IsMap());
+        ++m;
+    }
+    CHECK(m == 5);  // the HYDROLEG_MIMO_TRIAL list
+    CHECK(trials.size() == 25);
 }

@@ -216,18 +216,18 @@ trials:
     worst_mean_abs_error_rad: 0.00694215
   mimo/side_to_side_switching:
     fell: false
-    worst_max_abs_error_rad: 0.0193411
-    worst_mean_abs_error_rad: 0.00565809
-    zmp_y_range_m.0: -0.098899
-    zmp_y_range_m.1: 0.112725
+    worst_max_abs_error_rad: 0.0115948
+    worst_mean_abs_error_rad: 0.00427684
+    zmp_y_range_m.0: -0.100268
+    zmp_y_range_m.1: 0.112696
     blend_crossings.left: 7
     blend_crossings.right: 7
   mimo/up_down:
     fell: false
-    worst_max_abs_error_rad: 0.0158691
-    worst_mean_abs_error_rad: 0.00810496
-    zmp_y_range_m.0: -6.40506e-14
-    zmp_y_range_m.1: 6.53305e-14
+    worst_max_abs_error_rad: 0.0147217
+    worst_mean_abs_error_rad: 0.00778648
+    zmp_y_range_m.0: -7.07186e-14
+    zmp_y_range_m.1: 6.16445e-14
     blend_crossings.left: 0
     blend_crossings.right: 0
   mimo/walking_ground:
@@ -249,16 +249,17 @@ trials:
     walking.stance_worst_mean_abs_error_rad: 0.0060787
     walking.swing_max_abs_error_rad: 0.0441608
   mimo/zmp_control:
-    fell: false
-    worst_max_abs_error_rad: 0.201671
-    worst_mean_abs_error_rad: 0.046256
-    zmp_y_range_m.0: -0.185983
-    zmp_y_range_m.1: 0.182516
-    blend_crossings.left: 832
-    blend_crossings.right: 832
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.0654378
-    zmp_steps.0.opposite_swing_m: 0.111695
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.0654898
-    zmp_steps.1.opposite_swing_m: 0.133374
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.0824308
-    zmp_steps.2.opposite_swing_m: 0.126702
+    fell: true
+    fall_time_s: 3.545
+    worst_max_abs_error_rad: 0.316087
+    worst_mean_abs_error_rad: 0.0395588
+    zmp_y_range_m.0: -0.150987
+    zmp_y_range_m.1: 0.150696
+    blend_crossings.left: 56
+    blend_crossings.right: 56
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.0
+    zmp_steps.0.opposite_swing_m: 0.150987
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.0
+    zmp_steps.1.opposite_swing_m: 0.0
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.0
+    zmp_steps.2.opposite_swing_m: 0.0

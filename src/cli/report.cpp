@@ -4,7 +4,10 @@
 #include "commands.h"
 
 #include "hydroleg/analysis/joint_report.h"
+#include "hydroleg/motion/leg_ik.h"
 #include "hydroleg/sim/mimo_design.h"
+#include "hydroleg/sim/motion_factory.h"
+#include "hydroleg/sim/scenario.h"
 #include "hydroleg/model/robot_model.h"
 
 #include <nlohmann/json.hpp>
@@ -12,6 +15,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace hydroleg::cli {
@@ -22,6 +26,7 @@ struct ModelArgs {
     bool json = false;
     bool mimo = false;      ///< lqr only
     std::string designs = "anchored";  ///< lqr --mimo only
+    std::string scenario;              ///< lqr --mimo: design at this scenario's start posture
     double rate_hz = 1000;  ///< gains only
 };
 
@@ -85,13 +90,21 @@ int gainsCommand(const ModelArgs& a) {
 /// The per-leg MIMO designs (sim/mimo_design.h), the three modes at the controller's 1 kHz:
 /// swing from the plant held still in the air, double support and stance as --designs says.
 int mimoCommand(const ModelArgs& a) {
-    const RobotModel model = loadRobotModel(a.model_path);
+    std::optional<Scenario> sc;
+    if (!a.scenario.empty()) sc = loadScenario(a.scenario);
+    const RobotModel model = loadRobotModel(sc ? sc->model_file : a.model_path);
+    std::array<double, kNumJoints> q{};
+    for (int i = 0; i < kNumJoints; ++i) q[i] = model.standardAngle(jointNames()[i]);
+    if (sc) {  // the posture the scenario starts standing at, as a run designs there
+        const Humanoid nominal(model, Support::Ground, sc->pelvis_height_m);
+        q = makeMotion(*sc, model, nominal)->targets(0).q;
+    }
     const Eigen::Vector3d w(model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2));
     nlohmann::json out = nlohmann::json::object();
     const MimoDesignKind kind = a.designs == "standing" ? MimoDesignKind::Standing
                                 : a.designs == "swing"  ? MimoDesignKind::Swing
                                                         : MimoDesignKind::Anchored;
-    const ModeDesigns m = modeDesigns(model, 1e-3, kind);
+    const ModeDesigns m = modeDesigns(model, 1e-3, kind, 0.8, &q);
     for (const auto& [mode, designs] : {std::make_pair("swing", &m.swing),
                                         std::make_pair("double_support", &m.double_support),
                                         std::make_pair("stance", &m.stance)})
@@ -132,23 +145,38 @@ int mimoCommand(const ModelArgs& a) {
                             d.K(j, 3 * j), d.K(j, 3 * j + 1), d.K(j, 3 * j + 2));
         }
     }
-    // each mode's gains on both legs, closed on the whole plant standing at the standard posture
+    // each mode's gains on both legs, closed on the whole plant standing at the design posture
+    // and with the pelvis 4 cm lower and higher
     Humanoid ground(model, Support::Ground, 1.0);
     ground.system().realizeTopology();
-    std::array<double, kNumJoints> q{};
-    for (int i = 0; i < kNumJoints; ++i) q[i] = model.standardAngle(jointNames()[i]);
-    const SimTK::State s = holdingState(ground, q);
+    const LegGeometry gl = model.legGeometry(true), gr = model.legGeometry(false);
+    LegAngles ql{};
+    for (int j = 0; j < kJointsPerLeg; ++j) ql[j] = q[j];
+    const double height = (gl.hip_in_pelvis - legForwardKinematics(gl, ql).ankle).z();
     if (!a.json)
         std::printf("Each mode's gains on both legs (stance never runs on both), closed on the whole plant standing\n"
-                    "on its pads at the standard posture:\n");
+                    "on its pads (largest |z| and its frequency), at the design posture (leg height %.3f m) and 4 cm\n"
+                    "lower and higher:\n", height);
     for (const auto& [mode, designs] : {std::make_pair("swing", &m.swing),
                                         std::make_pair("double_support", &m.double_support),
                                         std::make_pair("stance", &m.stance)}) {
-        const StandingLoop loop = closeOnStandingPlant(ground, s, *designs, 1e-3);
-        out["standing_closed_loop"][mode] = {{"radius", loop.radius}, {"frequency_hz", loop.frequency_hz}};
-        if (!a.json)
-            std::printf("  %-15s largest |z| %.5f at %.1f Hz: %s\n", mode, loop.radius, loop.frequency_hz,
-                        loop.radius < 1 ? "stable" : "UNSTABLE");
+        nlohmann::json loops = nlohmann::json::array();
+        if (!a.json) std::printf("  %-15s", mode);
+        for (double dz : {0.0, -0.04, 0.04}) {
+            const JointTargets t = pelvisOffsetAngles(gl, gr, height + dz, Eigen::Vector3d::Zero());
+            if (dz != 0 && !t.reachable()) {
+                loops.push_back({{"leg_height_m", height + dz}, {"reachable", false}});
+                if (!a.json) std::printf("  (out of reach)       ");
+                continue;
+            }
+            const std::array<double, kNumJoints> qz = dz == 0 ? q : t.q;
+            const StandingLoop loop = closeOnStandingPlant(ground, holdingState(ground, qz), *designs, 1e-3);
+            loops.push_back({{"leg_height_m", height + dz}, {"radius", loop.radius}, {"frequency_hz", loop.frequency_hz}});
+            if (!a.json)
+                std::printf("  %.5f at %5.1f Hz%s", loop.radius, loop.frequency_hz, loop.radius < 1 ? "" : " UNSTABLE");
+        }
+        out["standing_closed_loop"][mode] = loops;
+        if (!a.json) std::printf("\n");
     }
     if (a.json) std::cout << out.dump(1) << "\n";
     return 0;
@@ -192,6 +220,9 @@ Command addLqrCommand(CLI::App& app) {
     sub->add_option("--designs", a->designs, "with --mimo: how double support and stance are designed")
         ->check(CLI::IsMember({"anchored", "standing", "swing"}))
         ->capture_default_str();
+    sub->add_option("--scenario", a->scenario,
+                    "with --mimo: design the support modes at this scenario's start posture (default: the model's "
+                    "standard posture)");
     return {sub, [a] { return lqrCommand(*a); }};
 }
 

@@ -135,6 +135,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     plan.feedforward = sc.controller.feedforward;
     plan.ground = sc.support == Support::Ground;
     plan.mimo_designs = sc.controller.mimo_designs;
+    plan.ground_posture = motion->targets(0).q;
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())

@@ -67,7 +67,8 @@ std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotM
                 c.modes[leg][static_cast<int>(mode)] = {d.K, d.mass_matrix};
             };
             if (plan.ground) {
-                const ModeDesigns m = modeDesigns(nominal, 1.0 / rate_hz, plan.mimo_designs, plan.boundary_fraction);
+                const ModeDesigns m = modeDesigns(nominal, 1.0 / rate_hz, plan.mimo_designs, plan.boundary_fraction,
+                                                   &plan.ground_posture);
                 for (int leg = 0; leg < 2; ++leg) {
                     set(leg, GainMode::Low, m.swing[leg]);
                     set(leg, GainMode::Middle, m.double_support[leg]);

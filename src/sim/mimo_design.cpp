@@ -311,7 +311,8 @@ const char* mimoDesignKindName(MimoDesignKind kind) {
     return "?";
 }
 
-ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction) {
+ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction,
+                        const std::array<double, kNumJoints>* ground_posture) {
     ModeDesigns m;
     Humanoid air(model, Support::FixedPelvis, 1.0);
     air.system().realizeTopology();
@@ -321,7 +322,8 @@ ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kin
         m.swing[leg] = designLegLqr(La, sa, air, leg, "swing", dt_s, eq6Weights(model), model.lqr_R);
     Humanoid ground(model, Support::Ground, 1.0);
     ground.system().realizeTopology();
-    const SimTK::State sd = holdingState(ground, standardAngles(model));
+    const std::array<double, kNumJoints> q0 = ground_posture ? *ground_posture : standardAngles(model);
+    const SimTK::State sd = holdingState(ground, q0);
     for (int leg = 0; leg < 2; ++leg) {
         const AnchoredLeg mech = anchoredLeg(ground, sd, leg);
         m.double_support[leg] = designAnchoredLegLqr(mech, 0.5, model.joint_damping, La, sd, ground, leg,
@@ -338,11 +340,10 @@ ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kin
             }
     }
     if (kind != MimoDesignKind::Standing) return m;
-    // double support: standing on both soles at the standard posture, both legs designed together
+    // double support: standing on both soles at q0, both legs designed together
     const StandingDesign ds = designStandingLegs(ground, sd, m.swing, {true, true}, dt_s, eq6Weights(model), model.lqr_R);
-    // stance: the pelvis over the left sole at the scheduler's outer boundary
+    // stance: q0's leg height, the pelvis over the left sole at the scheduler's outer boundary
     const LegGeometry gl = model.legGeometry(true), gr = model.legGeometry(false);
-    const std::array<double, kNumJoints> q0 = standardAngles(model);
     LegAngles ql{};
     for (int j = 0; j < kJointsPerLeg; ++j) ql[j] = q0[j];
     const double leg_height = (gl.hip_in_pelvis - legForwardKinematics(gl, ql).ankle).z();

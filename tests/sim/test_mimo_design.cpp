@@ -6,6 +6,7 @@
 #include "hydroleg/control/lqr.h"
 #include "hydroleg/control/zoh.h"
 #include "hydroleg/model/robot_model.h"
+#include "hydroleg/motion/motion.h"
 
 #include "approx.h"
 #include <algorithm>
@@ -196,4 +197,13 @@ TEST_CASE("MIMO designs, standing: output feedback on the whole plant, stable, c
     // is the left's mirrored
     CHECK((d.stance[0].F.block(kJointsPerLeg, 3 * kJointsPerLeg, kJointsPerLeg, 3 * kJointsPerLeg) - d.swing[1].K).norm() == 0);
     CHECK((d.stance[1].K - mirrorLegGain(d.stance[0].K)).norm() == 0);
+    // made for the standard posture (leg height 0.76 m), the double-support gains are not stable
+    // standing lower, at the trials' 0.70 m: why a run designs at its own start posture
+    Humanoid g(model(), Support::Ground, 1.0);
+    g.system().realizeTopology();
+    const JointTargets low = pelvisOffsetAngles(model().legGeometry(true), model().legGeometry(false), 0.70,
+                                                Eigen::Vector3d::Zero());
+    const StandingLoop there = closeOnStandingPlant(g, holdingState(g, low.q), d.double_support, 1e-3);
+    MESSAGE("the standard posture's double-support gains at a leg height of 0.70 m: |z| " << there.radius);
+    CHECK(there.radius > 1.0004);  // observed 1.00082
 }

@@ -111,6 +111,9 @@ struct ControlPlan {
     /// (in the air every mode is the swing leg's).
     bool ground = false;
     MimoDesignKind mimo_designs = MimoDesignKind::Swing;
+    /// The posture the robot starts standing at (the motion's targets at its start): mimo_lqr's
+    /// support modes are designed there.
+    std::array<double, kNumJoints> ground_posture{};
 };
 
 /// Builds the plan from the model's gain table (Table II on the knees if asked).

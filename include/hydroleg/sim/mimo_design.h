@@ -125,8 +125,12 @@ struct ModeDesigns {
 ///   the left leg's gain designed with the right's held at its swing design, the right leg's
 ///   stance its mirror.
 /// Swing is always the leg's own model from the plant held still in the air at the standard
-/// posture. The inertias for θ̈d on the ground are the anchored leg's carrying half and all of
-/// the body, whichever the gains.
-ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction = 0.8);
+/// posture. The support modes are designed standing at `ground_posture` (nullptr: the standard
+/// posture; a run passes its motion's start, as the standing design is stable at the posture
+/// it was made for and not always at another: 1.0008 at a leg height of 0.70 m for the design at
+/// the standard 0.76 m). The inertias for θ̈d on the ground are the anchored leg's carrying half
+/// and all of the body, whichever the gains.
+ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction = 0.8,
+                        const std::array<double, kNumJoints>* ground_posture = nullptr);
 
 }  // namespace hydroleg

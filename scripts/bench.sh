@@ -55,3 +55,26 @@ if [ -n "$peer" ]; then
   printf '  hydroleg   %s / %s / %s s\n  MuJoCo     %s / %s / %s s\n' "$olo" "$omed" "$ohi" "$plo" "$pmed" "$phi"
   awk -v o="$omed" -v p="$pmed" 'BEGIN { printf "  wall-time ratio hydroleg / MuJoCo (medians): %.2f (target <= 1.0)\n", o / p }'
 fi
+
+# mimo_lqr against eq. (5) on the five trials of scenarios/mimo/ (issue 24's target: a real-time
+# factor at least 90 % of eq. (5)'s), alternating; each real-time factor from the run's own
+# simulated time (a run that falls stops early) over its whole-process wall time, the design at
+# its start included
+echo
+echo "mimo_lqr against eq. (5), $runs alternating runs each, median real-time factors (whole process):"
+rtf() {  # real-time factor of one run: simulated seconds (control ticks / rate) over wall seconds
+  local w; w=$(wall "$hydroleg" run "$1" --no-render --quiet --out "$2")
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print(s['control_ticks'] / 1000.0 / float(sys.argv[2]))" \
+    "$2/summary.json" "$w"
+}
+for trial in in_air_walking up_down side_to_side_switching zmp_control walking_ground; do
+  : > "$out/eq5_$trial.txt"; : > "$out/mimo_$trial.txt"
+  for _ in $(seq "$runs"); do
+    rtf "scenarios/$trial.yaml" "$out/run_eq5" >> "$out/eq5_$trial.txt"
+    rtf "scenarios/mimo/$trial.yaml" "$out/run_mimo" >> "$out/mimo_$trial.txt"
+  done
+  read -r _ emed _ < <(stats < "$out/eq5_$trial.txt")
+  read -r _ mmed _ < <(stats < "$out/mimo_$trial.txt")
+  printf '  %-24s eq. (5) %6.1fx   mimo_lqr %6.1fx   ratio %.2f (target >= 0.90)\n' "$trial" "$emed" "$mmed" \
+    "$(awk -v a="$mmed" -v b="$emed" 'BEGIN { print a / b }')"
+done

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace hydroleg {
 
@@ -326,18 +327,21 @@ ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kin
     const SimTK::State sd = holdingState(ground, q0);
     for (int leg = 0; leg < 2; ++leg) {
         const AnchoredLeg mech = anchoredLeg(ground, sd, leg);
+        if (kind == MimoDesignKind::Swing) {
+            // the swing leg's gains and model, with the anchored leg's inertia for θ̈d
+            for (const auto& [d, mode, share] : {std::make_tuple(&m.double_support[leg], "double_support", 0.5),
+                                                 std::make_tuple(&m.stance[leg], "stance", 1.0)}) {
+                *d = m.swing[leg];
+                d->mode = mode;
+                d->mass_matrix = share * mech.mass_matrix;
+                d->gravity_stiffness = share * mech.gravity_stiffness;
+            }
+            continue;
+        }
         m.double_support[leg] = designAnchoredLegLqr(mech, 0.5, model.joint_damping, La, sd, ground, leg,
                                                      "double_support", dt_s, eq6Weights(model), model.lqr_R);
         m.stance[leg] = designAnchoredLegLqr(mech, 1.0, model.joint_damping, La, sd, ground, leg, "stance", dt_s,
                                              eq6Weights(model), model.lqr_R);
-        if (kind == MimoDesignKind::Swing)
-            for (LegLqrDesign* d : {&m.double_support[leg], &m.stance[leg]}) {
-                // the swing leg's gains and model, the anchored inertia kept for θ̈d
-                const std::string mode = d->mode;
-                const Eigen::MatrixXd M = d->mass_matrix, Kg = d->gravity_stiffness;
-                *d = m.swing[leg];
-                d->mode = mode, d->mass_matrix = M, d->gravity_stiffness = Kg;
-            }
     }
     if (kind != MimoDesignKind::Standing) return m;
     // double support: standing on both soles at q0, both legs designed together

@@ -13,6 +13,7 @@
 
 #include "approx.h"
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 
@@ -291,6 +292,34 @@ TEST_CASE("CLI exit codes: 0 success, 2 bad input") {
     CHECK(rc(exe + " bode --joint l_knee_pitch --rate nan") == 2);
     CHECK(rc(exe + " sweep " + kSource + "/scenarios/up_down.yaml --frequencies inf --out /tmp") == 2);
     CHECK(rc(exe + " tune " + kSource + "/scenarios/in_air_walking.yaml --min-damping nan") == 2);
+    CHECK(rc(exe + " lqr --mimo --designs rigid --model " + kSource + "/models/hydroleg_humanoid.yaml") == 2);
+    CHECK(rc(exe + " lqr --mimo --scenario /nonexistent.yaml") == 2);
+}
+
+TEST_CASE("hydroleg lqr --mimo --json: each leg's three modes with A, B, Q, R, K, poles, dt_s, and each closed on the standing plant") {
+    const std::string out = (fs::temp_directory_path() / ("hydroleg_mimo_" + std::to_string(::getpid()) + ".json")).string();
+    const std::string cmd = std::string(HYDROLEG_BINARY) + " lqr --mimo --json --scenario " + kSource +
+                            "/scenarios/up_down.yaml > " + out;
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream in(out);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const char* leg : {"left", "right"})
+        for (const char* mode : {"swing", "double_support", "stance"}) {
+            CAPTURE(leg);
+            CAPTURE(mode);
+            const nlohmann::json& d = j.at(leg).at(mode);
+            for (const char* key : {"A", "B", "Q", "R", "K", "poles", "dt_s"}) CHECK(d.contains(key));
+            CHECK(d.at("K").size() == 7);
+            CHECK(d.at("K").at(0).size() == 21);
+            CHECK(d.at("dt_s").get<double>() == 1e-3);
+        }
+    // at up_down's start posture (leg height 0.70 m): the swing gains stable on the standing
+    // plant, the anchored (the default --designs) not, at every height printed
+    const nlohmann::json& loops = j.at("standing_closed_loop");
+    CHECK(loops.at("swing").at(0).at("leg_height_m").get<double>() == doctest::Approx(0.70).epsilon(1e-9));
+    for (const auto& l : loops.at("swing")) CHECK(l.at("radius").get<double>() < 1);
+    for (const auto& l : loops.at("double_support")) CHECK(l.at("radius").get<double>() > 1);
+    fs::remove(out);
 }
 
 namespace {

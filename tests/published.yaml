@@ -249,17 +249,16 @@ trials:
     walking.stance_worst_mean_abs_error_rad: 0.0060787
     walking.swing_max_abs_error_rad: 0.0441608
   mimo/zmp_control:
-    fell: true
-    fall_time_s: 3.545
-    worst_max_abs_error_rad: 0.316087
-    worst_mean_abs_error_rad: 0.0395588
-    zmp_y_range_m.0: -0.150987
-    zmp_y_range_m.1: 0.150696
-    blend_crossings.left: 56
-    blend_crossings.right: 56
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.0
-    zmp_steps.0.opposite_swing_m: 0.150987
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.0
-    zmp_steps.1.opposite_swing_m: 0.0
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.0
-    zmp_steps.2.opposite_swing_m: 0.0
+    fell: false
+    worst_max_abs_error_rad: 0.00777322
+    worst_mean_abs_error_rad: 0.00166205
+    zmp_y_range_m.0: -0.0517044
+    zmp_y_range_m.1: 0.0560055
+    blend_crossings.left: 1
+    blend_crossings.right: 1
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.00325866
+    zmp_steps.0.opposite_swing_m: 0.00798799
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.00632314
+    zmp_steps.1.opposite_swing_m: 0.0160055
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.00289999
+    zmp_steps.2.opposite_swing_m: 0.00883216

@@ -29,7 +29,8 @@ void MimoLqrController::step(const ControlInput& in, ControlOutput& out) {
     std::array<double, kNumJoints> rate_ref{}, accel_ref{};
     for (int i = 0; i < kNumJoints; ++i) {
         if (ticks_ >= 1) rate_ref[i] = (in.target[i] - last_target_[i]) / config_.tick_s;
-        if (ticks_ >= 2) accel_ref[i] = (rate_ref[i] - last_rate_[i]) / config_.tick_s;
+        if (ticks_ >= 2 && config_.acceleration_reference)
+            accel_ref[i] = (rate_ref[i] - last_rate_[i]) / config_.tick_s;
     }
     const std::array<double, kNumJoints> hold = in.plan ? std::array<double, kNumJoints>{}
                                                         : config_.tree->holdingTorques(in.target, config_.gravity);

@@ -136,6 +136,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     plan.ground = sc.support == Support::Ground;
     plan.mimo_designs = sc.controller.mimo_designs;
     plan.ground_posture = motion->targets(0).q;
+    plan.open_loop_motion = motion->openLoop();
 
     std::unique_ptr<CsvWriter> csv;
     if (!opts.out_dir.empty())

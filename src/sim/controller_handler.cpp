@@ -83,6 +83,7 @@ std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotM
             c.gain_switching = plan.gain_switching;
             c.boundary_fraction = plan.boundary_fraction;
             c.scheduler_filter_s = plan.scheduler_filter_s;
+            c.acceleration_reference = plan.open_loop_motion;
             c.tree = std::make_shared<TreeKinematics>(nominal.tree, jointNames());
             c.gravity = ::Eigen::Vector3d(0, 0, -nominal.gravity_mps2);
             for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = nominal.actuator(jointNames()[i]);

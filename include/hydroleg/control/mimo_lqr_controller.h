@@ -49,6 +49,11 @@ struct MimoLqrConfig {
     double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
     double scheduler_filter_s = 0;   ///< first-order low-pass on the scheduler's ZMP (0: raw) [s]
     bool feedforward = false;        ///< the plan's torques and rates, where there is a plan
+    /// M·θ̈d in τ_ref from the targets' second difference: for a motion planned ahead (open
+    /// loop). A feedback motion's targets (ZMP control) are its law's output, and their second
+    /// difference is that law's roughness: through a standing leg's inertia it fell ZMP control
+    /// at 3.5 s, and without it the trial holds 0.0078 / 0.0017 rad.
+    bool acceleration_reference = true;
     double tick_s = 1e-3;            ///< the control period [s]
 };
 

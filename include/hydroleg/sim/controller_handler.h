@@ -114,6 +114,9 @@ struct ControlPlan {
     /// The posture the robot starts standing at (the motion's targets at its start): mimo_lqr's
     /// support modes are designed there.
     std::array<double, kNumJoints> ground_posture{};
+    /// The motion is planned ahead (Motion::openLoop): mimo_lqr then feeds its targets'
+    /// acceleration forward.
+    bool open_loop_motion = true;
 };
 
 /// Builds the plan from the model's gain table (Table II on the knees if asked).

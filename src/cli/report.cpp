@@ -4,7 +4,7 @@
 #include "commands.h"
 
 #include "hydroleg/analysis/joint_report.h"
-#include "hydroleg/motion/leg_ik.h"
+#include "hydroleg/motion/motion.h"
 #include "hydroleg/sim/mimo_design.h"
 #include "hydroleg/sim/motion_factory.h"
 #include "hydroleg/sim/scenario.h"
@@ -150,9 +150,7 @@ int mimoCommand(const ModelArgs& a) {
     Humanoid ground(model, Support::Ground, 1.0);
     ground.system().realizeTopology();
     const LegGeometry gl = model.legGeometry(true), gr = model.legGeometry(false);
-    LegAngles ql{};
-    for (int j = 0; j < kJointsPerLeg; ++j) ql[j] = q[j];
-    const double height = (gl.hip_in_pelvis - legForwardKinematics(gl, ql).ankle).z();
+    const double height = standingLegHeight(model, q);
     if (!a.json)
         std::printf("Each mode's gains on both legs (stance never runs on both), closed on the whole plant standing\n"
                     "on its pads (largest |z| and its frequency), at the design posture (leg height %.3f m) and 4 cm\n"

@@ -303,6 +303,13 @@ void takeStanding(LegLqrDesign& d, const Eigen::MatrixXd& K, const StandingDesig
 
 }  // namespace
 
+double standingLegHeight(const RobotModel& model, const std::array<double, kNumJoints>& q) {
+    const LegGeometry g = model.legGeometry(true);
+    LegAngles ql{};
+    for (int j = 0; j < kJointsPerLeg; ++j) ql[j] = q[j];
+    return (g.hip_in_pelvis - legForwardKinematics(g, ql).ankle).z();
+}
+
 const char* mimoDesignKindName(MimoDesignKind kind) {
     switch (kind) {
         case MimoDesignKind::Swing: return "swing";
@@ -348,9 +355,7 @@ ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kin
     const StandingDesign ds = designStandingLegs(ground, sd, m.swing, {true, true}, dt_s, eq6Weights(model), model.lqr_R);
     // stance: q0's leg height, the pelvis over the left sole at the scheduler's outer boundary
     const LegGeometry gl = model.legGeometry(true), gr = model.legGeometry(false);
-    LegAngles ql{};
-    for (int j = 0; j < kJointsPerLeg; ++j) ql[j] = q0[j];
-    const double leg_height = (gl.hip_in_pelvis - legForwardKinematics(gl, ql).ankle).z();
+    const double leg_height = standingLegHeight(model, q0);
     const double D = 0.5 * (gl.hip_in_pelvis.y() - gr.hip_in_pelvis.y());
     const JointTargets over_left =
         pelvisOffsetAngles(gl, gr, leg_height, Eigen::Vector3d(0, boundary_fraction * D, 0));

@@ -316,7 +316,7 @@ TEST_CASE("hydroleg lqr --mimo --json: each leg's three modes with A, B, Q, R, K
     // at up_down's start posture (leg height 0.70 m): the swing gains stable on the standing
     // plant, the anchored (the default --designs) not, at every height printed
     const nlohmann::json& loops = j.at("standing_closed_loop");
-    CHECK(loops.at("swing").at(0).at("leg_height_m").get<double>() == doctest::Approx(0.70).epsilon(1e-9));
+    CHECK_REL(loops.at("swing").at(0).at("leg_height_m").get<double>(), 0.70, 1e-9);
     for (const auto& l : loops.at("swing")) CHECK(l.at("radius").get<double>() < 1);
     for (const auto& l : loops.at("double_support")) CHECK(l.at("radius").get<double>() > 1);
     fs::remove(out);

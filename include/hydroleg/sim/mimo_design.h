@@ -95,6 +95,10 @@ struct StandingLoop {
 StandingLoop closeOnStandingPlant(const Humanoid& robot, const SimTK::State& s, const std::array<LegLqrDesign, 2>& d,
                                   double dt_s);
 
+/// How far the left ankle sits below its hip with the joints at q [m] (pelvisOffsetAngles's
+/// leg_height_m of that posture).
+double standingLegHeight(const RobotModel& model, const std::array<double, kNumJoints>& q);
+
 /// A leg's K seen from the other side: the right leg's from the left's (roll and yaw change sign).
 Eigen::MatrixXd mirrorLegGain(const Eigen::MatrixXd& K);
 

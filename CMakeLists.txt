@@ -66,14 +66,15 @@ add_library(hydroleg_core STATIC
   src/actuation/joint_stop.cpp
   src/sensors/sensor_models.cpp src/sensors/sensor_suite.cpp
   src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/output_feedback.cpp src/control/preview_control.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
-  src/contact/contact_force.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/zmp.cpp
+  src/contact/contact_force.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
+  src/disturbance/push.cpp src/disturbance/valve_fault.cpp
   src/estimation/base_estimator.cpp
   src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp
-  src/model/gain_table.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
-  src/sim/believed_state.cpp src/sim/linearize.cpp src/sim/mimo_design.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/motion_factory.cpp src/sim/scenario.cpp
+  src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
+  src/sim/believed_state.cpp src/sim/linearize.cpp src/sim/mimo_design.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp
   src/render/frame_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp
-  src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
+  src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/monte_carlo.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
   src/plot/gnuplot.cpp src/plot/plot.cpp src/plot/sweep_plot.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})

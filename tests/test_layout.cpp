@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Lowest first. cli/ (src only) sits above them all.
-const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "contact", "model",
+const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "contact", "disturbance", "model",
                                           "control", "motion", "estimation", "sim", "render", "run",
                                           "analysis", "plot", "cli"};
 

@@ -26,11 +26,6 @@ namespace hydroleg {
 
 namespace {
 
-std::string trim(const std::string& s) {
-    const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
-    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
 std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -56,12 +51,17 @@ nlohmann::json jsonValue(const std::string& text) {
 
 }  // namespace
 
+std::string trimmed(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
 SweepAxis parseSweepAxis(const std::string& arg) {
     const auto eq = arg.find('=');
     if (eq == std::string::npos || eq == 0)
         throw InputError("--set " + arg + ": expected KEY=V1,V2,... or KEY=START:STOP:N");
     SweepAxis axis;
-    axis.key = trim(arg.substr(0, eq));
+    axis.key = trimmed(arg.substr(0, eq));
     const std::string rhs = arg.substr(eq + 1);
     static const std::regex range(R"(^\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*:\s*([0-9]+)\s*$)");
     std::smatch m;
@@ -85,7 +85,7 @@ SweepAxis parseSweepAxis(const std::string& arg) {
     std::stringstream ss(rhs);
     const std::size_t linked = keys.size();
     for (std::string v; std::getline(ss, v, ',');) {
-        v = trim(v);
+        v = trimmed(v);
         if (v.empty()) throw InputError("--set " + arg + ": an empty value");
         if (splitLinked(v).size() != linked)
             throw InputError("--set " + arg + ": '" + v + "' needs " + std::to_string(linked) +
@@ -99,7 +99,7 @@ SweepAxis parseSweepAxis(const std::string& arg) {
 std::vector<std::string> splitLinked(const std::string& text) {
     std::vector<std::string> parts;
     std::stringstream ss(text);
-    for (std::string p; std::getline(ss, p, '|');) parts.push_back(trim(p));
+    for (std::string p; std::getline(ss, p, '|');) parts.push_back(trimmed(p));
     if (!text.empty() && text.back() == '|') parts.push_back("");
     return parts;
 }
@@ -123,7 +123,8 @@ std::string resolvedScenarioYaml(const std::string& scenario_path, const KeyValu
 }
 
 std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenario_paths,
-                                          const std::vector<SweepAxis>& axes, const std::string& cells_dir) {
+                                          const std::vector<SweepAxis>& axes, const std::string& cells_dir,
+                                          const std::vector<SweepSample>& samples) {
     if (scenario_paths.empty()) throw InputError("sweep: no scenario");
     std::vector<std::string> swept;  // every key of every axis, linked ones each on their own
     for (const SweepAxis& a : axes) {
@@ -134,8 +135,15 @@ std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenar
             swept.push_back(k);
         }
     }
-    std::size_t per = 1;
-    for (const SweepAxis& a : axes) per *= a.values.size();
+    if (!samples.empty())
+        for (const auto& [k, v] : samples.front().set) {
+            if (std::find(swept.begin(), swept.end(), k) != swept.end())
+                throw InputError("sweep: key " + k + " is both swept and varied");
+        }
+    std::size_t grid = 1;
+    for (const SweepAxis& a : axes) grid *= a.values.size();
+    const std::size_t reps = samples.empty() ? 1 : samples.size();
+    const std::size_t per = grid * reps;
     const std::size_t total = per * scenario_paths.size();
     if (total > 1000000) throw InputError("sweep: " + std::to_string(total) + " cells is more than a million");
     std::error_code ec;
@@ -150,7 +158,7 @@ std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenar
             SweepPlanCell cell;
             cell.index = cells.size();
             cell.source = path;
-            std::size_t rest = c;  // mixed radix: the last axis fastest
+            std::size_t rest = c / reps;  // mixed radix: the last axis fastest (the sample faster still)
             std::vector<std::size_t> pick(axes.size());
             for (std::size_t k = axes.size(); k-- > 0;) {
                 pick[k] = rest % axes[k].values.size();
@@ -159,6 +167,12 @@ std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenar
             for (std::size_t k = 0; k < axes.size(); ++k) {  // linked keys: one pair each
                 const auto keys = splitLinked(axes[k].key), values = splitLinked(axes[k].values[pick[k]]);
                 for (std::size_t i = 0; i < keys.size(); ++i) cell.set.emplace_back(keys[i], values[i]);
+            }
+            if (!samples.empty()) {
+                const SweepSample& draw = samples[c % reps];
+                cell.sample = c % reps;
+                cell.seed = draw.seed;
+                cell.set.insert(cell.set.end(), draw.set.begin(), draw.set.end());
             }
             char name[64];
             std::snprintf(name, sizeof name, "%0*zu_", width, cell.index);
@@ -188,6 +202,8 @@ SweepCell notRunCell(const SweepPlanCell& cell) {
     c.index = cell.index;
     c.scenario = cell.scenario.name;
     c.set = cell.set;
+    c.sample = cell.sample;
+    c.seed = cell.seed;
     if (cell.scenario.motion == MotionKind::PelvisMotion) {
         c.peak_to_peak_m = cell.scenario.pelvis.peak_to_peak_m;
         c.frequency_hz = cell.scenario.pelvis.frequency_hz;
@@ -296,6 +312,7 @@ nlohmann::json sweepJson(const std::vector<SweepCell>& cells) {
                         {"real_time_factor", c.real_time_factor},
                         {"error", c.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.error)},
                         {"walking", c.walking}});
+        if (c.sample) list.back()["sample"] = *c.sample, list.back()["seed"] = *c.seed;
     }
     return {{"cells", list}};
 }

@@ -90,11 +90,13 @@ void writeSweepPlan(const std::string& dir, const std::vector<SweepPlanCell>& ce
         for (const auto& [k, v] : c.set) set.push_back({k, v});
         list.push_back({{"index", c.index}, {"source", c.source}, {"set", set},
                         {"file", relativeToDir(dir, c.file)}, {"out", runFolder(c)}});
+        if (c.sample) list.back()["sample"] = *c.sample, list.back()["seed"] = *c.seed;
     }
     writeFileAtomic((d / "jobs.txt").string(), jobs.str());
     writeFileAtomic((d / "plan.json").string(), nlohmann::json({{"hydroleg", opts.hydroleg},
                                                       {"duration_s", opts.duration_s ? nlohmann::json(*opts.duration_s)
                                                                                      : nlohmann::json(nullptr)},
+                                                      {"monte_carlo", opts.monte_carlo},
                                                       {"cells", list}})
                                           .dump(2) + "\n");
     std::ostringstream s;
@@ -124,12 +126,14 @@ CollectedSweep collectSweepPlan(const std::string& dir) {
         throw InputError(plan_file.string() + ": " + e.what());
     }
     CollectedSweep out;
+    if (plan.contains("monte_carlo")) out.monte_carlo = plan.at("monte_carlo");
     for (const nlohmann::json& pc : plan.at("cells")) {
         SweepPlanCell cell;
         cell.index = pc.at("index").get<std::size_t>();
         cell.source = pc.at("source").get<std::string>();
         for (const nlohmann::json& kv : pc.at("set")) cell.set.emplace_back(kv[0].get<std::string>(), kv[1].get<std::string>());
         cell.file = (d / pc.at("file").get<std::string>()).string();
+        if (pc.contains("sample")) cell.sample = pc.at("sample").get<std::size_t>(), cell.seed = pc.at("seed").get<std::uint64_t>();
         cell.scenario = loadScenario(cell.file);
         const fs::path run = d / pc.at("out").get<std::string>();
         const fs::path summary = run / "summary.json";

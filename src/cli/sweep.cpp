@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "hydroleg/io/file_write.h"
 
+#include "hydroleg/analysis/monte_carlo.h"
 #include "hydroleg/analysis/sweep.h"
 #include "hydroleg/analysis/sweep_plan.h"
 #include "hydroleg/io/file_write.h"
@@ -33,7 +34,30 @@ struct SweepArgs {
     std::string out, plan, collect;
     double duration = 0;
     bool json = false;
+    // Monte Carlo (analysis/monte_carlo.h)
+    std::size_t samples = 0;
+    std::uint64_t seed = 0;
+    std::vector<std::string> vary;
 };
+
+/// The Monte Carlo block of sweep.json and plan.json: what drew the samples.
+nlohmann::json monteCarloBlock(std::size_t samples, std::uint64_t seed, const std::vector<std::string>& vary) {
+    return {{"samples", samples}, {"seed", seed}, {"vary", vary}};
+}
+
+/// sweep.json: the cells, and for a Monte Carlo sweep its block with the per-scenario statistics.
+nlohmann::json sweepFile(const std::vector<SweepCell>& cells, const nlohmann::json& mc, std::string& table) {
+    nlohmann::json j = sweepJson(cells);
+    table = sweepTable(cells);
+    if (mc.is_null()) return j;
+    std::vector<VariedKey> vary;
+    for (const auto& v : mc.at("vary")) vary.push_back(parseVary(v.get<std::string>()));
+    nlohmann::json block = mc;
+    block["scenarios"] = monteCarloSummary(cells, vary);
+    table = monteCarloTable(block["scenarios"]);
+    j["monte_carlo"] = block;
+    return j;
+}
 
 void writeJson(const std::string& file, const nlohmann::json& j) {
     writeFileAtomic(file, j.dump(2) + "\n");
@@ -43,12 +67,13 @@ int collectCommand(const SweepArgs& a) {
     const std::string dir = fs::absolute(a.collect).lexically_normal().string();
     const CollectedSweep c = collectSweepPlan(dir);
     const std::string file = (fs::path(dir) / "sweep.json").string();
-    const nlohmann::json j = sweepJson(c.cells);
+    std::string table;
+    const nlohmann::json j = sweepFile(c.cells, c.monte_carlo, table);
     writeJson(file, j);
     if (a.json)
         std::cout << j.dump(2) << "\n";
     else
-        std::cout << sweepTable(c.cells) << "  wrote " << file << "\n";
+        std::cout << table << "  wrote " << file << "\n";
     if (c.missing.empty()) return 0;
     std::cerr << "hydroleg: " << c.missing.size() << " of " << c.cells.size() << " cells have no result:\n";
     for (std::size_t k = 0; k < c.missing.size(); ++k)
@@ -59,7 +84,7 @@ int collectCommand(const SweepArgs& a) {
 
 int sweepCommand(SweepArgs a) {
     if (!a.collect.empty()) {
-        if (!a.paths.empty() || !a.plan.empty() || !a.sets.empty())
+        if (!a.paths.empty() || !a.plan.empty() || !a.sets.empty() || a.samples || !a.vary.empty())
             throw InputError("--collect DIR takes no scenarios, --set or --plan: the plan holds them");
         return collectCommand(a);
     }
@@ -72,21 +97,34 @@ int sweepCommand(SweepArgs a) {
     // The axes: --peak-to-peak / --frequencies (the default grid when nothing else is swept),
     // then every --set in the order given.
     std::vector<SweepAxis> axes;
-    const bool pelvis_grid = a.peak_to_peak_given || a.frequencies_given || a.sets.empty();
+    // Monte Carlo: the samples' draws, made once here so the plan and the in-process sweep agree
+    if (!a.vary.empty() && a.samples == 0) throw InputError("--vary needs --samples N");
+    std::vector<VariedKey> vary;
+    for (const std::string& v : a.vary) vary.push_back(parseVary(v));
+    std::vector<SweepSample> samples;
+    for (std::size_t k = 0; k < a.samples; ++k) {
+        SweepSample s;
+        s.set = drawSample(vary, a.seed, k, s.seed);
+        samples.push_back(std::move(s));
+    }
+    const nlohmann::json mc = a.samples ? monteCarloBlock(a.samples, a.seed, a.vary) : nlohmann::json(nullptr);
+    const bool pelvis_grid = a.peak_to_peak_given || a.frequencies_given || (a.sets.empty() && a.samples == 0);
     if (pelvis_grid) {
         for (const Scenario& sc : scenarios) checkSweepable(sc);
-        if (a.peak_to_peak_given || a.sets.empty()) axes.push_back(numberAxis("motion.peak_to_peak_m", a.peak_to_peak));
-        if (a.frequencies_given || a.sets.empty()) axes.push_back(numberAxis("motion.frequency_hz", a.frequencies));
+        const bool defaults = a.sets.empty() && a.samples == 0;
+        if (a.peak_to_peak_given || defaults) axes.push_back(numberAxis("motion.peak_to_peak_m", a.peak_to_peak));
+        if (a.frequencies_given || defaults) axes.push_back(numberAxis("motion.frequency_hz", a.frequencies));
     }
     for (const auto& s : a.sets) axes.push_back(parseSweepAxis(s));
 
     if (!a.plan.empty()) {
         const std::string dir = fs::absolute(a.plan).lexically_normal().string();
         prepareSweepPlanDir(dir);
-        const auto cells = planSweepCells(a.paths, axes, (fs::path(dir) / "cells").string());
+        const auto cells = planSweepCells(a.paths, axes, (fs::path(dir) / "cells").string(), samples);
         SweepPlanOptions po;
         po.hydroleg = fs::canonical("/proc/self/exe").string();
         po.duration_s = a.opts.duration_s;
+        po.monte_carlo = mc;
         writeSweepPlan(dir, cells, po);
         std::cout << "planned " << cells.size() << " cells in " << dir << "\n"
                   << "  run them with GNU parallel:  parallel --jobs $(nproc) < " << dir << "/jobs.txt\n"
@@ -104,23 +142,24 @@ int sweepCommand(SweepArgs a) {
     const OutputLock lock(out);  // one sweep (or run) per folder
     const std::string file = (fs::path(out) / "sweep.json").string();
     fs::remove_all(fs::path(out) / "cells", ec);
-    const auto plan = planSweepCells(a.paths, axes, (fs::path(out) / "cells").string());
+    const auto plan = planSweepCells(a.paths, axes, (fs::path(out) / "cells").string(), samples);
     installInterruptHandlers();
     const auto cells = runSweep(plan, a.opts);
-    const nlohmann::json j = sweepJson(cells);
+    std::string table;
+    const nlohmann::json j = sweepFile(cells, mc, table);
     writeFileAtomic(file, j.dump(2) + "\n");  // only now, whole: an earlier sweep.json stays until then
     std::size_t failed = 0;
     bool bad_input = false;
     for (const SweepCell& c : cells) failed += !c.error.empty(), bad_input = bad_input || c.bad_input;
     if (const int sig = interruptSignal()) {  // the finished cells are kept, the rest marked not run
-        std::cout << sweepTable(cells) << "  wrote " << file << "\n";
+        std::cout << table << "  wrote " << file << "\n";
         std::cerr << "hydroleg: sweep interrupted by signal " << sig << "; finished cells kept in " << file << "\n";
         return 128 + sig;
     }
     if (a.json)
         std::cout << j.dump(2) << "\n";
     else
-        std::cout << sweepTable(cells) << "  wrote " << file << " (each cell's scenario in " << out << "/cells/)\n";
+        std::cout << table << "  wrote " << file << " (each cell's scenario in " << out << "/cells/)\n";
     if (failed == 0) return 0;
     std::cerr << "hydroleg: " << failed << " of " << cells.size() << " cells failed; the others are kept in " << file
               << ":\n";
@@ -151,6 +190,13 @@ Command addSweepCommand(CLI::App& app) {
     sweep->add_option("--plan", a->plan, "write the cells, jobs.txt and slurm.sbatch into this folder; run nothing");
     sweep->add_option("--collect", a->collect, "merge a plan's finished runs into its sweep.json (exit 1 while any is missing)");
     sweep->add_flag("--json", a->json, "print JSON instead of the table");
+    sweep->add_option("--samples", a->samples, "Monte Carlo: run every scenario (and grid point) this many times, "
+                                               "the --vary keys drawn afresh each time (docs/robustness.md)")
+        ->check(CLI::Range(1, 1000000));
+    sweep->add_option("--seed", a->seed, "Monte Carlo: the seed every sample's stream derives from")->capture_default_str();
+    sweep->add_option("--vary", a->vary,
+                      "KEY=normal:MEAN:SD, KEY=uniform:LO:HI or KEY=lognormal:MU:SIGMA: a key drawn per sample "
+                      "(e.g. plant.mass_scale=normal:1:0.05); repeat for more");
     return {sweep, [a, pp, fr] {
                 a->peak_to_peak_given = pp->count() > 0;
                 a->frequencies_given = fr->count() > 0;

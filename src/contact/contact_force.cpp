@@ -7,10 +7,17 @@ namespace hydroleg {
 
 using namespace SimTK;
 
-GroundContactForce::GroundContactForce(std::vector<Patch> patches, const ContactParams& params)
-    : patches_(std::move(patches)), params_(params) {
+GroundContactForce::GroundContactForce(std::vector<Patch> patches, const ContactParams& params,
+                                       const Terrain& terrain)
+    : patches_(std::move(patches)), params_(params), terrain_(terrain) {
     validate(params_);
+    validate(terrain_);
     law_ = makeContactLaw(params_);
+    for (const SoftPatch& sp : terrain_.patches) {
+        ContactParams soft = params_;
+        soft.stiffness_N_per_m *= sp.stiffness_scale;
+        patch_laws_.push_back(makeContactLaw(soft));
+    }
     if (patches_.empty()) throw std::invalid_argument("ground contact: no contact patches");
     for (const Patch& p : patches_) {
         first_point_.push_back(num_points_);
@@ -43,7 +50,13 @@ void GroundContactForce::realizeAcceleration(const State& s) const {
         for (std::size_t k = 0; k < p.size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
             double rate = 0;
-            law_->normalForce(p[k].z(), v[k].z(), z[arms_ix_ + j], &rate);
+            if (terrain_.flat()) {
+                law_->normalForce(p[k].z(), v[k].z(), z[arms_ix_ + j], &rate);
+            } else {
+                GroundPlane g;
+                const ContactLaw& law = lawAt(p[k], g);
+                law.normalForce(heightAbove(g, p[k]), v[k].dot(g.normal), z[arms_ix_ + j], &rate);
+            }
             zdot[arms_ix_ + j] = rate;
         }
     }
@@ -54,10 +67,27 @@ void GroundContactForce::relaxPads(State& s) const {
     Vector& z = matter_->updZ(s);
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
-        for (std::size_t k = 0; k < p.size(); ++k)
-            z[arms_ix_ + first_point_[i] + static_cast<int>(k)] =
-                law_->restingState(-p[k].z());
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            GroundPlane g;
+            const ContactLaw& law = lawAt(p[k], g);
+            z[arms_ix_ + first_point_[i] + static_cast<int>(k)] = law.restingState(-heightAbove(g, p[k]));
+        }
     }
+}
+
+const ContactLaw& GroundContactForce::lawAt(const ::Eigen::Vector3d& p, GroundPlane& g) const {
+    if (terrain_.flat()) return *law_;
+    g = terrain_.planeAt(p.x(), p.y());
+    return g.patch >= 0 ? *patch_laws_[g.patch] : *law_;
+}
+
+::Eigen::Vector3d GroundContactForce::pointForce(const ::Eigen::Vector3d& p, const ::Eigen::Vector3d& v,
+                                                 const Vector& a, int j, double state) const {
+    const ::Eigen::Vector2d anchor(a[2 * j], a[2 * j + 1]);
+    if (terrain_.flat()) return pointContactForce(params_, *law_, p, v, anchor, state);
+    GroundPlane g;
+    const ContactLaw& law = lawAt(p, g);
+    return pointContactForce(params_, law, g, p, v, anchor, state);
 }
 
 const Vector& GroundContactForce::anchors(const State& s) const {
@@ -103,9 +133,15 @@ void GroundContactForce::updateAnchors(State& s) const {
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i)
         for (std::size_t k = 0; k < ps[i].size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
-            const ::Eigen::Vector2d next =
-                updatedAnchor(params_, *law_, ps[i][k], vs[i][k],
-                              ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), padArm(s, j));
+            const ::Eigen::Vector2d anchor(a[2 * j], a[2 * j + 1]);
+            ::Eigen::Vector2d next;
+            if (terrain_.flat()) {
+                next = updatedAnchor(params_, *law_, ps[i][k], vs[i][k], anchor, padArm(s, j));
+            } else {
+                GroundPlane g;
+                const ContactLaw& law = lawAt(ps[i][k], g);
+                next = updatedAnchor(params_, law, g, ps[i][k], vs[i][k], anchor, padArm(s, j));
+            }
             a[2 * j] = next.x();
             a[2 * j + 1] = next.y();
         }
@@ -136,8 +172,7 @@ FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec
     w.origin = ::Eigen::Vector3d(o[0], o[1], o[2]);
     for (std::size_t k = 0; k < p.size(); ++k) {
         const int j = first_point_[patch] + static_cast<int>(k);
-        const ::Eigen::Vector3d f = pointContactForce(params_, *law_, p[k], v[k],
-                                                    ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), z[arms_ix_ + j]);
+        const ::Eigen::Vector3d f = pointForce(p[k], v[k], a, j, z[arms_ix_ + j]);
         w.force += f;
         w.moment += (p[k] - w.origin).cross(f);
     }

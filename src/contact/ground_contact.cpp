@@ -86,6 +86,48 @@ Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d&
     return pointContactForce(c, *makeContactLaw(c), p, v, anchor, 0.0);
 }
 
+namespace {
+
+/// The stick spring's stretch and the point's velocity within the plane g, from the anchor
+/// lifted onto the plane.
+void tangential(const GroundPlane& g, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                const Eigen::Vector2d& anchor, Eigen::Vector3d& stretch, Eigen::Vector3d& vel) {
+    const Eigen::Vector3d a(anchor.x(), anchor.y(), g.height_m + g.gradient.dot(anchor - g.at));
+    const Eigen::Vector3d s = p - a;
+    stretch = s - s.dot(g.normal) * g.normal;
+    vel = v - v.dot(g.normal) * g.normal;
+}
+
+}  // namespace
+
+Eigen::Vector3d pointContactForce(const ContactParams& c, const ContactLaw& law, const GroundPlane& g,
+                                  const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                                  const Eigen::Vector2d& anchor, double state) {
+    const double fn = law.normalForce(heightAbove(g, p), v.dot(g.normal), state);
+    if (fn <= 0) return Eigen::Vector3d::Zero();
+    Eigen::Vector3d s, vt;
+    tangential(g, p, v, anchor, s, vt);
+    Eigen::Vector3d ft = -(c.tangential_stiffness_N_per_m * s + c.tangential_damping_Ns_per_m * vt);
+    const double limit = c.friction_coefficient * fn, mag = ft.norm();
+    if (mag > limit) ft *= limit / mag;
+    return ft + fn * g.normal;
+}
+
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const ContactLaw& law, const GroundPlane& g,
+                              const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Vector2d& anchor,
+                              double state) {
+    const double above = heightAbove(g, p);
+    const Eigen::Vector3d foot = p - above * g.normal;  // the point's foot on the plane, along its normal
+    const double fn = law.normalForce(above, v.dot(g.normal), state);
+    if (fn <= 0) return foot.head<2>();  // unloaded: re-seated under itself
+    Eigen::Vector3d s, vt;
+    tangential(g, p, v, anchor, s, vt);
+    const double max_stretch = c.friction_coefficient * fn / c.tangential_stiffness_N_per_m;
+    const double n = s.norm();
+    if (n <= max_stretch) return anchor;
+    return (foot - s * (max_stretch / n)).head<2>();  // slipped to the cone's edge, in plan
+}
+
 Eigen::Vector2d updatedAnchor(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,
                               const Eigen::Vector3d& v, const Eigen::Vector2d& anchor, double state) {
     const double fn = law.normalForce(p.z(), v.z(), state);

@@ -94,6 +94,69 @@ std::vector<std::string> sweptKeys(const nlohmann::json& sweep) {
     return keys;
 }
 
+namespace {
+
+/// A Monte Carlo sweep: per scenario, the empirical CDF of the worst max error over the runs that
+/// stood, side by side on one axis scale; it tops out at 1 − the fall rate (the falls are the
+/// gap above it), which each panel's title states with its Wilson interval.
+std::vector<std::string> plotMonteCarlo(const fs::path& dir, const fs::path& file, const nlohmann::json& sweep) {
+    requireGnuplot("hydroleg plot");
+    const nlohmann::json& cells = sweep["cells"];
+    const std::vector<std::string> scenarios = scenariosOf(cells);
+    const fs::path work = dir / "plots";
+    fs::create_directories(work);
+    const std::string png = (dir / "fig_monte_carlo_cdf.png").string();
+    std::ostringstream gp;
+    gp << "# hydroleg plot: Monte Carlo CDFs of " << file.string() << "\n"
+       << "# Rerun with: gnuplot " << (work / "monte_carlo.gp").string() << "\n"
+       << "set terminal pngcairo noenhanced size " << 460 * scenarios.size() + 140 << ",460 font 'DejaVu Sans,9'\n"
+       << "set output " << gnuplotString(png) << "\n"
+       << "set grid lc rgb '#dddddd'\nunset key\n"
+       << "set multiplot layout 1," << scenarios.size() << " title "
+       << gnuplotString("Monte Carlo: CDF of the worst max |error| of the runs that stood (the gap above: falls)")
+       << "\nset xlabel 'worst joint max |error| [mrad]'\nset ylabel 'share of samples'\nset yrange [0:1.02]\n";
+    double hi = 0;
+    for (const auto& c : cells)
+        if (failure(c).empty()) hi = std::max(hi, 1e3 * c.at("worst_max_abs_error_rad").get<double>());
+    gp << "set xrange [0:" << std::max(1.0, 1.05 * hi) << "]\n";
+    const nlohmann::json& stats = sweep["monte_carlo"]["scenarios"];
+    for (std::size_t s = 0; s < scenarios.size(); ++s) {
+        std::vector<double> stood;
+        long n = 0;
+        for (const auto& c : cells) {
+            if (c.at("scenario").get<std::string>() != scenarios[s] || c.value("not_run", false)) continue;
+            ++n;
+            if (failure(c).empty()) stood.push_back(1e3 * c.at("worst_max_abs_error_rad").get<double>());
+        }
+        std::sort(stood.begin(), stood.end());
+        const fs::path dat = work / ("monte_carlo_" + std::to_string(s) + ".dat");
+        std::ostringstream d;
+        d << "# worst_max_mrad cumulative_share (of all " << n << " samples)\n0 0\n";
+        for (std::size_t i = 0; i < stood.size(); ++i) d << stood[i] << " " << double(i + 1) / double(std::max(1L, n)) << "\n";
+        if (stood.empty()) d << "0 0\n";
+        writeFileAtomic(dat.string(), d.str());
+        std::string title = scenarios[s];
+        for (const auto& st : stats)
+            if (st.value("scenario", "") == scenarios[s]) {
+                char b[160];
+                const auto& w = st.at("fall_rate_wilson95");
+                std::snprintf(b, sizeof b, ": %ld/%ld fell, %.1f %% [%.1f, %.1f]", st.at("falls").get<long>(),
+                              st.at("samples").get<long>(), 100 * st.at("fall_rate").get<double>(),
+                              100 * w[0].get<double>(), 100 * w[1].get<double>());
+                title += b;
+            }
+        gp << "set title " << gnuplotString(title) << "\n"
+           << "plot " << gnuplotString(dat.string()) << " using 1:2 with steps lw 2 lc rgb '#1f77b4'\n";
+    }
+    gp << "unset multiplot\n";
+    const fs::path script = work / "monte_carlo.gp";
+    writeFileAtomic(script.string(), gp.str());
+    runGnuplotScript(script.string(), {png});
+    return {png};
+}
+
+}  // namespace
+
 std::vector<std::string> plotSweep(const std::string& sweep_dir) {
     const fs::path dir(sweep_dir), file = dir / "sweep.json";
     nlohmann::json sweep;
@@ -108,6 +171,7 @@ std::vector<std::string> plotSweep(const std::string& sweep_dir) {
         }
     }
     const nlohmann::json& cells = sweep["cells"];
+    if (sweep.contains("monte_carlo")) return plotMonteCarlo(dir, file, sweep);
     std::vector<std::string> keys;
     try {
         keys = sweptKeys(sweep);

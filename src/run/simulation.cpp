@@ -106,18 +106,38 @@ RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     return m;
 }
 
+RobotModel plantModel(const RobotModel& base, const Scenario& sc) {
+    RobotModel m = withGround(base, sc);
+    if (!sc.plant.any()) return m;
+    try {
+        return scaledPlant(m, sc.plant);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(sc.file + ": plant: " + e.what());
+    }
+}
+
 RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
-    std::optional<RobotModel> grounded;  // a copy only when the scenario changes the ground
-    if (sc.ground.any()) grounded = withGround(base_model, sc);
-    const RobotModel& model = grounded ? *grounded : base_model;
+    std::optional<RobotModel> plant;  // a copy only when the scenario changes the ground or the plant
+    if (sc.ground.any() || sc.plant.any()) plant = plantModel(base_model, sc);
+    const RobotModel& model = plant ? *plant : base_model;
     RunSummary summary;
     summary.scenario = sc.name;
+    summary.pushes = sc.pushes;
+    summary.valve_faults = sc.valve_faults;
+    summary.terrain = sc.terrain;
+    summary.plant = sc.plant;
     const double duration = opts.duration_override.value_or(sc.duration_s);
 
     // The controller's model of the robot, the model file's whatever the scenario does to the
     // plant: the walk plans on it and the controller evaluates its believed state on it.
     const Humanoid nominal(base_model, sc.support, sc.pelvis_height_m);
-    Humanoid robot(model, sc.support, sc.pelvis_height_m);
+    std::unique_ptr<Humanoid> built;  // the plant, on its terrain and with its pushes
+    try {
+        built = std::make_unique<Humanoid>(model, sc.support, sc.pelvis_height_m, sc.terrain, sc.pushes);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(sc.file + ": " + e.what());
+    }
+    Humanoid& robot = *built;
     const std::unique_ptr<Motion> motion = makeMotion(sc, base_model, nominal);
     if (motion->openLoop()) {  // a pose out of reach is bad input, found before the run
         // every 10 ms: 0.3 ms of IK per simulated second (at every 1 ms tick it was 2.6 ms, 2-3 %
@@ -128,7 +148,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
             throw InputError(sc.file + ": motion: " + e.what());
         }
     }
-    ControlPlan plan = makeControlPlan(model, sc.controller.fixed_mode,
+    ControlPlan plan = makeControlPlan(base_model, sc.controller.fixed_mode,
                                              sc.controller.paper_knee_gains,
                                              sc.controller.gain_switching);
     plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
@@ -154,6 +174,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                                makeController(plan, base_model, sc.controller.rate_hz),
                                                sc.controller.rate_hz,
                                                sc.settle_s, &observers, sc.sensors);
+    handler->setValveFaults(sc.valve_faults);
     robot.addPeriodicHandler(handler);  // the system owns the handler
     robot.system().realizeTopology();
     std::unique_ptr<FrameRecorder> frames;

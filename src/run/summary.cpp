@@ -3,6 +3,7 @@
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/yaml_check.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -95,6 +96,45 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                              {"bias_last_1s_m", z.bias_m}, {"peak_to_peak_last_1s_m", z.peak_to_peak_m},
                              {"opposite_swing_m", z.opposite_swing_m}});
         j["zmp_steps"] = steps;
+    }
+    if (!s.pushes.empty() || !s.valve_faults.empty()) {
+        nlohmann::json d = nlohmann::json::array();
+        for (const Push& p : s.pushes) {
+            const Eigen::Vector3d imp = pushImpulse(p);
+            d.push_back({{"type", "push"}, {"body", p.body}, {"point_m", {p.point.x(), p.point.y(), p.point.z()}},
+                         {"force_N", {p.force_N.x(), p.force_N.y(), p.force_N.z()}},
+                         {"impulse_Ns", {imp.x(), imp.y(), imp.z()}}, {"start_s", p.start_s},
+                         {"duration_s", p.duration_s}, {"period_s", p.period_s}, {"count", p.count}});
+        }
+        for (const ValveFault& f : s.valve_faults) {
+            nlohmann::json v = {{"type", "valve_fault"}, {"joint", jointNames()[f.joint]},
+                                {"mode", f.mode == ValveFaultMode::Stuck ? "stuck" : "offset"},
+                                {"start_s", f.start_s},
+                                {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
+                                                                           : nlohmann::json(nullptr)}};
+            if (f.mode == ValveFaultMode::Offset) v["offset"] = f.offset;
+            else v["command"] = f.command ? nlohmann::json(*f.command) : nlohmann::json("held");
+            d.push_back(v);
+        }
+        j["disturbances"] = d;
+    }
+    if (!s.terrain.flat()) {
+        nlohmann::json t = nlohmann::json::array();
+        constexpr double deg = 180 / 3.14159265358979323846;
+        for (const FloorStep& st : s.terrain.steps) t.push_back({{"type", "step"}, {"x_m", st.x_m}, {"height_m", st.height_m}});
+        for (const FloorSlope& sl : s.terrain.slopes)
+            t.push_back({{"type", "slope"}, {"grade_x_deg", sl.grade_x_rad * deg}, {"grade_y_deg", sl.grade_y_rad * deg},
+                         {"start_x_m", sl.start_x_m}});
+        for (const SoftPatch& sp : s.terrain.patches)
+            t.push_back({{"type", "soft_patch"}, {"x_m", {sp.x_min_m, sp.x_max_m}}, {"y_m", {sp.y_min_m, sp.y_max_m}},
+                         {"stiffness_scale", sp.stiffness_scale}});
+        j["terrain"] = t;
+    }
+    if (s.plant.any()) {
+        const PlantScaling& k = s.plant;
+        j["plant"] = {{"mass_scale", k.mass}, {"link_mass_scale", k.link_mass}, {"actuator_a_scale", k.actuator_a},
+                      {"actuator_b_scale", k.actuator_b}, {"actuator_c_scale", k.actuator_c},
+                      {"pad_stiffness_scale", k.pad_stiffness}, {"pad_loss_scale", k.pad_loss}};
     }
     if (paper) {
         nlohmann::json pj = nlohmann::json::object();

@@ -228,7 +228,7 @@ bool JointControllerHandler::update(State& s) const {
     sample.r_blend = out.r_blend;
     for (int i = 0; i < kNumJoints; ++i) {
         const ActuatedJoint& act = robot_.actuator(i);
-        act.setValve(s, out.valve[i]);
+        act.setValve(s, faults_.empty() ? out.valve[i] : faults_.apply(i, t, out.valve[i]));
         sample.des[i] = target.q[i];
         sample.pos[i] = truth.angle[i];
         sample.vel[i] = truth.rate[i];

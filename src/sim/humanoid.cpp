@@ -37,7 +37,8 @@ Body::Rigid makeBody(const UrdfLink& link) {
 
 }  // namespace
 
-Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m)
+Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m, const Terrain& terrain,
+                   const std::vector<Push>& pushes)
     : model_(model), support_(support), matter_(system_), forces_(system_) {
     const UrdfTree& tree = model.tree;
     gravity_ = Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
@@ -100,10 +101,24 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
         for (const ::Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
         auto* contact = new GroundContactForce({{bodies_.at("l_foot"), points},
                                                 {bodies_.at("r_foot"), points}},
-                                               model.contact);
+                                               model.contact, terrain);
         Force::Custom(forces_, contact);
         contact_ = contact;
         addPeriodicHandler(new ContactAnchorHandler(*contact, 1.0 / model.contact.anchor_update_hz));
+    } else if (!terrain.flat()) {
+        throw std::invalid_argument("terrain needs support: ground");
+    }
+    if (!pushes.empty()) {
+        std::vector<PushForce::Applied> applied;
+        for (const Push& p : pushes) {
+            const auto it = bodies_.find(p.body);
+            if (it == bodies_.end())
+                throw std::invalid_argument("push body '" + p.body + "': no such link in " + tree.file);
+            applied.push_back({it->second, p});
+        }
+        auto* push = new PushForce(std::move(applied));
+        Force::Custom(forces_, push);
+        pushes_ = push;
     }
     system_.realizeTopology();
 }
@@ -135,11 +150,15 @@ State Humanoid::makeStandingState(const std::array<double, kNumJoints>& q) const
     // Where the sole points sit relative to the pelvis with the pelvis at the origin.
     pelvis().setQToFitTransform(s, Transform());
     system_.realize(s, Stage::Position);
+    // The lowest sole point above the floor under it (the terrain's height, 0 on flat ground).
     double lowest = 1e9;
     const auto pts = model_.solePoints();
+    const Terrain& floor = contact_->terrain();
     for (bool left : {true, false})
-        for (const auto& p : pts)
-            lowest = std::min(lowest, foot(left).findStationLocationInGround(s, toVec3(p))[2]);
+        for (const auto& p : pts) {
+            const Vec3 w = foot(left).findStationLocationInGround(s, toVec3(p));
+            lowest = std::min(lowest, w[2] - floor.height(w[0], w[1]));
+        }
     // Both soles at the depth where 2·N relaxed pads carry the weight: m·g / (2·N·k_r).
     const double depth = model_.tree.totalMass() * model_.gravity_mps2 /
                          (2.0 * pts.size() * contact_->law().heldStiffness());

@@ -2,6 +2,7 @@
 
 #include "hydroleg/io/yaml_check.h"
 
+#include <algorithm>
 #include <complex>
 #include <initializer_list>
 #include <filesystem>
@@ -161,6 +162,109 @@ void readZmpControl(YamlMap& m, ZmpControlParams& z) {
     d.finish();
 }
 
+Eigen::Vector3d readVector3(const YamlField& f) {
+    const std::vector<double> v = f.asDoubles(3);
+    return {v[0], v[1], v[2]};
+}
+
+/// The `disturbances:` list: pushes and valve faults, each checked as its own field.
+void readDisturbances(const YamlField& list, Scenario& s) {
+    if (!list.isSequence()) list.fail("must be a list of disturbances, each with a type (push, valve_fault)");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const YamlField item = list.at(i);
+        YamlMap m(item);
+        const std::string type = m.required("type").asChoice({"push", "valve_fault"});
+        if (type == "push") {
+            Push p;
+            if (auto f = m.optional("body")) p.body = f->asString();
+            if (auto f = m.optional("point_m")) p.point = readVector3(*f);
+            const YamlField force = m.required("force_N");
+            p.force_N = readVector3(force);
+            if (p.force_N.norm() > 1e5) force.fail("a push above 1e5 N is not a push");
+            p.start_s = m.required("start_s").asDouble(0, 3600);
+            p.duration_s = m.required("duration_s").asDouble(1e-4, 3600);
+            if (auto f = m.optional("period_s")) p.period_s = f->asDouble(1e-4, 3600);
+            if (auto f = m.optional("count")) p.count = static_cast<int>(f->asInt(0, 1000000));
+            else if (p.period_s > 0) p.count = 0;
+            try {
+                validate(p);
+            } catch (const std::invalid_argument& e) {
+                item.fail(e.what());
+            }
+            s.pushes.push_back(p);
+        } else {
+            ValveFault v;
+            const YamlField joint = m.required("joint");
+            const std::string name = joint.asString();
+            const auto& names = jointNames();
+            const auto it = std::find(names.begin(), names.end(), name);
+            if (it == names.end()) joint.fail("not an actuated joint (e.g. l_knee_pitch)");
+            v.joint = static_cast<int>(it - names.begin());
+            const YamlField mode = m.required("mode");
+            v.mode = mode.asChoice({"stuck", "offset"}) == "stuck" ? ValveFaultMode::Stuck : ValveFaultMode::Offset;
+            v.start_s = m.required("start_s").asDouble(0, 3600);
+            if (auto f = m.optional("duration_s")) v.duration_s = f->asDouble(1e-4, 3600);
+            if (v.mode == ValveFaultMode::Stuck) {
+                if (auto f = m.optional("command")) v.command = f->asDouble(-1e6, 1e6);
+            } else {
+                v.offset = m.required("offset").asDouble(-1e6, 1e6);
+            }
+            s.valve_faults.push_back(v);
+        }
+        m.finish();
+    }
+}
+
+/// The `terrain:` list: floor steps, slopes and soft patches.
+void readTerrain(const YamlField& list, Terrain& t) {
+    if (!list.isSequence()) list.fail("must be a list of features, each with a type (step, slope, soft_patch)");
+    constexpr double deg = 3.14159265358979323846 / 180;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        YamlMap m(list.at(i));
+        const std::string type = m.required("type").asChoice({"step", "slope", "soft_patch"});
+        if (type == "step") {
+            FloorStep st;
+            st.x_m = m.required("x_m").asDouble(-100, 100);
+            st.height_m = m.required("height_m").asDouble(-0.2, 0.2);
+            t.steps.push_back(st);
+        } else if (type == "slope") {
+            FloorSlope sl;
+            if (auto f = m.optional("grade_x_deg")) sl.grade_x_rad = f->asDouble(-20, 20) * deg;
+            if (auto f = m.optional("grade_y_deg")) sl.grade_y_rad = f->asDouble(-20, 20) * deg;
+            if (auto f = m.optional("start_x_m")) sl.start_x_m = f->asDouble(-100, 100);
+            t.slopes.push_back(sl);
+        } else {
+            SoftPatch sp;
+            const YamlField x = m.required("x_m"), y = m.required("y_m");
+            const std::vector<double> xs = x.asDoubles(2), ys = y.asDoubles(2);
+            if (!(xs[1] > xs[0])) x.fail("must be [min, max] with max > min");
+            if (!(ys[1] > ys[0])) y.fail("must be [min, max] with max > min");
+            sp.x_min_m = xs[0], sp.x_max_m = xs[1], sp.y_min_m = ys[0], sp.y_max_m = ys[1];
+            sp.stiffness_scale = m.required("stiffness_scale").asDouble(1e-3, 10);
+            t.patches.push_back(sp);
+        }
+        m.finish();
+    }
+}
+
+/// The `plant:` block: factors on the simulated robot's figures.
+void readPlant(YamlMap& m, PlantScaling& p) {
+    const auto factor = [&](const char* key, double& out) {
+        if (auto f = m.optional(key)) out = f->asDouble(1e-3, 100);
+    };
+    factor("mass_scale", p.mass);
+    factor("actuator_a_scale", p.actuator_a);
+    factor("actuator_b_scale", p.actuator_b);
+    factor("actuator_c_scale", p.actuator_c);
+    factor("pad_stiffness_scale", p.pad_stiffness);
+    factor("pad_loss_scale", p.pad_loss);
+    if (auto f = m.optional("link_mass_scale")) {
+        YamlMap links(*f);
+        for (const std::string& name : links.keys()) p.link_mass[name] = links.required(name).asDouble(1e-3, 100);
+        links.finish();
+    }
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
@@ -298,6 +402,18 @@ Scenario loadScenario(const std::string& path) {
         out.finish();
     }
     if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
+    if (auto d = top.optional("disturbances")) readDisturbances(*d, s);
+    if (auto t = top.optional("terrain")) {
+        if (s.support != Support::Ground) t->fail("terrain needs support: ground");
+        readTerrain(*t, s.terrain);
+    }
+    if (auto p = top.optional("plant")) {
+        YamlMap m(*p);
+        readPlant(m, s.plant);
+        m.finish();
+        if ((s.plant.pad_stiffness != 1 || s.plant.pad_loss != 1) && s.support != Support::Ground)
+            p->fail("pad_stiffness_scale and pad_loss_scale need support: ground");
+    }
     top.finish();
     return s;
 }

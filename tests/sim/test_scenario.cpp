@@ -3,7 +3,7 @@
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/io/yaml_check.h"
 
-#include <doctest/doctest.h>
+#include "approx.h"
 
 #include <filesystem>
 #include <fstream>
@@ -329,4 +329,63 @@ TEST_CASE("model file: contact.law picks the normal law, each with its own figur
         CAPTURE(error);  // a dashpot figure under the pad law
         CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: .*damping_Ns_per_m")));
     }
+}
+
+namespace {
+std::string groundScenarioText() {
+    return "name: probe\n"
+           "model: models/hydroleg_humanoid.yaml\n"
+           "duration_s: 2.0\n"
+           "settle_s: 0.5\n"
+           "support: ground\n"
+           "motion: {type: side_to_side, peak_to_peak_m: 0.1, frequency_hz: 0.5}\n"
+           "controller: {rate_hz: 1000, gain_switching: true, fixed_mode: middle}\n"
+           "output: {log_every: 1, render: {enabled: false}}\n";
+}
+}  // namespace
+
+TEST_CASE("disturbances, terrain and plant blocks load") {
+    Scratch sc;
+    const Scenario s = loadScenario(sc.write(
+        "ok.yaml", groundScenarioText() +
+                       "disturbances:\n"
+                       "  - {type: push, force_N: [0, 300, 0], start_s: 1.0, duration_s: 0.1}\n"
+                       "  - {type: push, body: l_foot, point_m: [0.1, 0, 0], force_N: [10, 0, 0], start_s: 0.5,\n"
+                       "     duration_s: 0.05, period_s: 0.5}\n"
+                       "  - {type: valve_fault, joint: r_knee_pitch, mode: offset, offset: 500, start_s: 1.2}\n"
+                       "terrain:\n"
+                       "  - {type: step, x_m: 0.8, height_m: -0.01}\n"
+                       "  - {type: slope, grade_x_deg: 2, start_x_m: 0.4}\n"
+                       "  - {type: soft_patch, x_m: [0.5, 1.0], y_m: [-0.3, 0.3], stiffness_scale: 0.3}\n"
+                       "plant: {mass_scale: 1.1, actuator_c_scale: 0.8, link_mass_scale: {pelvis: 1.2}}\n"));
+    REQUIRE(s.pushes.size() == 2);
+    CHECK(s.pushes[0].body == "pelvis");
+    CHECK(s.pushes[0].force_N.y() == 300);
+    CHECK(s.pushes[1].count == 0);  // a period without a count: until the run ends
+    REQUIRE(s.valve_faults.size() == 1);
+    CHECK(jointNames()[s.valve_faults[0].joint] == "r_knee_pitch");
+    CHECK(s.valve_faults[0].mode == ValveFaultMode::Offset);
+    CHECK(s.terrain.steps.size() == 1);
+    CHECK_REL(s.terrain.slopes[0].grade_x_rad, 2 * M_PI / 180, 1e-15);
+    CHECK(s.terrain.patches[0].stiffness_scale == 0.3);
+    CHECK(s.plant.mass == 1.1);
+    CHECK(s.plant.link_mass.at("pelvis") == 1.2);
+}
+
+TEST_CASE("bad disturbances and terrain: file, line and key") {
+    Scratch sc;
+    std::string p = sc.write("bad.yaml", groundScenarioText() +
+                                             "disturbances:\n  - {type: valve_fault, joint: knee, mode: stuck, start_s: 1}\n");
+    CHECK(errorOf(p) == p + ":10:32: disturbances[0].joint: not an actuated joint (e.g. l_knee_pitch)");
+    p = sc.write("bad.yaml", groundScenarioText() +
+                                 "disturbances:\n  - {type: push, force_N: [0, 1], start_s: 1, duration_s: 0.1}\n");
+    CHECK(errorOf(p).find(p + ":10:27: disturbances[0].force_N: expected 3 numbers, got 2") == 0);
+    p = sc.write("bad.yaml", groundScenarioText() +
+                                 "disturbances:\n  - {type: push, force_N: [0, 1, 0], start_s: 1, duration_s: 0.5, "
+                                 "period_s: 0.2}\n");
+    CHECK(errorOf(p) == p + ":10:5: disturbances[0]: push period_s = 0.2: must be at least duration_s (pushes do not overlap)");
+    p = sc.write("bad.yaml", replaceLine(validScenarioText(), "output:", "terrain: []\noutput:"));
+    CHECK(errorOf(p) == p + ":8:10: terrain: terrain needs support: ground");
+    p = sc.write("bad.yaml", groundScenarioText() + "plant: {mass: 1.1}\n");
+    CHECK(errorOf(p).find("plant.mass: unknown key 'mass'") != std::string::npos);
 }

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,6 +33,9 @@ struct SweepAxis {
 /// naming the argument.
 SweepAxis parseSweepAxis(const std::string& arg);
 
+/// The text without its leading and trailing spaces and tabs.
+std::string trimmed(const std::string& s);
+
 /// "a|b" → {"a", "b"} (trimmed); a plain key or value → itself alone.
 std::vector<std::string> splitLinked(const std::string& text);
 
@@ -40,11 +44,19 @@ SweepAxis numberAxis(const std::string& key, const std::vector<double>& values);
 
 using KeyValues = std::vector<std::pair<std::string, std::string>>;  ///< key → YAML value, in axis order
 
+/// One Monte Carlo sample (analysis/monte_carlo.h): its drawn values and its seed.
+struct SweepSample {
+    KeyValues set;
+    std::uint64_t seed = 0;
+};
+
 /// One cell of a sweep: which scenario, with which values, in which resolved file.
 struct SweepPlanCell {
     std::size_t index = 0;
     std::string source;  ///< the scenario file as given
     KeyValues set;
+    std::optional<std::size_t> sample;  ///< Monte Carlo: which sample, and its seed
+    std::optional<std::uint64_t> seed;
     std::string file;    ///< the resolved scenario file
     Scenario scenario;   ///< that file, loaded
 };
@@ -56,9 +68,11 @@ std::string resolvedScenarioYaml(const std::string& scenario_path, const KeyValu
 /// Writes one resolved file per (scenario × cartesian product of the axes) into `cells_dir`
 /// (cells/NNNN_<name>.yaml; scenario outermost, the last axis fastest) and loads each with the
 /// strict loader; a bad key or value is an InputError naming the cell and its values. With no
-/// axes each scenario is one cell.
+/// axes each scenario is one cell. With `samples` (Monte Carlo) every grid point is run once per
+/// sample, its values after the axes' (the sample fastest).
 std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenario_paths,
-                                          const std::vector<SweepAxis>& axes, const std::string& cells_dir);
+                                          const std::vector<SweepAxis>& axes, const std::string& cells_dir,
+                                          const std::vector<SweepSample>& samples = {});
 
 /// Throws InputError unless the scenario's motion is up_down or side_to_side.
 void checkSweepable(const Scenario& sc);
@@ -67,6 +81,8 @@ struct SweepCell {
     std::size_t index = 0;
     std::string scenario;
     KeyValues set;
+    std::optional<std::size_t> sample;  ///< Monte Carlo cells: the sample and its seed
+    std::optional<std::uint64_t> seed;
     std::optional<double> peak_to_peak_m, frequency_hz;  ///< pelvis motions only
     bool fell = false;
     std::optional<double> fall_time_s;

@@ -25,7 +25,8 @@ public:
         std::vector<SimTK::Vec3> points;
     };
 
-    GroundContactForce(std::vector<Patch> patches, const ContactParams& params);
+    /// `terrain`: the floor the points press on (terrain.h; default the plane z = 0).
+    GroundContactForce(std::vector<Patch> patches, const ContactParams& params, const Terrain& terrain = Terrain());
 
     /// Moves every point's anchor as the friction law says (call once per control tick).
     void updateAnchors(SimTK::State& s) const;
@@ -47,6 +48,7 @@ public:
     const ContactParams& params() const { return params_; }
     /// The normal law (contact.law) the points push with.
     const ContactLaw& law() const { return *law_; }
+    const Terrain& terrain() const { return terrain_; }
     const SimTK::SimbodyMatterSubsystem& matterOf() const { return *matter_; }
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -60,6 +62,11 @@ private:
     /// World position and velocity of every point, patch by patch.
     void pointKinematics(const SimTK::State& s, int patch, std::vector<Eigen::Vector3d>& p,
                          std::vector<Eigen::Vector3d>& v) const;
+    /// The floor's plane under a point and the law it presses with there (a soft patch's own).
+    const ContactLaw& lawAt(const Eigen::Vector3d& p, GroundPlane& g) const;
+    /// Point j's force (at p moving with v), its law state `state`, on the terrain.
+    Eigen::Vector3d pointForce(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const SimTK::Vector& anchors,
+                               int j, double state) const;
     const SimTK::Vector& anchors(const SimTK::State& s) const;
     SimTK::Vector& updAnchors(SimTK::State& s) const;
 
@@ -68,6 +75,8 @@ private:
     int num_points_ = 0;
     ContactParams params_;
     std::unique_ptr<ContactLaw> law_;
+    Terrain terrain_;
+    std::vector<std::unique_ptr<ContactLaw>> patch_laws_;  ///< one per terrain soft patch
     const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
     mutable SimTK::DiscreteVariableIndex anchors_ix_;  ///< 2 numbers (x, y) per point
     mutable SimTK::ZIndex arms_ix_;                    ///< first of num_points_ pad arm strokes

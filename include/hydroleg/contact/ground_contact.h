@@ -17,6 +17,7 @@
 
 #include "hydroleg/contact/contact_law.h"
 #include "hydroleg/contact/sole_pad.h"
+#include "hydroleg/contact/terrain.h"
 
 #include <Eigen/Dense>
 
@@ -82,11 +83,22 @@ Eigen::Vector3d pointContactForce(const ContactParams& c, const ContactLaw& law,
 Eigen::Vector3d pointContactForce(const ContactParams& c, const Eigen::Vector3d& p,
                                   const Eigen::Vector3d& v, const Eigen::Vector2d& anchor);
 
+/// The same against the floor's plane `g` under p (terrain.h): the law's normal force along g's
+/// normal from p's depth and rate along it; the stick spring from the anchor, lifted onto the
+/// plane, projected into it. For the plane z = 0 it is the flat form above.
+Eigen::Vector3d pointContactForce(const ContactParams& c, const ContactLaw& law, const GroundPlane& g,
+                                  const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                                  const Eigen::Vector2d& anchor, double state);
+
 /// The anchor after a tick: unloaded points re-seat under themselves; a loaded point whose
 /// spring would leave the friction cone slips until it sits on the cone's edge.
 Eigen::Vector2d updatedAnchor(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,
                               const Eigen::Vector3d& v, const Eigen::Vector2d& anchor, double state);
 Eigen::Vector2d updatedAnchor(const ContactParams& c, const Eigen::Vector3d& p,
                               const Eigen::Vector3d& v, const Eigen::Vector2d& anchor);
+/// The same against the floor's plane g under p.
+Eigen::Vector2d updatedAnchor(const ContactParams& c, const ContactLaw& law, const GroundPlane& g,
+                              const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Vector2d& anchor,
+                              double state);
 
 }  // namespace hydroleg

@@ -113,6 +113,12 @@ struct RunSummary {
     std::optional<WalkingStats> walking;             ///< motion ground_walking only
     std::optional<EstimatorStats> estimator;         ///< ground runs: the estimate against the truth
     std::array<Eigen::Vector2d, 2> foot_start{};
+    /// What the scenario did to the robot that its controller does not know (summary.json's
+    /// disturbances, terrain and plant blocks).
+    std::vector<Push> pushes;
+    std::vector<ValveFault> valve_faults;
+    Terrain terrain;
+    PlantScaling plant;
     WorstJoints worst() const;  ///< the largest max and mean error over the joints
 };
 
@@ -136,6 +142,10 @@ public:
 
 /// The model with the scenario's ground block applied (a copy only when there is one).
 RobotModel withGround(const RobotModel& model, const Scenario& scenario);
+
+/// The robot the run simulates: the model with the scenario's ground block and its plant
+/// scaling (model/plant_scaling.h) applied. The controller keeps the model file's.
+RobotModel plantModel(const RobotModel& model, const Scenario& scenario);
 
 /// Runs the scenario. Throws InputError for bad input (output folders, a pose out of reach); a
 /// failed step (a Simbody error, a non-finite state) ends the run with summary.diverged set.

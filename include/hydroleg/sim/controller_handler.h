@@ -18,6 +18,7 @@
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/contact/touchdown.h"
 #include "hydroleg/contact/zmp.h"
+#include "hydroleg/disturbance/valve_fault.h"
 
 #include <Simbody.h>
 
@@ -143,6 +144,9 @@ public:
                            double rate_hz, double settle_s, TickObserver* observer,
                            const SensorConfig& sensors = SensorConfig());
 
+    /// Valve faults (disturbance/valve_fault.h) between the controller's commands and the valves.
+    void setValveFaults(std::vector<ValveFault> faults) { faults_ = ValveFaults(std::move(faults)); }
+
     /// One control tick at the state's time: sample, compute, hold. Returns false to stop.
     bool update(SimTK::State& s) const;
 
@@ -174,6 +178,7 @@ private:
     mutable std::optional<BaseEstimator> estimator_;  ///< on the ground, from the first tick
     mutable BelievedState believed_;          ///< the nominal model at the estimate and the readings
     mutable std::array<ContactHysteresis, 2> sensed_contact_;  ///< the soles by their sensors' readings
+    mutable ValveFaults faults_;              ///< the valves' faults, with their held spools
     mutable Eigen::Vector3d last_pelvis_vel_ = Eigen::Vector3d::Zero();  ///< for the IMU's acceleration
     double tick_s_;
 };

@@ -6,6 +6,7 @@
 #include "hydroleg/actuation/actuator_force.h"
 #include "hydroleg/contact/contact_force.h"
 #include "hydroleg/model/robot_model.h"
+#include "hydroleg/sim/push_force.h"
 #include "hydroleg/sim/scenario.h"
 
 #include <Simbody.h>
@@ -23,7 +24,11 @@ public:
     /// ground; Ground gives the pelvis a free joint and the soles compliant contact.
     /// The contact anchors move at the model's contact.anchor_update_hz, whatever the
     /// controller's rate.
-    Humanoid(const RobotModel& model, Support support, double pelvis_height_m);
+    /// `terrain`: the floor the soles press on (Ground support; contact/terrain.h). `pushes`: the
+    /// scripted pushes (sim/push_force.h), each on the URDF link it names (std::invalid_argument
+    /// for a link the tree does not have).
+    Humanoid(const RobotModel& model, Support support, double pelvis_height_m, const Terrain& terrain = Terrain(),
+             const std::vector<Push>& pushes = {});
     Humanoid(const Humanoid&) = delete;
     Humanoid& operator=(const Humanoid&) = delete;
 
@@ -40,6 +45,8 @@ public:
     Support support() const { return support_; }
     /// The soles' contact (Ground support only, else nullptr); patch 0 left, 1 right.
     const GroundContactForce* contact() const { return contact_; }
+    /// The scripted pushes (nullptr without any).
+    const PushForce* pushes() const { return pushes_; }
     /// Gives the system a periodic event handler (the system owns it) and lists it.
     void addPeriodicHandler(SimTK::PeriodicEventHandler* handler);
     /// Every periodic handler the system holds (the contact anchors', then those added), in
@@ -100,6 +107,7 @@ private:
     std::array<SimTK::MobilizedBody, kNumJoints> joint_bodies_;
     const ActuatedJointsForce* joints_ = nullptr;  ///< owned by forces_
     const GroundContactForce* contact_ = nullptr;
+    const PushForce* pushes_ = nullptr;  ///< owned by forces_
     SimTK::Force::Gravity gravity_;
     std::vector<const SimTK::PeriodicEventHandler*> periodic_;
 };

@@ -3,6 +3,10 @@
 // out-of-range values are InputErrors with file, line and key.
 #pragma once
 
+#include "hydroleg/contact/terrain.h"
+#include "hydroleg/disturbance/push.h"
+#include "hydroleg/disturbance/valve_fault.h"
+#include "hydroleg/model/plant_scaling.h"
 #include "hydroleg/sensors/sensor_suite.h"
 #include "hydroleg/sim/mimo_design_kind.h"
 #include "hydroleg/control/joint_controller.h"
@@ -96,6 +100,11 @@ struct Scenario {
     /// of models/sensor_presets.yaml (beside the model file) with any figure set on top.
     SensorConfig sensors;
     std::string compare_with;  ///< paper table for the report ("table_iii", "table_iv") or ""
+    // Robustness (docs/robustness.md): what the controller's model does not know.
+    std::vector<Push> pushes;              ///< disturbances: type push
+    std::vector<ValveFault> valve_faults;  ///< disturbances: type valve_fault
+    Terrain terrain;                       ///< terrain: the floor (support: ground only)
+    PlantScaling plant;                    ///< plant: the simulated robot against the model file
 };
 
 /// Loads and validates a scenario YAML (the model file must exist; it is loaded separately).

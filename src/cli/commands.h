@@ -65,5 +65,6 @@ Command addBodeCommand(CLI::App& app);          // bode.cpp
 Command addZmpIdentifyCommand(CLI::App& app);   // zmp_identify.cpp
 Command addLinearizeCommand(CLI::App& app);     // linearize.cpp
 Command addPlotCommand(CLI::App& app);          // plot.cpp
+Command addPushRecoveryCommand(CLI::App& app);  // push_recovery.cpp
 
 }  // namespace hydroleg::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
         addRunCommand(app),   addJointsCommand(app), addLqrCommand(app),
         addSweepCommand(app), addGainsCommand(app),  addTuneCommand(app),
         addBodeCommand(app),  addZmpIdentifyCommand(app), addLinearizeCommand(app), addPlotCommand(app),
+        addPushRecoveryCommand(app),
     };
 
     try {

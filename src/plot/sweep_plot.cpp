@@ -287,4 +287,50 @@ std::vector<std::string> plotSweep(const std::string& sweep_dir) {
     return pngs;
 }
 
+std::string plotPushRecovery(const std::string& out_dir, const nlohmann::json& result) {
+    requireGnuplot("hydroleg push-recovery");
+    const fs::path dir(out_dir), work = dir / "plots";
+    fs::create_directories(work);
+    std::vector<double> times;
+    for (const auto& p : result.at("points")) {
+        const double t = p.at("at_s").get<double>();
+        if (std::find(times.begin(), times.end(), t) == times.end()) times.push_back(t);
+    }
+    const std::string png = (dir / "fig_push_recovery.png").string();
+    std::ostringstream gp;
+    gp << "# hydroleg push-recovery: the largest survived pelvis impulse by heading\n"
+       << "# Rerun with: gnuplot " << (work / "push_recovery.gp").string() << "\n"
+       << "set terminal pngcairo noenhanced size 640,600 font 'DejaVu Sans,9'\nset output " << gnuplotString(png) << "\n"
+       << "set title " << gnuplotString(result.at("scenario").get<std::string>() +
+                                       ": largest pelvis impulse survived [N s] by heading (0 = +x forward, 90 = +y left)")
+       << "\nset polar\nset angles degrees\nset size square\nunset border\nunset xtics\nunset ytics\n"
+       << "set grid r polar 45 lt 1 lc rgb '#bbbbbb'\nset rrange [0:*]\nset rtics\nset ttics 0,45 format '%g°'\nset key bottom right\n";
+    std::string plot;
+    const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        const fs::path dat = work / ("push_recovery_" + std::to_string(k) + ".dat");
+        std::ostringstream d;
+        d << "# heading_deg largest_survived_Ns\n";
+        std::string first;
+        for (const auto& p : result.at("points"))
+            if (p.at("at_s").get<double>() == times[k]) {
+                std::ostringstream line;
+                line << p.at("heading_deg").get<double>() << " " << p.at("largest_survived_Ns").get<double>() << "\n";
+                if (first.empty()) first = line.str();
+                d << line.str();
+            }
+        d << first;  // closed
+        writeFileAtomic(dat.string(), d.str());
+        char t[64];
+        std::snprintf(t, sizeof t, "push at t = %.3f s", times[k]);
+        plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + gnuplotString(dat.string()) +
+                " using 1:2 with linespoints lw 2 pt 7 lc rgb '" + colours[k % 6] + "' title " + gnuplotString(t);
+    }
+    gp << plot << "\n";
+    const fs::path script = work / "push_recovery.gp";
+    writeFileAtomic(script.string(), gp.str());
+    runGnuplotScript(script.string(), {png});
+    return png;
+}
+
 }  // namespace hydroleg

@@ -74,6 +74,42 @@ private:
 
 }  // namespace
 
+namespace {
+
+/// The floor where it is not the plane z = 0, as thin slabs on it: each step's higher (tan) or
+/// lower (slate) floor, each slope's tilted plane, each soft patch (violet), over the drawn ground.
+void addTerrain(const Terrain& t, Scene& scene) {
+    if (t.flat()) return;
+    const double reach = scene.ground_half_size_m, cx = scene.ground_center.x();
+    const auto slab = [&](double x0, double x1, double y0, double y1, double z, double pitch, Rgb color) {
+        if (x1 <= x0 || y1 <= y0) return;
+        SceneBox b;
+        const double len = (x1 - x0) / std::cos(pitch);
+        b.pose = Eigen::Translation3d(0.5 * (x0 + x1), 0.5 * (y0 + y1), z) *
+                 Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY());
+        b.half = Eigen::Vector3d(0.5 * len, 0.5 * (y1 - y0), 0.0015);
+        b.color = color;
+        scene.world.boxes.push_back(b);
+    };
+    const double lo = cx - reach, hi = cx + reach;
+    for (const FloorStep& st : t.steps) {
+        const double x0 = std::max(lo, st.x_m);
+        const double h = t.height(x0 + 1e-6, 0);
+        slab(x0, hi, -reach, reach, std::max(h, 0.0) + 0.002, 0,
+             st.height_m > 0 ? Rgb{0.80f, 0.68f, 0.45f} : Rgb{0.40f, 0.47f, 0.60f});
+    }
+    for (const FloorSlope& sl : t.slopes) {
+        const double x0 = std::max(lo, sl.start_x_m);
+        const double xm = 0.5 * (x0 + hi);
+        slab(x0, hi, -reach, reach, t.height(xm, 0) + 0.002, sl.grade_x_rad, Rgb{0.72f, 0.62f, 0.42f});
+    }
+    for (const SoftPatch& p : t.patches)
+        slab(p.x_min_m, p.x_max_m, p.y_min_m, p.y_max_m, t.height(0.5 * (p.x_min_m + p.x_max_m), 0) + 0.003, 0,
+             Rgb{0.62f, 0.45f, 0.80f});
+}
+
+}  // namespace
+
 double forceArrowScale(double robot_weight_N) { return robot_weight_N > 0 ? 0.6 / robot_weight_N : 0; }
 
 RobotSceneBuilder::RobotSceneBuilder(const Humanoid& robot, const CameraConfig& camera)
@@ -115,8 +151,23 @@ Scene RobotSceneBuilder::build(const TickSample& sample) const {
         g.implementGeometry(collect);
     }
 
+    // Scripted pushes that are on: an arrow onto the point pushed, its length the force's.
+    if (const PushForce* pushes = robot_.pushes()) {
+        for (const PushForce::Applied& a : pushes->pushes()) {
+            if (!pushActive(a.push, sample.time)) continue;
+            const SimTK::Vec3 w = a.body.findStationLocationInGround(
+                s, SimTK::Vec3(a.push.point.x(), a.push.point.y(), a.push.point.z()));
+            SceneArrow arrow;
+            arrow.head = Eigen::Vector3d(w[0], w[1], w[2]);
+            arrow.tail = arrow.head - forceArrowScale(weight_N_) * 2 * a.push.force_N;
+            arrow.radius = 0.018;
+            arrow.color = {0.85f, 0.05f, 0.05f};
+            scene.overlay.arrows.push_back(arrow);
+        }
+    }
     const GroundContactForce* contact = robot_.contact();
     if (!contact) return scene;
+    addTerrain(contact->terrain(), scene);
     // Support polygon: every sole point on or in the ground.
     std::vector<Eigen::Vector2d> touching;
     for (int leg = 0; leg < 2; ++leg) {

@@ -21,4 +21,8 @@ std::vector<std::string> sweptKeys(const nlohmann::json& sweep);
 /// readable sweep.json or with no (or more than two) swept keys.
 std::vector<std::string> plotSweep(const std::string& sweep_dir);
 
+/// `hydroleg push-recovery`'s polar figure from its push_recovery.json: the largest survived
+/// impulse against the push's heading, one closed curve per push time. Returns the PNG path.
+std::string plotPushRecovery(const std::string& dir, const nlohmann::json& result);
+
 }  // namespace hydroleg

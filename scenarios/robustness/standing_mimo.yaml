@@ -1,0 +1,30 @@
+# Standing in double support under controller.type mimo_lqr (issue 24's multi-joint LQR, swing
+# designs): standing_switching.yaml's mimo_lqr counterpart.
+name: standing_mimo
+model: ../../models/hydroleg_humanoid.yaml
+duration_s: 8.0
+settle_s: 1.5                  # settle the double-support stance first
+support: ground
+motion:
+  type: side_to_side
+  peak_to_peak_m: 0.0            # no sway: standing
+  frequency_hz: 0.5
+  leg_height_m: 0.70
+  ramp_s: 2.0
+controller:
+  type: mimo_lqr          # each leg one multi-joint LQR per gain mode (hydroleg lqr --mimo, docs/gains.md); the gain rows unused
+  rate_hz: 1000
+  gain_switching: true
+  fixed_mode: middle
+integrator:
+  type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
+  accuracy: 1.0e-2
+output:
+  log_every: 1
+  render:                      # frames frame_00001.png … (off with --no-render)
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -20, elevation_deg: 14, distance_m: 2.8}   # from the front, where the lateral sway shows
+compare_with: table_iv

@@ -21,8 +21,11 @@ def figures(j):
     put("worst_max_abs_error_rad", j["worst_max_abs_error_rad"])
     put("worst_mean_abs_error_rad", j["worst_mean_abs_error_rad"])
     if j.get("zmp_y_range_m"):
-        put("zmp_y_range_m.0", j["zmp_y_range_m"][0])
-        put("zmp_y_range_m.1", j["zmp_y_range_m"][1])
+        # a robot standing still has a ZMP range at rounding noise (1e-14 m), which no build
+        # reproduces to 1 %: not a figure
+        for i in (0, 1):
+            if abs(j["zmp_y_range_m"][i]) >= 1e-6:
+                put(f"zmp_y_range_m.{i}", j["zmp_y_range_m"][i])
         put("blend_crossings.left", j["blend_crossings"]["left"])
         put("blend_crossings.right", j["blend_crossings"]["right"])
     if "walking" in j:
@@ -39,7 +42,8 @@ def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     exe = os.path.join(build, "hydroleg")
     names = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios")) if f.endswith(".yaml"))
-    names += sorted("mimo/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", "mimo")) if f.endswith(".yaml"))
+    for sub in ("mimo", "robustness"):
+        names += sorted(sub + "/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", sub)) if f.endswith(".yaml"))
     lines = [
         "# The figures behind what README and docs/ publish of the shipped trials (trials.md, walking.md), as",
         "# summary.json paths, checked by tests/test_trials.cpp: every trial run full length, each number",

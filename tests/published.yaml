@@ -82,8 +82,6 @@ trials:
     fell: false
     worst_max_abs_error_rad: 0.00465956
     worst_mean_abs_error_rad: 0.00260542
-    zmp_y_range_m.0: -6.0243e-14
-    zmp_y_range_m.1: 6.70446e-14
     blend_crossings.left: 0
     blend_crossings.right: 0
   walking_ground:
@@ -226,8 +224,6 @@ trials:
     fell: false
     worst_max_abs_error_rad: 0.0147217
     worst_mean_abs_error_rad: 0.00778648
-    zmp_y_range_m.0: -7.07186e-14
-    zmp_y_range_m.1: 6.16445e-14
     blend_crossings.left: 0
     blend_crossings.right: 0
   mimo/walking_ground:
@@ -262,3 +258,104 @@ trials:
     zmp_steps.1.opposite_swing_m: 0.0160055
     zmp_steps.2.mean_abs_error_last_1s_m: 0.00289999
     zmp_steps.2.opposite_swing_m: 0.00883216
+  robustness/side_to_side_mismatch:
+    fell: false
+    worst_max_abs_error_rad: 0.00331723
+    worst_mean_abs_error_rad: 0.00130848
+    zmp_y_range_m.0: -0.111686
+    zmp_y_range_m.1: 0.119004
+    blend_crossings.left: 10
+    blend_crossings.right: 10
+  robustness/standing_fixed:
+    fell: false
+    worst_max_abs_error_rad: 0.00014098
+    worst_mean_abs_error_rad: 6.52648e-05
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+  robustness/standing_mimo:
+    fell: false
+    worst_max_abs_error_rad: 0.000130119
+    worst_mean_abs_error_rad: 4.67462e-05
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+  robustness/standing_switching:
+    fell: false
+    worst_max_abs_error_rad: 0.00014098
+    worst_mean_abs_error_rad: 6.52646e-05
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+  robustness/walk_push_lateral:
+    fell: true
+    fall_time_s: 8.006
+    worst_max_abs_error_rad: 0.0967969
+    worst_mean_abs_error_rad: 0.00550232
+    zmp_y_range_m.0: -0.251346
+    zmp_y_range_m.1: 0.249101
+    blend_crossings.left: 6
+    blend_crossings.right: 6
+    walking.touchdowns: 5
+    walking.bounces: 4
+    walking.distance_m: 1.33004
+    walking.zmp_inside_share: 0.977241
+    walking.min_zmp_margin_m: -0.0208016
+    walking.max_foot_slip_m: 0.0796619
+    walking.peak_foot_fz_N: 1090.19
+    walking.stance_max_abs_error_rad: 0.0326398
+    walking.stance_worst_mean_abs_error_rad: 0.00565544
+    walking.swing_max_abs_error_rad: 0.0967969
+  robustness/walk_slope:
+    fell: false
+    worst_max_abs_error_rad: 0.00990156
+    worst_mean_abs_error_rad: 0.00130439
+    zmp_y_range_m.0: -0.260528
+    zmp_y_range_m.1: 0.290279
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 3
+    walking.distance_m: 2.05232
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0138447
+    walking.max_foot_slip_m: 0.00119844
+    walking.peak_foot_fz_N: 890.768
+    walking.stance_max_abs_error_rad: 0.00520992
+    walking.stance_worst_mean_abs_error_rad: 0.00197451
+    walking.swing_max_abs_error_rad: 0.00719566
+  robustness/walk_step_down:
+    fell: true
+    fall_time_s: 10.179
+    worst_max_abs_error_rad: 0.0500289
+    worst_mean_abs_error_rad: 0.00238905
+    zmp_y_range_m.0: -0.307836
+    zmp_y_range_m.1: 0.282517
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 7
+    walking.bounces: 8
+    walking.distance_m: 1.31068
+    walking.zmp_inside_share: 0.882033
+    walking.min_zmp_margin_m: -0.0113001
+    walking.max_foot_slip_m: 0.0306686
+    walking.peak_foot_fz_N: 1784.68
+    walking.stance_max_abs_error_rad: 0.0500289
+    walking.stance_worst_mean_abs_error_rad: 0.00476742
+    walking.swing_max_abs_error_rad: 0.0254332
+  robustness/walk_step_up:
+    fell: true
+    fall_time_s: 10.536
+    worst_max_abs_error_rad: 0.0771791
+    worst_mean_abs_error_rad: 0.00498141
+    zmp_y_range_m.0: -0.276171
+    zmp_y_range_m.1: 0.282003
+    blend_crossings.left: 10
+    blend_crossings.right: 10
+    walking.touchdowns: 7
+    walking.bounces: 5
+    walking.distance_m: 1.99946
+    walking.zmp_inside_share: 0.939997
+    walking.min_zmp_margin_m: -0.00663801
+    walking.max_foot_slip_m: 0.0521229
+    walking.peak_foot_fz_N: 1427.76
+    walking.stance_max_abs_error_rad: 0.0466101
+    walking.stance_worst_mean_abs_error_rad: 0.00597317
+    walking.swing_max_abs_error_rad: 0.0771791

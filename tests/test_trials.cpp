@@ -115,7 +115,18 @@ HYDROLEG_MIMO_TRIAL("side_to_side_switching")
 HYDROLEG_MIMO_TRIAL("zmp_control")
 HYDROLEG_MIMO_TRIAL("walking_ground")
 
-TEST_CASE("every scenario in scenarios/ and scenarios/mimo/ is a shipped trial here and in tests/published.yaml") {
+#define HYDROLEG_ROBUSTNESS_TRIAL(name) \
+    TEST_CASE("shipped trial robustness/" name ": its published figures") { checkPublished("robustness/" name); }
+HYDROLEG_ROBUSTNESS_TRIAL("walk_push_lateral")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_step_down")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_step_up")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_slope")
+HYDROLEG_ROBUSTNESS_TRIAL("side_to_side_mismatch")
+HYDROLEG_ROBUSTNESS_TRIAL("standing_switching")
+HYDROLEG_ROBUSTNESS_TRIAL("standing_fixed")
+HYDROLEG_ROBUSTNESS_TRIAL("standing_mimo")
+
+TEST_CASE("every scenario in scenarios/, scenarios/mimo/ and scenarios/robustness/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
     int n = 0;
     for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios")) {
@@ -133,5 +144,13 @@ TEST_CASE("every scenario in scenarios/ and scenarios/mimo/ is a shipped trial h
         ++m;
     }
     CHECK(m == 5);  // the HYDROLEG_MIMO_TRIAL list
-    CHECK(trials.size() == 25);
+    int r = 0;
+    for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios/robustness")) {
+        if (e.path().extension() != ".yaml") continue;
+        INFO(e.path().string());
+        CHECK(trials["robustness/" + e.path().stem().string()].IsMap());
+        ++r;
+    }
+    CHECK(r == 8);  // the HYDROLEG_ROBUSTNESS_TRIAL list
+    CHECK(trials.size() == 33);
 }

@@ -1,7 +1,9 @@
 #include "hydroleg/analysis/push_recovery.h"
 
 #include "hydroleg/disturbance/push.h"
+#include "hydroleg/io/file_write.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/io/yaml_override.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/util/interrupt.h"
 #include "hydroleg/util/parallel.h"
@@ -9,7 +11,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <unistd.h>
+
+#include <filesystem>
+#include <map>
 
 namespace hydroleg {
 
@@ -86,6 +92,75 @@ std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel
     parallelFor(points.size(), o.threads, job, report);
     if (o.progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
     return points;
+}
+
+std::vector<SweepPlanCell> planPushRecovery(const std::string& path, const Scenario& sc, const PushRecoveryOptions& o,
+                                            int grid, const std::string& dir) {
+    namespace fs = std::filesystem;
+    if (sc.support != Support::Ground) throw InputError(sc.file + ": push-recovery needs support: ground");
+    if (grid < 1) throw InputError("push-recovery: --grid must be at least 1");
+    std::vector<double> at = o.at_s;
+    if (at.empty()) at.push_back(0.5 * (sc.settle_s + sc.duration_s));
+    const fs::path cells_dir = fs::path(dir) / "cells";
+    fs::create_directories(cells_dir);
+    const std::string base = resolvedScenarioYaml(path, {});
+    std::vector<SweepPlanCell> cells;
+    char buf[64];
+    const auto text = [&](double v) { std::snprintf(buf, sizeof buf, "%.17g", v); return std::string(buf); };
+    for (int d = 0; d < o.directions; ++d)
+        for (double t : at)
+            for (int i = 1; i <= grid; ++i) {
+                const double heading = 360.0 * d / o.directions, J = o.max_Ns * i / grid;
+                const Push p = horizontalPush(J, heading * M_PI / 180, t, o.duration_s);
+                YAML::Node root = YAML::Load(base);
+                YAML::Node push;
+                push["type"] = "push";
+                push["body"] = p.body;
+                for (int k = 0; k < 3; ++k) push["force_N"].push_back(p.force_N[k]);
+                push["start_s"] = p.start_s;
+                push["duration_s"] = p.duration_s;
+                root["disturbances"].push_back(push);
+                root["duration_s"] = std::min(sc.duration_s, t + o.duration_s + o.horizon_s);
+                SweepPlanCell cell;
+                cell.index = cells.size();
+                cell.source = path;
+                cell.set = {{"push.heading_deg", text(heading)}, {"push.at_s", text(t)}, {"push.impulse_Ns", text(J)}};
+                std::snprintf(buf, sizeof buf, "%04zu_", cell.index);
+                cell.file = (cells_dir / (buf + sc.name + ".yaml")).string();
+                writeFileAtomic(cell.file, yamlText(root));
+                cell.scenario = loadScenario(cell.file);
+                cells.push_back(std::move(cell));
+            }
+    return cells;
+}
+
+std::vector<PushRecoveryPoint> pushRecoveryFromCells(const std::vector<SweepCell>& cells) {
+    std::map<std::pair<double, double>, std::vector<std::pair<double, bool>>> probes;
+    const auto value = [](const SweepCell& c, const std::string& key) {
+        for (const auto& [k, v] : c.set)
+            if (k == key) return std::strtod(v.c_str(), nullptr);
+        throw InputError("push-recovery --collect: cell " + std::to_string(c.index) + " has no " + key);
+    };
+    for (const SweepCell& c : cells) {
+        if (c.not_run || !c.error.empty()) continue;
+        probes[{value(c, "push.heading_deg"), value(c, "push.at_s")}].emplace_back(value(c, "push.impulse_Ns"),
+                                                                                  !c.fell && !c.diverged);
+    }
+    std::vector<PushRecoveryPoint> out;
+    for (auto& [key, list] : probes) {
+        std::sort(list.begin(), list.end());
+        PushRecoveryPoint p{key.first, key.second, {}};
+        p.result.probes = list;
+        for (const auto& [J, ok] : list) {
+            if (!ok) {
+                p.result.fell = J, p.result.bracketed = true;
+                break;
+            }
+            p.result.survived = J;
+        }
+        out.push_back(p);
+    }
+    return out;
 }
 
 nlohmann::json pushRecoveryJson(const Scenario& sc, const PushRecoveryOptions& o,

@@ -70,12 +70,13 @@ void prepareSweepPlanDir(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string n = e.path().filename().string();
         const bool ours = n == "cells" || n == "runs" || n == "slurm" || n == "plan.json" || n == "jobs.txt" ||
-                          n == "slurm.sbatch" || n == "sweep.json";
+                          n == "slurm.sbatch" || n == "sweep.json" || n == "push_recovery.json" ||
+                          n == "fig_push_recovery.png" || n == "plots";
         if (!ours || !earlier_plan)
             throw InputError(dir + ": not empty and not an earlier plan (holds " + n + "); plan into a new folder");
     }
     for (const char* sub : {"cells", "runs", "slurm"}) fs::remove_all(fs::path(dir) / sub);
-    fs::remove(fs::path(dir) / "sweep.json", ec);
+    for (const char* f : {"sweep.json", "push_recovery.json", "fig_push_recovery.png"}) fs::remove(fs::path(dir) / f, ec);
 }
 
 void writeSweepPlan(const std::string& dir, const std::vector<SweepPlanCell>& cells, const SweepPlanOptions& opts) {
@@ -97,6 +98,7 @@ void writeSweepPlan(const std::string& dir, const std::vector<SweepPlanCell>& ce
                                                       {"duration_s", opts.duration_s ? nlohmann::json(*opts.duration_s)
                                                                                      : nlohmann::json(nullptr)},
                                                       {"monte_carlo", opts.monte_carlo},
+                                                      {"push_recovery", opts.push_recovery},
                                                       {"cells", list}})
                                           .dump(2) + "\n");
     std::ostringstream s;
@@ -127,6 +129,7 @@ CollectedSweep collectSweepPlan(const std::string& dir) {
     }
     CollectedSweep out;
     if (plan.contains("monte_carlo")) out.monte_carlo = plan.at("monte_carlo");
+    if (plan.contains("push_recovery")) out.push_recovery = plan.at("push_recovery");
     for (const nlohmann::json& pc : plan.at("cells")) {
         SweepPlanCell cell;
         cell.index = pc.at("index").get<std::size_t>();

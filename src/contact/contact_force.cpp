@@ -45,12 +45,13 @@ void GroundContactForce::realizeAcceleration(const State& s) const {
     }
     std::vector<::Eigen::Vector3d>& p = scratch_p_;
     std::vector<::Eigen::Vector3d>& v = scratch_v_;
+    const bool flat = terrain_.flat();
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
         for (std::size_t k = 0; k < p.size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
             double rate = 0;
-            if (terrain_.flat()) {
+            if (flat) {
                 law_->normalForce(p[k].z(), v[k].z(), z[arms_ix_ + j], &rate);
             } else {
                 GroundPlane g;
@@ -84,7 +85,6 @@ const ContactLaw& GroundContactForce::lawAt(const ::Eigen::Vector3d& p, GroundPl
 ::Eigen::Vector3d GroundContactForce::pointForce(const ::Eigen::Vector3d& p, const ::Eigen::Vector3d& v,
                                                  const Vector& a, int j, double state) const {
     const ::Eigen::Vector2d anchor(a[2 * j], a[2 * j + 1]);
-    if (terrain_.flat()) return pointContactForce(params_, *law_, p, v, anchor, state);
     GroundPlane g;
     const ContactLaw& law = lawAt(p, g);
     return pointContactForce(params_, law, g, p, v, anchor, state);
@@ -130,12 +130,13 @@ void GroundContactForce::updateAnchors(State& s) const {
     std::vector<std::vector<::Eigen::Vector3d>> ps(patches_.size()), vs(patches_.size());
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) pointKinematics(s, i, ps[i], vs[i]);
     Vector& a = updAnchors(s);
+    const bool flat = terrain_.flat();
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i)
         for (std::size_t k = 0; k < ps[i].size(); ++k) {
             const int j = first_point_[i] + static_cast<int>(k);
             const ::Eigen::Vector2d anchor(a[2 * j], a[2 * j + 1]);
             ::Eigen::Vector2d next;
-            if (terrain_.flat()) {
+            if (flat) {
                 next = updatedAnchor(params_, *law_, ps[i][k], vs[i][k], anchor, padArm(s, j));
             } else {
                 GroundPlane g;
@@ -170,9 +171,12 @@ FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec
     const Vec3 o = pa.body.getBodyTransform(s) * sensor_station;
     FootWrench w;
     w.origin = ::Eigen::Vector3d(o[0], o[1], o[2]);
+    const bool flat = terrain_.flat();  // the flat path inline: the trials' hot loop
     for (std::size_t k = 0; k < p.size(); ++k) {
         const int j = first_point_[patch] + static_cast<int>(k);
-        const ::Eigen::Vector3d f = pointForce(p[k], v[k], a, j, z[arms_ix_ + j]);
+        const ::Eigen::Vector3d f =
+            flat ? pointContactForce(params_, *law_, p[k], v[k], ::Eigen::Vector2d(a[2 * j], a[2 * j + 1]), z[arms_ix_ + j])
+                 : pointForce(p[k], v[k], a, j, z[arms_ix_ + j]);
         w.force += f;
         w.moment += (p[k] - w.origin).cross(f);
     }

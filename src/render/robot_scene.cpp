@@ -174,14 +174,14 @@ Scene RobotSceneBuilder::build(const TickSample& sample) const {
         const SimTK::MobilizedBody& foot = robot_.foot(leg == 0);
         for (const Eigen::Vector3d& p : robot_.model().solePoints()) {
             const SimTK::Vec3 w = foot.findStationLocationInGround(s, SimTK::Vec3(p.x(), p.y(), p.z()));
-            if (w[2] <= 1e-4) touching.emplace_back(w[0], w[1]);
+            if (w[2] - contact->terrain().height(w[0], w[1]) <= 1e-4) touching.emplace_back(w[0], w[1]);
         }
     }
     const std::vector<Eigen::Vector2d> hull = convexHull(touching);
     if (hull.size() >= 3) {
         ScenePolygon poly;
         poly.color = {0.95f, 0.78f, 0.15f};
-        for (const auto& p : hull) poly.points.emplace_back(p.x(), p.y(), 0.001);
+        for (const auto& p : hull) poly.points.emplace_back(p.x(), p.y(), contact->terrain().height(p.x(), p.y()) + 0.001);
         scene.overlay.polygons.push_back(poly);
     }
     // Ground reaction of each sole, drawn from its centre of pressure.
@@ -191,14 +191,15 @@ Scene RobotSceneBuilder::build(const TickSample& sample) const {
         const auto cop = zmpFromWrenches(w, FootWrench{}, 0.0, robot_.model().min_zmp_load_N);
         if (!cop) continue;
         SceneArrow a;
-        a.tail = Eigen::Vector3d(cop->x(), cop->y(), 0.0);
+        a.tail = Eigen::Vector3d(cop->x(), cop->y(), contact->terrain().height(cop->x(), cop->y()));
         a.head = a.tail + scale * w.force;
         a.color = {0.95f, 0.50f, 0.10f};
         scene.overlay.arrows.push_back(a);
     }
     if (sample.zmp_valid) {
         SceneCylinder zmp;
-        zmp.pose.translation() = Eigen::Vector3d(sample.zmp_world.x(), sample.zmp_world.y(), 0.003);
+        zmp.pose.translation() = Eigen::Vector3d(sample.zmp_world.x(), sample.zmp_world.y(),
+                                                 contact->terrain().height(sample.zmp_world.x(), sample.zmp_world.y()) + 0.003);
         zmp.radius = 0.025;
         zmp.half_length = 0.003;
         zmp.color = {0.85f, 0.10f, 0.55f};

@@ -5,6 +5,12 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unistd.h>
 
 using namespace hydroleg;
 
@@ -44,4 +50,33 @@ TEST_CASE("bisection stops when asked, keeping its bracket") {
     CHECK(b.bracketed);
     CHECK(b.survived == 80);
     CHECK(b.fell == 160);
+}
+
+TEST_CASE("push-recovery --plan writes one probe per heading, time and impulse; --collect reads the threshold back") {
+    namespace fs = std::filesystem;
+    const fs::path d = fs::temp_directory_path() / ("hydroleg_pr_plan_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    const std::string exe = HYDROLEG_BINARY, src = HYDROLEG_SOURCE_DIR;
+    const std::string plan = (d / "plan").string();
+    REQUIRE(std::system((exe + " push-recovery " + src + "/scenarios/robustness/standing_switching.yaml --directions 2 "
+                         "--at 2.0 --horizon 0.5 --grid 3 --max 150 --plan " + plan + " > /dev/null").c_str()) == 0);
+    std::ifstream jobs(plan + "/jobs.txt");
+    int lines = 0;
+    for (std::string l; std::getline(jobs, l);) ++lines;
+    CHECK(lines == 6);  // 2 headings × 3 impulses (50, 100, 150 N·s)
+    // nothing run yet: the collection says so and exits 1
+    CHECK(std::system((exe + " push-recovery --collect " + plan + " --no-plot > /dev/null 2>&1").c_str()) != 0);
+    REQUIRE(std::system(("parallel --jobs 2 < " + plan + "/jobs.txt").c_str()) == 0);
+    REQUIRE(std::system((exe + " push-recovery --collect " + plan + " --no-plot > /dev/null").c_str()) == 0);
+    std::ifstream in(plan + "/push_recovery.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    REQUIRE(j.at("points").size() == 2);
+    for (const auto& p : j.at("points")) {
+        // standing survives ~46-49 N·s forward and back (docs/robustness.md): 50 falls within 0.5 s
+        // or not, 150 surely does; the threshold is a grid value below the first fall
+        CHECK(p.at("probes").size() == 3);
+        CHECK(p.at("smallest_fell_Ns").get<double>() <= 150);
+        CHECK(p.at("largest_survived_Ns").get<double>() < p.at("smallest_fell_Ns").get<double>());
+    }
+    fs::remove_all(d);
 }

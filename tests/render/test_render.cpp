@@ -142,10 +142,11 @@ TEST_CASE("renderer: a box is drawn where the camera projection puts it, the res
     CHECK(background + n >= img.width * img.height - 4 * std::sqrt(double(n)) * 4);
 }
 
-TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mode, the overlays") {
-    const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+namespace {
+
+/// The scene of `robot` standing still, the high gains fixed, at its first tick; and that tick's state.
+std::pair<Scene, SimTK::State> standingScene(const RobotModel& model, Humanoid& robot) {
     const Humanoid nominal(model, Support::Ground, 0);
-    Humanoid robot(model, Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
     const PelvisMotion motion(still, model.legGeometry(true), model.legGeometry(false));
@@ -165,7 +166,15 @@ TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mod
     capture.builder = &builder;
     SimTK::State s = robot.makeStandingState(motion.targets(0).q);
     handler->update(s);
-    const Scene& sc = capture.scene;
+    return {capture.scene, s};
+}
+
+}  // namespace
+
+TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mode, the overlays") {
+    const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+    Humanoid robot(model, Support::Ground, 0);
+    const Scene sc = standingScene(model, robot).first;
 
     int boxes = 0;
     for (const UrdfLink& l : model.tree.links) boxes += l.has_box;
@@ -193,6 +202,32 @@ TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mod
     CHECK_REL(fz, weight, 0.02);
     CHECK(sc.overlay.cylinders.size() == 1);  // the ZMP marker
     CHECK(std::abs(sc.overlay.cylinders[0].pose.translation().y()) < 0.01);  // between the feet
+}
+
+TEST_CASE("the scene draws the terrain and an active push: a floor 1 cm up under the robot, a red arrow onto the pelvis") {
+    const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+    Terrain floor;
+    floor.steps.push_back({-10.0, 0.01});
+    Push push;
+    push.force_N = Eigen::Vector3d(0, 300, 0);
+    push.start_s = 0;
+    push.duration_s = 0.1;
+    Humanoid robot(model, Support::Ground, 0, floor, {push});
+    const auto [sc, s] = standingScene(model, robot);
+    int boxes = 0;
+    for (const UrdfLink& l : model.tree.links) boxes += l.has_box;
+    REQUIRE(sc.world.boxes.size() == static_cast<size_t>(boxes) + 1);  // the raised floor's slab
+    CHECK_ABS(sc.world.boxes.back().pose.translation().z(), 0.012, 1e-12);
+    REQUIRE(sc.overlay.polygons.size() == 1);  // the soles on the raised floor still count as down
+    CHECK_ABS(sc.overlay.polygons[0].points[0].z(), 0.011, 1e-12);
+    REQUIRE(sc.overlay.arrows.size() == 3);  // two sole forces and the push
+    const SceneArrow& p = sc.overlay.arrows[0];
+    CHECK(p.color.r > 0.8f);
+    CHECK((p.head - p.tail).normalized().y() > 0.999);  // along the push, onto the pelvis
+    SimTK::State at = s;
+    robot.system().realize(at, SimTK::Stage::Position);
+    const SimTK::Vec3 pelvis = robot.pelvis().getBodyOriginLocation(at);
+    CHECK_ABS((p.head - Eigen::Vector3d(pelvis[0], pelvis[1], pelvis[2])).norm(), 0.0, 1e-12);
 }
 
 TEST_CASE("frames: drawn at the scenario's rate, and the CSV is byte-identical with them off") {

@@ -7,6 +7,7 @@
 // sweep's threads.
 #pragma once
 
+#include "hydroleg/analysis/sweep.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 
@@ -57,6 +58,17 @@ std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel
 /// fallen impulse, the probes).
 nlohmann::json pushRecoveryJson(const Scenario& sc, const PushRecoveryOptions& o,
                                 const std::vector<PushRecoveryPoint>& points);
+
+/// The probes as a plan for GNU parallel or Slurm (sweep_plan.h) instead of a bisection: for each
+/// (heading, time) the impulses max·i/grid, i = 1 … grid, each a cell file (the scenario with the
+/// push appended and its duration cut to the horizon) in `dir`/cells. `dir` must be absolute.
+std::vector<SweepPlanCell> planPushRecovery(const std::string& scenario_path, const Scenario& sc,
+                                            const PushRecoveryOptions& o, int grid, const std::string& dir);
+
+/// A collected plan's cells (sweep_plan.h collectSweepPlan) as points: per (heading, time) the
+/// largest impulse that stood below the smallest that fell (the outcome taken as monotone), the
+/// grid's probes recorded. Cells not run are left out of their point.
+std::vector<PushRecoveryPoint> pushRecoveryFromCells(const std::vector<SweepCell>& cells);
 
 /// The table: one row per heading, one column per time, the largest survived impulse [N·s].
 std::string pushRecoveryTable(const std::vector<PushRecoveryPoint>& points, const PushRecoveryOptions& o);

@@ -23,6 +23,7 @@ struct SweepPlanOptions {
     std::string hydroleg;              ///< the binary the jobs run (absolute)
     std::optional<double> duration_s;  ///< --duration for every run, else each scenario's
     nlohmann::json monte_carlo;        ///< a Monte Carlo sweep's samples, seed and --vary arguments (else null)
+    nlohmann::json push_recovery;      ///< a push-recovery plan's options (else null)
 };
 
 /// The shell command of one cell: cd DIR, `hydroleg run` its file into runs/NNNN, log beside it.
@@ -41,6 +42,7 @@ struct CollectedSweep {
     std::vector<std::size_t> missing;    ///< indices without a finished summary.json
     std::vector<std::string> why;        ///< per missing cell: no summary yet, interrupted, the log's last line
     nlohmann::json monte_carlo;          ///< the plan's Monte Carlo block (null for a grid)
+    nlohmann::json push_recovery;        ///< a push-recovery plan's options (null otherwise)
 };
 
 /// Reads plan.json and each cell's runs/NNNN/summary.json. Throws InputError if `dir` is not a plan.

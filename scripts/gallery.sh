@@ -47,4 +47,11 @@ cp renders/bode_l_hip_pitch/fig_bode.png "$OUT/bode_l_hip_pitch.png"
   --out renders/sweep_stiffness_frequency > /dev/null
 "$BIN" plot renders/sweep_stiffness_frequency > /dev/null
 cp renders/sweep_stiffness_frequency/fig_sweep_map.png "$OUT/sweep_stiffness_frequency.png"
+# robustness: the walk's 30 N·s lateral push at mid single support (the red arrow), and how hard a
+# push the standing robot survives by heading (docs/robustness.md)
+"$BIN" run scenarios/robustness/walk_push_lateral.yaml --out renders/walk_push_lateral --quiet > /dev/null
+cp renders/walk_push_lateral/frame_00181.png "$OUT/walk_push_lateral.png"  # t = 6.00 s
+"$BIN" push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0 \
+  --out renders/push_recovery_standing_switching > /dev/null
+cp renders/push_recovery_standing_switching/fig_push_recovery.png "$OUT/push_recovery_standing_switching.png"
 echo "gallery: plots copied into $OUT"

@@ -126,31 +126,25 @@ HYDROLEG_ROBUSTNESS_TRIAL("standing_switching")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_fixed")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_mimo")
 
-TEST_CASE("every scenario in scenarios/, scenarios/mimo/ and scenarios/robustness/ is a shipped trial here and in tests/published.yaml") {
-    const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
+namespace {
+/// How many scenario files `folder` (under scenarios/) holds, each checked to be a trial of
+/// published.yaml under `prefix` + its stem.
+int publishedIn(const YAML::Node& trials, const std::string& folder, const std::string& prefix) {
     int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios")) {
+    for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios" + folder)) {
         if (e.path().extension() != ".yaml") continue;
         INFO(e.path().string());
-        CHECK(trials[e.path().stem().string()].IsMap());
+        CHECK(trials[prefix + e.path().stem().string()].IsMap());
         ++n;
     }
-    CHECK(n == 20);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
-    int m = 0;
-    for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios/mimo")) {
-        if (e.path().extension() != ".yaml") continue;
-        INFO(e.path().string());
-        CHECK(trials["mimo/" + e.path().stem().string()].IsMap());
-        ++m;
-    }
-    CHECK(m == 5);  // the HYDROLEG_MIMO_TRIAL list
-    int r = 0;
-    for (const auto& e : std::filesystem::directory_iterator(kSource + "/scenarios/robustness")) {
-        if (e.path().extension() != ".yaml") continue;
-        INFO(e.path().string());
-        CHECK(trials["robustness/" + e.path().stem().string()].IsMap());
-        ++r;
-    }
-    CHECK(r == 8);  // the HYDROLEG_ROBUSTNESS_TRIAL list
+    return n;
+}
+}  // namespace
+
+TEST_CASE("every scenario in scenarios/, scenarios/mimo/ and scenarios/robustness/ is a shipped trial here and in tests/published.yaml") {
+    const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
+    CHECK(publishedIn(trials, "", "") == 20);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
+    CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
+    CHECK(publishedIn(trials, "/robustness", "robustness/") == 8);  // the HYDROLEG_ROBUSTNESS_TRIAL list
     CHECK(trials.size() == 33);
 }

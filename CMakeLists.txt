@@ -72,10 +72,11 @@ add_library(hydroleg_core STATIC
   src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp
   src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
   src/sim/believed_state.cpp src/sim/linearize.cpp src/sim/mimo_design.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp
-  src/render/frame_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
+  src/render/frame_recorder.cpp src/render/replay_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp
   src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/monte_carlo.cpp src/analysis/push_recovery.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
   src/plot/gnuplot.cpp src/plot/plot.cpp src/plot/sweep_plot.cpp
+  src/view/replay_page.cpp src/view/sweep_index.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
 target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
@@ -92,7 +93,7 @@ endif()
 
 # The command line: main.cpp dispatches to one file per subcommand (src/cli/commands.h).
 add_executable(hydroleg
-  src/cli/bode.cpp src/cli/linearize.cpp src/cli/main.cpp src/cli/plot.cpp src/cli/push_recovery.cpp src/cli/report.cpp src/cli/run.cpp src/cli/sweep.cpp src/cli/tune.cpp src/cli/zmp_identify.cpp)
+  src/cli/bode.cpp src/cli/linearize.cpp src/cli/main.cpp src/cli/plot.cpp src/cli/push_recovery.cpp src/cli/report.cpp src/cli/run.cpp src/cli/sweep.cpp src/cli/tune.cpp src/cli/view.cpp src/cli/zmp_identify.cpp)
 target_link_libraries(hydroleg PRIVATE hydroleg_core)
 target_compile_definitions(hydroleg PRIVATE HYDROLEG_VERSION="${PROJECT_VERSION}")
 

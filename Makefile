@@ -1,5 +1,6 @@
-# Thin wrapper: `make build`, `make demo`, `make test`, `make test-sanitize`, `make test-cluster`,
-# `make fuzz`, `make gallery`. CMake does the real work in build/.
+# Thin wrapper: `make build`, `make demo`, `make test`, `make test-view`, `make test-sanitize`,
+# `make test-cluster`, `make fuzz`, `make gallery`. CMake does the real work in build/; the
+# replay page's bundle (web/, `make web`) is built by esbuild from web/node_modules.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
@@ -11,7 +12,7 @@ FUZZ_INPUTS ?= scenario model urdf
 
 BENCH_RUNS ?= 5
 
-.PHONY: deps simbody build demo test test-sanitize test-cluster fuzz bench gallery clean
+.PHONY: deps simbody web build demo test test-view test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -20,7 +21,12 @@ deps:
 simbody: deps
 	bash scripts/build-simbody.sh
 
-build: simbody
+# The replay page (hydroleg view): web/'s modules with three.js and uPlot from npm (pinned by
+# web/package-lock.json, installed by install-deps.sh's `npm ci`), bundled into $(BUILD_DIR)/web/.
+web: deps
+	node web/build.mjs $(BUILD_DIR)/web
+
+build: simbody web
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
@@ -29,6 +35,13 @@ demo: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The replay page: web/'s unit tests (node's test runner), then shipped runs' replays opened in
+# Debian's Chromium driven by playwright-core, offline (scripts/test-view.sh, docs/replay.md).
+test-view: build
+	bash scripts/install-deps.sh view
+	cd web && node --test test/
+	bash scripts/test-view.sh $(BUILD_DIR)
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
 # silences leaks inside the uninstrumented Simbody only).

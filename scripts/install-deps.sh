@@ -2,7 +2,9 @@
 # Installs the Debian packages hydroleg builds and runs with. Idempotent: packages already
 # present are skipped, so `make build` stays fast once a machine is set up.
 # `install-deps.sh fuzz` adds what `make fuzz` needs (clang and its libFuzzer runtime),
-# `install-deps.sh cluster` what `make test-cluster` needs (Slurm and munge).
+# `install-deps.sh cluster` what `make test-cluster` needs (Slurm and munge), `install-deps.sh
+# view` what `make test-view` needs (Debian's Chromium). Every call also installs the replay page's
+# npm packages (web/package-lock.json) with `npm ci`, once per lock file.
 set -euo pipefail
 
 PACKAGES=(
@@ -21,11 +23,18 @@ PACKAGES=(
   fonts-dejavu-core     # the plots' font
   parallel              # GNU parallel: runs a sweep plan's jobs.txt (and its test)
 )
+# Node.js and npm bundle the replay page (web/); a machine that has them (any source) keeps its own
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  PACKAGES+=(nodejs npm)
+fi
 if [ "${1:-}" = "fuzz" ]; then
   PACKAGES+=(clang libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes
 fi
 if [ "${1:-}" = "bench" ]; then
   PACKAGES+=(libmujoco-dev)              # make bench: the MuJoCo peer it compares against
+fi
+if [ "${1:-}" = "view" ]; then
+  PACKAGES+=(chromium)                   # make test-view: the replay opened in a real browser
 fi
 if [ "${1:-}" = "cluster" ]; then
   PACKAGES+=(slurm-wlm munge python3)    # make test-cluster: a one-node Slurm on localhost
@@ -38,13 +47,19 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}" >&2
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The replay page's packages, exactly as web/package-lock.json pins them (three.js, uPlot, esbuild,
+# playwright-core); again only when the lock file changed since the last install.
+WEB="$(cd "$(dirname "$0")/../web" && pwd)"
+if [ ! -f "$WEB/node_modules/.package-lock.json" ] || [ "$WEB/package-lock.json" -nt "$WEB/node_modules/.package-lock.json" ]; then
+  echo "install-deps: npm ci in web/" >&2
+  (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error)
+fi

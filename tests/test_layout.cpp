@@ -18,7 +18,7 @@ namespace {
 // Lowest first. cli/ (src only) sits above them all.
 const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "contact", "disturbance", "model",
                                           "control", "motion", "estimation", "sim", "render", "run",
-                                          "analysis", "plot", "cli"};
+                                          "analysis", "plot", "view", "cli"};
 
 int rank(const std::string& folder) {
     const auto it = std::find(kLayers.begin(), kLayers.end(), folder);

@@ -263,6 +263,12 @@ std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const Sw
         ro.progress = false;
         ro.duration_override = opts.duration_s;
         try {
+            if (!opts.keep_runs_dir.empty()) {
+                ro.out_dir = (fs::path(opts.keep_runs_dir) / sweepRunFolder(plan[i])).string();
+                std::error_code ec;
+                fs::create_directories(ro.out_dir, ec);
+                if (ec) throw InputError(ro.out_dir + ": cannot create the cell's run folder (" + ec.message() + ")");
+            }
             const RunSummary s = runScenario(sc, *models.at(sc.model_file), ro);
             cells[i] = sweepCellFromSummary(plan[i], summaryJson(s));  // the same reading as --collect
         } catch (const InputError& e) {  // this cell's failure, not the sweep's

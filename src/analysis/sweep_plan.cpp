@@ -23,11 +23,6 @@ std::string shellQuoted(const std::string& s) {
     return out + "'";
 }
 
-/// runs/NNNN for cells/NNNN_<scenario>.yaml.
-std::string runFolder(const SweepPlanCell& cell) {
-    const std::string stem = fs::path(cell.file).stem().string();
-    return "runs/" + stem.substr(0, stem.find('_'));
-}
 
 std::string relativeToDir(const std::string& dir, const std::string& file) {
     return fs::relative(fs::absolute(file), dir).string();
@@ -51,7 +46,7 @@ std::string lastLine(const fs::path& p) {
 }  // namespace
 
 std::string sweepJobCommand(const std::string& dir, const SweepPlanCell& cell, const SweepPlanOptions& opts) {
-    const std::string out = runFolder(cell);
+    const std::string out = sweepRunFolder(cell);
     std::string cmd = "cd " + shellQuoted(dir) + " && " + shellQuoted(opts.hydroleg) + " run " +
                       shellQuoted(relativeToDir(dir, cell.file)) + " --no-render --quiet --out " + out;
     if (opts.duration_s) {
@@ -90,7 +85,7 @@ void writeSweepPlan(const std::string& dir, const std::vector<SweepPlanCell>& ce
         nlohmann::json set = nlohmann::json::array();
         for (const auto& [k, v] : c.set) set.push_back({k, v});
         list.push_back({{"index", c.index}, {"source", c.source}, {"set", set},
-                        {"file", relativeToDir(dir, c.file)}, {"out", runFolder(c)}});
+                        {"file", relativeToDir(dir, c.file)}, {"out", sweepRunFolder(c)}});
         if (c.sample) list.back()["sample"] = *c.sample, list.back()["seed"] = *c.seed;
     }
     writeFileAtomic((d / "jobs.txt").string(), jobs.str());
@@ -173,6 +168,11 @@ std::string rerunAdvice(const std::string& dir, const std::vector<std::size_t>& 
     return "  rerun only those with GNU parallel:  sed -n " + shellQuoted(lines) + " " + shellQuoted((fs::path(dir) / "jobs.txt").string()) +
            " | parallel\n  or on Slurm:                        sbatch --array=" + array + " " +
            shellQuoted((fs::path(dir) / "slurm.sbatch").string()) + "\n";
+}
+
+std::string sweepRunFolder(const SweepPlanCell& cell) {
+    const std::string stem = fs::path(cell.file).stem().string();
+    return "runs/" + stem.substr(0, stem.find('_'));
 }
 
 }  // namespace hydroleg

@@ -55,6 +55,7 @@ struct Command {
     std::function<int()> run;         ///< its work, reading the options parsed into it
 };
 
+Command addViewCommand(CLI::App& app);          // view.cpp
 Command addRunCommand(CLI::App& app);           // run.cpp
 Command addJointsCommand(CLI::App& app);        // report.cpp
 Command addLqrCommand(CLI::App& app);           // report.cpp

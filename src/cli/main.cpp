@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
         addRunCommand(app),   addJointsCommand(app), addLqrCommand(app),
         addSweepCommand(app), addGainsCommand(app),  addTuneCommand(app),
         addBodeCommand(app),  addZmpIdentifyCommand(app), addLinearizeCommand(app), addPlotCommand(app),
-        addPushRecoveryCommand(app),
+        addPushRecoveryCommand(app), addViewCommand(app),
     };
 
     try {

@@ -10,6 +10,7 @@
 #include "hydroleg/run/summary.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/util/interrupt.h"
+#include "hydroleg/view/replay_page.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -26,7 +27,7 @@ namespace {
 
 struct RunArgs {
     std::string scenario_path, out_dir;
-    bool no_render = false, quiet = false, video = false;
+    bool no_render = false, quiet = false, video = false, html = false;
     std::optional<double> duration;
 };
 
@@ -42,6 +43,11 @@ int runCommand(const RunArgs& a) {
     if (a.video && !findExecutable("ffmpeg"))  // say so before the run, not after it
         throw std::runtime_error("--video needs ffmpeg, which is not on PATH: install it with "
                                  "`sudo apt-get install ffmpeg`, or run without --video");
+    std::string web_dir;
+    if (a.html) {  // say so before the run, not after it
+        if (sc.output.replay_hz <= 0) throw InputError("--html needs the replay's poses: output.replay_hz is 0");
+        web_dir = replayBundleDir();
+    }
     const RobotModel model = loadRobotModel(sc.model_file);
     std::optional<PaperTable> paper;
     if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
@@ -90,6 +96,11 @@ int runCommand(const RunArgs& a) {
     }
     std::cout << "  wrote " << (fs::path(out_dir) / "trajectory.csv").string() << " ("
               << summary.rows << " rows) and summary.json\n";
+    if (a.html) {  // also for a run that fell, diverged or was interrupted: the page shows it
+        ViewOptions view;
+        view.web_dir = web_dir;
+        std::cout << "  wrote " << writeRunReplay(out_dir, "", view) << "\n";
+    }
     if (summary.frames > 0) {
         std::printf("  rendered %d frames (%d x %d) in %.2f s: %.1f frames/s\n", summary.frames,
                     sc.output.render.width, sc.output.render.height, summary.render_wall_s,
@@ -126,6 +137,7 @@ Command addRunCommand(CLI::App& app) {
                     ->check(positiveNumber());
     run->add_flag("--quiet", a->quiet, "no progress on stderr");
     run->add_flag("--video", a->video, "also assemble the frames into run.mp4 (needs ffmpeg)");
+    run->add_flag("--html", a->html, "also write replay.html, the run to scrub in a browser (hydroleg view)");
     return {run, [a, duration, dur] {
                 if (dur->count()) a->duration = *duration;
                 return runCommand(*a);

@@ -33,7 +33,7 @@ struct SweepArgs {
     SweepRunOptions opts;
     std::string out, plan, collect;
     double duration = 0;
-    bool json = false;
+    bool json = false, keep_runs = false;
     // Monte Carlo (analysis/monte_carlo.h)
     std::size_t samples = 0;
     std::uint64_t seed = 0;
@@ -142,6 +142,8 @@ int sweepCommand(SweepArgs a) {
     const OutputLock lock(out);  // one sweep (or run) per folder
     const std::string file = (fs::path(out) / "sweep.json").string();
     fs::remove_all(fs::path(out) / "cells", ec);
+    fs::remove_all(fs::path(out) / "runs", ec);  // an earlier sweep's kept runs never pass for this one's
+    if (a.keep_runs) a.opts.keep_runs_dir = out;
     const auto plan = planSweepCells(a.paths, axes, (fs::path(out) / "cells").string(), samples);
     installInterruptHandlers();
     const auto cells = runSweep(plan, a.opts);
@@ -190,6 +192,9 @@ Command addSweepCommand(CLI::App& app) {
     sweep->add_option("--plan", a->plan, "write the cells, jobs.txt and slurm.sbatch into this folder; run nothing");
     sweep->add_option("--collect", a->collect, "merge a plan's finished runs into its sweep.json (exit 1 while any is missing)");
     sweep->add_flag("--json", a->json, "print JSON instead of the table");
+    sweep->add_flag("--keep-runs", a->keep_runs,
+                    "keep each cell's run (trajectory.csv, summary.json, replay record) in OUT/runs/NNNN, "
+                    "for `hydroleg view OUT`");
     sweep->add_option("--samples", a->samples, "Monte Carlo: run every scenario (and grid point) this many times, "
                                                "the --vary keys drawn afresh each time (docs/robustness.md)")
         ->check(CLI::Range(1, 1000000));

@@ -74,13 +74,10 @@ private:
 
 }  // namespace
 
-namespace {
-
-/// The floor where it is not the plane z = 0, as thin slabs on it: each step's higher (tan) or
-/// lower (slate) floor, each slope's tilted plane, each soft patch (violet), over the drawn ground.
-void addTerrain(const Terrain& t, Scene& scene) {
-    if (t.flat()) return;
-    const double reach = scene.ground_half_size_m, cx = scene.ground_center.x();
+std::vector<SceneBox> RobotSceneBuilder::terrainSlabs(const Terrain& t, const Eigen::Vector2d& centre, double reach) {
+    std::vector<SceneBox> out;
+    if (t.flat()) return out;
+    const double cx = centre.x(), cy = centre.y();
     const auto slab = [&](double x0, double x1, double y0, double y1, double z, double pitch, Rgb color) {
         if (x1 <= x0 || y1 <= y0) return;
         SceneBox b;
@@ -89,26 +86,26 @@ void addTerrain(const Terrain& t, Scene& scene) {
                  Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY());
         b.half = Eigen::Vector3d(0.5 * len, 0.5 * (y1 - y0), 0.0015);
         b.color = color;
-        scene.world.boxes.push_back(b);
+        out.push_back(b);
     };
-    const double lo = cx - reach, hi = cx + reach;
+    const double lo = cx - reach, hi = cx + reach, ylo = cy - reach, yhi = cy + reach;
+    // each step's higher (tan) or lower (slate) floor, each slope's tilted plane, each soft patch (violet)
     for (const FloorStep& st : t.steps) {
         const double x0 = std::max(lo, st.x_m);
         const double h = t.height(x0 + 1e-6, 0);
-        slab(x0, hi, -reach, reach, std::max(h, 0.0) + 0.002, 0,
+        slab(x0, hi, ylo, yhi, std::max(h, 0.0) + 0.002, 0,
              st.height_m > 0 ? Rgb{0.80f, 0.68f, 0.45f} : Rgb{0.40f, 0.47f, 0.60f});
     }
     for (const FloorSlope& sl : t.slopes) {
         const double x0 = std::max(lo, sl.start_x_m);
         const double xm = 0.5 * (x0 + hi);
-        slab(x0, hi, -reach, reach, t.height(xm, 0) + 0.002, sl.grade_x_rad, Rgb{0.72f, 0.62f, 0.42f});
+        slab(x0, hi, ylo, yhi, t.height(xm, 0) + 0.002, sl.grade_x_rad, Rgb{0.72f, 0.62f, 0.42f});
     }
     for (const SoftPatch& p : t.patches)
         slab(p.x_min_m, p.x_max_m, p.y_min_m, p.y_max_m, t.height(0.5 * (p.x_min_m + p.x_max_m), 0) + 0.003, 0,
              Rgb{0.62f, 0.45f, 0.80f});
+    return out;
 }
-
-}  // namespace
 
 double forceArrowScale(double robot_weight_N) { return robot_weight_N > 0 ? 0.6 / robot_weight_N : 0; }
 
@@ -124,6 +121,32 @@ RobotSceneBuilder::RobotSceneBuilder(const Humanoid& robot, const CameraConfig& 
         if (link.name.rfind("r_", 0) == 0) leg_of_body_[index] = 1;
     }
     weight_N_ = robot.model().tree.totalMass() * robot.model().gravity_mps2;
+}
+
+std::vector<BodyShapes> RobotSceneBuilder::bodyShapes() const {
+    const auto& matter = robot_.matter();
+    std::vector<BodyShapes> out;
+    for (int body = 1; body < matter.getNumBodies(); ++body) {
+        BodyShapes b;
+        b.leg = body < int(leg_of_body_.size()) ? leg_of_body_[body] : -1;
+        Scene scene;
+        for (const SimTK::DecorativeGeometry& g : geometry_) {
+            if (g.getBodyId() != body) continue;
+            SimTK::Vec3 scale = g.getScaleFactors();
+            for (int k = 0; k < 3; ++k)
+                if (scale[k] <= 0) scale[k] = 1;
+            SceneCollector collect(scene, g.getTransform(), scale, nullptr);
+            g.implementGeometry(collect);
+        }
+        if (scene.world.boxes.empty() && scene.world.cylinders.empty() && scene.world.spheres.empty() &&
+            scene.world.lines.empty())
+            continue;
+        for (const UrdfLink& link : robot_.model().tree.links)
+            if (robot_.body(link.name).getMobilizedBodyIndex() == body) b.link = link.name;
+        b.shapes = std::move(scene.world);
+        out.push_back(std::move(b));
+    }
+    return out;
 }
 
 Scene RobotSceneBuilder::build(const TickSample& sample) const {
@@ -167,7 +190,9 @@ Scene RobotSceneBuilder::build(const TickSample& sample) const {
     }
     const GroundContactForce* contact = robot_.contact();
     if (!contact) return scene;
-    addTerrain(contact->terrain(), scene);
+    for (const SceneBox& b : terrainSlabs(contact->terrain(), Eigen::Vector2d(scene.ground_center.x(), 0),
+                                          scene.ground_half_size_m))
+        scene.world.boxes.push_back(b);
     // Support polygon: every sole point on or in the ground.
     std::vector<Eigen::Vector2d> touching;
     for (int leg = 0; leg < 2; ++leg) {

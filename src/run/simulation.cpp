@@ -7,6 +7,7 @@
 #include "hydroleg/run/run_observers.h"
 #include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/render/frame_recorder.h"
+#include "hydroleg/render/replay_recorder.h"
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/sim/motion_factory.h"
 #include "hydroleg/io/yaml_check.h"
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -183,6 +185,16 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
         frames = std::make_unique<FrameRecorder>(robot, sc.output.render, opts.out_dir);
         observers.add(frames.get());
     }
+    std::unique_ptr<ReplayRecorder> replay;
+    if (!opts.out_dir.empty()) {
+        std::error_code ec;  // a previous run's replay files never pass for this one's
+        for (const char* name : {"scene.json", "poses.csv", "replay.html"})
+            std::filesystem::remove(std::filesystem::path(opts.out_dir) / name, ec);
+    }
+    if (sc.output.replay_hz > 0 && !opts.out_dir.empty()) {
+        replay = std::make_unique<ReplayRecorder>(robot, sc, opts.out_dir);
+        observers.add(replay.get());
+    }
 
     const auto q0 = motion->targets(0).q;
     State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
@@ -246,6 +258,13 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     if (frames) {
         summary.frames = frames->frames();
         summary.render_wall_s = frames->renderSeconds();
+    }
+    if (replay) {
+        try {
+            replay->close();
+        } catch (const WriteError& e) {
+            if (summary.output_error.empty()) summary.output_error = e.what();
+        }
     }
     if (csv) {
         try {

@@ -377,6 +377,11 @@ Scenario loadScenario(const std::string& path) {
     {
         YamlMap out(top.required("output"));
         s.output.log_every = static_cast<int>(out.required("log_every").asInt(1, 1000000));
+        if (auto f = out.optional("replay_hz")) {
+            s.output.replay_hz = f->asDouble(0, 1000);
+            if (s.output.replay_hz > s.controller.rate_hz)
+                f->fail("must not exceed controller.rate_hz (poses are taken at control ticks)");
+        }
         YamlMap render(out.required("render"));
         RenderConfig& r = s.output.render;
         r.enabled = render.required("enabled").asBool();

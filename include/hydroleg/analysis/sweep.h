@@ -110,7 +110,13 @@ struct SweepRunOptions {
     std::optional<double> duration_s;  ///< default: each scenario's
     int threads = 2;
     bool progress = true;
+    /// Non-empty: each cell's run folder (trajectory.csv, summary.json, the replay's record) is
+    /// kept under this folder as runs/NNNN, as a plan's are (`sweep --keep-runs`).
+    std::string keep_runs_dir;
 };
+
+/// runs/NNNN, the folder a plan's (or a kept) run of cells/NNNN_<scenario>.yaml goes to.
+std::string sweepRunFolder(const SweepPlanCell& cell);
 
 /// Runs every cell in process (frames off, as `--no-render`), spread over threads. A SIGINT or
 /// SIGTERM leaves the cells not finished marked not run; a cell whose run throws is marked not

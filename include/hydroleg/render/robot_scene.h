@@ -12,12 +12,22 @@
 
 #include <Simbody.h>
 
+#include <string>
 #include <vector>
 
 namespace hydroleg {
 
 /// Length of a ground-reaction arrow per newton: the robot's weight draws 0.6 m.
 double forceArrowScale(double robot_weight_N);
+
+/// One body's shapes in its own frame, for a replay that places them by the body's pose
+/// (render/replay_recorder.h). `leg`: 0 left, 1 right (the replay tints them by the leg's blend,
+/// the spheres a darker shade, as build() does), −1 neither.
+struct BodyShapes {
+    std::string link;
+    int leg = -1;
+    SceneLayer shapes;
+};
 
 class RobotSceneBuilder {
 public:
@@ -26,6 +36,14 @@ public:
 
     /// The scene at a tick: `sample.state` realized to Position, overlays from the sample.
     Scene build(const TickSample& sample) const;
+
+    /// Every body that carries geometry, in body index order, its shapes in the body's frame
+    /// with their own colours.
+    std::vector<BodyShapes> bodyShapes() const;
+
+    /// The floor where it is not the plane z = 0 (the scenario's terrain), as thin slabs over
+    /// the square of half side `reach_m` about `centre`, as the frames draw it.
+    static std::vector<SceneBox> terrainSlabs(const Terrain& t, const Eigen::Vector2d& centre, double reach_m);
 
 private:
     const Humanoid& robot_;

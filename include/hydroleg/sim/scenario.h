@@ -66,6 +66,9 @@ struct RenderConfig {
 
 struct OutputConfig {
     int log_every = 1;  ///< one CSV row every N control ticks
+    /// poses.csv's rate for the browser replay (render/replay_recorder.h); 0: no scene.json or
+    /// poses.csv. 100 Hz keeps the 15.5 s walk's replay.html under 5 MB (docs/replay.md) [Hz]
+    double replay_hz = 100;
     RenderConfig render;
 };
 

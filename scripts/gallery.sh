@@ -31,6 +31,7 @@ cp renders/side_to_side_switching/fig_errors.png "$OUT/side_to_side_switching_er
 cp renders/side_to_side_fixed/fig_zmp.png "$OUT/side_to_side_fixed_zmp.png"
 cp renders/zmp_control/fig_zmp_control.png "$OUT/zmp_control_fig10.png"
 cp renders/walking_ground/fig_walking.png "$OUT/walking_ground_fig.png"
+cp renders/walking_ground/frame_00130.png "$OUT/walking_ground_4.3.png"  # t = 4.30 s, beside the replay's
 # the soles before and after the rubber pads: the pelvis step and side to side on lossless soles
 for name in zmp_identify zmp_identify_lossless_soles side_to_side_switching_lossless_soles; do
   "$BIN" run "scenarios/$name.yaml" --out "renders/$name" --no-render --quiet > /dev/null
@@ -54,4 +55,6 @@ cp renders/walk_push_lateral/frame_00181.png "$OUT/walk_push_lateral.png"  # t =
 "$BIN" push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0 \
   --out renders/push_recovery_standing_switching > /dev/null
 cp renders/push_recovery_standing_switching/fig_push_recovery.png "$OUT/push_recovery_standing_switching.png"
+# the browser replay at the same instant, as make test-view's Chromium screenshots it
+SHOT_DIR="$OUT" bash scripts/test-view.sh "$(dirname "$BIN")"
 echo "gallery: plots copied into $OUT"

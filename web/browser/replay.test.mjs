@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
+import { poseAt, transformPoint } from '../src/data.js';
 
 const DIR = process.env.HYDROLEG_VIEW_DIR;
 const HYDROLEG = process.env.HYDROLEG;
@@ -52,6 +53,16 @@ function csvRow(file, t) {
 
 const report = {};
 
+/** Each plot's time line, its on-screen position turned back into a time by the plot's own area
+ *  and range, within one pixel of t. */
+function checkCursors(cursors, t) {
+  assert.ok(cursors.length >= 4);
+  for (const c of cursors) {
+    const at = c.min + ((c.line_px - c.left_px) / c.width_px) * (c.max - c.min);
+    assert.ok(Math.abs(at - t) <= (c.max - c.min) / c.width_px, `a plot's line at ${at} s, not ${t}`);
+  }
+}
+
 /** In the page: press play, and at the first frame ms or more later (after the page's own clock
  *  has advanced in that frame) compare the replay's advance with the wall time since the press. */
 async function playFor(ms) {
@@ -93,11 +104,7 @@ test('seek to 4.3 s through the time box: pelvis and feet where trajectory.csv h
   mm(got.probe.r_sole[0], row.r_foot_x, 'right sole x'); mm(got.probe.r_sole[1], row.r_foot_y, 'right sole y');
   report.seek_residual_m = Math.max(...[[got.probe.pelvis[0], row.pelvis_x], [got.probe.pelvis[1], row.pelvis_y], [got.probe.pelvis[2], row.pelvis_z],
     [got.probe.l_sole[0], row.l_foot_x], [got.probe.l_sole[1], row.l_foot_y], [got.probe.r_sole[0], row.r_foot_x], [got.probe.r_sole[1], row.r_foot_y]].map(([a, b]) => Math.abs(a - b)));
-  // each plot's cursor line, its pixel turned back into a time by the plot's own box and range
-  for (const c of got.cursors) {
-    const t = c.min + ((c.line_px - c.left_px) / c.width_px) * (c.max - c.min);
-    assert.ok(Math.abs(t - 4.3) <= (c.max - c.min) / c.width_px, `cursor at ${t} s`);
-  }
+  checkCursors(got.cursors, 4.3);
   assert.equal(got.hash, '#t=4.3');
   assert.equal(got.label, '4.300 s');
   // keyboard: one tick, then 0.1 s
@@ -114,9 +121,11 @@ test('seek to 4.3 s through the time box: pelvis and feet where trajectory.csv h
   await context.close();
 });
 
-test('a link with #t=4.3 opens at that instant', async () => {
+test('a link with #t=4.3 opens at that instant, the plots\' lines there once laid out', async () => {
   const { page, context } = await openPage(`${path.join(walk, 'replay.html')}#t=4.3`);
   assert.equal(await page.evaluate(() => window.hydroleg.time()), 4.3);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  checkCursors(await page.evaluate(() => window.hydroleg.cursorInfo()), 4.3);
   await context.close();
 });
 
@@ -180,6 +189,31 @@ test('the sweep index: every cell of the map, and a cell opens its replay', asyn
   await page.waitForFunction(() => window.hydroleg && window.hydroleg.kind === 'run' && window.hydroleg.ready, null, { timeout: 60000 });
   assert.match(page.url(), /runs\/0003\/replay\.html(#.*)?$/);
   await context.close();
+});
+
+test('between the 100 Hz pose rows the page interpolates within 1 mm of every 1 kHz tick', () => {
+  const read = (f) => {
+    const lines = fs.readFileSync(f, 'utf8').trim().split('\n');
+    const h = lines[0].split(',');
+    const cols = h.map(() => []);
+    for (const line of lines.slice(1)) line.split(',').forEach((v, i) => cols[i].push(Number(v)));
+    return (n) => cols[h.indexOf(n)];
+  };
+  const P = read(path.join(walk, 'poses.csv')), T = read(path.join(walk, 'trajectory.csv'));
+  const scene = JSON.parse(fs.readFileSync(path.join(walk, 'scene.json'), 'utf8'));
+  const poses = { time: P('time'), column: P };
+  let pelvis = 0, soles = 0;
+  const t = T('time');
+  for (let i = 0; i < t.length; i++) {
+    const p = poseAt(poses, 'pelvis', t[i]).p;
+    pelvis = Math.max(pelvis, Math.hypot(p[0] - T('pelvis_x')[i], p[1] - T('pelvis_y')[i], p[2] - T('pelvis_z')[i]));
+    for (const s of ['l', 'r']) {
+      const c = transformPoint(poseAt(poses, `${s}_foot`, t[i]), scene.sole_centre);
+      soles = Math.max(soles, Math.hypot(c[0] - T(`${s}_foot_x`)[i], c[1] - T(`${s}_foot_y`)[i]));
+    }
+  }
+  report.interpolation_worst_m = { pelvis, soles, ticks: t.length };
+  assert.ok(pelvis < 1e-3 && soles < 1e-3, `pelvis ${pelvis} m, soles ${soles} m`);  // observed 0.05 and 0.23 mm
 });
 
 function view(dir) {

@@ -75,7 +75,8 @@ export class LinkedPlots {
       cursor: { drag: { x: false, y: false } },
       legend: { live: false },
       series: [{ label: 't' }, ...series],
-      hooks: { setScale: [(u) => placeCursor(u, this.t)] },
+      // uPlot sizes its axes on its first draw, after this: the line follows every layout change
+      hooks: { draw: [(u) => placeCursor(u, this.t)], setSize: [(u) => placeCursor(u, this.t)] },
     };
     const u = new uPlot(opts, [this.time, ...columns], box);
     u.over.addEventListener('click', (e) => {

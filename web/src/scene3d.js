@@ -62,18 +62,34 @@ function setPoints(object, points) {
   object.geometry.computeBoundingSphere();
 }
 
-function arrow(color) {
-  const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, srgb(color), 0.08, 0.05);
+/** An arrow as the frames draw it (offscreen_renderer.cpp): a shaft of radius r and a cone head
+ *  2.2 r wide, along its local z from the tail; set by setArrow. */
+function arrow(color, radius = 0.012) {
+  const material = new THREE.MeshLambertMaterial({ color: srgb(color) });
+  const shaft = new THREE.CylinderGeometry(radius, radius, 1, 12);
+  shaft.rotateX(Math.PI / 2);
+  shaft.translate(0, 0, 0.5);
+  const head = new THREE.ConeGeometry(2.2 * radius, 1, 16);
+  head.rotateX(Math.PI / 2);
+  head.translate(0, 0, 0.5);
+  const a = new THREE.Group();
+  a.add(new THREE.Mesh(shaft, material), new THREE.Mesh(head, material));
+  a.userData.radius = radius;
   a.visible = false;
   return a;
 }
+const Z = new THREE.Vector3(0, 0, 1);
 function setArrow(a, tail, vec) {
   const len = Math.hypot(vec[0], vec[1], vec[2]);
   if (!(len > 1e-6) || !tail.every(Number.isFinite)) { a.visible = false; return; }
   a.visible = true;
   a.position.set(tail[0], tail[1], tail[2]);
-  a.setDirection(new THREE.Vector3(vec[0] / len, vec[1] / len, vec[2] / len));
-  a.setLength(len, Math.min(0.1, 0.3 * len), Math.min(0.06, 0.18 * len));
+  a.quaternion.setFromUnitVectors(Z, new THREE.Vector3(vec[0] / len, vec[1] / len, vec[2] / len));
+  const head = Math.min(0.35 * len, 6 * a.userData.radius);
+  const [shaft, cone] = a.children;
+  shaft.scale.set(1, 1, len - head);
+  cone.scale.set(1, 1, head);
+  cone.position.z = len - head;
 }
 
 /** The WebGL renderer's name, e.g. "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device ...))". */
@@ -100,18 +116,28 @@ export class RobotView {
     this.renderer.setPixelRatio(this.software ? 1 : Math.min(2, window.devicePixelRatio || 1));
     this.scene = new THREE.Scene();
     this.scene.background = srgb([0.86, 0.90, 0.95]);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-    sun.position.set(2, -3, 5);
-    this.scene.add(sun);
+    // the overlays are drawn over everything, still shaded, as the frames draw them: a second
+    // scene rendered after the depth buffer is cleared
+    this.overlay = new THREE.Scene();
+    for (const sc3 of [this.scene, this.overlay]) {
+      sc3.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
+      const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+      sun.position.set(2, -3, 5);
+      sc3.add(sun);
+    }
+    this.renderer.autoClear = false;
 
-    const floor = new THREE.Mesh(new THREE.PlaneGeometry(40, 40), new THREE.MeshLambertMaterial({ color: srgb([0.78, 0.80, 0.80]) }));
+    // the frames' floor: a warm grey plane, a 0.1 m grid with every fifth line darker
+    const floor = new THREE.Mesh(new THREE.PlaneGeometry(40, 40), new THREE.MeshLambertMaterial({ color: srgb([0.80, 0.79, 0.75]) }));
     floor.name = 'floor';
     this.scene.add(floor);
-    const grid = new THREE.GridHelper(40, 400, 0x8a9099, 0xa8adb4);
-    grid.rotateX(Math.PI / 2);
-    grid.position.z = 0.0005;
-    this.scene.add(grid);
+    for (const [divisions, color] of [[400, [0.68, 0.68, 0.65]], [80, [0.55, 0.55, 0.52]]]) {
+      const c = srgb(color);
+      const grid = new THREE.GridHelper(40, divisions, c, c);
+      grid.rotateX(Math.PI / 2);
+      grid.position.z = divisions === 80 ? 0.0007 : 0.0005;
+      this.scene.add(grid);
+    }
     for (const b of sc.terrain_slabs || []) {
       const m = new THREE.Mesh(new THREE.BoxGeometry(2 * b.half[0], 2 * b.half[1], 2 * b.half[2]),
         new THREE.MeshLambertMaterial({ color: srgb(b.color) }));
@@ -129,23 +155,23 @@ export class RobotView {
 
     // overlays
     this.forces = [arrow(FORCE_COLOR), arrow(FORCE_COLOR)];
-    this.forces.forEach((a) => this.scene.add(a));
-    this.pushes = (sc.pushes || []).map(() => { const a = arrow(PUSH_COLOR); this.scene.add(a); return a; });
+    this.forces.forEach((a) => this.overlay.add(a));
+    this.pushes = (sc.pushes || []).map(() => { const a = arrow(PUSH_COLOR, 0.018); this.overlay.add(a); return a; });
     const disc = new THREE.CylinderGeometry(0.025, 0.025, 0.006, 24);
     disc.rotateX(Math.PI / 2);
     this.zmp = new THREE.Mesh(disc, new THREE.MeshBasicMaterial({ color: srgb(ZMP_COLOR) }));
     this.zmp.name = 'zmp';
     this.zmp.visible = false;
-    this.scene.add(this.zmp);
+    this.overlay.add(this.zmp);
     this.trail = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: srgb(ZMP_COLOR) }));
-    this.scene.add(this.trail);
+    this.overlay.add(this.trail);
     this.boundaries = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x333a44 }));
-    this.scene.add(this.boundaries);
+    this.overlay.add(this.boundaries);
     this.support = new THREE.Mesh(new THREE.BufferGeometry(),
       new THREE.MeshBasicMaterial({ color: srgb([0.95, 0.78, 0.15]), transparent: true, opacity: 0.45, side: THREE.DoubleSide, depthWrite: false }));
-    this.scene.add(this.support);
+    this.overlay.add(this.support);
     this.prints = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: srgb([0.25, 0.25, 0.30]) }));
-    this.scene.add(this.prints);
+    this.overlay.add(this.prints);
     this.footprintList = [[], []];
     const pl = data.plots;
     if (sc.ground && pl.has('l_contact') && pl.has('l_foot_x'))
@@ -252,7 +278,12 @@ export class RobotView {
     return Array.isArray(b) && b.length === 3 && D > 0 ? b[2] / D : 0.8;
   }
 
-  render() { this.renderer.render(this.scene, this.camera); }
+  render() {
+    this.renderer.clear();
+    this.renderer.render(this.scene, this.camera);
+    this.renderer.clearDepth();
+    this.renderer.render(this.overlay, this.camera);
+  }
 
   /** Where the scene graph has the pelvis and each sole's centre, in the world (for tests and the page). */
   probe() {

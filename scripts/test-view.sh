@@ -19,6 +19,6 @@ cd "$ROOT"
 ls -l "$OUT/walk/replay.html" "$OUT/side60/replay.html" | awk '{printf "  %s: %.2f MB\n", $NF, $5 / 1e6}'
 HYDROLEG="$HYDROLEG" HYDROLEG_VIEW_DIR="$OUT" node --test --test-concurrency=1 web/browser/
 if [ -n "${SHOT_DIR:-}" ]; then
-  cp "$OUT/replay_walking_ground_4.3.png" "$SHOT_DIR/"
-  echo "  kept $SHOT_DIR/replay_walking_ground_4.3.png"
+  cp "$OUT/replay_walking_ground_4.3.png" "$OUT/replay_sweep_index.png" "$SHOT_DIR/"
+  echo "  kept $SHOT_DIR/replay_walking_ground_4.3.png and replay_sweep_index.png"
 fi

@@ -185,6 +185,7 @@ test('the sweep index: every cell of the map, and a cell opens its replay', asyn
   const indices = await page.locator('td.cell').evaluateAll((tds) => tds.map((td) => Number(td.dataset.index)).sort((a, b) => a - b));
   assert.deepEqual(indices, sweep.cells.map((c) => c.index).sort((a, b) => a - b));
   assert.equal(await page.locator('td.cell a').count(), sweep.cells.length, 'every kept cell links');
+  await page.screenshot({ path: path.join(DIR, 'replay_sweep_index.png') });
   await page.locator('td.cell[data-index="3"] a').click();
   await page.waitForFunction(() => window.hydroleg && window.hydroleg.kind === 'run' && window.hydroleg.ready, null, { timeout: 60000 });
   assert.match(page.url(), /runs\/0003\/replay\.html(#.*)?$/);

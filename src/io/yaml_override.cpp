@@ -7,7 +7,27 @@
 
 namespace hydroleg {
 
+namespace {
+YAML::Node parseValue(const std::string& key, const std::string& value) {
+    try {
+        return YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+        throw InputError("--set " + key + "=" + value + ": not a YAML value (" + e.msg + ")");
+    }
+}
+}  // namespace
+
 void setYamlKey(YAML::Node root, const std::string& key, const std::string& value) {
+    setYamlNode(root, key, parseValue(key, value));
+}
+
+YAML::Node overrideValue(const std::string& key, const std::string& value) {
+    YAML::Node parsed = parseValue(key, value);
+    if (parsed.IsScalar()) return YAML::Node(parsed.Scalar());  // built, not read: no line of any file
+    return parsed;
+}
+
+void setYamlNode(YAML::Node root, const std::string& key, const YAML::Node& parsed) {
     std::vector<std::string> parts;
     std::stringstream ss(key);
     for (std::string part; std::getline(ss, part, '.');) {
@@ -15,12 +35,6 @@ void setYamlKey(YAML::Node root, const std::string& key, const std::string& valu
         parts.push_back(part);
     }
     if (parts.empty()) throw InputError("--set: an empty key");
-    YAML::Node parsed;
-    try {
-        parsed = YAML::Load(value);
-    } catch (const YAML::Exception& e) {
-        throw InputError("--set " + key + "=" + value + ": not a YAML value (" + e.msg + ")");
-    }
     YAML::Node at = root;  // reset() rebinds: plain assignment would copy values into `at`
     std::string walked;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {

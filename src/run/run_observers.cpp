@@ -13,26 +13,37 @@ namespace {
 bool inMotion(const TickSample& s, double settle_s) { return s.time >= settle_s - 1e-9; }
 }  // namespace
 
-CsvRows::CsvRows(CsvWriter* csv, std::vector<const TrajectoryColumn*> columns, long log_every, RunSummary& summary)
-    : csv_(csv), columns_(std::move(columns)), log_every_(log_every), summary_(summary) {
+CsvRows::CsvRows(CsvWriter* csv, TrajectoryTable* table, std::vector<const TrajectoryColumn*> columns, long log_every,
+                 RunSummary& summary)
+    : csv_(csv), table_(table), columns_(std::move(columns)), log_every_(log_every), summary_(summary) {
     row_.reserve(columns_.size());
+    if (table_) {
+        table_->header.clear();
+        for (const TrajectoryColumn* c : columns_) table_->header.push_back(c->name);
+        table_->columns.assign(columns_.size(), {});
+    }
 }
 
 bool CsvRows::onTick(const TickSample& s) {
     if (ticks_++ % log_every_ != 0) return true;
     row_.clear();
     for (const TrajectoryColumn* c : columns_) row_.push_back(c->value(s, c->arg));
-    try {
-        csv_->writeRow(row_);
-    } catch (const WriteError& e) {
-        summary_.output_error = e.what();
-        return false;
+    if (csv_) {
+        try {
+            csv_->writeRow(row_);
+        } catch (const WriteError& e) {
+            summary_.output_error = e.what();
+            return false;
+        }
     }
+    if (table_)
+        for (std::size_t k = 0; k < row_.size(); ++k) table_->columns[k].push_back(row_[k]);
     ++summary_.rows;
     return true;
 }
 
 bool CsvRows::flush() {
+    if (!csv_) return true;
     try {
         csv_->flush();
         return true;
@@ -171,14 +182,16 @@ void ZmpTrace::onTick(const TickSample& s) {
     zmp_y.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
 }
 
-RunRecorder::RunRecorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground,
+RunRecorder::RunRecorder(const Scenario& sc, CsvWriter* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
                          double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s)
     : summary_(summary),
       stop_(wall_limit_s, summary),
       fall_(ground, sc.settle_s, summary),
       tracking_(sc.settle_s, boundary_fraction, summary),
       estimator_(sc.settle_s, summary) {
-    if (csv) csv_.emplace(csv, activeColumns(annotated, ground, sc.controller.feedforward), sc.output.log_every, summary);
+    if (csv || table)
+        csv_.emplace(csv, table, activeColumns(annotated, ground, sc.controller.feedforward), sc.output.log_every,
+                     summary);
     if (sc.motion == MotionKind::GroundWalking) walking_.emplace(model, sc.settle_s, summary);
     if (annotated) zmp_.emplace(sc.settle_s);
 }

@@ -166,7 +166,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
                                           trajectoryHeader(motion->annotates(), sc.support == Support::Ground,
                                                            sc.controller.feedforward));
     summary.settle_s = sc.settle_s;
-    RunRecorder recorder(sc, csv.get(), summary, sc.support == Support::Ground, plan.boundary_fraction,
+    RunRecorder recorder(sc, csv.get(), opts.table, summary, sc.support == Support::Ground, plan.boundary_fraction,
                       motion->annotates(), model, opts.wall_limit_s);
     TickFanout observers;
     observers.add(&recorder);

@@ -1,5 +1,7 @@
 #include "hydroleg/sim/scenario.h"
 
+#include "hydroleg/io/yaml_override.h"
+
 #include "hydroleg/io/yaml_check.h"
 
 #include <algorithm>
@@ -267,10 +269,15 @@ void readPlant(YamlMap& m, PlantScaling& p) {
 
 }  // namespace
 
-Scenario loadScenario(const std::string& path) {
+Scenario loadScenario(const std::string& path) { return loadScenario(path, {}); }
+
+Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides) {
     Scenario s;
     s.file = path;
-    YamlMap top(YamlField(loadYamlFile(path), path, ""));
+    YAML::Node root = loadYamlFile(path);
+    if (!overrides.empty() && !root.IsMap()) throw InputError(path + ": a scenario file is a block of keys");
+    for (const auto& [key, value] : overrides) setYamlNode(root, key, overrideValue(key, value));
+    YamlMap top(YamlField(root, path, ""));
     s.name = top.required("name").asString();
     if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
         top.required("name").fail("must be a non-empty name without spaces or slashes");

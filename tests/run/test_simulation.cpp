@@ -12,6 +12,8 @@
 #include "test_files.h"
 
 #include "approx.h"
+
+#include <cstring>
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -87,6 +89,48 @@ TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
     }
     CHECK(rows == s.rows);
     CHECK(rows == 200);  // 1 kHz over 0.2 s, log_every 1
+    fs::remove_all(d);
+}
+
+TEST_CASE("the trajectory in memory: the CSV's header and rows at full precision, the CSV their nine digits") {
+    const Loaded l = inAir();
+    const fs::path d = scratch("table");
+    TrajectoryTable table;
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = 0.2;
+    o.out_dir = d.string();
+    o.table = &table;
+    runScenario(l.sc, l.model, o);
+    std::ifstream in(d / "trajectory.csv");
+    std::string line;
+    std::getline(in, line);
+    std::string header;
+    for (const std::string& h : table.header) header += (header.empty() ? "" : ",") + h;
+    CHECK(line == header);
+    REQUIRE(table.columns.size() == table.header.size());
+    std::size_t row = 0;
+    bool same = true;
+    for (; std::getline(in, line); ++row) {
+        std::string text;
+        for (std::size_t c = 0; c < table.columns.size(); ++c)
+            text += (c ? "," : "") + CsvWriter::format(table.columns[c].at(row));
+        same = same && text == line;
+    }
+    CHECK(same);
+    CHECK(row == 200);
+    CHECK(table.columns[0].size() == 200);
+    // without a folder the table alone is filled
+    TrajectoryTable alone;
+    o.out_dir.clear();
+    o.table = &alone;
+    runScenario(l.sc, l.model, o);
+    REQUIRE(alone.columns.size() == table.columns.size());
+    bool equal = true;  // bit for bit, NaN (no ZMP in the air) equal to NaN
+    for (std::size_t c = 0; c < table.columns.size(); ++c)
+        equal = equal && alone.columns[c].size() == table.columns[c].size() &&
+                std::memcmp(alone.columns[c].data(), table.columns[c].data(), table.columns[c].size() * sizeof(double)) == 0;
+    CHECK(equal);
     fs::remove_all(d);
 }
 

@@ -389,3 +389,24 @@ TEST_CASE("bad disturbances and terrain: file, line and key") {
     p = sc.write("bad.yaml", groundScenarioText() + "plant: {mass: 1.1}\n");
     CHECK(errorOf(p).find("plant.mass: unknown key 'mass'") != std::string::npos);
 }
+
+TEST_CASE("overrides: a key set by dotted path, checked as strictly as the file, named without a line") {
+    Scratch sc;
+    const std::string p = sc.write("ok.yaml", validScenarioText());
+    const Scenario s = loadScenario(p, {{"settle_s", "0.25"}, {"controller.fixed_mode", "high"}});
+    CHECK(s.settle_s == 0.25);
+    CHECK(s.controller.fixed_mode == GainMode::High);
+    const auto overrideError = [&](const std::string& key, const std::string& value) {
+        try {
+            loadScenario(p, {{key, value}});
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    // a value in no file has no line: the file, then the key
+    CHECK(overrideError("settle_s", "fast") == p + ": settle_s: expected a number, got 'fast'");
+    CHECK(overrideError("controller.fixed_mode", "loud").rfind(p + ": controller.fixed_mode: ", 0) == 0);
+    CHECK(overrideError("controller.fixed_mod", "low").find("unknown key 'fixed_mod'") != std::string::npos);
+    CHECK(overrideError("settle_s.x", "1").find("'settle_s' is not a block of keys") != std::string::npos);
+}

@@ -16,6 +16,13 @@ namespace hydroleg {
 /// does not parse as YAML, or if the key is empty.
 void setYamlKey(YAML::Node root, const std::string& key, const std::string& value);
 
+/// The same with the value as a node. A scalar given this way has no place in any file, so an
+/// error about it names the file and the key but no line (loadScenario's overrides).
+void setYamlNode(YAML::Node root, const std::string& key, const YAML::Node& value);
+
+/// The YAML value `value` parses to, a scalar without a position; InputError naming the key.
+YAML::Node overrideValue(const std::string& key, const std::string& value);
+
 /// The document as YAML text (block style; comments are not kept).
 std::string yamlText(const YAML::Node& root);
 

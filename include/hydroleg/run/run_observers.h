@@ -23,11 +23,13 @@
 
 namespace hydroleg {
 
-/// The CSV rows, every log_every-th tick. A failed write stops the run with the error in the
-/// summary; the rows before it stay whole.
+/// The CSV rows, every log_every-th tick, into the file and/or a TrajectoryTable in memory (either
+/// may be null). A failed write stops the run with the error in the summary; the rows before it
+/// stay whole.
 class CsvRows {
 public:
-    CsvRows(CsvWriter* csv, std::vector<const TrajectoryColumn*> columns, long log_every, RunSummary& summary);
+    CsvRows(CsvWriter* csv, TrajectoryTable* table, std::vector<const TrajectoryColumn*> columns, long log_every,
+            RunSummary& summary);
     /// False when the row could not be written.
     bool onTick(const TickSample& s);
     /// Hands the buffered rows to the file; false when that failed.
@@ -35,6 +37,7 @@ public:
 
 private:
     CsvWriter* csv_;
+    TrajectoryTable* table_;
     std::vector<const TrajectoryColumn*> columns_;
     long log_every_;
     long ticks_ = 0;
@@ -127,8 +130,8 @@ private:
 /// statistics. The run goes on while this returns true.
 class RunRecorder final : public TickObserver {
 public:
-    RunRecorder(const Scenario& sc, CsvWriter* csv, RunSummary& summary, bool ground, double boundary_fraction,
-                bool annotated, const RobotModel& model, double wall_limit_s);
+    RunRecorder(const Scenario& sc, CsvWriter* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
+                double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s);
     bool onTick(const TickSample& s) override;
     /// The end of the run: the walk's figures to the summary.
     void finish();

@@ -6,6 +6,7 @@
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/motion/zmp_motion.h"
+#include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/run/walking_metrics.h"
 
 #include <Simbody.h>
@@ -131,6 +132,9 @@ struct RunOptions {
     std::optional<double> stop_after_s;
     /// > 0: end the run at the first tick past this much wall time, with summary.wall_limited [s].
     double wall_limit_s = 0;
+    /// Non-null: the trajectory's rows also kept here, at full precision (the Python module's
+    /// arrays; the CSV has them to nine digits).
+    TrajectoryTable* table = nullptr;
 };
 
 /// Thrown at a tick whose state is non-finite; runScenario catches it and ends the run as

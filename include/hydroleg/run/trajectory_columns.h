@@ -26,6 +26,13 @@ struct TrajectoryColumn {
     int arg = 0;  ///< a joint or foot index, for the columns that need one
 };
 
+/// A run's trajectory in memory: the CSV's header and, per column, its value at every logged
+/// tick, at full precision (RunOptions::table; the Python module's arrays).
+struct TrajectoryTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<double>> columns;
+};
+
 /// Every column, in the order a run writes the ones it has.
 const std::vector<TrajectoryColumn>& trajectoryColumns();
 

@@ -16,6 +16,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace hydroleg {
 
@@ -112,5 +113,9 @@ struct Scenario {
 
 /// Loads and validates a scenario YAML (the model file must exist; it is loaded separately).
 Scenario loadScenario(const std::string& path);
+
+/// The file with keys overridden (dotted paths to YAML values, as `sweep --set`), checked as
+/// strictly as the file itself: an error in an override names the file and the key, no line.
+Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides);
 
 }  // namespace hydroleg

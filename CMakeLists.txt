@@ -109,3 +109,25 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+
+# make python: the Python module hydroleg (pybind11 and Debian's python3), built in its own folder
+# against a position-independent Simbody (PIC=1 scripts/build-simbody.sh), since a module is a
+# shared object; the package lands in build/python/hydroleg/ (docs/python.md).
+option(HYDROLEG_PYTHON "build the Python module (make python)" OFF)
+if(HYDROLEG_PYTHON)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  set(HYDROLEG_PYTHON_OUT "${CMAKE_SOURCE_DIR}/build/python" CACHE PATH "where the hydroleg package is written")
+  # no semantic interposition: calls inside hydroleg_core stay direct and inlinable, as in the CLI
+  target_compile_options(hydroleg_core PRIVATE -fno-semantic-interposition)
+  pybind11_add_module(hydroleg_python MODULE python/module.cpp)
+  set_target_properties(hydroleg_python PROPERTIES OUTPUT_NAME _hydroleg
+                        LIBRARY_OUTPUT_DIRECTORY "${HYDROLEG_PYTHON_OUT}/hydroleg")
+  target_link_libraries(hydroleg_python PRIVATE hydroleg_core)
+  target_link_options(hydroleg_python PRIVATE -Wl,--exclude-libs,ALL)  # export only the module's init
+  set(HYDROLEG_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
+  configure_file(python/hydroleg/_paths.py.in "${HYDROLEG_PYTHON_OUT}/hydroleg/_paths.py" @ONLY)
+  foreach(f __init__.py __init__.pyi py.typed)
+    configure_file(python/hydroleg/${f} "${HYDROLEG_PYTHON_OUT}/hydroleg/${f}" COPYONLY)
+  endforeach()
+endif()

@@ -6,13 +6,15 @@ JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
 
 SANITIZE_DIR ?= build-sanitize
+PYTHON_DIR ?= build-python
+PYTHON ?= /usr/bin/python3
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_INPUTS ?= scenario model urdf
 
 BENCH_RUNS ?= 5
 
-.PHONY: deps simbody web build demo test test-view test-sanitize test-cluster fuzz bench gallery clean
+.PHONY: deps simbody web build demo test test-view test-python python test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -42,6 +44,22 @@ test-view: build
 	bash scripts/install-deps.sh view
 	cd web && node --test test/
 	bash scripts/test-view.sh $(BUILD_DIR)
+
+# The Python module (docs/python.md): Debian's pybind11 for Debian's python3, built in
+# $(PYTHON_DIR) against a position-independent Simbody (a module is a shared object), the package
+# in $(BUILD_DIR)/python/hydroleg/: PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) -c 'import hydroleg'.
+python: deps
+	bash scripts/install-deps.sh python
+	PIC=1 bash scripts/build-simbody.sh
+	cmake -S . -B $(PYTHON_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_PYTHON=ON -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
+	  -DHYDROLEG_SIMBODY_PREFIX=$(CURDIR)/.deps/simbody-pic -DPython_EXECUTABLE=$(PYTHON) \
+	  -DHYDROLEG_PYTHON_OUT=$(CURDIR)/$(BUILD_DIR)/python
+	cmake --build $(PYTHON_DIR) -j $(JOBS) --target hydroleg_python
+
+# The module's tests (pytest): its arrays against the CLI's files, threads, signals, LQR against SciPy.
+test-python: python build
+	cd python/tests && PYTHONPATH=$(CURDIR)/$(BUILD_DIR)/python HYDROLEG=$(CURDIR)/$(BUILD_DIR)/hydroleg \
+	  HYDROLEG_SOURCE=$(CURDIR) $(PYTHON) -m pytest -q -p no:cacheprovider .
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
 # silences leaks inside the uninstrumented Simbody only).
@@ -76,4 +94,4 @@ gallery: build
 	bash scripts/gallery.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR) $(PYTHON_DIR)

@@ -12,6 +12,8 @@
 # (docs/performance.md).
 # Usage: build-simbody.sh [PREFIX]   (default: the cache above, linked from <checkout>/.deps/simbody;
 #                                      HYDROLEG_CACHE_DIR overrides the cache's folder)
+# PIC=1 build-simbody.sh: the same, position-independent (-fPIC -fno-semantic-interposition), for
+# the Python module, which is a shared object (make python); linked from .deps/simbody-pic.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -26,13 +28,20 @@ JOBS="${JOBS:-$(nproc)}"
 # flags with FORCE, so the build type is None and the flags are ours): the in-air run 21 % fewer
 # instructions and 22 % less wall time, trajectories byte-identical (no -march, no fast-math:
 # the same IEEE operations in the same order; docs/performance.md).
-CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O3 -DNDEBUG" "-DCMAKE_C_FLAGS=-O3 -DNDEBUG"
+FLAGS="-O3 -DNDEBUG"
+LINK_NAME=simbody
+if [ "${PIC:-0}" = 1 ]; then
+  # no interposition: calls inside the library stay direct and inlinable, as in the static build
+  FLAGS="$FLAGS -fPIC -fno-semantic-interposition"
+  LINK_NAME=simbody-pic
+fi
+CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$FLAGS" "-DCMAKE_C_FLAGS=$FLAGS"
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
             -DBUILD_VISUALIZER=OFF -DINSTALL_DOCS=OFF -DBUILD_STATIC_LIBRARIES=ON
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DCMAKE_INSTALL_LIBDIR=lib)
 STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]} $(c++ --version | head -1) $(cc --version | head -1)"
 KEY="$(printf '%s' "$STAMP_TEXT" | sha256sum | cut -c1-16)"
-LINK="$ROOT/.deps/simbody"
+LINK="$ROOT/.deps/$LINK_NAME"
 if [ $# -ge 1 ]; then
   PREFIX="$1"; LINK=""
 else

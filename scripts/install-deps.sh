@@ -3,7 +3,8 @@
 # present are skipped, so `make build` stays fast once a machine is set up.
 # `install-deps.sh fuzz` adds what `make fuzz` needs (clang and its libFuzzer runtime),
 # `install-deps.sh cluster` what `make test-cluster` needs (Slurm and munge), `install-deps.sh
-# view` what `make test-view` needs (Debian's Chromium). Every call also installs the replay page's
+# view` what `make test-view` needs (Debian's Chromium), `install-deps.sh python` the Python
+# module's (pybind11, numpy, pytest, SciPy, matplotlib for Debian's python3). Every call also installs the replay page's
 # npm packages (web/package-lock.json) with `npm ci`, once per lock file.
 set -euo pipefail
 
@@ -32,6 +33,9 @@ if [ "${1:-}" = "fuzz" ]; then
 fi
 if [ "${1:-}" = "bench" ]; then
   PACKAGES+=(libmujoco-dev)              # make bench: the MuJoCo peer it compares against
+fi
+if [ "${1:-}" = "python" ]; then             # make python, make test-python: Debian's python3
+  PACKAGES+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy python3-matplotlib python3-pandas)
 fi
 if [ "${1:-}" = "view" ]; then
   PACKAGES+=(chromium)                   # make test-view: the replay opened in a real browser

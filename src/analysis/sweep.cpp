@@ -270,6 +270,12 @@ std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const Sw
                 if (ec) throw InputError(ro.out_dir + ": cannot create the cell's run folder (" + ec.message() + ")");
             }
             const RunSummary s = runScenario(sc, *models.at(sc.model_file), ro);
+            if (!ro.out_dir.empty()) {  // a kept run is a whole run folder, as `hydroleg run` leaves it
+                std::optional<PaperTable> paper;
+                if (!sc.compare_with.empty())
+                    paper = loadPaperTable(models.at(sc.model_file)->paper_results_file, sc.compare_with);
+                writeSummaryJson((fs::path(ro.out_dir) / "summary.json").string(), s, paper);
+            }
             cells[i] = sweepCellFromSummary(plan[i], summaryJson(s));  // the same reading as --collect
         } catch (const InputError& e) {  // this cell's failure, not the sweep's
             cells[i] = notRunCell(plan[i]);

@@ -202,6 +202,26 @@ TEST_CASE("each sweep cell equals a plain hydroleg run of its resolved scenario"
     fs::remove_all(d);
 }
 
+TEST_CASE("sweep --keep-runs: each cell's whole run folder, equal to a plain run of its file") {
+    const fs::path d = test::scratchDir("sweep_keep");
+    const std::string exe = HYDROLEG_BINARY;
+    REQUIRE(shell(exe + " sweep " + kSource + "/scenarios/side_to_side_switching.yaml --set motion.frequency_hz=0.3,0.5 "
+                  "--duration 2 --keep-runs --out " + (d / "sw").string() + " > /dev/null 2>&1") == 0);
+    for (const char* f : {"trajectory.csv", "summary.json", "scene.json", "poses.csv"}) {
+        CHECK(fs::exists(d / "sw/runs/0000" / f));
+        CHECK(fs::exists(d / "sw/runs/0001" / f));
+    }
+    REQUIRE(shell(exe + " run " + (d / "sw/cells/0001_side_to_side_switching.yaml").string() +
+                  " --no-render --quiet --duration 2 --out " + (d / "run").string() + " > /dev/null") == 0);
+    CHECK(test::slurp(d / "sw/runs/0001/trajectory.csv") == test::slurp(d / "run/trajectory.csv"));
+    nlohmann::json kept = nlohmann::json::parse(test::slurp(d / "sw/runs/0001/summary.json"));
+    nlohmann::json plain = nlohmann::json::parse(test::slurp(d / "run/summary.json"));
+    for (const char* k : {"wall_time_s", "real_time_factor", "simulation_real_time_factor", "render_wall_time_s"})
+        kept.erase(k), plain.erase(k);
+    CHECK(kept == plain);
+    fs::remove_all(d);
+}
+
 TEST_CASE("a plan run by GNU parallel, collected piecewise, gives the in-process sweep.json") {
     const fs::path d = test::scratchDir("sweep_plan");
     const std::string exe = HYDROLEG_BINARY;

@@ -1,0 +1,327 @@
+// hydroleg's Python module (_hydroleg, wrapped by the package in python/hydroleg/): the strict
+// scenario loader, a run in process with the GIL released, a finished run read back, sweeps, and
+// the pure parts a researcher reuses (LQR, the actuator law, the ZMP, the preview gains, the
+// model's numbers). Arrays are handed to numpy without a copy: each std::vector moves into a
+// capsule that the array keeps alive. Nothing here computes what the C++ library does not.
+#include "hydroleg/actuation/hydraulic_actuator.h"
+#include "hydroleg/analysis/monte_carlo.h"
+#include "hydroleg/analysis/sweep.h"
+#include "hydroleg/contact/zmp.h"
+#include "hydroleg/control/lqr.h"
+#include "hydroleg/control/preview_control.h"
+#include "hydroleg/io/csv_table.h"
+#include "hydroleg/io/file_write.h"
+#include "hydroleg/io/output_lock.h"
+#include "hydroleg/io/yaml_check.h"
+#include "hydroleg/model/robot_model.h"
+#include "hydroleg/run/simulation.h"
+#include "hydroleg/run/summary.h"
+#include "hydroleg/sim/scenario.h"
+#include "hydroleg/util/interrupt.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+using namespace hydroleg;
+
+namespace {
+
+/// A numpy array over the vector's own buffer, which the array then owns: no copy.
+py::array_t<double> adoptArray(std::vector<double>&& v) {
+    auto* heap = new std::vector<double>(std::move(v));
+    py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+    return py::array_t<double>({heap->size()}, {sizeof(double)}, heap->data(), owner);
+}
+
+py::list adoptColumns(std::vector<std::vector<double>>& columns) {
+    py::list out;
+    for (auto& c : columns) out.append(adoptArray(std::move(c)));
+    return out;
+}
+
+/// While any run is in progress, SIGINT and SIGTERM are hydroleg's: recorded, and the runs stop at
+/// their next tick as the CLI's does. The first run saves Python's handlers, the last puts them
+/// back (runs in several threads share one scope).
+class InterruptScope {
+public:
+    InterruptScope() {
+        std::lock_guard<std::mutex> lock(mutex());
+        if (active()++ == 0) {
+            clearInterrupt();
+            sigaction(SIGINT, nullptr, &savedInt());
+            sigaction(SIGTERM, nullptr, &savedTerm());
+            installInterruptHandlers();
+        }
+    }
+    ~InterruptScope() {
+        std::lock_guard<std::mutex> lock(mutex());
+        if (--active() == 0) {
+            sigaction(SIGINT, &savedInt(), nullptr);
+            sigaction(SIGTERM, &savedTerm(), nullptr);
+        }
+    }
+    InterruptScope(const InterruptScope&) = delete;
+    InterruptScope& operator=(const InterruptScope&) = delete;
+
+private:
+    static std::mutex& mutex() { static std::mutex m; return m; }
+    static int& active() { static int n = 0; return n; }
+    static struct sigaction& savedInt() { static struct sigaction s {}; return s; }
+    static struct sigaction& savedTerm() { static struct sigaction s {}; return s; }
+};
+
+std::vector<std::pair<std::string, std::string>> keyValues(const std::vector<std::pair<std::string, std::string>>& kv) {
+    return kv;
+}
+
+/// One run in process: what `hydroleg run` does, with its files only when `out` is given.
+py::tuple runScenarioPy(const Scenario& given, std::optional<double> duration, bool render,
+                        std::optional<std::string> out) {
+    Scenario sc = given;
+    if (!render) sc.output.render.enabled = false;
+    if (duration && *duration <= sc.settle_s)
+        throw InputError("duration " + std::to_string(*duration) + " must exceed settle_s = " +
+                         std::to_string(sc.settle_s));
+    const RobotModel model = loadRobotModel(sc.model_file);
+    std::optional<PaperTable> paper;
+    if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
+    std::optional<OutputLock> lock;
+    if (out) {
+        std::error_code ec;
+        fs::create_directories(*out, ec);
+        if (ec || !fs::is_directory(*out)) throw InputError(*out + ": cannot create output directory (" + ec.message() + ")");
+        lock.emplace(*out);  // one run per folder, as the CLI
+    }
+    TrajectoryTable table;
+    RunOptions opts;
+    opts.out_dir = out.value_or("");
+    opts.progress = false;
+    opts.duration_override = duration;
+    opts.table = &table;
+    RunSummary summary;
+    int signal = 0;
+    {
+        InterruptScope signals;
+        py::gil_scoped_release free;  // other Python threads run, and other runs beside this one
+        summary = runScenario(sc, model, opts);
+        signal = summary.interrupted ? summary.interrupt_signal : 0;
+    }
+    std::string summary_error;
+    if (out) {
+        try {
+            writeSummaryJson((fs::path(*out) / "summary.json").string(), summary, paper);
+        } catch (const WriteError& e) {
+            summary_error = e.what();
+        }
+    }
+    const std::string json = summaryJson(summary, paper).dump();
+    return py::make_tuple(json, table.header, adoptColumns(table.columns), signal,
+                          summary.output_error.empty() ? summary_error : summary.output_error);
+}
+
+py::tuple readCsvPy(const std::string& path) {
+    CsvTable t;
+    {
+        py::gil_scoped_release free;
+        t = readCsv(path);
+    }
+    return py::make_tuple(t.header, adoptColumns(t.columns));
+}
+
+std::string sweepPy(const std::vector<std::string>& scenarios, const std::vector<std::string>& sets,
+                    const std::string& cells_dir, int threads, std::optional<double> duration,
+                    std::size_t samples, std::uint64_t seed, const std::vector<std::string>& vary,
+                    const std::string& keep_runs_dir) {
+    std::vector<SweepAxis> axes;
+    for (const std::string& s : sets) axes.push_back(parseSweepAxis(s));
+    std::vector<VariedKey> varied;
+    for (const std::string& v : vary) varied.push_back(parseVary(v));
+    if (!vary.empty() && samples == 0) throw InputError("vary needs samples");
+    std::vector<SweepSample> draws;
+    for (std::size_t k = 0; k < samples; ++k) {
+        SweepSample s;
+        s.set = drawSample(varied, seed, k, s.seed);
+        draws.push_back(std::move(s));
+    }
+    const auto plan = planSweepCells(scenarios, axes, cells_dir, draws);
+    SweepRunOptions opts;
+    opts.threads = threads;
+    opts.progress = false;
+    opts.duration_s = duration;
+    opts.keep_runs_dir = keep_runs_dir;
+    std::vector<SweepCell> cells;
+    {
+        InterruptScope signals;
+        py::gil_scoped_release free;
+        cells = runSweep(plan, opts);
+    }
+    return sweepJson(cells).dump();
+}
+
+py::dict actuatorDict(const ActuatorParams& p) {
+    py::dict d;
+    d["a"] = p.a, d["b"] = p.b, d["c"] = p.c, d["u_max"] = p.u_max, d["arm_c0"] = p.arm_c0, d["arm_c1"] = p.arm_c1;
+    return d;
+}
+
+ActuatorParams actuatorFrom(const py::dict& d) {
+    ActuatorParams p;
+    for (const auto& kv : d) {
+        const std::string k = py::str(kv.first);
+        const double v = kv.second.cast<double>();
+        if (k == "a") p.a = v;
+        else if (k == "b") p.b = v;
+        else if (k == "c") p.c = v;
+        else if (k == "u_max") p.u_max = v;
+        else if (k == "arm_c0") p.arm_c0 = v;
+        else if (k == "arm_c1") p.arm_c1 = v;
+        else throw py::key_error("actuator parameters: no key '" + k + "' (a, b, c, u_max, arm_c0, arm_c1)");
+    }
+    validate(p);
+    return p;
+}
+
+py::dict gainRowDict(const GainRow& r) {
+    py::dict d;
+    d["k1"] = r.k1, d["k2"] = r.k2, d["k3"] = r.k3, d["k4"] = r.k4;
+    return d;
+}
+
+py::dict modelDict(const std::string& path) {
+    const RobotModel m = loadRobotModel(path);
+    py::dict d;
+    d["file"] = m.file;
+    d["urdf_file"] = m.urdf_file;
+    d["gravity_mps2"] = m.gravity_mps2;
+    d["total_mass_kg"] = m.tree.totalMass();
+    d["joint_damping_Nms_per_rad"] = m.joint_damping;
+    py::dict links;
+    for (const UrdfLink& l : m.tree.links) {
+        py::dict e;
+        e["mass_kg"] = l.mass;
+        e["com_m"] = l.com;
+        e["inertia_kgm2"] = l.inertia_com;
+        links[py::str(l.name)] = e;
+    }
+    d["links"] = links;
+    py::dict joints;
+    for (const std::string& j : jointNames()) {
+        const JointGroupConfig& g = m.group(j);
+        py::dict e;
+        e["actuator_class"] = g.actuator_class;
+        e["actuator"] = actuatorDict(m.actuator(j));
+        e["gains"] = py::dict(py::arg("low") = gainRowDict(g.gains.low), py::arg("middle") = gainRowDict(g.gains.middle),
+                              py::arg("high") = gainRowDict(g.gains.high));
+        e["gains_source"] = py::make_tuple(g.gains_source[0], g.gains_source[1], g.gains_source[2]);
+        e["standard_angle_rad"] = m.standardAngle(j);
+        joints[py::str(j)] = e;
+    }
+    d["joints"] = joints;
+    d["lqr"] = py::dict(py::arg("Q") = Eigen::MatrixXd(m.lqr_Q), py::arg("R") = m.lqr_R);
+    py::dict feet;
+    feet["sole_length_m"] = m.feet.sole_length_m;
+    feet["sole_width_m"] = m.feet.sole_width_m;
+    feet["ankle_height_m"] = m.feet.ankle_height_m;
+    feet["sole_points_m"] = m.solePoints();
+    feet["sole_centre_m"] = m.soleCentre();
+    feet["sensor_origin_m"] = m.soleSensor();
+    d["feet"] = feet;
+    py::dict contact;
+    contact["stiffness_N_per_m"] = m.contact.stiffness_N_per_m;
+    contact["loss_factor"] = m.contact.loss_factor;
+    contact["friction_coefficient"] = m.contact.friction_coefficient;
+    contact["on_N"] = m.contact_on_N;
+    contact["off_N"] = m.contact_off_N;
+    contact["min_zmp_load_N"] = m.min_zmp_load_N;
+    d["contact"] = contact;
+    return d;
+}
+
+FootWrench wrenchFrom(const py::object& o) {
+    FootWrench w;
+    const auto get = [&](const char* key, int index) -> Eigen::Vector3d {
+        py::object v = py::isinstance<py::dict>(o) ? o.cast<py::dict>()[key] : o.attr("__getitem__")(index);
+        return v.cast<Eigen::Vector3d>();
+    };
+    w.origin = get("origin", 0);
+    w.force = get("force", 1);
+    w.moment = get("moment", 2);
+    return w;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_hydroleg, m) {
+    m.doc() = "hydroleg's C++ core (use the hydroleg package, which wraps it)";
+    py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+    py::register_exception_translator([](std::exception_ptr p) {  // a failed write: the OS's reason, as OSError
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const WriteError& e) {
+            PyErr_SetString(PyExc_OSError, e.what());
+        }
+    });
+
+    py::class_<Scenario>(m, "Scenario", "A scenario, loaded and checked (hydroleg.load_scenario).")
+        .def_readonly("name", &Scenario::name)
+        .def_readonly("file", &Scenario::file)
+        .def_readonly("model_file", &Scenario::model_file)
+        .def_readonly("duration_s", &Scenario::duration_s)
+        .def_readonly("settle_s", &Scenario::settle_s)
+        .def_property_readonly("ground", [](const Scenario& s) { return s.support == Support::Ground; })
+        .def_property_readonly("replay_hz", [](const Scenario& s) { return s.output.replay_hz; })
+        .def("__repr__", [](const Scenario& s) {
+            return "<hydroleg.Scenario " + s.name + " from " + s.file + ", " + std::to_string(s.duration_s) + " s>";
+        });
+
+    m.def("load_scenario", [](const std::string& path, const std::vector<std::pair<std::string, std::string>>& kv) {
+        return loadScenario(path, keyValues(kv));
+    }, py::arg("path"), py::arg("overrides"));
+    m.def("run", &runScenarioPy, py::arg("scenario"), py::arg("duration"), py::arg("render"), py::arg("out"));
+    m.def("read_csv", &readCsvPy, py::arg("path"));
+    m.def("sweep", &sweepPy, py::arg("scenarios"), py::arg("sets"), py::arg("cells_dir"), py::arg("threads"),
+          py::arg("duration"), py::arg("samples"), py::arg("seed"), py::arg("vary"), py::arg("keep_runs_dir"));
+    m.def("model", &modelDict, py::arg("path"));
+
+    m.def("lqr", [](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+        const LqrResult r = solveLqr(A, B, Q, R);
+        return py::make_tuple(r.K, r.P, r.poles, r.relative_residual);
+    }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"));
+    m.def("dlqr", [](const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+        const DlqrResult r = solveDlqr(A, B, Q, R);
+        return py::make_tuple(r.K, r.P, r.poles, r.relative_residual);
+    }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"));
+    m.def("torque_rate", [](const py::dict& params, py::array_t<double> theta, py::array_t<double> theta_dot,
+                            py::array_t<double> tau, py::array_t<double> u) {
+        const ActuatorParams p = actuatorFrom(params);
+        auto f = py::vectorize([p](double th, double thd, double t, double uu) {
+            return torqueRate(p, th, thd, t, saturateValve(p, uu));  // as the plant sees a held command
+        });
+        return f(theta, theta_dot, tau, u);
+    }, py::arg("params"), py::arg("theta"), py::arg("theta_dot"), py::arg("tau"), py::arg("u"));
+    m.def("zmp_from_wrenches", [](const py::object& left, const py::object& right, double ground_z, double min_load_N)
+              -> std::optional<Eigen::Vector2d> {
+        return zmpFromWrenches(wrenchFrom(left), wrenchFrom(right), ground_z, min_load_N);
+    }, py::arg("left"), py::arg("right"), py::arg("ground_z"), py::arg("min_load_N"));
+    m.def("preview_gains", [](double com_height_m, double gravity_mps2, double sample_s, double q_error,
+                              double r_jerk, int preview_samples) {
+        const CartTable c = cartTable(com_height_m, gravity_mps2, sample_s);
+        const PreviewGains g = previewGains(c, q_error, r_jerk, preview_samples);
+        return py::make_tuple(Eigen::MatrixXd(c.A), Eigen::VectorXd(c.B), Eigen::RowVectorXd(c.C),
+                              Eigen::RowVectorXd(g.K), adoptArray(std::vector<double>(g.f)), g.relative_residual);
+    }, py::arg("com_height_m"), py::arg("gravity_mps2"), py::arg("sample_s"), py::arg("q_error"), py::arg("r_jerk"),
+          py::arg("preview_samples"));
+    m.def("joint_names", [] {
+        std::vector<std::string> out(jointNames().begin(), jointNames().end());
+        return out;
+    });
+}

@@ -25,14 +25,15 @@ const std::string kSource = HYDROLEG_SOURCE_DIR;
 
 std::vector<unsigned char> unbase64(const std::string& s) {
     std::vector<unsigned char> out;
-    int bits = 0, value = 0;
+    int bits = 0;
+    unsigned value = 0;  // only the low 14 bits are ever pending
     for (char c : s) {
         const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
         const char* p = std::strchr(alphabet, c);
         if (c == '=' || !p) break;
-        value = value << 6 | int(p - alphabet);
+        value = ((value << 6) | unsigned(p - alphabet)) & 0x3fffu;
         bits += 6;
-        if (bits >= 8) out.push_back((value >> (bits -= 8)) & 0xff);
+        if (bits >= 8) out.push_back(static_cast<unsigned char>((value >> (bits -= 8)) & 0xffu));
     }
     return out;
 }

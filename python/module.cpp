@@ -79,10 +79,6 @@ private:
     static struct sigaction& savedTerm() { static struct sigaction s {}; return s; }
 };
 
-std::vector<std::pair<std::string, std::string>> keyValues(const std::vector<std::pair<std::string, std::string>>& kv) {
-    return kv;
-}
-
 /// One run in process: what `hydroleg run` does, with its files only when `out` is given.
 py::tuple runScenarioPy(const Scenario& given, std::optional<double> duration, bool render,
                         std::optional<std::string> out) {
@@ -283,9 +279,9 @@ PYBIND11_MODULE(_hydroleg, m) {
             return "<hydroleg.Scenario " + s.name + " from " + s.file + ", " + std::to_string(s.duration_s) + " s>";
         });
 
-    m.def("load_scenario", [](const std::string& path, const std::vector<std::pair<std::string, std::string>>& kv) {
-        return loadScenario(path, keyValues(kv));
-    }, py::arg("path"), py::arg("overrides"));
+    m.def("load_scenario",
+          py::overload_cast<const std::string&, const std::vector<std::pair<std::string, std::string>>&>(&loadScenario),
+          py::arg("path"), py::arg("overrides"));
     m.def("run", &runScenarioPy, py::arg("scenario"), py::arg("duration"), py::arg("render"), py::arg("out"));
     m.def("read_csv", &readCsvPy, py::arg("path"));
     m.def("sweep", &sweepPy, py::arg("scenarios"), py::arg("sets"), py::arg("cells_dir"), py::arg("threads"),

@@ -29,7 +29,10 @@ std::string readText(const fs::path& p) {
     return ss.str();
 }
 
-nlohmann::json readJson(const fs::path& p) {
+}  // namespace
+
+nlohmann::json readJsonFile(const std::string& path) {
+    const fs::path p(path);
     const std::string text = readText(p);
     try {
         return nlohmann::json::parse(text);
@@ -40,6 +43,8 @@ nlohmann::json readJson(const fs::path& p) {
         throw InputError(p.string() + ":" + std::to_string(line) + ": not JSON (" + e.what() + ")");
     }
 }
+
+namespace {
 
 /// The columns of `csv` named in `names`, one after another (column-major), the rows `pick` kept.
 std::vector<double> packColumns(const CsvTable& csv, const std::vector<std::string>& names,
@@ -158,8 +163,8 @@ nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) 
     data["kind"] = "run";
     data["format"] = 1;
     data["run_dir"] = fs::absolute(dir).lexically_normal().string();
-    data["summary"] = fs::exists(summary_path) ? readJson(summary_path) : nlohmann::json(nullptr);
-    const nlohmann::json scene = readJson(scene_path);
+    data["summary"] = fs::exists(summary_path) ? readJsonFile(summary_path.string()) : nlohmann::json(nullptr);
+    const nlohmann::json scene = readJsonFile(scene_path.string());
     if (!scene.is_object() || scene.value("format", 0) != 1 || !scene.contains("bodies") || !scene["bodies"].is_array())
         throw InputError(scene_path.string() + ": not a hydroleg scene.json (format 1 with bodies)");
     data["scene"] = scene;

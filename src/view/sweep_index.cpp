@@ -5,9 +5,8 @@
 #include "hydroleg/io/yaml_check.h"
 
 #include <filesystem>
-#include <fstream>
+#include <algorithm>
 #include <map>
-#include <sstream>
 
 namespace hydroleg {
 
@@ -32,13 +31,7 @@ std::map<long, fs::path> runFolders(const fs::path& sweep_dir) {
 nlohmann::json sweepPageData(const std::string& sweep_dir, std::vector<std::string>& replays) {
     const fs::path dir(sweep_dir), file = dir / "sweep.json";
     if (!fs::exists(file)) throw InputError(sweep_dir + ": no sweep here (no sweep.json)");
-    std::ifstream in(file);
-    nlohmann::json sweep;
-    try {
-        sweep = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(file.string() + ": not JSON (" + e.what() + ")");
-    }
+    const nlohmann::json sweep = readJsonFile(file.string());
     if (!sweep.is_object() || !sweep.contains("cells") || !sweep["cells"].is_array())
         throw InputError(file.string() + ": no \"cells\" list");
     const auto runs = runFolders(dir);

@@ -35,6 +35,9 @@ nlohmann::json sweepPageData(const std::string& sweep_dir, std::vector<std::stri
 /// The HTML shell around the data and the bundle.
 std::string replayHtml(const nlohmann::json& data, const std::string& title, const std::string& web_dir);
 
+/// A JSON file; InputError "FILE: cannot open" or "FILE:LINE: not JSON (...)".
+nlohmann::json readJsonFile(const std::string& path);
+
 /// Little-endian bytes of the numbers as float32 (or float64), base64 (RFC 4648, padded).
 std::string base64Floats(const std::vector<double>& v, bool float64 = false);
 std::string base64(const std::string& bytes);

@@ -56,22 +56,34 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 
-# The library holds everything but the CLI, so tests link the same code the CLI runs. One line
+# Two libraries hold everything but the CLI, so tests link the same code the CLI runs. One line
 # per subsystem, in dependency order: a folder includes only from the folders above it
 # (tests/test_layout.cpp checks this; README "Layout" says what each holds).
-add_library(hydroleg_core STATIC
+#
+# hydroleg_control is everything below sim/: the math, the models, the sensors and the control
+# stack (stack/control_stack.h) that a robot would run. It is compiled without Simbody's headers
+# on its include path, so a Simbody include anywhere in it fails the build.
+add_library(hydroleg_control STATIC
   src/util/interrupt.cpp
   src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/file_write.cpp src/io/number_format.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
-  src/actuation/actuator_force.cpp src/actuation/hydraulic_actuator.cpp
-  src/actuation/joint_stop.cpp
+  src/actuation/hydraulic_actuator.cpp src/actuation/joint_stop.cpp
   src/sensors/sensor_models.cpp src/sensors/sensor_suite.cpp
-  src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/output_feedback.cpp src/control/preview_control.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
-  src/contact/contact_force.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
+  src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
   src/disturbance/push.cpp src/disturbance/valve_fault.cpp
-  src/estimation/base_estimator.cpp
-  src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp
   src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
-  src/sim/believed_state.cpp src/sim/linearize.cpp src/sim/mimo_design.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp
+  src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/output_feedback.cpp src/control/preview_control.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
+  src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/motion.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp
+  src/estimation/base_estimator.cpp
+  src/stack/believed_state.cpp src/stack/control_stack.cpp
+)
+target_include_directories(hydroleg_control PUBLIC include)
+target_link_libraries(hydroleg_control PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM
+  Threads::Threads)
+target_compile_options(hydroleg_control PRIVATE -Wall -Wextra)
+
+# hydroleg_core: the plant in Simbody (sim/) and all that runs, records, analyses and shows it.
+add_library(hydroleg_core STATIC
+  src/sim/actuator_force.cpp src/sim/contact_force.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/linearize.cpp src/sim/mimo_design.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp src/sim/simbody_dynamics.cpp
   src/render/frame_recorder.cpp src/render/replay_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp
   src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/monte_carlo.cpp src/analysis/push_recovery.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
@@ -79,7 +91,7 @@ add_library(hydroleg_core STATIC
   src/view/replay_page.cpp src/view/sweep_index.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
-target_link_libraries(hydroleg_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
+target_link_libraries(hydroleg_core PUBLIC hydroleg_control ${Simbody_LIBRARIES} Eigen3::Eigen
   yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 # OSMesa's headers only: the renderer opens libOSMesa (and the LLVM it links) on first use, so
 # a run without frames does not pay ~60 ms of library start-up (src/render/offscreen_renderer.cpp).
@@ -120,6 +132,7 @@ if(HYDROLEG_PYTHON)
   set(HYDROLEG_PYTHON_OUT "${CMAKE_SOURCE_DIR}/build/python" CACHE PATH "where the hydroleg package is written")
   # no semantic interposition: calls inside hydroleg_core stay direct and inlinable, as in the CLI
   target_compile_options(hydroleg_core PRIVATE -fno-semantic-interposition)
+  target_compile_options(hydroleg_control PRIVATE -fno-semantic-interposition)
   pybind11_add_module(hydroleg_python MODULE python/module.cpp)
   set_target_properties(hydroleg_python PROPERTIES OUTPUT_NAME _hydroleg
                         LIBRARY_OUTPUT_DIRECTORY "${HYDROLEG_PYTHON_OUT}/hydroleg")

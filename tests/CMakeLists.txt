@@ -3,15 +3,16 @@ add_executable(hydroleg_tests
   test_main.cpp test_layout.cpp test_docs.cpp test_trials.cpp
   util/test_parallel.cpp
   io/test_file_write.cpp io/test_number_format.cpp io/test_yaml_override.cpp
-  actuation/test_actuator_force.cpp actuation/test_hydraulic_actuator.cpp
+  actuation/test_hydraulic_actuator.cpp
   sensors/test_sensor_models.cpp sensors/test_sensor_suite.cpp
   control/test_eq5_controller.cpp control/test_mimo_lqr_controller.cpp control/test_gain_scheduler.cpp control/test_joint_controller.cpp control/test_lqr.cpp control/test_output_feedback.cpp control/test_preview_control.cpp control/test_walking_stabilizer.cpp control/test_zmp_pendulum.cpp
-  contact/test_contact_force.cpp contact/test_ground_contact.cpp contact/test_sole_pad.cpp contact/test_terrain.cpp contact/test_touchdown.cpp
+  contact/test_ground_contact.cpp contact/test_sole_pad.cpp contact/test_terrain.cpp contact/test_touchdown.cpp
   disturbance/test_push.cpp disturbance/test_valve_fault.cpp
   model/test_plant_scaling.cpp contact/test_zmp.cpp
   motion/test_leg_ik.cpp motion/test_motion.cpp motion/test_walking_pattern.cpp
   estimation/test_base_estimator.cpp
-  sim/test_believed_state.cpp sim/test_linearize.cpp sim/test_mimo_design.cpp sim/test_humanoid.cpp sim/test_push_force.cpp sim/test_scenario.cpp
+  stack/test_control_stack.cpp
+  sim/test_actuator_force.cpp sim/test_believed_state.cpp sim/test_contact_force.cpp sim/test_linearize.cpp sim/test_mimo_design.cpp sim/test_humanoid.cpp sim/test_push_force.cpp sim/test_scenario.cpp
   render/test_render.cpp render/test_replay_recorder.cpp
   run/test_heun_stepper.cpp run/test_robustness_runs.cpp run/test_run_observers.cpp run/test_simulation.cpp run/test_trajectory_columns.cpp run/test_walking_metrics.cpp
   analysis/test_bode.cpp analysis/test_monte_carlo.cpp analysis/test_push_recovery.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp

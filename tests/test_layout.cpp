@@ -17,7 +17,7 @@ namespace {
 
 // Lowest first. cli/ (src only) sits above them all.
 const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "contact", "disturbance", "model",
-                                          "control", "motion", "estimation", "sim", "render", "run",
+                                          "control", "motion", "estimation", "stack", "sim", "render", "run",
                                           "analysis", "plot", "view", "cli"};
 
 int rank(const std::string& folder) {
@@ -73,4 +73,23 @@ TEST_CASE("tests mirror the source folders") {
         CHECK(fs::is_directory(kRoot / "src" / folder));
         CHECK(path.filename().string().rfind("test_", 0) == 0);
     }
+}
+
+TEST_CASE("the control stack and every layer below it know nothing of Simbody") {
+    // The hydroleg_control target is compiled without Simbody's headers, which catches an include;
+    // this also catches a name spelt out in a header that the target happens not to compile.
+    const std::regex simbody_re(R"re(#include\s*[<"](Simbody|SimTK|simbody)|SimTK::)re");
+    const int sim = rank("sim");
+    int checked = 0;
+    for (const fs::path& base : {kRoot / "include" / "hydroleg", kRoot / "src"}) {
+        for (const auto& [path, folder] : filesUnder(base)) {
+            if (rank(folder) < 0 || rank(folder) >= sim) continue;
+            INFO(path.string());
+            CHECK_FALSE(std::regex_search(hydroleg::test::slurp(path), simbody_re));
+            ++checked;
+        }
+    }
+    CHECK(checked > 80);
+    // and the layers that must stay free of it are all below sim/
+    for (const char* f : {"sensors", "control", "motion", "estimation", "stack"}) CHECK(rank(f) < sim);
 }

@@ -1,5 +1,7 @@
 #include "hydroleg/contact/zmp.h"
 
+#include <limits>
+
 #include <stdexcept>
 
 namespace hydroleg {
@@ -35,6 +37,22 @@ ZmpFrame makeZmpFrame(const Eigen::Vector3d& left_ankle, const Eigen::Vector3d& 
     f.y_axis = span.normalized();
     f.D = 0.5 * span.norm();
     return f;
+}
+
+FramedZmp framedZmp(const FootWrench& left, const FootWrench& right, const Eigen::Vector3d& left_ankle,
+                    const Eigen::Vector3d& right_ankle, double min_load_N) {
+    FramedZmp out;
+    out.x = out.y = std::numeric_limits<double>::quiet_NaN();
+    const auto zmp = zmpFromWrenches(left, right, 0.0, min_load_N);
+    if (!zmp) return out;
+    const ZmpFrame frame = makeZmpFrame(left_ankle, right_ankle);
+    const Eigen::Vector2d p = frame.toFrame(*zmp);
+    out.valid = true;
+    out.x = p.x();
+    out.y = p.y();
+    out.D = frame.D;
+    out.world = *zmp;
+    return out;
 }
 
 }  // namespace hydroleg

@@ -7,6 +7,18 @@ namespace {
 constexpr std::uint64_t kPotStream = 0, kForceStream = 100, kSoleStream = 200, kImuStream = 300;
 }  // namespace
 
+SensorReadings exactReadings(const PlantTruth& truth) {
+    SensorReadings r;
+    r.angle = truth.angle;
+    r.rate = truth.rate;
+    r.torque = truth.torque;
+    r.sole_force = truth.sole_force;
+    r.sole_torque = truth.sole_torque;
+    r.gyro = truth.gyro;
+    r.specific_force = truth.specific_force;
+    return r;
+}
+
 SensorSuite::SensorSuite(const SensorConfig& config, double tick_s) : config_(config) {
     if (config.ideal) return;
     config.potentiometer.validate("sensors.potentiometer");
@@ -23,7 +35,7 @@ SensorSuite::SensorSuite(const SensorConfig& config, double tick_s) : config_(co
 
 void SensorSuite::read(const PlantTruth& truth, SensorReadings& out) {
     if (config_.ideal) {
-        out = truth;
+        out = exactReadings(truth);
         return;
     }
     SensorReadings now;

@@ -21,16 +21,6 @@ Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 ::Eigen::Vector3d toEigen(const Vec3& v) { return ::Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
-BaseEstimatorParams estimatorParams(const RobotModel& nominal) {
-    BaseEstimatorParams p;
-    p.gravity_mps2 = nominal.gravity_mps2;
-    // the odometry anchors the sole's centre, sunk into its pads by the load: the model's
-    // contact points in parallel under a held load (the pads' relaxed stiffness)
-    p.sole_point = nominal.soleCentre();
-    p.pad_compliance_m_per_N = 1.0 / (nominal.solePoints().size() * makeContactLaw(nominal.contact)->heldStiffness());
-    return p;
-}
-
 ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
                             bool gain_switching) {
     ControlPlan plan;
@@ -100,19 +90,14 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Huma
                                                double settle_s, TickObserver* observer, const SensorConfig& sensors)
     : PeriodicEventHandler(1.0 / rate_hz),
       robot_(robot),
-      nominal_(nominal),
-      motion_(motion),
-      controller_(std::move(controller)),
-      settle_s_(settle_s),
+      dynamics_(nominal),
+      tick_s_(1.0 / rate_hz),
       observer_(observer),
       contact_state_{ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true),
                      ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true)},
       sensors_(sensors, 1.0 / rate_hz),
-      believed_(nominal),
-      sensed_contact_{ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true),
-                      ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true)},
-      tick_s_(1.0 / rate_hz) {
-    if (!controller_) throw std::invalid_argument("JointControllerHandler: no controller");
+      stack_(nominal.model(), nominal.support() == Support::Ground, dynamics_, motion, std::move(controller),
+             1.0 / rate_hz, settle_s) {
     if (nominal.support() != robot.support())
         throw std::invalid_argument("JointControllerHandler: the nominal model's support differs from the plant's");
 }
@@ -122,126 +107,73 @@ bool JointControllerHandler::update(State& s) const {
     if (std::abs(t - last_tick_) < 1e-12) return true;  // this tick was already handled
     last_tick_ = t;
     robot_.system().realize(s, Stage::Velocity);
-
     TickSample sample;
     sample.time = t;
-    sense(s, sample);  // the plant's truth, as the run records it
-    PlantTruth truth;
-    for (int i = 0; i < kNumJoints; ++i) {
-        const ActuatedJoint& act = robot_.actuator(i);
-        truth.angle[i] = act.getAngle(s);
-        truth.rate[i] = act.getRate(s);
-        truth.torque[i] = act.getTorque(s);
-    }
-    const bool ground = robot_.contact() != nullptr;
-    if (ground) {
-        // The sole sensors measure in their feet's frames.
-        for (int f = 0; f < 2; ++f) {
-            const Rotation& R = robot_.foot(f == 0).getBodyRotation(s);
-            truth.sole_force[f] = toEigen(~R * toVec3(sample.soles[f].force));
-            truth.sole_torque[f] = toEigen(~R * toVec3(sample.soles[f].moment));
-        }
-        // The pelvis IMU: the rate in its own frame, the tick's mean acceleration less gravity.
-        const ::Eigen::Matrix3d R = sample.pelvisOrientation().toRotationMatrix();
-        const ::Eigen::Vector3d accel = estimator_ ? ::Eigen::Vector3d((sample.pelvis_vel - last_pelvis_vel_) / tick_s_)
-                                                   : ::Eigen::Vector3d::Zero();
-        truth.gyro = R.transpose() * sample.pelvis_angvel;
-        truth.specific_force = R.transpose() * (accel + ::Eigen::Vector3d(0, 0, robot_.model().gravity_mps2));
-        last_pelvis_vel_ = sample.pelvis_vel;
-    }
+    sense(s, sample);
     SensorReadings read;
-    sensors_.read(truth, read);
-    if (ground) {  // the base-state estimator: started where the robot stands
-        const std::array<bool, 2> on = {sensed_contact_[0].update(read.sole_force[0].z()),
-                                        sensed_contact_[1].update(read.sole_force[1].z())};
-        if (!estimator_) {
-            BaseEstimate start;
-            start.orientation = sample.pelvisOrientation();
-            start.position = ::Eigen::Vector3d(sample.pelvis[0], sample.pelvis[1], sample.pelvis[2]);
-            start.velocity = sample.pelvis_vel;
-            estimator_.emplace(estimatorParams(nominal_.model()), nominal_.model().legGeometry(true),
-                               nominal_.model().legGeometry(false), tick_s_, start);
-        } else {
-            estimator_->update(read.gyro, read.specific_force, read.angle, on,
-                               {read.sole_force[0].z(), read.sole_force[1].z()});
-        }
-        sample.estimate_valid = true;
-        sample.estimate = estimator_->estimate();
+    sensors_.read(plantTruth(s, sample), read);
+    if (!started_ && robot_.contact()) {  // the robot is set down where it stands, and knows it
+        BaseEstimate start;
+        start.orientation = sample.pelvisOrientation();
+        start.position = ::Eigen::Vector3d(sample.pelvis[0], sample.pelvis[1], sample.pelvis[2]);
+        start.velocity = sample.pelvis_vel;
+        stack_.alignBase(start);
     }
-    // From here on the controller and a feedback motion see the robot as it believes it is: the
-    // nominal model at the estimate and the readings (sim/believed_state.h).
-    // (In the air only the plan's feed-forward reads it.)
-    if (ground || controller_->wantsPlan()) believed_.update(estimator_ ? &estimator_->estimate() : nullptr, read);
-    ZmpReading zmp;
-    if (ground) {
-        const std::array<FootWrench, 2> sensed = {believed_.soleWrench(0, read.sole_force[0], read.sole_torque[0]),
-                                                  believed_.soleWrench(1, read.sole_force[1], read.sole_torque[1])};
-        zmp = zmpReading(sensed, believed_.footOrigin(0), believed_.footOrigin(1));
-    }
-    MotionFeedback feedback;
-    feedback.zmp_valid = zmp.valid;
-    feedback.zmp_y = zmp.y;
-    feedback.zmp_world = zmp.world;
-    if (ground && motion_.readsMassCentre()) feedback.com_world = believed_.massCentre().head<2>();
-    motion_.observe(t - settle_s_, feedback, sample.annotation);  // feedback motions update here
-    const JointTargets target = motion_.targets(t - settle_s_);
-    if (!target.reachable()) {  // a feedback motion's pose, known only now: the run ends here
-        std::ostringstream msg;
-        msg << "the pose at motion time " << t - settle_s_ << " s is out of reach of the "
-            << target.unreachableLegs();
-        throw std::runtime_error(msg.str());
-    }
-    // The readings the controller gets.
-    ControlInput in;
-    in.time = t;
-    in.angle = read.angle;
-    in.rate = read.rate;
-    in.torque = read.torque;
-    in.zmp_valid = zmp.valid;
-    in.zmp_y = zmp.y;
-    in.zmp_D = zmp.D;
-    in.target = target.q;
-    // The plan's feed-forward (beyond the paper, controller.feedforward): the inverse dynamics of
-    // the planned accelerations, and the planned rates; it takes over k4's job (the steady load).
-    PlannedFeedforward ff;
-    std::optional<PlannedMotion> planned;
-    if (controller_->wantsPlan()) planned = motion_.planned(t - settle_s_, target);
-    if (planned) {
-        ff.torque = believed_.supportTorques(planned->share, planned->pelvis_accel, planned->accel);
-        ff.rate = planned->rate;
-        in.plan = &ff;
-    } else if (ground && controller_->wantsSupport()) {
-        // standing still, the load shared as the believed mass centre sits between the feet
-        // (the statics of a body on two supports). Not as the sole sensors read it: that share
-        // follows every sway, so the torque reference gives way to it (up_down fell at 4.6 s).
-        const ::Eigen::Vector2d c = believed_.massCentre().head<2>(), fl = believed_.footOrigin(0).head<2>(),
-                                fr = believed_.footOrigin(1).head<2>();
-        const double left = std::clamp((c - fr).dot(fl - fr) / (fl - fr).squaredNorm(), 0.0, 1.0);
-        const std::array<double, 2> share{left, 1 - left};
-        ff.torque = believed_.supportTorques(share, ::Eigen::Vector3d::Zero(), std::array<double, kNumJoints>{});
-        ff.planned = false;
-        in.plan = &ff;
-    }
-    ControlOutput out;
-    controller_->step(in, out);
-    sample.l_blend = out.l_blend;
-    sample.r_blend = out.r_blend;
-    for (int i = 0; i < kNumJoints; ++i) {
-        const ActuatedJoint& act = robot_.actuator(i);
-        act.setValve(s, faults_.empty() ? out.valve[i] : faults_.apply(i, t, out.valve[i]));
-        sample.des[i] = target.q[i];
-        sample.pos[i] = truth.angle[i];
-        sample.vel[i] = truth.rate[i];
-        sample.tau[i] = truth.torque[i];
-        sample.u[i] = act.getValve(s);
-        sample.k1[i] = out.k1[i];
-        sample.tau_plan[i] = ff.torque[i];
-    }
+    started_ = true;
+    ValveCommands commands;
+    StackRecord record;
+    stack_.step(read, t, commands, record);
+    sample.l_blend = record.l_blend;
+    sample.r_blend = record.r_blend;
+    sample.estimate_valid = record.estimate_valid;
+    sample.estimate = record.estimate;
+    sample.annotation = record.annotation;
+    sample.des = record.target;
+    sample.k1 = record.k1;
+    sample.tau_plan = record.tau_plan;
+    actuate(s, commands, sample);
     sample.state = &s;
     return observer_ ? observer_->onTick(sample) : true;
 }
 
+PlantTruth JointControllerHandler::plantTruth(const State& s, const TickSample& sample) const {
+    PlantTruth truth;
+    truth.angle = sample.pos;
+    truth.rate = sample.vel;
+    truth.torque = sample.tau;
+    if (!robot_.contact()) return truth;
+    // The sole sensors measure in their feet's frames.
+    for (int f = 0; f < 2; ++f) {
+        const Rotation& R = robot_.foot(f == 0).getBodyRotation(s);
+        truth.sole_force[f] = toEigen(~R * toVec3(sample.soles[f].force));
+        truth.sole_torque[f] = toEigen(~R * toVec3(sample.soles[f].moment));
+    }
+    // The pelvis IMU: the rate in its own frame, the tick's mean acceleration less gravity.
+    const ::Eigen::Matrix3d R = sample.pelvisOrientation().toRotationMatrix();
+    const ::Eigen::Vector3d accel = started_ ? ::Eigen::Vector3d((sample.pelvis_vel - last_pelvis_vel_) / tick_s_)
+                                             : ::Eigen::Vector3d::Zero();
+    truth.gyro = R.transpose() * sample.pelvis_angvel;
+    truth.specific_force = R.transpose() * (accel + ::Eigen::Vector3d(0, 0, robot_.model().gravity_mps2));
+    last_pelvis_vel_ = sample.pelvis_vel;
+    return truth;
+}
+
+void JointControllerHandler::actuate(State& s, const ValveCommands& commands, TickSample& sample) const {
+    const double t = s.getTime();
+    for (int i = 0; i < kNumJoints; ++i) {
+        const ActuatedJoint& act = robot_.actuator(i);
+        act.setValve(s, faults_.empty() ? commands.valve[i] : faults_.apply(i, t, commands.valve[i]));
+        sample.u[i] = act.getValve(s);
+    }
+}
+
 void JointControllerHandler::sense(const State& s, TickSample& sample) const {
+    for (int i = 0; i < kNumJoints; ++i) {
+        const ActuatedJoint& act = robot_.actuator(i);
+        sample.pos[i] = act.getAngle(s);
+        sample.vel[i] = act.getRate(s);
+        sample.tau[i] = act.getTorque(s);
+    }
     sample.pelvis = robot_.pelvis().getBodyOriginLocation(s);
     for (int f = 0; f < 2; ++f) {
         // by columns (the foot's axes in ground), not SimTK's strided rows (humanoid.cpp)
@@ -277,30 +209,13 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     }
     const Vec3 com = robot_.matter().calcSystemMassCenterLocationInGround(s);
     sample.com = ::Eigen::Vector3d(com[0], com[1], com[2]);
-    const ZmpReading zmp = zmpReading(sample.soles, toEigen(la), toEigen(ra));
+    const FramedZmp zmp = framedZmp(wl, wr, toEigen(la), toEigen(ra), robot_.model().min_zmp_load_N);
     if (!zmp.valid) return;
     sample.zmp_valid = true;
     sample.zmp_x = zmp.x;
     sample.zmp_y = zmp.y;
     sample.zmp_world = zmp.world;
     sample.zmp_D = zmp.D;
-}
-
-JointControllerHandler::ZmpReading JointControllerHandler::zmpReading(const std::array<FootWrench, 2>& soles,
-                                                                      const ::Eigen::Vector3d& la,
-                                                                      const ::Eigen::Vector3d& ra) const {
-    ZmpReading out;
-    out.x = out.y = std::numeric_limits<double>::quiet_NaN();
-    const auto zmp = zmpFromWrenches(soles[0], soles[1], 0.0, robot_.model().min_zmp_load_N);
-    if (!zmp) return out;
-    const ZmpFrame frame = makeZmpFrame(la, ra);
-    const ::Eigen::Vector2d p = frame.toFrame(*zmp);
-    out.valid = true;
-    out.x = p.x();
-    out.y = p.y();
-    out.D = frame.D;
-    out.world = *zmp;
-    return out;
 }
 
 void JointControllerHandler::handleEvent(State& s, Real, bool& shouldTerminate) const {

@@ -2,7 +2,8 @@
 // to a state of the plant, the feet from the legs' forward kinematics, the sole wrenches turned
 // into the world, the mass centre and the feed-forward's inverse dynamics must be the plant's
 // own, computed by Simbody on the plant's system.
-#include "hydroleg/sim/believed_state.h"
+#include "hydroleg/stack/believed_state.h"
+#include "hydroleg/sim/simbody_dynamics.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/model/tree_kinematics.h"
 
@@ -64,7 +65,8 @@ TEST_CASE("the believed state of the exact readings and estimate is the plant's 
     Humanoid plant(model(), Support::Ground, 0);
     const Humanoid nominal(model(), Support::Ground, 0);
     plant.system().realizeTopology();
-    BelievedState believed(nominal);
+    const SimbodyNominalDynamics dynamics(nominal);
+    BelievedState believed(model(), dynamics, true);
     std::mt19937_64 rng(7);
     for (int trial = 0; trial < 5; ++trial) {
         const Case c = randomCase(plant, rng);
@@ -104,7 +106,8 @@ TEST_CASE("the believed state of the exact readings and estimate is the plant's 
 
 TEST_CASE("the believed feet follow the estimate: a base estimate 1 cm off moves them by 1 cm") {
     const Humanoid nominal(model(), Support::Ground, 0);
-    BelievedState believed(nominal);
+    const SimbodyNominalDynamics dynamics(nominal);
+    BelievedState believed(model(), dynamics, true);
     SensorReadings read;
     BaseEstimate base;
     base.position = Eigen::Vector3d(0, 0, 0.9);

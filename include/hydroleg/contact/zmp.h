@@ -39,4 +39,13 @@ struct ZmpFrame {
 /// The frame from the two ankle joint positions (world); throws if they coincide in plan.
 ZmpFrame makeZmpFrame(const Eigen::Vector3d& left_ankle, const Eigen::Vector3d& right_ankle);
 
+/// The ZMP of two sole wrenches on z = 0, in the world and in the frame of the feet's origins.
+struct FramedZmp {
+    bool valid = false;  ///< false with less than the minimum load
+    double x = 0, y = 0, D = 0;  ///< in the ZMP frame, and the frame's D [m] (x, y NaN if not valid)
+    Eigen::Vector2d world = Eigen::Vector2d::Zero();  ///< world x, y [m]
+};
+FramedZmp framedZmp(const FootWrench& left, const FootWrench& right, const Eigen::Vector3d& left_ankle,
+                    const Eigen::Vector3d& right_ankle, double min_load_N);
+
 }  // namespace hydroleg

@@ -71,7 +71,7 @@ private:
 };
 
 /// What a feedback motion sees of the robot at a tick: what the robot believes from its own
-/// sensors and base-state estimate (sim/believed_state.h), never the simulator's truth.
+/// sensors and base-state estimate (stack/believed_state.h), never the simulator's truth.
 struct MotionFeedback {
     bool zmp_valid = false;
     double zmp_y = 0;  ///< the sole sensors' ZMP y in the ZMP frame [m]

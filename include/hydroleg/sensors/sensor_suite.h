@@ -29,17 +29,27 @@ struct SensorConfig {
     int delay_ticks = 0;                  ///< every reading this many ticks late
 };
 
-/// What the plant is at a tick, in the sensors' units and frames.
-struct PlantTruth {
-    std::array<double, kNumJoints> angle{}, rate{}, torque{};
-    std::array<Eigen::Vector3d, 2> sole_force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-    std::array<Eigen::Vector3d, 2> sole_torque{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+/// The quantities the robot's sensors measure at a tick, in the sensors' units and frames. `Kind`
+/// only tells the truth and the readings apart: they are different types, and one passes for the
+/// other only through a named conversion (exactReadings).
+template <class Kind>
+struct SensedQuantities {
+    std::array<double, kNumJoints> angle{}, rate{}, torque{};  ///< [rad, rad/s, N·m]
+    std::array<Eigen::Vector3d, 2> sole_force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};   ///< foot frame [N]
+    std::array<Eigen::Vector3d, 2> sole_torque{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< foot frame [N·m]
     Eigen::Vector3d gyro = Eigen::Vector3d::Zero();            ///< pelvis angular velocity, pelvis frame
     Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();  ///< acceleration minus gravity, pelvis frame
 };
+struct TruthKind;
+struct ReadingKind;
 
-/// What the sensors report: the same fields (ideal: equal to the truth).
-using SensorReadings = PlantTruth;
+/// What the plant is at a tick (the simulator's side only).
+using PlantTruth = SensedQuantities<TruthKind>;
+/// What the sensors report: all the controller side ever gets.
+using SensorReadings = SensedQuantities<ReadingKind>;
+
+/// Ideal sensors: readings equal to the truth, field by field.
+SensorReadings exactReadings(const PlantTruth& truth);
 
 class SensorSuite {
 public:

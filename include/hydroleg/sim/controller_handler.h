@@ -1,18 +1,20 @@
-// The control tick inside Simbody, as plumbing around the controller seam (control/controller.h):
-// a PeriodicEventHandler that, at every tick, senses the plant (joint angles, rates and actuator
-// torques, the sole wrenches and the ZMP, the contacts), asks the motion for its targets (and its
-// plan, for a controller that wants the feed-forward), hands the readings to the controller,
-// saturates and holds its valve commands until the next tick (zero-order hold through the
-// actuators' discrete variables), and hands the sample to an observer (CSV, statistics, fall
-// detection). The controller is chosen by controller.type (makeController); eq. (5) is the default.
+// The control tick inside Simbody: a PeriodicEventHandler that is only the plant's side of the
+// tick. It reads the plant's truth from the state (sense), puts it through the sensor models,
+// hands the readings to the control stack (stack/control_stack.h: contacts, estimator, belief,
+// motion, controller), puts the stack's commands through the valve faults onto the actuators
+// (saturated and held until the next tick), and hands the tick's sample to the observers (CSV,
+// statistics, fall detection, frames). The controller is chosen by controller.type
+// (makeController); eq. (5) is the default.
 #pragma once
 
-#include "hydroleg/sim/believed_state.h"
+#include "hydroleg/stack/believed_state.h"
 #include "hydroleg/sim/mimo_design_kind.h"
 #include "hydroleg/sim/humanoid.h"
+#include "hydroleg/sim/simbody_dynamics.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/control/controller.h"
 #include "hydroleg/estimation/base_estimator.h"
+#include "hydroleg/stack/control_stack.h"
 #include "hydroleg/sensors/sensor_suite.h"
 #include "hydroleg/control/joint_controller.h"
 #include "hydroleg/motion/motion.h"
@@ -129,16 +131,12 @@ ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool p
 /// control/, one case here and one value of controller.type (sim/scenario.cpp).
 std::unique_ptr<Controller> makeController(const ControlPlan& plan, const RobotModel& nominal, double rate_hz);
 
-/// The base-state estimator's settings for a nominal model: its gravity, the sole point it
-/// anchors and its pads' compliance.
-BaseEstimatorParams estimatorParams(const RobotModel& nominal);
-
 class JointControllerHandler : public SimTK::PeriodicEventHandler {
 public:
     /// The motion starts at `settle_s`; before that the targets hold the start posture.
     /// `sensors`: what the controller and a feedback motion read (ideal: the plant's values).
     /// `robot` is the plant; `nominal` the controller's model of it (the model file's), whose
-    /// system serves only to evaluate the believed state (sim/believed_state.h).
+    /// system serves only to evaluate the believed state (stack/believed_state.h).
     JointControllerHandler(const Humanoid& robot, const Humanoid& nominal, const Motion& motion,
                            std::unique_ptr<Controller> controller,
                            double rate_hz, double settle_s, TickObserver* observer,
@@ -153,34 +151,26 @@ public:
     void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
 private:
-    /// Pelvis, lowest body, sole forces and the ZMP (in the ZMP frame) at this tick.
+    /// The plant's truth as the run records it: pelvis, lowest body, sole forces, the ZMP (in the
+    /// ZMP frame of the true feet), the mass centre.
     void sense(const SimTK::State& s, TickSample& sample) const;
-    struct ZmpReading {
-        bool valid = false;
-        double x = 0, y = 0, D = 0;  ///< in the ZMP frame, and its half foot distance [m]
-        Eigen::Vector2d world = Eigen::Vector2d::Zero();
-    };
-    /// The ZMP of two sole wrenches, framed by the feet's origins `la`, `ra`: the recorded one
-    /// from the plant's wrenches, the controller's from the sole sensors' readings.
-    ZmpReading zmpReading(const std::array<FootWrench, 2>& soles, const Eigen::Vector3d& la,
-                          const Eigen::Vector3d& ra) const;
+    /// The truth in the sensors' units and frames.
+    PlantTruth plantTruth(const SimTK::State& s, const TickSample& sample) const;
+    /// The stack's commands through the valve faults onto the actuators, and into the sample.
+    void actuate(SimTK::State& s, const ValveCommands& commands, TickSample& sample) const;
 
     const Humanoid& robot_;
-    const Humanoid& nominal_;
-    const Motion& motion_;
-    std::unique_ptr<Controller> controller_;  ///< its state is its own; step() is its only change
-    double settle_s_;
+    SimbodyNominalDynamics dynamics_;  ///< the nominal model's system, for the stack's belief
+    double tick_s_;
     TickObserver* observer_;
-    // The sensing's own memory (Simbody calls handlers through const methods):
+    // The plant side's own memory (Simbody calls handlers through const methods):
     mutable double last_tick_ = -1;           ///< the tick already handled (a repeated call is skipped)
-    mutable std::array<ContactHysteresis, 2> contact_state_;  ///< each sole's touchdown state
+    mutable bool started_ = false;            ///< the first tick has been handled
+    mutable std::array<ContactHysteresis, 2> contact_state_;  ///< each sole's true touchdown state
     mutable SensorSuite sensors_;             ///< the sensors' noise streams, filters and delay line
-    mutable std::optional<BaseEstimator> estimator_;  ///< on the ground, from the first tick
-    mutable BelievedState believed_;          ///< the nominal model at the estimate and the readings
-    mutable std::array<ContactHysteresis, 2> sensed_contact_;  ///< the soles by their sensors' readings
     mutable ValveFaults faults_;              ///< the valves' faults, with their held spools
     mutable Eigen::Vector3d last_pelvis_vel_ = Eigen::Vector3d::Zero();  ///< for the IMU's acceleration
-    double tick_s_;
+    mutable ControlStack stack_;              ///< the robot's side: readings in, commands out
 };
 
 }  // namespace hydroleg

@@ -3,8 +3,8 @@
 // all (the Simbody examples' Atlas pattern); scenarios build it, the controller reads it.
 #pragma once
 
-#include "hydroleg/actuation/actuator_force.h"
-#include "hydroleg/contact/contact_force.h"
+#include "hydroleg/sim/actuator_force.h"
+#include "hydroleg/sim/contact_force.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/push_force.h"
 #include "hydroleg/sim/scenario.h"

@@ -1,7 +1,7 @@
 // Single-joint Simbody checks: a pendulum's period, and a pendulum driven by the hydraulic
 // actuator force element against the paper's linear model (1) solved independently
 // (matrix exponential of the 3-state model).
-#include "hydroleg/actuation/actuator_force.h"
+#include "hydroleg/sim/actuator_force.h"
 #include "hydroleg/actuation/joint_stop.h"
 
 #include <Simbody.h>

@@ -1,6 +1,6 @@
 // A box on the compliant ground: it carries its weight, rests at the predicted depth, holds a
 // sideways push below the friction limit without creeping, and slides above it.
-#include "hydroleg/contact/contact_force.h"
+#include "hydroleg/sim/contact_force.h"
 
 #include <Simbody.h>
 #include "approx.h"

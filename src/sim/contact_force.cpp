@@ -1,4 +1,4 @@
-#include "hydroleg/contact/contact_force.h"
+#include "hydroleg/sim/contact_force.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "hydroleg/actuation/actuator_force.h"
+#include "hydroleg/sim/actuator_force.h"
 
 #include <stdexcept>
 

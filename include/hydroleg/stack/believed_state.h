@@ -6,20 +6,19 @@
 // ZMP, the mass centre, and the feed-forward's inverse dynamics.
 //
 // The feet come from the legs' forward kinematics (motion/leg_ik.h) and the mass centre from the
-// tree's (model/tree_kinematics.h), a few hundred flops each; the inverse dynamics from the
-// nominal model's own Simbody system, put in that state only when asked (a realization costs
-// about a third of the rest of the controller's tick). With the pelvis welded (in the air) the base is where the
-// model puts it and only the joints come from the readings.
+// tree's (model/tree_kinematics.h), a few hundred flops each; the inverse dynamics through the
+// NominalDynamics interface (stack/nominal_dynamics.h), asked only when the feed-forward needs it.
+// With the pelvis welded (in the air) the base is where the model puts it and only the joints
+// come from the readings.
 #pragma once
 
 #include "hydroleg/contact/zmp.h"
 #include "hydroleg/estimation/base_estimator.h"
+#include "hydroleg/model/robot_model.h"
 #include "hydroleg/model/tree_kinematics.h"
 #include "hydroleg/motion/leg_ik.h"
 #include "hydroleg/sensors/sensor_suite.h"
-#include "hydroleg/sim/humanoid.h"
-
-#include <Simbody.h>
+#include "hydroleg/stack/nominal_dynamics.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -30,8 +29,9 @@ namespace hydroleg {
 
 class BelievedState {
 public:
-    /// `nominal`: the controller's model, a system of its own (outlives this object).
-    explicit BelievedState(const Humanoid& nominal);
+    /// `nominal`: the controller's model; `dynamics`: its inverse dynamics (both outlive this);
+    /// `ground`: the model stands on the ground, its pelvis floating.
+    BelievedState(const RobotModel& nominal, const NominalDynamics& dynamics, bool ground);
 
     /// Puts the nominal model in the measured state: the joints at the readings' angles and
     /// rates, and (on the ground, `base` given) the pelvis at the estimate, turning at the gyro's
@@ -46,26 +46,21 @@ public:
     FootWrench soleWrench(int foot, const Eigen::Vector3d& force, const Eigen::Vector3d& moment) const;
     /// The whole robot's mass centre [m].
     Eigen::Vector3d massCentre() const;
-    /// The feed-forward's inverse dynamics at the believed state (Humanoid::supportTorques).
+    /// The feed-forward's inverse dynamics at the believed state (NominalDynamics::supportTorques).
     std::array<double, kNumJoints> supportTorques(const std::array<double, 2>& share,
                                                   const Eigen::Vector3d& pelvis_accel,
                                                   const std::array<double, kNumJoints>& joint_accel) const;
-    /// The nominal system in the believed state, realized to `stage` (Position or Velocity).
-    const SimTK::State& state(SimTK::Stage stage) const;
+    /// The believed configuration itself.
+    const BelievedConfiguration& configuration() const { return at_; }
 
 private:
-    const Humanoid& nominal_;
+    const NominalDynamics& dynamics_;
     std::array<LegGeometry, 2> legs_;
     TreeKinematics tree_;
-    Eigen::Vector3d sole_sensor_;                     ///< the sensor's origin in the foot frame [m]
-    Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
-    Eigen::Vector3d position_ = Eigen::Vector3d::Zero(), velocity_ = Eigen::Vector3d::Zero();
-    Eigen::Vector3d angvel_ = Eigen::Vector3d::Zero();  ///< world [rad/s]
-    bool floating_ = false;                           ///< the base came from an estimate
-    std::array<double, kNumJoints> angle_{}, rate_{};
-    std::array<FootPose, 2> feet_{};                  ///< world
-    mutable SimTK::State s_;
-    mutable bool synced_ = false;                     ///< s_ holds the values above
+    Eigen::Vector3d sole_sensor_;  ///< the sensor's origin in the foot frame [m]
+    bool ground_;                  ///< the nominal model stands on the ground (its pelvis floats)
+    BelievedConfiguration at_;
+    std::array<FootPose, 2> feet_{};  ///< world
 };
 
 }  // namespace hydroleg

@@ -1,0 +1,32 @@
+// The control stack's NominalDynamics (stack/nominal_dynamics.h) answered by the nominal model's
+// own Simbody system: the believed configuration written into a state of that system (never the
+// plant's) and Humanoid::supportTorques evaluated there. A realization costs about a third of the
+// rest of the controller's tick, so it happens only when the feed-forward asks.
+#pragma once
+
+#include "hydroleg/sim/humanoid.h"
+#include "hydroleg/stack/nominal_dynamics.h"
+
+#include <Simbody.h>
+
+namespace hydroleg {
+
+class SimbodyNominalDynamics final : public NominalDynamics {
+public:
+    /// `nominal`: the controller's model as a system of its own (outlives this object).
+    explicit SimbodyNominalDynamics(const Humanoid& nominal);
+
+    PelvisPose weldedPelvis() const override { return welded_; }
+    std::array<double, kNumJoints> supportTorques(const BelievedConfiguration& at, const std::array<double, 2>& share,
+                                                  const Eigen::Vector3d& pelvis_accel,
+                                                  const std::array<double, kNumJoints>& joint_accel) const override;
+    /// The nominal system put in `at`, realized to `stage` (Position or Velocity).
+    const SimTK::State& state(const BelievedConfiguration& at, SimTK::Stage stage) const;
+
+private:
+    const Humanoid& nominal_;
+    PelvisPose welded_;
+    mutable SimTK::State s_;  ///< scratch: overwritten by every call
+};
+
+}  // namespace hydroleg

@@ -68,7 +68,7 @@ add_library(hydroleg_control STATIC
   src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/file_write.cpp src/io/number_format.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
   src/actuation/hydraulic_actuator.cpp src/actuation/joint_stop.cpp
   src/sensors/sensor_models.cpp src/sensors/sensor_suite.cpp
-  src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
+  src/contact/contact_laws.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
   src/disturbance/push.cpp src/disturbance/valve_fault.cpp
   src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
   src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/lqr.cpp src/control/output_feedback.cpp src/control/preview_control.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
@@ -83,7 +83,8 @@ target_compile_options(hydroleg_control PRIVATE -Wall -Wextra)
 
 # hydroleg_core: the plant in Simbody (sim/) and all that runs, records, analyses and shows it.
 add_library(hydroleg_core STATIC
-  src/sim/actuator_force.cpp src/sim/contact_force.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/linearize.cpp src/sim/mimo_design.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp src/sim/simbody_dynamics.cpp
+  src/sim/actuator_force.cpp src/sim/contact_force.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/linearize.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp src/sim/simbody_dynamics.cpp
+  src/design/controller_factory.cpp src/design/mimo_design.cpp
   src/render/frame_recorder.cpp src/render/replay_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
   src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp
   src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/monte_carlo.cpp src/analysis/push_recovery.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp

@@ -12,7 +12,8 @@ add_executable(hydroleg_tests
   motion/test_leg_ik.cpp motion/test_motion.cpp motion/test_walking_pattern.cpp
   estimation/test_base_estimator.cpp
   stack/test_control_stack.cpp
-  sim/test_actuator_force.cpp sim/test_believed_state.cpp sim/test_contact_force.cpp sim/test_linearize.cpp sim/test_mimo_design.cpp sim/test_humanoid.cpp sim/test_push_force.cpp sim/test_scenario.cpp
+  sim/test_actuator_force.cpp sim/test_believed_state.cpp sim/test_contact_force.cpp sim/test_linearize.cpp sim/test_humanoid.cpp sim/test_push_force.cpp sim/test_scenario.cpp
+  design/test_mimo_design.cpp
   render/test_render.cpp render/test_replay_recorder.cpp
   run/test_heun_stepper.cpp run/test_robustness_runs.cpp run/test_run_observers.cpp run/test_simulation.cpp run/test_trajectory_columns.cpp run/test_walking_metrics.cpp
   analysis/test_bode.cpp analysis/test_monte_carlo.cpp analysis/test_push_recovery.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace {
 
 // Lowest first. cli/ (src only) sits above them all.
 const std::vector<std::string> kLayers = {"util",  "io",  "actuation", "sensors", "contact", "disturbance", "model",
-                                          "control", "motion", "estimation", "stack", "sim", "render", "run",
+                                          "control", "motion", "estimation", "stack", "sim", "design", "render", "run",
                                           "analysis", "plot", "view", "cli"};
 
 int rank(const std::string& folder) {
@@ -92,4 +93,46 @@ TEST_CASE("the control stack and every layer below it know nothing of Simbody") 
     CHECK(checked > 80);
     // and the layers that must stay free of it are all below sim/
     for (const char* f : {"sensors", "control", "motion", "estimation", "stack"}) CHECK(rank(f) < sim);
+}
+
+TEST_CASE("no function in sim/ or in the run's builder is longer than a screen (60 lines)") {
+    // A top-level block that is not a namespace, class, struct or enum is a function; its length
+    // runs from the line that opens its body to the line that closes it. Braces in strings or
+    // character literals would fool the count: these files have none that matter.
+    std::vector<fs::path> files = {kRoot / "src" / "run" / "simulation.cpp"};
+    for (const auto& [path, folder] : filesUnder(kRoot / "src"))
+        if (folder == "sim" && path.extension() == ".cpp") files.push_back(path);
+    const std::regex type_re(R"(^\s*(template\s*<.*>\s*)?(class|struct|enum|union)\b)");
+    const std::regex namespace_re(R"(^\s*namespace\b.*\{\s*$)"), namespace_end_re(R"(^\}\s*//\s*namespace)");
+    int functions = 0;
+    for (const fs::path& path : files) {
+        INFO(path.string());
+        std::istringstream in(hydroleg::test::slurp(path));
+        std::string line, statement;
+        int depth = 0, start = 0, n = 0;
+        bool counting = false;
+        while (std::getline(in, line)) {
+            ++n;
+            if (depth == 0 && (std::regex_search(line, namespace_re) || std::regex_search(line, namespace_end_re))) continue;
+            const std::string code = line.substr(0, line.find("//"));
+            if (depth == 0) statement += code + " ";
+            for (const char ch : code) {
+                if (ch == '{' && depth++ == 0) {
+                    counting = !std::regex_search(statement, type_re);
+                    start = n;
+                }
+                if (ch == '}' && --depth == 0) {
+                    if (counting) {
+                        INFO("the function whose body opens at line " << start);
+                        CHECK(n - start + 1 <= 60);
+                        ++functions;
+                    }
+                    statement.clear();
+                }
+            }
+            if (depth == 0 && code.find(';') != std::string::npos) statement.clear();
+        }
+        CHECK(depth == 0);
+    }
+    CHECK(functions > 60);
 }

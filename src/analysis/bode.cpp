@@ -2,6 +2,7 @@
 #include "hydroleg/io/file_write.h"
 
 #include "hydroleg/control/controller.h"
+#include "hydroleg/design/controller_factory.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/io/external_tool.h"
 #include "hydroleg/analysis/frequency_response.h"

@@ -5,7 +5,7 @@
 
 #include "hydroleg/analysis/joint_report.h"
 #include "hydroleg/motion/motion.h"
-#include "hydroleg/sim/mimo_design.h"
+#include "hydroleg/design/mimo_design.h"
 #include "hydroleg/sim/motion_factory.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/model/robot_model.h"
@@ -87,7 +87,7 @@ int gainsCommand(const ModelArgs& a) {
     return 0;
 }
 
-/// The per-leg MIMO designs (sim/mimo_design.h), the three modes at the controller's 1 kHz:
+/// The per-leg MIMO designs (design/mimo_design.h), the three modes at the controller's 1 kHz:
 /// swing from the plant held still in the air, double support and stance as --designs says.
 int mimoCommand(const ModelArgs& a) {
     std::optional<Scenario> sc;

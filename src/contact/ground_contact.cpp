@@ -1,6 +1,6 @@
 #include "hydroleg/contact/ground_contact.h"
 
-#include "hydroleg/contact/kelvin_voigt.h"
+#include "hydroleg/contact/contact_laws.h"
 #include "hydroleg/util/validation.h"
 
 #include <algorithm>
@@ -13,14 +13,7 @@ void validate(const ContactParams& p) {
     const auto require = [](bool ok, const char* field, double v, const char* rule) {
         requireParam(ok, "contact", field, v, rule);
     };
-    if (p.law == ContactLawType::ZenerPad) {
-        validate(padMaterial(p));  // the stiffness among the pad's figures
-    } else {
-        require(std::isfinite(p.stiffness_N_per_m) && p.stiffness_N_per_m > 0, "stiffness_N_per_m",
-                p.stiffness_N_per_m, "must be > 0");
-        require(std::isfinite(p.damping_Ns_per_m) && p.damping_Ns_per_m >= 0, "damping_Ns_per_m",
-                p.damping_Ns_per_m, "must be >= 0");
-    }
+    contactLaw(p.law).validate(p);  // the law's own figures, the stiffness among them
     require(std::isfinite(p.dissipation_s_per_m) && p.dissipation_s_per_m >= 0,
             "dissipation_s_per_m", p.dissipation_s_per_m, "must be >= 0");
     require(std::isfinite(p.friction_coefficient) && p.friction_coefficient >= 0,
@@ -60,14 +53,24 @@ double ZenerPadContact::normalForce(double z, double zdot, double state, double*
     return normalContactForce(params_, springs_, z, zdot, state, state_rate);
 }
 
-std::unique_ptr<ContactLaw> makeContactLaw(const ContactParams& c) {
-    switch (c.law) {
-        case ContactLawType::ZenerPad:
-            return std::make_unique<ZenerPadContact>(c);
-        case ContactLawType::KelvinVoigt:
-            return std::make_unique<KelvinVoigtContact>(c.stiffness_N_per_m, c.damping_Ns_per_m);
-    }
-    throw std::logic_error("makeContactLaw: unknown law");
+std::unique_ptr<ContactLaw> makeContactLaw(const ContactParams& c) { return contactLaw(c.law).make(c); }
+
+ContactLawEntry zenerPadLaw() {
+    ContactLawEntry e;
+    e.name = "zener_pad";
+    e.read = [](YamlMap& c, ContactParams& p) {
+        p.loss_factor = c.required("loss_factor").asDouble(0, 2);
+        p.reference_frequency_hz = c.required("reference_frequency_hz").asDouble(0.01, 1000);
+        const YamlField tau = c.required("relaxation_time_s");
+        p.relaxation_time_s = tau.asDouble(1e-4, 10);
+        if (p.loss_factor * 2 * M_PI * p.reference_frequency_hz * p.relaxation_time_s >= 1)
+            tau.fail("loss_factor · 2π · reference_frequency_hz · relaxation_time_s must be < 1 (a Zener "
+                     "pad with that loss at that frequency needs a shorter relaxation time)");
+        p.dissipation_s_per_m = c.required("dissipation_s_per_m").asDouble(0, 1e3);
+    };
+    e.validate = [](const ContactParams& p) { validate(padMaterial(p)); };
+    e.make = [](const ContactParams& p) -> std::unique_ptr<ContactLaw> { return std::make_unique<ZenerPadContact>(p); };
+    return e;
 }
 
 Eigen::Vector3d pointContactForce(const ContactParams& c, const ContactLaw& law, const Eigen::Vector3d& p,

@@ -1,5 +1,7 @@
 #include "hydroleg/model/robot_model.h"
 
+#include "hydroleg/contact/contact_laws.h"
+
 #include "hydroleg/io/yaml_check.h"
 
 #include <urdf_parser/urdf_parser.h>
@@ -313,22 +315,9 @@ RobotModel loadRobotModel(const std::string& path) {
     {
         YamlMap c(top.required("contact"));
         // the normal law (contact/contact_law.h); each reads only its own figures
-        if (auto law = c.optional("law"))
-            m.contact.law = law->asChoice({"zener_pad", "kelvin_voigt"}) == "kelvin_voigt" ? ContactLawType::KelvinVoigt
-                                                                                          : ContactLawType::ZenerPad;
+        if (auto law = c.optional("law")) m.contact.law = law->asChoice(contactLawNames());
         m.contact.stiffness_N_per_m = c.required("stiffness_N_per_m").asDouble(1, 1e10);
-        if (m.contact.law == ContactLawType::KelvinVoigt) {
-            m.contact.damping_Ns_per_m = c.required("damping_Ns_per_m").asDouble(0, 1e6);
-        } else {
-            m.contact.loss_factor = c.required("loss_factor").asDouble(0, 2);
-            m.contact.reference_frequency_hz = c.required("reference_frequency_hz").asDouble(0.01, 1000);
-            const YamlField tau = c.required("relaxation_time_s");
-            m.contact.relaxation_time_s = tau.asDouble(1e-4, 10);
-            if (m.contact.loss_factor * 2 * M_PI * m.contact.reference_frequency_hz * m.contact.relaxation_time_s >= 1)
-                tau.fail("loss_factor · 2π · reference_frequency_hz · relaxation_time_s must be < 1 (a Zener "
-                         "pad with that loss at that frequency needs a shorter relaxation time)");
-            m.contact.dissipation_s_per_m = c.required("dissipation_s_per_m").asDouble(0, 1e3);
-        }
+        contactLaw(m.contact.law).read(c, m.contact);
         m.contact.friction_coefficient = c.required("friction_coefficient").asDouble(0, 10);
         m.contact.tangential_stiffness_N_per_m =
             c.required("tangential_stiffness_N_per_m").asDouble(1, 1e10);

@@ -1,5 +1,6 @@
 #include "hydroleg/run/simulation.h"
 
+#include "hydroleg/design/controller_factory.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/io/csv_writer.h"
 #include "hydroleg/io/file_write.h"
@@ -93,7 +94,7 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const Mult
 
 RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     RobotModel m = model;
-    if (m.contact.law != ContactLawType::ZenerPad && (sc.ground.dissipation_s_per_m || sc.ground.loss_factor))
+    if (m.contact.law != "zener_pad" && (sc.ground.dissipation_s_per_m || sc.ground.loss_factor))
         throw InputError(sc.file + ": ground: dissipation_s_per_m and loss_factor are the rubber pad's figures; " +
                          model.file + "'s contact.law has none");
     if (sc.ground.stiffness_N_per_m) m.contact.stiffness_N_per_m = *sc.ground.stiffness_N_per_m;
@@ -118,103 +119,111 @@ RobotModel plantModel(const RobotModel& base, const Scenario& sc) {
     }
 }
 
-RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
-    std::optional<RobotModel> plant;  // a copy only when the scenario changes the ground or the plant
-    if (sc.ground.any() || sc.plant.any()) plant = plantModel(base_model, sc);
-    const RobotModel& model = plant ? *plant : base_model;
-    RunSummary summary;
-    summary.scenario = sc.name;
-    summary.pushes = sc.pushes;
-    summary.valve_faults = sc.valve_faults;
-    summary.terrain = sc.terrain;
-    summary.plant = sc.plant;
-    const double duration = opts.duration_override.value_or(sc.duration_s);
+namespace {
 
-    // The controller's model of the robot, the model file's whatever the scenario does to the
-    // plant: the walk plans on it and the controller evaluates its believed state on it.
-    const Humanoid nominal(base_model, sc.support, sc.pelvis_height_m);
-    std::unique_ptr<Humanoid> built;  // the plant, on its terrain and with its pushes
+/// One run's parts, built in the order their checks and files need; never moved (the handler
+/// holds the observers' address).
+struct RunParts {
+    std::optional<RobotModel> plant_model;  ///< a copy only when the scenario changes the ground or the plant
+    std::unique_ptr<Humanoid> nominal, robot;
+    std::unique_ptr<Motion> motion;
+    std::unique_ptr<CsvWriter> csv;
+    std::unique_ptr<RunRecorder> recorder;
+    TickFanout observers;
+    JointControllerHandler* handler = nullptr;  ///< owned by the robot's system
+    std::unique_ptr<FrameRecorder> frames;
+    std::unique_ptr<ReplayRecorder> replay;
+    const RobotModel& plant(const RobotModel& base) const { return plant_model ? *plant_model : base; }
+};
+
+/// The plant on its terrain with its pushes, the controller's nominal model of it (the model
+/// file's, whatever the scenario does to the plant: the walk plans on it and the controller
+/// evaluates its believed state on it), and the motion, checked in reach before the run.
+void buildPlant(const Scenario& sc, const RobotModel& base_model, double duration, RunParts& p) {
+    if (sc.ground.any() || sc.plant.any()) p.plant_model = plantModel(base_model, sc);
+    p.nominal = std::make_unique<Humanoid>(base_model, sc.support, sc.pelvis_height_m);
     try {
-        built = std::make_unique<Humanoid>(model, sc.support, sc.pelvis_height_m, sc.terrain, sc.pushes);
+        p.robot = std::make_unique<Humanoid>(p.plant(base_model), sc.support, sc.pelvis_height_m, sc.terrain, sc.pushes);
     } catch (const std::invalid_argument& e) {
         throw InputError(sc.file + ": " + e.what());
     }
-    Humanoid& robot = *built;
-    const std::unique_ptr<Motion> motion = makeMotion(sc, base_model, nominal);
-    if (motion->openLoop()) {  // a pose out of reach is bad input, found before the run
+    p.motion = makeMotion(sc, base_model, *p.nominal);
+    if (p.motion->openLoop()) {  // a pose out of reach is bad input, found before the run
         // every 10 ms: 0.3 ms of IK per simulated second (at every 1 ms tick it was 2.6 ms, 2-3 %
-        // of a run); a shorter excursion is still caught at its tick (controller_handler.cpp)
+        // of a run); a shorter excursion is still caught at its tick (stack/control_stack.cpp)
         try {
-            checkReachable(*motion, std::max(0.0, duration - sc.settle_s), 0.01);
+            checkReachable(*p.motion, std::max(0.0, duration - sc.settle_s), 0.01);
         } catch (const std::invalid_argument& e) {
             throw InputError(sc.file + ": motion: " + e.what());
         }
     }
-    ControlPlan plan = makeControlPlan(base_model, sc.controller.fixed_mode,
-                                             sc.controller.paper_knee_gains,
-                                             sc.controller.gain_switching);
+}
+
+/// The controller's plan from the scenario's controller block and the nominal model's gains.
+ControlPlan controlPlan(const Scenario& sc, const RobotModel& base_model, const Motion& motion) {
+    ControlPlan plan = makeControlPlan(base_model, sc.controller.fixed_mode, sc.controller.paper_knee_gains,
+                                       sc.controller.gain_switching);
     plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
     plan.feedforward = sc.controller.feedforward;
     plan.ground = sc.support == Support::Ground;
     plan.mimo_designs = sc.controller.mimo_designs;
-    plan.ground_posture = motion->targets(0).q;
-    plan.open_loop_motion = motion->openLoop();
-
-    std::unique_ptr<CsvWriter> csv;
-    if (!opts.out_dir.empty())
-        csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
-                                          trajectoryHeader(motion->annotates(), sc.support == Support::Ground,
-                                                           sc.controller.feedforward));
-    summary.settle_s = sc.settle_s;
-    RunRecorder recorder(sc, csv.get(), opts.table, summary, sc.support == Support::Ground, plan.boundary_fraction,
-                      motion->annotates(), model, opts.wall_limit_s);
-    TickFanout observers;
-    observers.add(&recorder);
-
+    plan.ground_posture = motion.targets(0).q;
+    plan.open_loop_motion = motion.openLoop();
     plan.type = sc.controller.type;
-    auto* handler = new JointControllerHandler(robot, nominal, *motion,
-                                               makeController(plan, base_model, sc.controller.rate_hz),
-                                               sc.controller.rate_hz,
-                                               sc.settle_s, &observers, sc.sensors);
-    handler->setValveFaults(sc.valve_faults);
-    robot.addPeriodicHandler(handler);  // the system owns the handler
-    robot.system().realizeTopology();
-    std::unique_ptr<FrameRecorder> frames;
+    return plan;
+}
+
+/// The CSV, the recorder, the tick handler with its controller, and the frames and the replay.
+void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts, RunSummary& summary,
+                RunParts& p) {
+    const bool ground = sc.support == Support::Ground;
+    if (!opts.out_dir.empty())
+        p.csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
+                                            trajectoryHeader(p.motion->annotates(), ground, sc.controller.feedforward));
+    summary.settle_s = sc.settle_s;
+    ControlPlan plan = controlPlan(sc, base_model, *p.motion);
+    p.recorder = std::make_unique<RunRecorder>(sc, p.csv.get(), opts.table, summary, ground, plan.boundary_fraction,
+                                               p.motion->annotates(), p.plant(base_model), opts.wall_limit_s);
+    p.observers.add(p.recorder.get());
+    p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion,
+                                           makeController(plan, base_model, sc.controller.rate_hz),
+                                           sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors);
+    p.handler->setValveFaults(sc.valve_faults);
+    p.robot->addPeriodicHandler(p.handler);  // the system owns the handler
+    p.robot->system().realizeTopology();
     if (!opts.out_dir.empty()) FrameRecorder::removeOldFrames(opts.out_dir);
     if (sc.output.render.enabled && !opts.out_dir.empty()) {
-        frames = std::make_unique<FrameRecorder>(robot, sc.output.render, opts.out_dir);
-        observers.add(frames.get());
+        p.frames = std::make_unique<FrameRecorder>(*p.robot, sc.output.render, opts.out_dir);
+        p.observers.add(p.frames.get());
     }
-    std::unique_ptr<ReplayRecorder> replay;
     if (!opts.out_dir.empty()) {
         std::error_code ec;  // a previous run's replay files never pass for this one's
         for (const char* name : {"scene.json", "poses.csv", "replay.html"})
             std::filesystem::remove(std::filesystem::path(opts.out_dir) / name, ec);
     }
     if (sc.output.replay_hz > 0 && !opts.out_dir.empty()) {
-        replay = std::make_unique<ReplayRecorder>(robot, sc, opts.out_dir);
-        observers.add(replay.get());
+        p.replay = std::make_unique<ReplayRecorder>(*p.robot, sc, opts.out_dir);
+        p.observers.add(p.replay.get());
     }
+}
 
-    const auto q0 = motion->targets(0).q;
-    State state = sc.support == Support::Ground ? robot.makeStandingState(q0) : robot.makeState(q0);
-    summary.accuracy = sc.integrator.accuracy;
-    const double end = std::min(duration, opts.stop_after_s.value_or(duration));  // where integration stops
+/// From the first tick at t = 0 to `end`: heun steps `state` itself, Simbody's integrators
+/// under a TimeStepper a copy of it. A failed step or tick ends the run with what it has, and
+/// says so; bad input found at a tick stays bad input.
+void integrate(const Scenario& sc, const RunOptions& opts, double end, RunParts& p, State& state,
+               RunSummary& summary) {
+    Humanoid& robot = *p.robot;
     Progress progress(opts.progress, end);
     const auto start = std::chrono::steady_clock::now();
-    auto wall = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
+    auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     const double chunk = 0.05;  // progress granularity [s]
-    // Simbody's integrators under a TimeStepper hold their own copy of the state; heun steps
-    // `state` itself. Either way these say where the run is.
     std::unique_ptr<Integrator> integ;
     std::unique_ptr<TimeStepper> stepper;
     std::unique_ptr<HeunIntegration> heun;
     bool stepping = false;  // the integration holds the run's state
     auto now = [&] { return integ && stepping ? integ->getTime() : state.getTime(); };
     try {
-        handler->update(state);  // first tick at t = 0, before any integration
+        p.handler->update(state);  // first tick at t = 0, before any integration
         if (sc.integrator.type == IntegratorType::Heun) {
             summary.integrator = "heun";
             heun = std::make_unique<HeunIntegration>(robot.system(), robot.periodicHandlers(),
@@ -247,32 +256,54 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
         summary.diverge_reason = e.what();
     }
     progress.done();
-    recorder.finish();
+    p.recorder->finish();
     summary.wall_time_s = wall();
     summary.duration_s = now();
     summary.real_time_factor = summary.wall_time_s > 0 ? summary.duration_s / summary.wall_time_s : 0;
     summary.steps = heun ? heun->steps() : integ ? integ->getNumStepsTaken() : 0;
+}
+
+/// The figures that come after the run, and the files closed; a failed close is the run's
+/// output error (the first one kept).
+void finishRun(const Scenario& sc, RunParts& p, RunSummary& summary) {
     if (sc.motion == MotionKind::ZmpControl)
-        summary.zmp_steps = zmpStepReport(sc.zmp, recorder.zmpTrace()->t, recorder.zmpTrace()->zmp_y,
+        summary.zmp_steps = zmpStepReport(sc.zmp, p.recorder->zmpTrace()->t, p.recorder->zmpTrace()->zmp_y,
                                           summary.duration_s - sc.settle_s);
-    if (frames) {
-        summary.frames = frames->frames();
-        summary.render_wall_s = frames->renderSeconds();
+    if (p.frames) {
+        summary.frames = p.frames->frames();
+        summary.render_wall_s = p.frames->renderSeconds();
     }
-    if (replay) {
+    auto close = [&](auto& file) {
+        if (!file) return;
         try {
-            replay->close();
+            file->close();
         } catch (const WriteError& e) {
             if (summary.output_error.empty()) summary.output_error = e.what();
         }
-    }
-    if (csv) {
-        try {
-            csv->close();
-        } catch (const WriteError& e) {
-            if (summary.output_error.empty()) summary.output_error = e.what();
-        }
-    }
+    };
+    close(p.replay);
+    close(p.csv);
+}
+
+}  // namespace
+
+RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
+    RunSummary summary;
+    summary.scenario = sc.name;
+    summary.pushes = sc.pushes;
+    summary.valve_faults = sc.valve_faults;
+    summary.terrain = sc.terrain;
+    summary.plant = sc.plant;
+    const double duration = opts.duration_override.value_or(sc.duration_s);
+    RunParts parts;
+    buildPlant(sc, base_model, duration, parts);
+    attachTick(sc, base_model, opts, summary, parts);
+    const auto q0 = parts.motion->targets(0).q;
+    State state = sc.support == Support::Ground ? parts.robot->makeStandingState(q0) : parts.robot->makeState(q0);
+    summary.accuracy = sc.integrator.accuracy;
+    const double end = std::min(duration, opts.stop_after_s.value_or(duration));  // where integration stops
+    integrate(sc, opts, end, parts, state, summary);
+    finishRun(sc, parts, summary);
     return summary;
 }
 

@@ -40,11 +40,18 @@ Body::Rigid makeBody(const UrdfLink& link) {
 Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_height_m, const Terrain& terrain,
                    const std::vector<Push>& pushes)
     : model_(model), support_(support), matter_(system_), forces_(system_) {
-    const UrdfTree& tree = model.tree;
     gravity_ = Force::Gravity(forces_, matter_, UnitVec3(0, 0, -1), model.gravity_mps2);
+    addBodies(pelvis_height_m);
+    findFallBodies();
+    addJointForces();
+    addGroundAndPushes(terrain, pushes);
+    system_.realizeTopology();
+}
 
+void Humanoid::addBodies(double pelvis_height_m) {
+    const UrdfTree& tree = model_.tree;
     const UrdfLink& root = tree.link(tree.root);
-    if (support == Support::FixedPelvis)
+    if (support_ == Support::FixedPelvis)
         bodies_[root.name] = MobilizedBody::Weld(
             matter_.Ground(), Transform(Vec3(0, 0, pelvis_height_m)), makeBody(root), Transform());
     else
@@ -60,9 +67,12 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
         else
             bodies_[child.name] = MobilizedBody::Weld(parent, X_PF, makeBody(child), X_BM);
     }
+}
 
-    // The bodies whose touching the ground is a fall: all but the feet and the ankle links, each
-    // with the corners of its URDF box (or its origin, for a link without one).
+// The bodies whose touching the ground is a fall: all but the feet and the ankle links, each
+// with the corners of its URDF box (or its origin, for a link without one).
+void Humanoid::findFallBodies() {
+    const UrdfTree& tree = model_.tree;
     for (const auto& [name, mb] : bodies_)
         if (name != "l_foot" && name != "r_foot" && name.find("ankle") == std::string::npos) {
             fall_bodies_.push_back(mb);
@@ -78,8 +88,12 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
             }
             fall_corners_.push_back(corners);
         }
+}
 
-    // Every actuated joint's actuator, damping and range stop: one force element.
+// Every actuated joint's actuator, damping and range stop: one force element.
+void Humanoid::addJointForces() {
+    const UrdfTree& tree = model_.tree;
+    const RobotModel& model = model_;
     std::vector<ActuatedJointSpec> specs;
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
@@ -96,7 +110,13 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
     auto* joints = new ActuatedJointsForce(matter_, specs);
     Force::Custom(forces_, joints);  // the subsystem owns the element
     joints_ = joints;
-    if (support == Support::Ground) {
+}
+
+// On the ground, the soles' contact on the terrain and its anchors' handler; and the pushes.
+void Humanoid::addGroundAndPushes(const Terrain& terrain, const std::vector<Push>& pushes) {
+    const UrdfTree& tree = model_.tree;
+    const RobotModel& model = model_;
+    if (support_ == Support::Ground) {
         std::vector<Vec3> points;
         for (const ::Eigen::Vector3d& p : model.solePoints()) points.push_back(toVec3(p));
         auto* contact = new GroundContactForce({{bodies_.at("l_foot"), points},
@@ -120,7 +140,6 @@ Humanoid::Humanoid(const RobotModel& model, Support support, double pelvis_heigh
         Force::Custom(forces_, push);
         pushes_ = push;
     }
-    system_.realizeTopology();
 }
 
 void Humanoid::addPeriodicHandler(PeriodicEventHandler* handler) {

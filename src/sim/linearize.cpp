@@ -78,13 +78,10 @@ struct Evaluator {
 
 Eigen::VectorXcd Linearization::eigenvalues() const { return Eigen::ComplexEigenSolver<Eigen::MatrixXd>(A).eigenvalues(); }
 
-Linearization linearize(const Humanoid& robot, const State& s_in) {
-    State s0 = s_in;
-    const bool ground = robot.support() == Support::Ground;
-    robot.system().realize(s0, Stage::Velocity);
-    Evaluator ev(robot, s0);
-    if (ev.nu != kNumJoints + (ground ? 6 : 0)) throw std::logic_error("linearize: a mobility that is not a joint");
-    Linearization L;
+namespace {
+
+/// Names each state of the linearization and finds where each joint's angle, rate and torque sit.
+void labelStates(const Humanoid& robot, const State& s0, const Evaluator& ev, Linearization& L) {
     const int n = ev.nq + ev.nu + ev.nz;
     L.states.assign(n, "");
     for (int i = 0; i < kNumJoints; ++i) {
@@ -105,7 +102,7 @@ Linearization linearize(const Humanoid& robot, const State& s_in) {
         L.torque[i] = ev.nq + ev.nu + found;
         L.states[L.torque[i]] = "tau:" + jointNames()[i];
     }
-    if (ground) {
+    if (robot.support() == Support::Ground) {
         const MobilizedBody& pelvis = robot.pelvis();
         const char* names[6] = {"rx", "ry", "rz", "x", "y", "z"};
         for (int k = 0; k < 6; ++k) {
@@ -115,7 +112,11 @@ Linearization linearize(const Humanoid& robot, const State& s_in) {
     }
     for (int k = 0, pad = 0; k < n; ++k)
         if (L.states[k].empty()) L.states[k] = "pad:" + std::to_string(pad++);
+}
 
+/// A and B by central differences at two steps, the finer kept, and how far they disagree.
+void differentiate(const Humanoid& robot, const State& s0, Evaluator& ev, Linearization& L) {
+    const int n = ev.nq + ev.nu + ev.nz;
     const Eigen::VectorXd x0 = ev.state();
     std::array<double, kNumJoints> v0{};
     for (int i = 0; i < kNumJoints; ++i) v0[i] = robot.actuator(i).getValve(s0);
@@ -162,6 +163,19 @@ Linearization linearize(const Humanoid& robot, const State& s_in) {
                                        (B_h.row(i) - L.B.row(i)).cwiseAbs().maxCoeff());
         L.step_residual = std::max(L.step_residual, change / scale);
     }
+}
+
+}  // namespace
+
+Linearization linearize(const Humanoid& robot, const State& s_in) {
+    State s0 = s_in;
+    const bool ground = robot.support() == Support::Ground;
+    robot.system().realize(s0, Stage::Velocity);
+    Evaluator ev(robot, s0);
+    if (ev.nu != kNumJoints + (ground ? 6 : 0)) throw std::logic_error("linearize: a mobility that is not a joint");
+    Linearization L;
+    labelStates(robot, s0, ev, L);
+    differentiate(robot, s0, ev, L);
     return L;
 }
 

@@ -267,6 +267,147 @@ void readPlant(YamlMap& m, PlantScaling& p) {
     }
 }
 
+/// The ground block: the plant's contact figures changed for this scenario.
+void readGround(YamlMap& top, Scenario& s) {
+    if (auto g = top.optional("ground")) {
+        if (s.support != Support::Ground) g->fail("a ground block needs support: ground");
+        YamlMap m(*g);
+        if (auto f = m.optional("stiffness_N_per_m")) s.ground.stiffness_N_per_m = f->asDouble(1, 1e10);
+        if (auto f = m.optional("dissipation_s_per_m")) s.ground.dissipation_s_per_m = f->asDouble(0, 1e3);
+        if (auto f = m.optional("friction_coefficient")) s.ground.friction_coefficient = f->asDouble(0, 10);
+        if (auto f = m.optional("loss_factor")) s.ground.loss_factor = f->asDouble(0, 2);
+        m.finish();
+    }
+}
+
+/// The motion block: its type and that motion's own keys.
+void readMotion(YamlMap& top, Scenario& s) {
+    YamlMap motion(top.required("motion"));
+    const YamlField type = motion.required("type");
+    const std::string t =
+        type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control", "ground_walking"});
+    if (t != "walking_gait" && s.support != Support::Ground)
+        type.fail(t + " moves the pelvis over the feet: it needs support: ground");
+    if (t == "ground_walking") {
+        s.motion = MotionKind::GroundWalking;
+        readGroundWalking(motion, s.walking);
+    } else if (t == "pelvis_step") {
+        s.motion = MotionKind::PelvisStep;
+        PelvisStepParams& p = s.pelvis_step;
+        p.step_y_m = motion.required("step_y_m").asDouble(-0.1, 0.1);
+        if (auto f = motion.optional("start_s")) p.start_s = f->asDouble(0, 3600);
+        if (auto f = motion.optional("transition_s")) p.transition_s = f->asDouble(1e-3, 10);
+        if (auto f = motion.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
+    } else if (t == "zmp_control") {
+        s.motion = MotionKind::ZmpControl;
+        readZmpControl(motion, s.zmp);
+    } else if (t == "walking_gait") {
+        if (s.support != Support::FixedPelvis)
+            type.fail("walking_gait is an in-air trial: it needs support: fixed_pelvis");
+        s.motion = MotionKind::WalkingGait;
+        readGait(motion, s.gait);
+    } else {
+        s.motion = MotionKind::PelvisMotion;
+        s.pelvis.type = t == "up_down" ? PelvisMotionType::UpDown : PelvisMotionType::SideToSide;
+        readPelvisMotion(motion, s.pelvis);
+    }
+    motion.finish();
+}
+
+/// The controller block.
+void readController(YamlMap& top, Scenario& s) {
+    YamlMap c(top.required("controller"));
+    if (auto t = c.optional("type")) {
+        if (t->asChoice({"eq5", "mimo_lqr"}) == "mimo_lqr") s.controller.type = ControllerType::MimoLqr;
+    }
+    s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
+    const YamlField sw = c.required("gain_switching");
+    s.controller.gain_switching = sw.asBool();
+    if (s.controller.gain_switching && s.support != Support::Ground)
+        sw.fail("gain switching needs the ZMP of a robot on the ground (support: ground)");
+    s.controller.fixed_mode =
+        parseGainMode(c.required("fixed_mode").asChoice({"low", "middle", "high"}));
+    if (auto k = c.optional("knee_gains"))
+        s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
+    if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
+    if (auto f = c.optional("mimo_designs")) {
+        if (s.controller.type != ControllerType::MimoLqr) f->fail("mimo_designs is a key of controller.type: mimo_lqr");
+        const std::string k = f->asChoice({"swing", "anchored", "standing"});
+        s.controller.mimo_designs = k == "anchored"   ? MimoDesignKind::Anchored
+                                    : k == "standing" ? MimoDesignKind::Standing
+                                                      : MimoDesignKind::Swing;
+    }
+    if (auto f = c.optional("feedforward")) {
+        s.controller.feedforward = f->asBool();
+        if (s.controller.feedforward && s.motion != MotionKind::GroundWalking)
+            f->fail("the feed-forward needs a planned motion's rates and support: it needs motion.type ground_walking");
+    }
+    c.finish();
+}
+
+/// The integrator block (optional: RK-Merson at the defaults without it).
+void readIntegrator(YamlMap& top, Scenario& s) {
+    if (auto integ = top.optional("integrator")) {
+        YamlMap m(*integ);
+        const std::string t = m.required("type").asChoice(
+            {"heun", "runge_kutta_merson", "runge_kutta_3", "runge_kutta_2", "semi_explicit_euler_2", "verlet"});
+        s.integrator.type = t == "heun"                ? IntegratorType::Heun
+                            : t == "runge_kutta_merson"  ? IntegratorType::RungeKuttaMerson
+                            : t == "runge_kutta_3"     ? IntegratorType::RungeKutta3
+                            : t == "runge_kutta_2"     ? IntegratorType::RungeKutta2
+                            : t == "semi_explicit_euler_2" ? IntegratorType::SemiExplicitEuler2
+                                                           : IntegratorType::Verlet;
+        s.integrator.accuracy = m.required("accuracy").asDouble(1e-12, 1e-1);
+        if (auto ms = m.optional("max_step_s")) s.integrator.max_step_s = ms->asDouble(1e-7, 1e-1);
+        m.finish();
+    }
+}
+
+/// The output block: the CSV's decimation, the replay's rate and the frames.
+void readOutput(YamlMap& top, Scenario& s) {
+    YamlMap out(top.required("output"));
+    s.output.log_every = static_cast<int>(out.required("log_every").asInt(1, 1000000));
+    if (auto f = out.optional("replay_hz")) {
+        s.output.replay_hz = f->asDouble(0, 1000);
+        if (s.output.replay_hz > s.controller.rate_hz)
+            f->fail("must not exceed controller.rate_hz (poses are taken at control ticks)");
+    }
+    YamlMap render(out.required("render"));
+    RenderConfig& r = s.output.render;
+    r.enabled = render.required("enabled").asBool();
+    if (auto f = render.optional("fps")) {
+        r.fps = f->asDouble(0.1, 1000);
+        if (r.fps > s.controller.rate_hz)
+            f->fail("must not exceed controller.rate_hz (frames are drawn at control ticks)");
+    }
+    if (auto f = render.optional("width")) r.width = static_cast<int>(f->asInt(16, 4096));
+    if (auto f = render.optional("height")) r.height = static_cast<int>(f->asInt(16, 4096));
+    if (auto f = render.optional("supersample")) r.supersample = static_cast<int>(f->asInt(1, 4));
+    if (auto cam = render.optional("camera")) {
+        YamlMap c(*cam);
+        if (auto f = c.optional("azimuth_deg")) r.camera.azimuth_deg = f->asDouble(-360, 360);
+        if (auto f = c.optional("elevation_deg")) r.camera.elevation_deg = f->asDouble(-80, 85);
+        if (auto f = c.optional("distance_m")) r.camera.distance_m = f->asDouble(0.3, 50);
+        if (auto f = c.optional("fov_deg")) r.camera.fov_y_deg = f->asDouble(5, 120);
+        if (auto f = c.optional("target_below_pelvis_m"))
+            r.camera.target_below_pelvis_m = f->asDouble(-2, 2);
+        c.finish();
+    }
+    render.finish();
+    out.finish();
+}
+
+/// The plant block: the simulated robot scaled away from the model file's.
+void readPlantBlock(YamlMap& top, Scenario& s) {
+    if (auto p = top.optional("plant")) {
+        YamlMap m(*p);
+        readPlant(m, s.plant);
+        m.finish();
+        if ((s.plant.pad_stiffness != 1 || s.plant.pad_loss != 1) && s.support != Support::Ground)
+            p->fail("pad_stiffness_scale and pad_loss_scale need support: ground");
+    }
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) { return loadScenario(path, {}); }
@@ -296,136 +437,19 @@ Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::
     s.support = support.asChoice({"fixed_pelvis", "ground"}) == "ground" ? Support::Ground
                                                                          : Support::FixedPelvis;
     if (auto h = top.optional("pelvis_height_m")) s.pelvis_height_m = h->asDouble(0.2, 5);
-    if (auto g = top.optional("ground")) {
-        if (s.support != Support::Ground) g->fail("a ground block needs support: ground");
-        YamlMap m(*g);
-        if (auto f = m.optional("stiffness_N_per_m")) s.ground.stiffness_N_per_m = f->asDouble(1, 1e10);
-        if (auto f = m.optional("dissipation_s_per_m")) s.ground.dissipation_s_per_m = f->asDouble(0, 1e3);
-        if (auto f = m.optional("friction_coefficient")) s.ground.friction_coefficient = f->asDouble(0, 10);
-        if (auto f = m.optional("loss_factor")) s.ground.loss_factor = f->asDouble(0, 2);
-        m.finish();
-    }
+    readGround(top, s);
 
-    {
-        YamlMap motion(top.required("motion"));
-        const YamlField type = motion.required("type");
-        const std::string t =
-            type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control", "ground_walking"});
-        if (t != "walking_gait" && s.support != Support::Ground)
-            type.fail(t + " moves the pelvis over the feet: it needs support: ground");
-        if (t == "ground_walking") {
-            s.motion = MotionKind::GroundWalking;
-            readGroundWalking(motion, s.walking);
-        } else if (t == "pelvis_step") {
-            s.motion = MotionKind::PelvisStep;
-            PelvisStepParams& p = s.pelvis_step;
-            p.step_y_m = motion.required("step_y_m").asDouble(-0.1, 0.1);
-            if (auto f = motion.optional("start_s")) p.start_s = f->asDouble(0, 3600);
-            if (auto f = motion.optional("transition_s")) p.transition_s = f->asDouble(1e-3, 10);
-            if (auto f = motion.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
-        } else if (t == "zmp_control") {
-            s.motion = MotionKind::ZmpControl;
-            readZmpControl(motion, s.zmp);
-        } else if (t == "walking_gait") {
-            if (s.support != Support::FixedPelvis)
-                type.fail("walking_gait is an in-air trial: it needs support: fixed_pelvis");
-            s.motion = MotionKind::WalkingGait;
-            readGait(motion, s.gait);
-        } else {
-            s.motion = MotionKind::PelvisMotion;
-            s.pelvis.type = t == "up_down" ? PelvisMotionType::UpDown : PelvisMotionType::SideToSide;
-            readPelvisMotion(motion, s.pelvis);
-        }
-        motion.finish();
-    }
-    {
-        YamlMap c(top.required("controller"));
-        if (auto t = c.optional("type")) {
-            if (t->asChoice({"eq5", "mimo_lqr"}) == "mimo_lqr") s.controller.type = ControllerType::MimoLqr;
-        }
-        s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
-        const YamlField sw = c.required("gain_switching");
-        s.controller.gain_switching = sw.asBool();
-        if (s.controller.gain_switching && s.support != Support::Ground)
-            sw.fail("gain switching needs the ZMP of a robot on the ground (support: ground)");
-        s.controller.fixed_mode =
-            parseGainMode(c.required("fixed_mode").asChoice({"low", "middle", "high"}));
-        if (auto k = c.optional("knee_gains"))
-            s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
-        if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
-        if (auto f = c.optional("mimo_designs")) {
-            if (s.controller.type != ControllerType::MimoLqr) f->fail("mimo_designs is a key of controller.type: mimo_lqr");
-            const std::string k = f->asChoice({"swing", "anchored", "standing"});
-            s.controller.mimo_designs = k == "anchored"   ? MimoDesignKind::Anchored
-                                        : k == "standing" ? MimoDesignKind::Standing
-                                                          : MimoDesignKind::Swing;
-        }
-        if (auto f = c.optional("feedforward")) {
-            s.controller.feedforward = f->asBool();
-            if (s.controller.feedforward && s.motion != MotionKind::GroundWalking)
-                f->fail("the feed-forward needs a planned motion's rates and support: it needs motion.type ground_walking");
-        }
-        c.finish();
-    }
-    if (auto integ = top.optional("integrator")) {
-        YamlMap m(*integ);
-        const std::string t = m.required("type").asChoice(
-            {"heun", "runge_kutta_merson", "runge_kutta_3", "runge_kutta_2", "semi_explicit_euler_2", "verlet"});
-        s.integrator.type = t == "heun"                ? IntegratorType::Heun
-                            : t == "runge_kutta_merson"  ? IntegratorType::RungeKuttaMerson
-                            : t == "runge_kutta_3"     ? IntegratorType::RungeKutta3
-                            : t == "runge_kutta_2"     ? IntegratorType::RungeKutta2
-                            : t == "semi_explicit_euler_2" ? IntegratorType::SemiExplicitEuler2
-                                                           : IntegratorType::Verlet;
-        s.integrator.accuracy = m.required("accuracy").asDouble(1e-12, 1e-1);
-        if (auto ms = m.optional("max_step_s")) s.integrator.max_step_s = ms->asDouble(1e-7, 1e-1);
-        m.finish();
-    }
-    {
-        YamlMap out(top.required("output"));
-        s.output.log_every = static_cast<int>(out.required("log_every").asInt(1, 1000000));
-        if (auto f = out.optional("replay_hz")) {
-            s.output.replay_hz = f->asDouble(0, 1000);
-            if (s.output.replay_hz > s.controller.rate_hz)
-                f->fail("must not exceed controller.rate_hz (poses are taken at control ticks)");
-        }
-        YamlMap render(out.required("render"));
-        RenderConfig& r = s.output.render;
-        r.enabled = render.required("enabled").asBool();
-        if (auto f = render.optional("fps")) {
-            r.fps = f->asDouble(0.1, 1000);
-            if (r.fps > s.controller.rate_hz)
-                f->fail("must not exceed controller.rate_hz (frames are drawn at control ticks)");
-        }
-        if (auto f = render.optional("width")) r.width = static_cast<int>(f->asInt(16, 4096));
-        if (auto f = render.optional("height")) r.height = static_cast<int>(f->asInt(16, 4096));
-        if (auto f = render.optional("supersample")) r.supersample = static_cast<int>(f->asInt(1, 4));
-        if (auto cam = render.optional("camera")) {
-            YamlMap c(*cam);
-            if (auto f = c.optional("azimuth_deg")) r.camera.azimuth_deg = f->asDouble(-360, 360);
-            if (auto f = c.optional("elevation_deg")) r.camera.elevation_deg = f->asDouble(-80, 85);
-            if (auto f = c.optional("distance_m")) r.camera.distance_m = f->asDouble(0.3, 50);
-            if (auto f = c.optional("fov_deg")) r.camera.fov_y_deg = f->asDouble(5, 120);
-            if (auto f = c.optional("target_below_pelvis_m"))
-                r.camera.target_below_pelvis_m = f->asDouble(-2, 2);
-            c.finish();
-        }
-        render.finish();
-        out.finish();
-    }
+    readMotion(top, s);
+    readController(top, s);
+    readIntegrator(top, s);
+    readOutput(top, s);
     if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
     if (auto d = top.optional("disturbances")) readDisturbances(*d, s);
     if (auto t = top.optional("terrain")) {
         if (s.support != Support::Ground) t->fail("terrain needs support: ground");
         readTerrain(*t, s.terrain);
     }
-    if (auto p = top.optional("plant")) {
-        YamlMap m(*p);
-        readPlant(m, s.plant);
-        m.finish();
-        if ((s.plant.pad_stiffness != 1 || s.plant.pad_loss != 1) && s.support != Support::Ground)
-            p->fail("pad_stiffness_scale and pad_loss_scale need support: ground");
-    }
+    readPlantBlock(top, s);
     top.finish();
     return s;
 }

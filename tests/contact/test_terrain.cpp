@@ -19,7 +19,7 @@ constexpr double kDeg = M_PI / 180;
 /// A linear spring per point (1e5 N/m, no dashpot) and a stiff stick spring, friction μ.
 ContactParams springContact(double mu) {
     ContactParams c;
-    c.law = ContactLawType::KelvinVoigt;
+    c.law = "kelvin_voigt";
     c.stiffness_N_per_m = 1e5;
     c.damping_Ns_per_m = 0;
     c.friction_coefficient = mu;

@@ -1,5 +1,6 @@
 // Rendering: the camera maths, the OSMesa renderer against that maths, PNG files, the robot's
 // scene at a standing tick, and frames that leave a run's trajectory untouched.
+#include "hydroleg/design/controller_factory.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/render/frame_recorder.h"
 #include "hydroleg/sim/humanoid.h"

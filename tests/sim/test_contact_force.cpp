@@ -159,7 +159,7 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
 
 TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a damped oscillator, the state unused") {
     ContactParams kv;
-    kv.law = ContactLawType::KelvinVoigt;
+    kv.law = "kelvin_voigt";
     kv.stiffness_N_per_m = 2.5e5;
     kv.damping_Ns_per_m = 20;  // per point: ζ = 8d / (2·√(8k·m)) = 0.0894
     kv.friction_coefficient = 0.5;

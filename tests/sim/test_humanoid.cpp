@@ -2,6 +2,7 @@
 // from Simbody's inverse dynamics against closed forms from the URDF numbers.
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/model/robot_model.h"
+#include "hydroleg/design/controller_factory.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/analysis/joint_report.h"
 #include "hydroleg/motion/motion.h"

@@ -311,7 +311,7 @@ TEST_CASE("model file: contact.law picks the normal law, each with its own figur
     {
         Scratch sc;
         CHECK(loadRobotModel((sc.dir / "models" / "hydroleg_humanoid.yaml").string()).contact.law ==
-              ContactLawType::ZenerPad);  // the default, without the key
+              "zener_pad");  // the default, without the key
         const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  law: hertz\n"));
         CAPTURE(error);
         CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: contact\\.law: .*zener_pad.*kelvin_voigt")));

@@ -16,29 +16,27 @@
 #pragma once
 
 #include "hydroleg/contact/contact_law.h"
+#include "hydroleg/contact/contact_laws.h"
 #include "hydroleg/contact/sole_pad.h"
 #include "hydroleg/contact/terrain.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <string>
 
 namespace hydroleg {
 
-/// The normal law of contact.law (contact_law.h).
-enum class ContactLawType {
-    ZenerPad,     ///< the rubber pad below with Hunt–Crossley dissipation (the default)
-    KelvinVoigt,  ///< a linear spring and dashpot (kelvin_voigt.h)
-};
-
 struct ContactParams {
-    ContactLawType law = ContactLawType::ZenerPad;
+    /// The normal law (contact_laws.h): zener_pad, the rubber pad below with Hunt–Crossley
+    /// dissipation (the default); kelvin_voigt (kelvin_voigt.h); hunt_crossley (hunt_crossley.h).
+    std::string law = "zener_pad";
     double stiffness_N_per_m = 1e5;             ///< k per point: the pad's storage stiffness at
                                                 ///< reference_frequency_hz (with loss, else k)
     double loss_factor = 0;                     ///< the pad's η at reference_frequency_hz
     double reference_frequency_hz = 2.5;
     double relaxation_time_s = 0.03;            ///< the pad's Maxwell arm τ
-    double dissipation_s_per_m = 1.0;           ///< Hunt–Crossley c
+    double dissipation_s_per_m = 1.0;           ///< Hunt–Crossley c (zener_pad, hunt_crossley)
     double friction_coefficient = 0.8;          ///< μ
     double tangential_stiffness_N_per_m = 5e4;  ///< k_t per point
     double tangential_damping_Ns_per_m = 200;   ///< d_t per point
@@ -62,6 +60,9 @@ private:
     ContactParams params_;
     PadSprings springs_;
 };
+
+/// contact.law: zener_pad, the default (contact_laws.h).
+ContactLawEntry zenerPadLaw();
 
 /// Throws std::invalid_argument naming the field when a parameter is out of range.
 void validate(const ContactParams& p);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "hydroleg/contact/contact_law.h"
+#include "hydroleg/contact/contact_laws.h"
 
 namespace hydroleg {
 
@@ -20,5 +21,8 @@ public:
 private:
     double k_, d_;
 };
+
+/// contact.law: kelvin_voigt (contact_laws.h).
+ContactLawEntry kelvinVoigtLaw();
 
 }  // namespace hydroleg

@@ -1,6 +1,6 @@
 // The paper's future work behind the seam (controller.type: mimo_lqr): each leg's valves from
 // one multi-joint gain matrix on all of its joints' (θ, θ̇, τ), designed on the leg's coupled
-// model (sim/mimo_design.h), instead of eq. (5) joint by joint.
+// model (design/mimo_design.h), instead of eq. (5) joint by joint.
 //
 //   u = u_hold(τ_ref) − K·[θ − θd; θ̇ − θ̇d; τ − τ_ref] (joint-major)
 //

@@ -96,6 +96,12 @@ public:
     std::array<double, kNumJoints> gravityStiffness(const SimTK::State& s) const;
 
 private:
+    // The constructor's parts, in the order Simbody numbers what they add.
+    void addBodies(double pelvis_height_m);
+    void findFallBodies();
+    void addJointForces();
+    void addGroundAndPushes(const Terrain& terrain, const std::vector<Push>& pushes);
+
     const RobotModel& model_;
     Support support_;
     SimTK::MultibodySystem system_;

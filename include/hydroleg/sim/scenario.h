@@ -40,7 +40,7 @@ struct ControllerConfig {
     /// (control/mimo_lqr_controller.h)
     ControllerType type = ControllerType::Eq5;
     /// mimo_lqr on the ground: how its double-support and stance modes are designed
-    /// (controller.mimo_designs: swing, the default; anchored; standing — sim/mimo_design.h)
+    /// (controller.mimo_designs: swing, the default; anchored; standing — design/mimo_design.h)
     MimoDesignKind mimo_designs = MimoDesignKind::Swing;
     double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
     bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode

@@ -1,4 +1,4 @@
-#include "hydroleg/sim/mimo_design.h"
+#include "hydroleg/design/mimo_design.h"
 
 #include "hydroleg/control/lqr.h"
 #include "hydroleg/control/output_feedback.h"

@@ -2,7 +2,7 @@
 // removed from the leg's model it is eq. (6)'s design joint by joint (the discrete LQR on each
 // joint's own 3 × 3 block), and with the coupling its gains couple the joints by the little the
 // linearization says.
-#include "hydroleg/sim/mimo_design.h"
+#include "hydroleg/design/mimo_design.h"
 #include "hydroleg/control/lqr.h"
 #include "hydroleg/control/zoh.h"
 #include "hydroleg/model/robot_model.h"

@@ -1,6 +1,7 @@
 #include "hydroleg/contact/contact_laws.h"
 
 #include "hydroleg/contact/ground_contact.h"
+#include "hydroleg/contact/hunt_crossley.h"
 #include "hydroleg/contact/kelvin_voigt.h"
 
 #include <stdexcept>
@@ -11,6 +12,7 @@ const std::vector<ContactLawEntry>& contactLaws() {
     static const std::vector<ContactLawEntry> laws = {
         zenerPadLaw(),
         kelvinVoigtLaw(),
+        huntCrossleyLaw(),
     };
     return laws;
 }

@@ -200,3 +200,68 @@ TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a
     CHECK_REL(box.contact->normalForce(end, 0), kMass * kG, 1e-6);
     CHECK(box.contact->padArm(end, 0) == 0);
 }
+
+TEST_CASE("contact.law hunt_crossley: a box dropped flat rebounds as the 1-D law predicts and rests at m·g/(8·k)") {
+    ContactParams hc;
+    hc.law = "hunt_crossley";
+    hc.stiffness_N_per_m = 2.5e7;  // the contact lasts π·√(m/8k) = 0.7 ms
+    hc.dissipation_s_per_m = 1.0;
+    hc.friction_coefficient = 0.5;
+    Box box(0, &hc);
+    CHECK_FALSE(box.contact->law().hasState());
+    const double v = 0.3, drop = 1e-4;  // released 0.1 mm above the ground at −0.3 m/s
+    // the reference: flat, the 8 points act as one law 8k·δ·(1 + d·δ̇) on the box's height, with
+    // gravity, integrated by RK4 at 0.1 µs until the box leaves the ground
+    const double K = 8 * hc.stiffness_N_per_m, d = hc.dissipation_s_per_m;
+    auto acc = [&](double z, double vz) {
+        return -kG + (z < 0 ? K * -z * std::max(0.0, 1 - d * vz) / kMass : 0.0);
+    };
+    double z = drop, vz = -v, t_off = 0;
+    for (int i = 0; i < 1000000; ++i) {
+        const double h = 1e-7;
+        const double a1 = acc(z, vz), a2 = acc(z + 0.5 * h * vz, vz + 0.5 * h * a1);
+        const double a3 = acc(z + 0.5 * h * (vz + 0.5 * h * a1), vz + 0.5 * h * a2);
+        const double a4 = acc(z + h * (vz + 0.5 * h * a2), vz + h * a3);
+        const double z_next = z + h * (vz + h / 6 * (a1 + a2 + a3));
+        vz += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+        const bool left = z < 0 && z_next >= 0;
+        z = z_next;
+        if (left) {
+            t_off = (i + 1) * h;
+            break;
+        }
+    }
+    REQUIRE(t_off > 0);
+    const double v_out = vz;
+    CHECK(v_out < 0.9 * v);  // the loss is there: about (2/3)·d·v = 20 %
+    CHECK(v_out > 0.6 * v);
+    // Simbody's box, sampled 10 µs apart: its speed at the first sample after leaving, less
+    // gravity's since, against the reference
+    State s = box.system.getDefaultState();
+    box.body.setQToFitTranslation(s, Vec3(0, 0, 0.025 + drop));
+    box.body.setUToFitLinearVelocity(s, Vec3(0, 0, -v));
+    box.system.realize(s, SimTK::Stage::Velocity);
+    box.contact->resetAnchors(s);
+    RungeKutta3Integrator integ(box.system);
+    integ.setAccuracy(1e-9);
+    integ.setMaximumStepSize(1e-6);
+    TimeStepper ts(box.system, integ);
+    ts.initialize(s);
+    double after = std::nan("");
+    for (int i = 1; i <= 1000; ++i) {
+        const double t = i * 1e-5;
+        ts.stepTo(t);
+        if (t <= t_off) continue;
+        after = box.body.getBodyOriginVelocity(integ.getState())[2] + kG * (t - t_off);
+        break;
+    }
+    // observed 1.9e-9; the reference finds its lift-off to within its 0.1 µs step, g·0.1 µs = 1e-6 m/s
+    CHECK_ABS(after, v_out, 2e-6);
+    // set down at its rest depth, at rest, it carries its weight
+    const double rest = kMass * kG / K;
+    State r = box.system.getDefaultState();
+    box.body.setQToFitTranslation(r, Vec3(0, 0, 0.025 - rest));
+    box.system.realize(r, SimTK::Stage::Velocity);
+    box.contact->resetAnchors(r);
+    CHECK_REL(box.contact->normalForce(r, 0), kMass * kG, 1e-9);
+}

@@ -314,12 +314,19 @@ TEST_CASE("model file: contact.law picks the normal law, each with its own figur
               "zener_pad");  // the default, without the key
         const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  law: hertz\n"));
         CAPTURE(error);
-        CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: contact\\.law: .*zener_pad.*kelvin_voigt")));
+        CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: contact\\.law: .*zener_pad.*kelvin_voigt.*hunt_crossley")));
     }
     {
         Scratch sc;
         // kelvin_voigt with the pad's figures still there: the first of them is named
         const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  law: kelvin_voigt\n  damping_Ns_per_m: 50\n"));
+        CAPTURE(error);
+        CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: .*loss_factor")));
+    }
+    {
+        Scratch sc;
+        // hunt_crossley reads the stiffness and the dissipation: the pad's other figures are refused
+        const std::string error = modelErrorOf(editModel(sc, "contact:\n", "contact:\n  law: hunt_crossley\n"));
         CAPTURE(error);
         CHECK(std::regex_search(error, std::regex(":[0-9]+:[0-9]+: .*loss_factor")));
     }

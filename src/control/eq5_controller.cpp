@@ -25,4 +25,22 @@ void Eq5Controller::step(const ControlInput& in, ControlOutput& out) {
     }
 }
 
+ControllerEntry eq5ControllerEntry() {
+    ControllerEntry e;
+    e.name = "eq5";
+    e.make = [](const ControlPlan& plan) -> std::unique_ptr<Controller> {
+        Eq5Config c;
+        c.gains = plan.gains;
+        for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = plan.nominal->actuator(jointNames()[i]);
+        c.fixed_mode = plan.fixed_mode;
+        c.gain_switching = plan.gain_switching;
+        c.boundary_fraction = plan.boundary_fraction;
+        c.scheduler_filter_s = plan.scheduler_filter_s;
+        c.feedforward = plan.feedforward;
+        c.tick_s = plan.tick_s;
+        return std::make_unique<Eq5Controller>(c);
+    };
+    return e;
+}
+
 }  // namespace hydroleg

@@ -72,4 +72,26 @@ void MimoLqrController::step(const ControlInput& in, ControlOutput& out) {
     ++ticks_;
 }
 
+ControllerEntry mimoLqrControllerEntry() {
+    ControllerEntry e;
+    e.name = "mimo_lqr";
+    e.make = [](const ControlPlan& plan) -> std::unique_ptr<Controller> {
+        if (!plan.designer) throw std::invalid_argument("mimo_lqr: the plan has no designer for its leg designs");
+        MimoLqrConfig c;
+        c.modes = plan.designer->mimoModes(plan);
+        c.fixed_mode = plan.fixed_mode;
+        c.gain_switching = plan.gain_switching;
+        c.boundary_fraction = plan.boundary_fraction;
+        c.scheduler_filter_s = plan.scheduler_filter_s;
+        c.acceleration_reference = plan.open_loop_motion;
+        c.tree = std::make_shared<TreeKinematics>(plan.nominal->tree, jointNames());
+        c.gravity = Eigen::Vector3d(0, 0, -plan.nominal->gravity_mps2);
+        for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = plan.nominal->actuator(jointNames()[i]);
+        c.feedforward = plan.feedforward;
+        c.tick_s = plan.tick_s;
+        return std::make_unique<MimoLqrController>(c);
+    };
+    return e;
+}
+
 }  // namespace hydroleg

@@ -310,14 +310,6 @@ double standingLegHeight(const RobotModel& model, const std::array<double, kNumJ
     return (g.hip_in_pelvis - legForwardKinematics(g, ql).ankle).z();
 }
 
-const char* mimoDesignKindName(MimoDesignKind kind) {
-    switch (kind) {
-        case MimoDesignKind::Swing: return "swing";
-        case MimoDesignKind::Anchored: return "anchored";
-        case MimoDesignKind::Standing: return "standing";
-    }
-    return "?";
-}
 
 ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction,
                         const std::array<double, kNumJoints>* ground_posture) {

@@ -393,6 +393,10 @@ RobotModel loadRobotModel(const std::string& path) {
         m.paper_knee_gains = readGainTable(ref);
         ref.finish();
     }
+    if (auto c = top.optional("controllers")) {
+        YamlMap blocks(*c);
+        for (const std::string& name : blocks.keys()) m.controller_settings.emplace(name, blocks.required(name));
+    }
     top.finish();
     checkLegChain(m);
     return m;

@@ -1,5 +1,7 @@
 #include "hydroleg/sim/scenario.h"
 
+#include "hydroleg/control/controller_registry.h"
+
 #include "hydroleg/io/yaml_override.h"
 
 #include "hydroleg/io/yaml_check.h"
@@ -317,9 +319,7 @@ void readMotion(YamlMap& top, Scenario& s) {
 /// The controller block.
 void readController(YamlMap& top, Scenario& s) {
     YamlMap c(top.required("controller"));
-    if (auto t = c.optional("type")) {
-        if (t->asChoice({"eq5", "mimo_lqr"}) == "mimo_lqr") s.controller.type = ControllerType::MimoLqr;
-    }
+    if (auto t = c.optional("type")) s.controller.type = t->asChoice(controllerNames());
     s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
     const YamlField sw = c.required("gain_switching");
     s.controller.gain_switching = sw.asBool();
@@ -331,7 +331,7 @@ void readController(YamlMap& top, Scenario& s) {
         s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
     if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
     if (auto f = c.optional("mimo_designs")) {
-        if (s.controller.type != ControllerType::MimoLqr) f->fail("mimo_designs is a key of controller.type: mimo_lqr");
+        if (s.controller.type != "mimo_lqr") f->fail("mimo_designs is a key of controller.type: mimo_lqr");
         const std::string k = f->asChoice({"swing", "anchored", "standing"});
         s.controller.mimo_designs = k == "anchored"   ? MimoDesignKind::Anchored
                                     : k == "standing" ? MimoDesignKind::Standing

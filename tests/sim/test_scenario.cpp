@@ -253,26 +253,26 @@ TEST_CASE("controller.type: mimo_lqr loads in the air and on the ground, with ga
     Scratch sc;
     const std::string air = sc.write("m0.yaml", replaceLine(validScenarioText(), "controller: {rate_hz: 1000,",
                                                             "controller: {type: mimo_lqr, rate_hz: 1000,"));
-    CHECK(loadScenario(air).controller.type == ControllerType::MimoLqr);
+    CHECK(loadScenario(air).controller.type == "mimo_lqr");
     std::string ground = replaceLine(validScenarioText(), "support: fixed_pelvis\n", "support: ground\n");
     ground = replaceLine(ground, "motion: {type: walking_gait, step_period_s: 1.0, step_length_m: 0.25}",
                          "motion: {type: side_to_side, frequency_hz: 0.5, peak_to_peak_m: 0.1}");
     ground = replaceLine(ground, "controller: {rate_hz: 1000, gain_switching: false",
                          "controller: {type: mimo_lqr, rate_hz: 1000, gain_switching: true");
     const Scenario g = loadScenario(sc.write("m1.yaml", ground));
-    CHECK(g.controller.type == ControllerType::MimoLqr);
+    CHECK(g.controller.type == "mimo_lqr");
     CHECK(g.controller.gain_switching);
     // every shipped MIMO trial loads
     for (const char* t : {"in_air_walking", "up_down", "side_to_side_switching", "zmp_control", "walking_ground"})
-        CHECK(loadScenario(kSource + "/scenarios/mimo/" + t + ".yaml").controller.type == ControllerType::MimoLqr);
+        CHECK(loadScenario(kSource + "/scenarios/mimo/" + t + ".yaml").controller.type == "mimo_lqr");
 }
 
 TEST_CASE("controller.type: eq5 (the default) loads; anything else is refused with file, line and key") {
     Scratch sc;
-    CHECK(loadScenario(sc.write("t0.yaml", validScenarioText())).controller.type == ControllerType::Eq5);
+    CHECK(loadScenario(sc.write("t0.yaml", validScenarioText())).controller.type == "eq5");
     const std::string ok = sc.write("t1.yaml", replaceLine(validScenarioText(), "controller: {rate_hz: 1000,",
                                                            "controller: {type: eq5, rate_hz: 1000,"));
-    CHECK(loadScenario(ok).controller.type == ControllerType::Eq5);
+    CHECK(loadScenario(ok).controller.type == "eq5");
     const std::string bad = sc.write("t2.yaml", replaceLine(validScenarioText(), "controller: {rate_hz: 1000,",
                                                             "controller: {type: mimo, rate_hz: 1000,"));
     const std::string e = errorOf(bad);

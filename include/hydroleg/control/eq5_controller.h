@@ -7,6 +7,7 @@
 
 #include "hydroleg/actuation/hydraulic_actuator.h"
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/controller_registry.h"
 #include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/joint_controller.h"
 
@@ -38,5 +39,8 @@ private:
     Eq5Config config_;
     BlendSchedule schedule_;
 };
+
+/// controller.type: eq5, the default (controller_registry.h).
+ControllerEntry eq5ControllerEntry();
 
 }  // namespace hydroleg

@@ -22,6 +22,7 @@
 
 #include "hydroleg/actuation/hydraulic_actuator.h"
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/controller_registry.h"
 #include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/model/tree_kinematics.h"
 
@@ -38,9 +39,22 @@ struct MimoModeGains {
     Eigen::MatrixXd mass_matrix;  ///< 7 × 7: the inertia for θ̈d [kg·m²]
 };
 
+/// Each leg's gains in each mode, [leg][mode] with the mode indexed by GainMode.
+using MimoModes = std::array<std::array<MimoModeGains, 3>, 2>;
+
+/// The per-leg designs on the nominal model that mimo_lqr runs (design/controller_factory.h
+/// answers them from the nominal model's linearization): in the air every mode is the swing
+/// leg's; on the ground low swing, middle double support and high stance, as the plan's
+/// mimo_designs says, at its tick and ground posture.
+class LegDesigner {
+public:
+    virtual ~LegDesigner() = default;
+    virtual MimoModes mimoModes(const ControlPlan& plan) const = 0;
+};
+
 struct MimoLqrConfig {
     /// [leg][mode], the mode indexed by GainMode (low, middle, high)
-    std::array<std::array<MimoModeGains, 3>, 2> modes;
+    MimoModes modes;
     std::array<ActuatorParams, kNumJoints> actuators;  ///< the nominal model's
     std::shared_ptr<const TreeKinematics> tree;        ///< the nominal model's, for τ_hold(θd)
     Eigen::Vector3d gravity{0, 0, -9.81};              ///< in the pelvis frame [m/s²]
@@ -74,5 +88,8 @@ private:
     std::array<double, kNumJoints> last_target_{}, last_rate_{};
     int ticks_ = 0;
 };
+
+/// controller.type: mimo_lqr (controller_registry.h); its plan needs a designer.
+ControllerEntry mimoLqrControllerEntry();
 
 }  // namespace hydroleg

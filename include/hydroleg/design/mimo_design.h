@@ -14,7 +14,7 @@
 
 #include "hydroleg/control/output_feedback.h"
 #include "hydroleg/sim/linearize.h"
-#include "hydroleg/sim/mimo_design_kind.h"
+#include "hydroleg/control/mimo_design_kind.h"
 
 #include <Eigen/Dense>
 

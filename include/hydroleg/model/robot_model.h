@@ -8,6 +8,7 @@
 #include "hydroleg/model/gain_table.h"
 #include "hydroleg/model/leg_geometry.h"
 #include "hydroleg/model/pendulum_params.h"
+#include "hydroleg/io/yaml_check.h"
 #include "hydroleg/util/joints.h"
 
 #include <Eigen/Dense>
@@ -106,6 +107,9 @@ struct RobotModel {
     /// (`hydroleg zmp-identify --write`), with where its numbers came from.
     std::optional<PendulumParams> zmp_pendulum;
     std::string zmp_pendulum_source;
+    /// Each controller's own block of the model file (`controllers: {NAME: ...}`), as written:
+    /// the controller of that name reads and checks it when it is built (control/controller_registry.h).
+    std::map<std::string, YamlField> controller_settings;
 
     const JointGroupConfig& group(const std::string& joint_name) const;
     const ActuatorParams& actuator(const std::string& joint_name) const;

@@ -8,7 +8,7 @@
 #include "hydroleg/disturbance/valve_fault.h"
 #include "hydroleg/model/plant_scaling.h"
 #include "hydroleg/sensors/sensor_suite.h"
-#include "hydroleg/sim/mimo_design_kind.h"
+#include "hydroleg/control/mimo_design_kind.h"
 #include "hydroleg/control/joint_controller.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
@@ -32,13 +32,10 @@ struct IntegratorConfig {
     double max_step_s = 1e-3;   ///< cap on the internal step [s]
 };
 
-/// controller.type: which controller runs behind the seam (sim/controller_handler.h, makeController).
-enum class ControllerType { Eq5, MimoLqr };
-
 struct ControllerConfig {
     /// eq5: the paper's eq. (5) and its ZMP scheduler; mimo_lqr: each leg's multi-joint LQR
     /// (control/mimo_lqr_controller.h)
-    ControllerType type = ControllerType::Eq5;
+    std::string type = "eq5";
     /// mimo_lqr on the ground: how its double-support and stance modes are designed
     /// (controller.mimo_designs: swing, the default; anchored; standing — design/mimo_design.h)
     MimoDesignKind mimo_designs = MimoDesignKind::Swing;

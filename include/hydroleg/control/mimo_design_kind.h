@@ -6,6 +6,13 @@
 namespace hydroleg {
 
 enum class MimoDesignKind { Swing, Anchored, Standing };
-const char* mimoDesignKindName(MimoDesignKind kind);
+inline const char* mimoDesignKindName(MimoDesignKind kind) {
+    switch (kind) {
+        case MimoDesignKind::Swing: return "swing";
+        case MimoDesignKind::Anchored: return "anchored";
+        case MimoDesignKind::Standing: return "standing";
+    }
+    return "?";
+}
 
 }  // namespace hydroleg

@@ -1,0 +1,31 @@
+#include "hydroleg/control/controller_registry.h"
+
+#include "hydroleg/control/eq5_controller.h"
+#include "hydroleg/control/mimo_lqr_controller.h"
+
+#include <stdexcept>
+
+namespace hydroleg {
+
+const std::vector<ControllerEntry>& controllerEntries() {
+    static const std::vector<ControllerEntry> entries = {
+        eq5ControllerEntry(),
+        mimoLqrControllerEntry(),
+    };
+    return entries;
+}
+
+std::vector<std::string> controllerNames() {
+    std::vector<std::string> names;
+    for (const ControllerEntry& e : controllerEntries()) names.push_back(e.name);
+    return names;
+}
+
+std::unique_ptr<Controller> makeController(const ControlPlan& plan) {
+    if (!plan.nominal) throw std::invalid_argument("makeController: the plan has no nominal model");
+    for (const ControllerEntry& e : controllerEntries())
+        if (e.name == plan.type) return e.make(plan);
+    throw std::invalid_argument("controller.type: unknown controller '" + plan.type + "'");
+}
+
+}  // namespace hydroleg

@@ -170,3 +170,19 @@ zmp_pendulum:
   damping_Nms_per_rad: 156.221
   pelvis_share: 0.928248
   source: "hydroleg zmp-identify scenarios/zmp_identify.yaml --write: fit rms 0.00556 m, lean mode 3.119 Hz, damping ratio 0.080"
+
+# Each controller's own settings, read by the controller of that name when it is built
+# (control/controller_registry.h).
+controllers:
+  # controller.type pid, the classic hydraulic servo baseline (control/pid_controller.h):
+  # u = kp·e + ki·∫e − kd·θ̇ on each joint's angle, no torque feedback, one row per joint group.
+  pid:
+    source: "designPid(A, B, zeta_min 0.1, max_bandwidth 100 rad/s) on each group's paper_joint_models entry (control/pid_controller.h): the largest loop bandwidth w_c (kp = w_c·a/c, ki = kp·w_c/5, kd in {0, 0.5, 1, 2, 4}·a/c) keeping every closed-loop pole at least 0.1 damped; tests/control/test_pid_controller.cpp checks these rows against it"
+    groups:
+      hip_yaw:     {kp: 22869.9, ki: 46399.6, kd: 0}         # w_c 10.1 rad/s
+      hip_roll:    {kp: 28435.8, ki: 71732.8, kd: 4508.93}   # w_c 12.6 rad/s
+      hip_pitch:   {kp: 28435.8, ki: 71732.8, kd: 4508.93}   # w_c 12.6 rad/s
+      knee_pitch:  {kp: 9760.15, ki: 8450.83, kd: 0}         # w_c 4.3 rad/s
+      ankle_yaw:   {kp: 56112.7, ki: 294523, kd: 0}          # w_c 26.2 rad/s
+      ankle_pitch: {kp: 211482, ki: 4.18353e+06, kd: 0}      # w_c 98.9 rad/s (the 100 rad/s cap)
+      ankle_roll:  {kp: 211482, ki: 4.18353e+06, kd: 0}      # w_c 98.9 rad/s (the 100 rad/s cap)

@@ -359,3 +359,16 @@ trials:
     walking.stance_max_abs_error_rad: 0.0466101
     walking.stance_worst_mean_abs_error_rad: 0.00597317
     walking.swing_max_abs_error_rad: 0.0771791
+  pid/in_air_walking:
+    fell: false
+    worst_max_abs_error_rad: 0.270242
+    worst_mean_abs_error_rad: 0.0920236
+  pid/side_to_side:
+    fell: true
+    fall_time_s: 4.947
+    worst_max_abs_error_rad: 0.0722888
+    worst_mean_abs_error_rad: 0.0263458
+    zmp_y_range_m.0: -0.136279
+    zmp_y_range_m.1: 0.137903
+    blend_crossings.left: 0
+    blend_crossings.right: 0

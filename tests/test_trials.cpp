@@ -126,6 +126,12 @@ HYDROLEG_ROBUSTNESS_TRIAL("standing_switching")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_fixed")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_mimo")
 
+// the classic hydraulic servo baseline (controller.type pid, docs/trials.md)
+#define HYDROLEG_PID_TRIAL(name) \
+    TEST_CASE("shipped trial pid/" name ": its published figures") { checkPublished("pid/" name); }
+HYDROLEG_PID_TRIAL("in_air_walking")
+HYDROLEG_PID_TRIAL("side_to_side")
+
 namespace {
 /// How many scenario files `folder` (under scenarios/) holds, each checked to be a trial of
 /// published.yaml under `prefix` + its stem.
@@ -141,10 +147,11 @@ int publishedIn(const YAML::Node& trials, const std::string& folder, const std::
 }
 }  // namespace
 
-TEST_CASE("every scenario in scenarios/, scenarios/mimo/ and scenarios/robustness/ is a shipped trial here and in tests/published.yaml") {
+TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ and scenarios/pid/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
     CHECK(publishedIn(trials, "", "") == 20);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
     CHECK(publishedIn(trials, "/robustness", "robustness/") == 8);  // the HYDROLEG_ROBUSTNESS_TRIAL list
-    CHECK(trials.size() == 33);
+    CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
+    CHECK(trials.size() == 35);
 }

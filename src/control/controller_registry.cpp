@@ -2,6 +2,7 @@
 
 #include "hydroleg/control/eq5_controller.h"
 #include "hydroleg/control/mimo_lqr_controller.h"
+#include "hydroleg/control/pid_controller.h"
 
 #include <stdexcept>
 
@@ -11,6 +12,7 @@ const std::vector<ControllerEntry>& controllerEntries() {
     static const std::vector<ControllerEntry> entries = {
         eq5ControllerEntry(),
         mimoLqrControllerEntry(),
+        pidControllerEntry(),
     };
     return entries;
 }

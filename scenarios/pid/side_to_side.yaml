@@ -1,0 +1,34 @@
+# scenarios/side_to_side_fixed.yaml with controller.type: pid: each joint's valve from PID on its angle,
+# no torque feedback and no gain modes, the model file's controllers.pid rows (control/pid_controller.h;
+# docs/trials.md).
+# Paper IV.C / Fig. 9 / Table IV: on the ground, the pelvis moves side to side 0.12 m peak to
+# peak at 0.5 Hz over feet that stay put. Without switching: middle gains fixed on both legs
+# (the paper's robot fell).
+name: side_to_side_pid
+model: ../../models/hydroleg_humanoid.yaml
+duration_s: 10.0
+settle_s: 1.5                  # settle the double-support stance first
+support: ground
+motion:
+  type: side_to_side
+  peak_to_peak_m: 0.12
+  frequency_hz: 0.5
+  leg_height_m: 0.70
+  ramp_s: 2.0
+controller:
+  type: pid               # PID on each angle (control/pid_controller.h); the gain rows unused
+  rate_hz: 1000
+  gain_switching: false
+  fixed_mode: middle
+integrator:
+  type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
+  accuracy: 1.0e-2
+output:
+  log_every: 1
+  render:                      # frames frame_00001.png … (off with --no-render)
+    enabled: true
+    fps: 30
+    width: 640
+    height: 480
+    camera: {azimuth_deg: -20, elevation_deg: 14, distance_m: 2.8}   # from the front, where the lateral sway shows
+compare_with: table_iv

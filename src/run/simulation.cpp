@@ -189,6 +189,7 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
                                            makeController(plan, base_model, sc.controller.rate_hz),
                                            sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors);
     p.handler->setValveFaults(sc.valve_faults);
+    p.handler->setSensorFaults(sc.sensor_faults);
     p.robot->addPeriodicHandler(p.handler);  // the system owns the handler
     p.robot->system().realizeTopology();
     if (!opts.out_dir.empty()) FrameRecorder::removeOldFrames(opts.out_dir);
@@ -292,6 +293,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     summary.scenario = sc.name;
     summary.pushes = sc.pushes;
     summary.valve_faults = sc.valve_faults;
+    summary.sensor_faults = sc.sensor_faults;
     summary.terrain = sc.terrain;
     summary.plant = sc.plant;
     const double duration = opts.duration_override.value_or(sc.duration_s);

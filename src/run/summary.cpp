@@ -97,7 +97,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                              {"opposite_swing_m", z.opposite_swing_m}});
         j["zmp_steps"] = steps;
     }
-    if (!s.pushes.empty() || !s.valve_faults.empty()) {
+    if (!s.pushes.empty() || !s.valve_faults.empty() || !s.sensor_faults.empty()) {
         nlohmann::json d = nlohmann::json::array();
         for (const Push& p : s.pushes) {
             const Eigen::Vector3d imp = pushImpulse(p);
@@ -114,6 +114,20 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                                                                            : nlohmann::json(nullptr)}};
             if (f.mode == ValveFaultMode::Offset) v["offset"] = f.offset;
             else v["command"] = f.command ? nlohmann::json(*f.command) : nlohmann::json("held");
+            d.push_back(v);
+        }
+        for (const SensorFault& f : s.sensor_faults) {
+            nlohmann::json v = {{"type", "sensor_fault"}, {"reading", sensorChannelName(f.channel)},
+                                {"mode", sensorFaultModeName(f.mode)}, {"start_s", f.start_s},
+                                {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
+                                                                           : nlohmann::json(nullptr)}};
+            if (f.channel == SensorChannel::Angle || f.channel == SensorChannel::Rate || f.channel == SensorChannel::Torque)
+                v["joint"] = jointNames()[f.index];
+            else
+                v["axis"] = std::string(1, char('x' + f.axis));
+            if (f.channel == SensorChannel::SoleForce || f.channel == SensorChannel::SoleTorque)
+                v["foot"] = f.index == 0 ? "left" : "right";
+            if (f.mode != SensorFaultMode::Stuck) v["value"] = f.value;
             d.push_back(v);
         }
         j["disturbances"] = d;

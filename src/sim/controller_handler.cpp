@@ -45,6 +45,7 @@ bool JointControllerHandler::update(State& s) const {
     sense(s, sample);
     SensorReadings read;
     sensors_.read(plantTruth(s, sample), read);
+    if (!sensor_faults_.empty()) sensor_faults_.apply(t, read);
     if (!started_ && robot_.contact()) {  // the robot is set down where it stands, and knows it
         BaseEstimate start;
         start.orientation = sample.pelvisOrientation();

@@ -120,3 +120,58 @@ TEST_CASE("a raised floor lifts the standing start by its height; a soft patch s
     CHECK_REL(z_flat - z_soft, extra, 0.05);
     for (const auto& d : {d0, d1, d2}) fs::remove_all(d);
 }
+
+TEST_CASE("a dead left sole sensor: the scheduler reads the right foot's centre of pressure and blends left low, right high; the truth is unchanged") {
+    Scenario sc = loadScenario(kSource + "/scenarios/robustness/standing_switching.yaml");
+    sc.output.render.enabled = false;
+    const RobotModel model = loadRobotModel(sc.model_file);
+    RunOptions o;
+    o.progress = false;
+    o.duration_override = 2.5;
+    const fs::path clean_dir = test::scratchDir("rb_sensor_clean"), fault_dir = test::scratchDir("rb_sensor_fault");
+    o.out_dir = clean_dir.string();
+    runScenario(sc, model, o);
+    for (const SensorChannel c : {SensorChannel::SoleForce, SensorChannel::SoleTorque})
+        for (int axis = 0; axis < 3; ++axis) {  // all six of the left sole's channels read 0 over [2.0, 2.2) s
+            SensorFault f;
+            f.channel = c;
+            f.index = 0;
+            f.axis = axis;
+            f.mode = SensorFaultMode::Dropout;
+            f.start_s = 2.0;
+            f.duration_s = 0.2;
+            sc.sensor_faults.push_back(f);
+        }
+    o.out_dir = fault_dir.string();
+    const nlohmann::json summary = summaryJson(runScenario(sc, model, o));
+    const CsvTable clean = readCsv((clean_dir / "trajectory.csv").string());
+    const CsvTable fault = readCsv((fault_dir / "trajectory.csv").string());
+    const auto& t = fault.at("time");
+    const std::size_t k0 = std::find_if(t.begin(), t.end(), [](double x) { return x >= 2.0 - 1e-9; }) - t.begin();
+    REQUIRE(k0 > 100);
+    REQUIRE(t.size() > k0 + 250);
+    // before the window every column is the clean run's, to the last digit
+    for (const std::string& col : {"l_knee_pitch_pos", "zmp_y", "l_blend", "r_blend", "pelvis_y", "l_hip_roll_u"})
+        for (std::size_t k = 0; k < k0; ++k) REQUIRE(fault.at(col)[k] == clean.at(col)[k]);
+    // in it the scheduler's ZMP is the right foot's own centre of pressure, inside that sole: y at
+    // most −(D − w/2) = −(0.0889 − 0.05) m, past −0.547 of the 0.8·D boundary. Standing, it starts
+    // under the right ankle (y = −D, beyond the boundary: left low and right high exactly)
+    const double D = 0.17780 / 2, bound = -(D - model.feet.sole_width_m / 2) / (0.8 * D);
+    for (std::size_t k = k0; k < k0 + 200; ++k) {
+        CHECK(fault.at("l_blend")[k] <= bound + 0.01);
+        CHECK(fault.at("r_blend")[k] == -fault.at("l_blend")[k]);
+    }
+    for (std::size_t k = k0; k < k0 + 10; ++k) CHECK(fault.at("l_blend")[k] == -1.0);
+    // the truth at the window's first tick is the clean run's: only the commands from then on change
+    CHECK(fault.at("zmp_y")[k0] == clean.at("zmp_y")[k0]);
+    CHECK(std::abs(fault.at("zmp_y")[k0]) < 0.005);  // standing: the true ZMP is between the feet
+    CHECK(std::abs(clean.at("l_blend")[k0 + 100]) < 0.1);  // the clean run stays near middle
+    CHECK(summary["disturbances"].size() == 6);
+    CHECK(summary["disturbances"][0]["type"] == "sensor_fault");
+    CHECK(summary["disturbances"][0]["reading"] == "sole_force");
+    CHECK(summary["disturbances"][0]["foot"] == "left");
+    CHECK(summary["disturbances"][0]["axis"] == "x");
+    CHECK(summary["disturbances"][0]["mode"] == "dropout");
+    fs::remove_all(clean_dir);
+    fs::remove_all(fault_dir);
+}

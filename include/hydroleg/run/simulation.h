@@ -118,6 +118,7 @@ struct RunSummary {
     /// disturbances, terrain and plant blocks).
     std::vector<Push> pushes;
     std::vector<ValveFault> valve_faults;
+    std::vector<SensorFault> sensor_faults;
     Terrain terrain;
     PlantScaling plant;
     WorstJoints worst() const;  ///< the largest max and mean error over the joints

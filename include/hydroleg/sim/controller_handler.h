@@ -18,6 +18,7 @@
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/contact/touchdown.h"
 #include "hydroleg/contact/zmp.h"
+#include "hydroleg/disturbance/sensor_fault.h"
 #include "hydroleg/disturbance/valve_fault.h"
 
 #include <Simbody.h>
@@ -107,6 +108,8 @@ public:
 
     /// Valve faults (disturbance/valve_fault.h) between the controller's commands and the valves.
     void setValveFaults(std::vector<ValveFault> faults) { faults_ = ValveFaults(std::move(faults)); }
+    /// Sensor faults (disturbance/sensor_fault.h) between the sensor models and the control stack.
+    void setSensorFaults(std::vector<SensorFault> faults) { sensor_faults_ = SensorFaults(std::move(faults)); }
 
     /// One control tick at the state's time: sample, compute, hold. Returns false to stop.
     bool update(SimTK::State& s) const;
@@ -132,6 +135,7 @@ private:
     mutable std::array<ContactHysteresis, 2> contact_state_;  ///< each sole's true touchdown state
     mutable SensorSuite sensors_;             ///< the sensors' noise streams, filters and delay line
     mutable ValveFaults faults_;              ///< the valves' faults, with their held spools
+    mutable SensorFaults sensor_faults_;      ///< the readings' faults, with their held values
     mutable Eigen::Vector3d last_pelvis_vel_ = Eigen::Vector3d::Zero();  ///< for the IMU's acceleration
     mutable ControlStack stack_;              ///< the robot's side: readings in, commands out
 };

@@ -5,6 +5,7 @@
 
 #include "hydroleg/contact/terrain.h"
 #include "hydroleg/disturbance/push.h"
+#include "hydroleg/disturbance/sensor_fault.h"
 #include "hydroleg/disturbance/valve_fault.h"
 #include "hydroleg/model/plant_scaling.h"
 #include "hydroleg/sensors/sensor_suite.h"
@@ -104,6 +105,7 @@ struct Scenario {
     // Robustness (docs/robustness.md): what the controller's model does not know.
     std::vector<Push> pushes;              ///< disturbances: type push
     std::vector<ValveFault> valve_faults;  ///< disturbances: type valve_fault
+    std::vector<SensorFault> sensor_faults;  ///< disturbances: type sensor_fault
     Terrain terrain;                       ///< terrain: the floor (support: ground only)
     PlantScaling plant;                    ///< plant: the simulated robot against the model file
 };

@@ -160,7 +160,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
                      const TuneOptions& opts) {
     if (scenarios.empty()) throw std::invalid_argument("tune: no scenario");
     TuneResult result;
-    result.mode = opts.mode.value_or(scenarios.front().controller.fixed_mode);
+    result.mode = opts.mode.value_or(scenarios.front().controller.schedule.fixed_mode);
     std::vector<std::string> groups;
     std::map<std::string, JointModel> own;  // each group's linear model, from its left joint
     const auto calibration = calibrateJoints(model);

@@ -107,7 +107,7 @@ int tuneCommand(const TuneArgs& a) {
     std::string names;
     for (std::size_t i = 0; i < scenarios.size(); ++i) names += (i ? " + " : "") + scenarios[i].name;
 
-    const GainMode m = opts.mode.value_or(scenarios.front().controller.fixed_mode);
+    const GainMode m = opts.mode.value_or(scenarios.front().controller.schedule.fixed_mode);
     std::fprintf(stderr, "hydroleg tune: refining the '%s' rows on %s\n", gainModeName(m),
                  names.c_str());
     installInterruptHandlers();  // Ctrl-C / SIGTERM: stop at the next run, write nothing

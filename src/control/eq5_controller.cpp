@@ -5,8 +5,7 @@ namespace hydroleg {
 
 Eq5Controller::Eq5Controller(const Eq5Config& config)
     : config_(config),
-      schedule_(config.fixed_mode, config.gain_switching, config.boundary_fraction, config.scheduler_filter_s,
-                config.tick_s) {}
+      schedule_(config.schedule, config.tick_s) {}
 
 void Eq5Controller::step(const ControlInput& in, ControlOutput& out) {
     const LegBlends b = schedule_.update(in.zmp_valid, in.zmp_y, in.zmp_D);
@@ -32,10 +31,7 @@ ControllerEntry eq5ControllerEntry() {
         Eq5Config c;
         c.gains = plan.gains;
         for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = plan.nominal->actuator(jointNames()[i]);
-        c.fixed_mode = plan.fixed_mode;
-        c.gain_switching = plan.gain_switching;
-        c.boundary_fraction = plan.boundary_fraction;
-        c.scheduler_filter_s = plan.scheduler_filter_s;
+        c.schedule = plan.schedule;
         c.feedforward = plan.feedforward;
         c.tick_s = plan.tick_s;
         return std::make_unique<Eq5Controller>(c);

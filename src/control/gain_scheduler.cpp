@@ -15,13 +15,12 @@ LegBlends scheduleGains(double zmp_y, double D, double boundary_fraction) {
     return {s, -s};
 }
 
-BlendSchedule::BlendSchedule(GainMode fixed_mode, bool switching, double boundary_fraction, double filter_s,
-                             double tick_s)
-    : switching_(switching),
-      boundary_fraction_(boundary_fraction),
-      filter_s_(filter_s),
+BlendSchedule::BlendSchedule(const ScheduleSettings& settings, double tick_s)
+    : switching_(settings.switching),
+      boundary_fraction_(settings.boundary_fraction),
+      filter_s_(settings.filter_s),
       tick_s_(tick_s),
-      blends_{blendOf(fixed_mode), blendOf(fixed_mode)} {}
+      blends_{blendOf(settings.fixed_mode), blendOf(settings.fixed_mode)} {}
 
 LegBlends BlendSchedule::update(bool zmp_valid, double zmp_y, double D) {
     if (switching_ && zmp_valid) {

@@ -8,8 +8,7 @@ namespace hydroleg {
 
 MimoLqrController::MimoLqrController(const MimoLqrConfig& config)
     : config_(config),
-      schedule_(config.fixed_mode, config.gain_switching, config.boundary_fraction, config.scheduler_filter_s,
-                config.tick_s) {
+      schedule_(config.schedule, config.tick_s) {
     for (int leg = 0; leg < 2; ++leg)
         for (int m = 0; m < 3; ++m) {
             const MimoModeGains& g = config_.modes[leg][m];
@@ -79,10 +78,7 @@ ControllerEntry mimoLqrControllerEntry() {
         if (!plan.designer) throw std::invalid_argument("mimo_lqr: the plan has no designer for its leg designs");
         MimoLqrConfig c;
         c.modes = plan.designer->mimoModes(plan);
-        c.fixed_mode = plan.fixed_mode;
-        c.gain_switching = plan.gain_switching;
-        c.boundary_fraction = plan.boundary_fraction;
-        c.scheduler_filter_s = plan.scheduler_filter_s;
+        c.schedule = plan.schedule;
         c.acceleration_reference = plan.open_loop_motion;
         c.tree = std::make_shared<TreeKinematics>(plan.nominal->tree, jointNames());
         c.gravity = Eigen::Vector3d(0, 0, -plan.nominal->gravity_mps2);

@@ -9,8 +9,8 @@ namespace hydroleg {
 ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
                             bool gain_switching) {
     ControlPlan plan;
-    plan.fixed_mode = fixed_mode;
-    plan.gain_switching = gain_switching;
+    plan.schedule.fixed_mode = fixed_mode;
+    plan.schedule.switching = gain_switching;
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
         plan.gains[i] = (paper_knee_gains && jointGroup(name) == "knee_pitch")
@@ -28,7 +28,7 @@ MimoModes NominalLegDesigner::mimoModes(const ControlPlan& plan) const {
         modes[leg][static_cast<int>(mode)] = {d.K, d.mass_matrix};
     };
     if (plan.ground) {
-        const ModeDesigns m = modeDesigns(*plan.nominal, plan.tick_s, plan.mimo_designs, plan.boundary_fraction,
+        const ModeDesigns m = modeDesigns(*plan.nominal, plan.tick_s, plan.mimo_designs, plan.schedule.boundary_fraction,
                                            &plan.ground_posture);
         for (int leg = 0; leg < 2; ++leg) {
             set(leg, GainMode::Low, m.swing[leg]);

@@ -161,9 +161,9 @@ void buildPlant(const Scenario& sc, const RobotModel& base_model, double duratio
 
 /// The controller's plan from the scenario's controller block and the nominal model's gains.
 ControlPlan controlPlan(const Scenario& sc, const RobotModel& base_model, const Motion& motion) {
-    ControlPlan plan = makeControlPlan(base_model, sc.controller.fixed_mode, sc.controller.paper_knee_gains,
-                                       sc.controller.gain_switching);
-    plan.scheduler_filter_s = sc.controller.scheduler_filter_s;
+    ControlPlan plan = makeControlPlan(base_model, sc.controller.schedule.fixed_mode, sc.controller.paper_knee_gains,
+                                       sc.controller.schedule.switching);
+    plan.schedule = sc.controller.schedule;
     plan.feedforward = sc.controller.feedforward;
     plan.ground = sc.support == Support::Ground;
     plan.mimo_designs = sc.controller.mimo_designs;
@@ -182,7 +182,7 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
                                             trajectoryHeader(p.motion->annotates(), ground, sc.controller.feedforward));
     summary.settle_s = sc.settle_s;
     ControlPlan plan = controlPlan(sc, base_model, *p.motion);
-    p.recorder = std::make_unique<RunRecorder>(sc, p.csv.get(), opts.table, summary, ground, plan.boundary_fraction,
+    p.recorder = std::make_unique<RunRecorder>(sc, p.csv.get(), opts.table, summary, ground, plan.schedule.boundary_fraction,
                                                p.motion->annotates(), p.plant(base_model), opts.wall_limit_s);
     p.observers.add(p.recorder.get());
     p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion,

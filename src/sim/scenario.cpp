@@ -365,14 +365,14 @@ void readController(YamlMap& top, Scenario& s) {
     if (auto t = c.optional("type")) s.controller.type = t->asChoice(controllerNames());
     s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
     const YamlField sw = c.required("gain_switching");
-    s.controller.gain_switching = sw.asBool();
-    if (s.controller.gain_switching && s.support != Support::Ground)
+    s.controller.schedule.switching = sw.asBool();
+    if (s.controller.schedule.switching && s.support != Support::Ground)
         sw.fail("gain switching needs the ZMP of a robot on the ground (support: ground)");
-    s.controller.fixed_mode =
+    s.controller.schedule.fixed_mode =
         parseGainMode(c.required("fixed_mode").asChoice({"low", "middle", "high"}));
     if (auto k = c.optional("knee_gains"))
         s.controller.paper_knee_gains = k->asChoice({"model", "paper_table_ii"}) == "paper_table_ii";
-    if (auto f = c.optional("scheduler_filter_s")) s.controller.scheduler_filter_s = f->asDouble(0, 10);
+    if (auto f = c.optional("scheduler_filter_s")) s.controller.schedule.filter_s = f->asDouble(0, 10);
     if (auto f = c.optional("mimo_designs")) {
         if (s.controller.type != "mimo_lqr") f->fail("mimo_designs is a key of controller.type: mimo_lqr");
         const std::string k = f->asChoice({"swing", "anchored", "standing"});

@@ -55,7 +55,7 @@ TEST_CASE("rubber soles: the standing sway after a 1 cm pelvis step rings down, 
         CHECK(id.ringing.damping_ratio >= 0.05);
         CHECK(id.ringing.frequency_hz > 1.5);
         CHECK(id.ringing.frequency_hz < 4.0);
-        if (sc.controller.gain_switching) CHECK(id.ringing.late_peak_to_peak <= 0.030);
+        if (sc.controller.schedule.switching) CHECK(id.ringing.late_peak_to_peak <= 0.030);
         CHECK(id.ringing.late_peak_to_peak < 0.6 * id.ringing.early_peak_to_peak);
         fs::remove_all(d);
     }
@@ -85,7 +85,7 @@ TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away 
         CHECK(csv.column("zmp_y_ref") >= 0);
         CHECK(csv.column("est_lean_rad") >= 0);
         CHECK(csv.at("pelvis_cmd_y").back() > 0.02);  // the pelvis moved left to carry the ZMP there
-        if (sc.controller.gain_switching) CHECK(csv.at("l_blend").back() > 0.2);  // the left leg stiffened
+        if (sc.controller.schedule.switching) CHECK(csv.at("l_blend").back() > 0.2);  // the left leg stiffened
         fs::remove_all(d);
     }
 }

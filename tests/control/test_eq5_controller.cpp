@@ -28,7 +28,7 @@ Eq5Config config() {
     ActuatorParams p;
     p.a = 4000, p.b = 14, p.c = 2;  // constant moment arm: C = 1
     c.actuators.fill(p);
-    c.fixed_mode = GainMode::Middle;
+    c.schedule.fixed_mode = GainMode::Middle;
     return c;
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("eq5 controller, middle mode fixed: u = k1(θd − θ) − k2θ̇ − 
 
 TEST_CASE("eq5 controller, switching: the ZMP halfway to the left boundary blends left half high, right half low") {
     Eq5Config cfg = config();
-    cfg.gain_switching = true;
+    cfg.schedule.switching = true;
     Eq5Controller c(cfg);
     ControlInput in = readings();
     in.zmp_valid = true;
@@ -88,8 +88,8 @@ TEST_CASE("eq5 controller, switching: the ZMP halfway to the left boundary blend
 
 TEST_CASE("eq5 controller, filtered scheduler: the ZMP it reads steps by 1 − exp(−dt/τ) a tick") {
     Eq5Config cfg = config();
-    cfg.gain_switching = true;
-    cfg.scheduler_filter_s = 0.02;
+    cfg.schedule.switching = true;
+    cfg.schedule.filter_s = 0.02;
     cfg.tick_s = 1e-3;
     Eq5Controller c(cfg);
     ControlInput in = readings();

@@ -65,12 +65,12 @@ TEST_CASE("blend crossings: one per switch between the low and high sides, the b
 }
 
 TEST_CASE("BlendSchedule: the fixed mode without switching; with it, the ZMP's exact first-order step, held without a ZMP") {
-    BlendSchedule fixed(GainMode::High, false, 0.8, 0.0, 1e-3);
+    BlendSchedule fixed({GainMode::High, false, 0.8, 0.0}, 1e-3);
     CHECK(fixed.update(true, 0.05, 0.1).left == 1.0);
     CHECK(fixed.update(true, 0.05, 0.1).right == 1.0);
     // a 20 ms filter: a step of the ZMP to 0.04 m (s = 0.04 / 0.08 = 0.5 unfiltered) reaches
     // 0.04·(1 − e^(−k·1ms/20ms)) after k ticks
-    BlendSchedule sw(GainMode::Middle, true, 0.8, 0.02, 1e-3);
+    BlendSchedule sw({GainMode::Middle, true, 0.8, 0.02}, 1e-3);
     CHECK(sw.update(false, 0.04, 0.1).left == 0.0);  // no ZMP yet: the fixed mode's blend
     LegBlends b;
     for (int k = 1; k <= 20; ++k) b = sw.update(true, 0.04, 0.1);
@@ -81,6 +81,6 @@ TEST_CASE("BlendSchedule: the fixed mode without switching; with it, the ZMP's e
     CHECK(held.left == b.left);
     CHECK(held.right == b.right);
     // unfiltered: the blend is the scheduler's at once
-    BlendSchedule raw(GainMode::Low, true, 0.8, 0.0, 1e-3);
+    BlendSchedule raw({GainMode::Low, true, 0.8, 0.0}, 1e-3);
     CHECK_REL(raw.update(true, -0.02, 0.1).left, -0.25, 1e-12);
 }

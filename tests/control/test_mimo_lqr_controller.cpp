@@ -31,7 +31,7 @@ MimoLqrConfig config() {
 
 TEST_CASE("mimo_lqr controller: the holding valves on the reference, −K's column for an angle error") {
     MimoLqrConfig c = config();
-    c.fixed_mode = GainMode::Low;  // the first mode's gains and inertia throughout
+    c.schedule.fixed_mode = GainMode::Low;  // the first mode's gains and inertia throughout
     const auto K = [&](int leg) { return c.modes[leg][0].K; };
     MimoLqrController ctl(c);
     ControlInput in;
@@ -69,8 +69,8 @@ TEST_CASE("mimo_lqr controller: the holding valves on the reference, −K's colu
 
 TEST_CASE("mimo_lqr controller: the gains and inertias of the modes blended from the ZMP as eq. (5)'s rows") {
     MimoLqrConfig c = config();
-    c.gain_switching = true;
-    c.boundary_fraction = 0.8;
+    c.schedule.switching = true;
+    c.schedule.boundary_fraction = 0.8;
     MimoLqrController ctl(c);
     ControlInput in;
     ControlOutput out;

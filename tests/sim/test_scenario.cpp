@@ -99,7 +99,7 @@ TEST_CASE("a valid minimal scenario loads with defaults") {
     Scratch sc;
     const Scenario s = loadScenario(sc.write("ok.yaml", validScenarioText()));
     CHECK(s.settle_s == 0.5);
-    CHECK(s.controller.fixed_mode == GainMode::Low);
+    CHECK(s.controller.schedule.fixed_mode == GainMode::Low);
     CHECK(s.integrator.type == IntegratorType::RungeKuttaMerson);
 }
 
@@ -261,7 +261,7 @@ TEST_CASE("controller.type: mimo_lqr loads in the air and on the ground, with ga
                          "controller: {type: mimo_lqr, rate_hz: 1000, gain_switching: true");
     const Scenario g = loadScenario(sc.write("m1.yaml", ground));
     CHECK(g.controller.type == "mimo_lqr");
-    CHECK(g.controller.gain_switching);
+    CHECK(g.controller.schedule.switching);
     // every shipped MIMO trial loads
     for (const char* t : {"in_air_walking", "up_down", "side_to_side_switching", "zmp_control", "walking_ground"})
         CHECK(loadScenario(kSource + "/scenarios/mimo/" + t + ".yaml").controller.type == "mimo_lqr");
@@ -402,7 +402,7 @@ TEST_CASE("overrides: a key set by dotted path, checked as strictly as the file,
     const std::string p = sc.write("ok.yaml", validScenarioText());
     const Scenario s = loadScenario(p, {{"settle_s", "0.25"}, {"controller.fixed_mode", "high"}});
     CHECK(s.settle_s == 0.25);
-    CHECK(s.controller.fixed_mode == GainMode::High);
+    CHECK(s.controller.schedule.fixed_mode == GainMode::High);
     const auto overrideError = [&](const std::string& key, const std::string& value) {
         try {
             loadScenario(p, {{key, value}});

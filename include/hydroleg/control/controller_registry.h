@@ -6,6 +6,7 @@
 #pragma once
 
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/mimo_design_kind.h"
 #include "hydroleg/model/gain_table.h"
 #include "hydroleg/model/robot_model.h"
@@ -24,12 +25,7 @@ class LegDesigner;
 struct ControlPlan {
     std::string type = "eq5";  ///< controller.type: an entry of controllerEntries()
     std::array<GainTable, kNumJoints> gains;
-    GainMode fixed_mode = GainMode::Low;
-    bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
-    double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
-    /// First-order low-pass on the ZMP the scheduler reads (0: the raw ZMP) [s]; the CSV keeps
-    /// the raw ZMP.
-    double scheduler_filter_s = 0;
+    ScheduleSettings schedule;  ///< how each leg's blend is chosen (the scenario's)
     /// Beyond the paper, for motions that plan their rates and support (walking): eq. (5) with k4
     /// replaced by the plan's feed-forward.
     bool feedforward = false;

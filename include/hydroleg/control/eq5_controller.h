@@ -20,10 +20,7 @@ struct Eq5Config {
     /// The controller's model of each actuator (the nominal model file's): the feed-forward's
     /// holding and flow terms read it, never the plant's.
     std::array<ActuatorParams, kNumJoints> actuators;
-    GainMode fixed_mode = GainMode::Low;
-    bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
-    double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
-    double scheduler_filter_s = 0;   ///< first-order low-pass on the scheduler's ZMP (0: raw) [s]
+    ScheduleSettings schedule;       ///< how each leg's blend is chosen
     bool feedforward = false;        ///< k4 replaced by the plan's feed-forward where there is one
     double tick_s = 1e-3;            ///< the control period [s]
 };

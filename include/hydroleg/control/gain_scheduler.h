@@ -17,12 +17,23 @@ struct LegBlends {
 /// Throws std::invalid_argument unless D > 0 and boundary_fraction > 0.
 LegBlends scheduleGains(double zmp_y, double D, double boundary_fraction = 0.8);
 
+/// How a controller's scheduler chooses each leg's blend: one declaration for the scenario's
+/// controller block, the plan and every controller that schedules (eq5, mimo_lqr).
+struct ScheduleSettings {
+    GainMode fixed_mode = GainMode::Low;  ///< the mode both legs hold without switching
+    bool switching = false;               ///< blends from the ZMP (section III.C) instead
+    double boundary_fraction = 0.8;       ///< boundaries at ±this·D
+    /// First-order low-pass on the ZMP the scheduler reads (0: the raw ZMP) [s]; the CSV keeps
+    /// the raw ZMP.
+    double filter_s = 0;
+};
+
 /// The scheduler as a controller runs it, tick by tick: with switching, the ZMP through an
 /// optional first-order low-pass (its exact step over one tick) and scheduleGains(), the last
 /// blends held while there is no ZMP (the robot in the air); without, the fixed mode's.
 class BlendSchedule {
 public:
-    BlendSchedule(GainMode fixed_mode, bool switching, double boundary_fraction, double filter_s, double tick_s);
+    BlendSchedule(const ScheduleSettings& settings, double tick_s);
     /// One tick's blends.
     LegBlends update(bool zmp_valid, double zmp_y, double D);
 

@@ -58,10 +58,7 @@ struct MimoLqrConfig {
     std::array<ActuatorParams, kNumJoints> actuators;  ///< the nominal model's
     std::shared_ptr<const TreeKinematics> tree;        ///< the nominal model's, for τ_hold(θd)
     Eigen::Vector3d gravity{0, 0, -9.81};              ///< in the pelvis frame [m/s²]
-    GainMode fixed_mode = GainMode::Middle;
-    bool gain_switching = false;     ///< blends from the ZMP scheduler instead of fixed_mode
-    double boundary_fraction = 0.8;  ///< scheduler boundaries at ±this·D
-    double scheduler_filter_s = 0;   ///< first-order low-pass on the scheduler's ZMP (0: raw) [s]
+    ScheduleSettings schedule{GainMode::Middle};  ///< how each leg's blend is chosen
     bool feedforward = false;        ///< the plan's torques and rates, where there is a plan
     /// M·θ̈d in τ_ref from the targets' second difference: for a motion planned ahead (open
     /// loop). A feedback motion's targets (ZMP control) are its law's output, and their second

@@ -10,6 +10,7 @@
 #include "hydroleg/model/plant_scaling.h"
 #include "hydroleg/sensors/sensor_suite.h"
 #include "hydroleg/control/mimo_design_kind.h"
+#include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/joint_controller.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
@@ -41,10 +42,9 @@ struct ControllerConfig {
     /// (controller.mimo_designs: swing, the default; anchored; standing — design/mimo_design.h)
     MimoDesignKind mimo_designs = MimoDesignKind::Swing;
     double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
-    bool gain_switching = false;  ///< ZMP scheduler on (section III.C) or fixed mode
-    GainMode fixed_mode = GainMode::Low;
+    /// gain_switching, fixed_mode and scheduler_filter_s (the boundaries stay at 0.8·D)
+    ScheduleSettings schedule;
     bool paper_knee_gains = false;  ///< run Table II verbatim on both knees
-    double scheduler_filter_s = 0;  ///< time constant of the low-pass on the scheduler's ZMP [s]
     bool feedforward = false;  ///< eq. (5) plus the plan's load and rate feed-forward (walking)
 };
 

@@ -107,7 +107,7 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     std::array<GainRow, kNumJoints> hold{};
     for (int i = 0; i < kNumJoints; ++i) hold[i] = plan.gains[i].row(GainMode::Low);
 
-    const Humanoid nominal(model, Support::FixedPelvis, 1.0);
+    const NominalHumanoid nominal(model, Support::FixedPelvis, 1.0);
     const HoldMotion motion(q0);
     TorqueLog log(joint, q0[joint], t_measure);
     auto sine = std::make_unique<SineValveController>(joint, f, o.amplitude, o.rate_hz, hold);

@@ -125,7 +125,8 @@ namespace {
 /// holds the observers' address).
 struct RunParts {
     std::optional<RobotModel> plant_model;  ///< a copy only when the scenario changes the ground or the plant
-    std::unique_ptr<Humanoid> nominal, robot;
+    std::unique_ptr<NominalHumanoid> nominal;
+    std::unique_ptr<Humanoid> robot;
     std::unique_ptr<Motion> motion;
     std::unique_ptr<CsvWriter> csv;
     std::unique_ptr<RunRecorder> recorder;
@@ -141,13 +142,13 @@ struct RunParts {
 /// evaluates its believed state on it), and the motion, checked in reach before the run.
 void buildPlant(const Scenario& sc, const RobotModel& base_model, double duration, RunParts& p) {
     if (sc.ground.any() || sc.plant.any()) p.plant_model = plantModel(base_model, sc);
-    p.nominal = std::make_unique<Humanoid>(base_model, sc.support, sc.pelvis_height_m);
+    p.nominal = std::make_unique<NominalHumanoid>(base_model, sc.support, sc.pelvis_height_m);
     try {
         p.robot = std::make_unique<Humanoid>(p.plant(base_model), sc.support, sc.pelvis_height_m, sc.terrain, sc.pushes);
     } catch (const std::invalid_argument& e) {
         throw InputError(sc.file + ": " + e.what());
     }
-    p.motion = makeMotion(sc, base_model, *p.nominal);
+    p.motion = makeMotion(sc, base_model, p.nominal->humanoid());
     if (p.motion->openLoop()) {  // a pose out of reach is bad input, found before the run
         // every 10 ms: 0.3 ms of IK per simulated second (at every 1 ms tick it was 2.6 ms, 2-3 %
         // of a run); a shorter excursion is still caught at its tick (stack/control_stack.cpp)

@@ -18,7 +18,7 @@ Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 ::Eigen::Vector3d toEigen(const Vec3& v) { return ::Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
-JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Humanoid& nominal, const Motion& motion,
+JointControllerHandler::JointControllerHandler(const Humanoid& robot, const NominalHumanoid& nominal, const Motion& motion,
                                                std::unique_ptr<Controller> controller, double rate_hz,
                                                double settle_s, TickObserver* observer, const SensorConfig& sensors)
     : PeriodicEventHandler(1.0 / rate_hz),

@@ -9,7 +9,7 @@ Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d toEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
-SimbodyNominalDynamics::SimbodyNominalDynamics(const Humanoid& nominal) : nominal_(nominal) {
+SimbodyNominalDynamics::SimbodyNominalDynamics(const NominalHumanoid& nominal) : nominal_(nominal.humanoid()) {
     nominal_.system().realizeTopology();
     s_ = nominal_.system().getDefaultState();
     nominal_.system().realize(s_, Stage::Position);

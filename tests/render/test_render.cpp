@@ -147,7 +147,7 @@ namespace {
 
 /// The scene of `robot` standing still, the high gains fixed, at its first tick; and that tick's state.
 std::pair<Scene, SimTK::State> standingScene(const RobotModel& model, Humanoid& robot) {
-    const Humanoid nominal(model, Support::Ground, 0);
+    const NominalHumanoid nominal(model, Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
     const PelvisMotion motion(still, model.legGeometry(true), model.legGeometry(false));

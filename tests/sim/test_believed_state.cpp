@@ -63,7 +63,7 @@ Case randomCase(const Humanoid& robot, std::mt19937_64& rng) {
 
 TEST_CASE("the believed state of the exact readings and estimate is the plant's state, quantity by quantity") {
     Humanoid plant(model(), Support::Ground, 0);
-    const Humanoid nominal(model(), Support::Ground, 0);
+    const NominalHumanoid nominal(model(), Support::Ground, 0);
     plant.system().realizeTopology();
     const SimbodyNominalDynamics dynamics(nominal);
     BelievedState believed(model(), dynamics, true);
@@ -105,7 +105,7 @@ TEST_CASE("the believed state of the exact readings and estimate is the plant's 
 }
 
 TEST_CASE("the believed feet follow the estimate: a base estimate 1 cm off moves them by 1 cm") {
-    const Humanoid nominal(model(), Support::Ground, 0);
+    const NominalHumanoid nominal(model(), Support::Ground, 0);
     const SimbodyNominalDynamics dynamics(nominal);
     BelievedState believed(model(), dynamics, true);
     SensorReadings read;

@@ -126,7 +126,7 @@ TEST_CASE("makeState starts every actuator at its holding torque") {
 TEST_CASE("standing at rest on the ground: actuator torques equal Simbody's inverse dynamics") {
     // Stand under eq. (5) for 2 s, then compare each actuator's torque with the torque that
     // holds that very state still (M·0 + c − g − contact forces), from Simbody itself.
-    const Humanoid nominal(model(), Support::Ground, 0);
+    const NominalHumanoid nominal(model(), Support::Ground, 0);
     Humanoid robot(model(), Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;

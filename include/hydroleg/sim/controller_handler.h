@@ -101,7 +101,7 @@ public:
     /// `sensors`: what the controller and a feedback motion read (ideal: the plant's values).
     /// `robot` is the plant; `nominal` the controller's model of it (the model file's), whose
     /// system serves only to evaluate the believed state (stack/believed_state.h).
-    JointControllerHandler(const Humanoid& robot, const Humanoid& nominal, const Motion& motion,
+    JointControllerHandler(const Humanoid& robot, const NominalHumanoid& nominal, const Motion& motion,
                            std::unique_ptr<Controller> controller,
                            double rate_hz, double settle_s, TickObserver* observer,
                            const SensorConfig& sensors = SensorConfig());

@@ -118,4 +118,21 @@ private:
     std::vector<const SimTK::PeriodicEventHandler*> periodic_;
 };
 
+/// The controller's model of the robot as a system of its own: the model file's, never a
+/// scenario's plant. The walk plans on it and the control stack's belief evaluates its dynamics
+/// on it (sim/simbody_dynamics.h). A type apart from the plant's Humanoid, so that the one
+/// cannot be passed where the other is meant.
+class NominalHumanoid {
+public:
+    /// `model_file`: the model as its file gives it (never scaled by a scenario's plant block).
+    NominalHumanoid(const RobotModel& model_file, Support support, double pelvis_height_m)
+        : robot_(model_file, support, pelvis_height_m) {}
+    const Humanoid& humanoid() const { return robot_; }
+    const RobotModel& model() const { return robot_.model(); }
+    Support support() const { return robot_.support(); }
+
+private:
+    Humanoid robot_;
+};
+
 }  // namespace hydroleg

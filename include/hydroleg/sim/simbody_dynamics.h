@@ -14,7 +14,7 @@ namespace hydroleg {
 class SimbodyNominalDynamics final : public NominalDynamics {
 public:
     /// `nominal`: the controller's model as a system of its own (outlives this object).
-    explicit SimbodyNominalDynamics(const Humanoid& nominal);
+    explicit SimbodyNominalDynamics(const NominalHumanoid& nominal);
 
     PelvisPose weldedPelvis() const override { return welded_; }
     std::array<double, kNumJoints> supportTorques(const BelievedConfiguration& at, const std::array<double, 2>& share,

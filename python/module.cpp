@@ -8,6 +8,7 @@
 #include "hydroleg/analysis/sweep.h"
 #include "hydroleg/contact/zmp.h"
 #include "hydroleg/control/lqr.h"
+#include "hydroleg/control/qp_solver.h"
 #include "hydroleg/control/preview_control.h"
 #include "hydroleg/io/csv_table.h"
 #include "hydroleg/io/file_write.h"
@@ -296,6 +297,11 @@ PYBIND11_MODULE(_hydroleg, m) {
         const DlqrResult r = solveDlqr(A, B, Q, R);
         return py::make_tuple(r.K, r.P, r.poles, r.relative_residual);
     }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"));
+    m.def("solve_qp", [](const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& A_eq,
+                         const Eigen::VectorXd& b_eq, const Eigen::MatrixXd& A_in, const Eigen::VectorXd& b_in) {
+        const QpResult r = solveQp({H, g, A_eq, b_eq, A_in, b_in});
+        return py::make_tuple(std::string(qpStatusName(r.status)), r.x, r.lambda_eq, r.lambda_in, r.cost, r.iterations);
+    }, py::arg("H"), py::arg("g"), py::arg("A_eq"), py::arg("b_eq"), py::arg("A_in"), py::arg("b_in"));
     m.def("torque_rate", [](const py::dict& params, py::array_t<double> theta, py::array_t<double> theta_dot,
                             py::array_t<double> tau, py::array_t<double> u) {
         const ActuatorParams p = actuatorFrom(params);

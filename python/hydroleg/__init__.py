@@ -26,7 +26,7 @@ from ._hydroleg import Scenario
 
 __all__ = [
     "InputError", "Scenario", "Run", "load_scenario", "run", "load_run", "sweep",
-    "lqr", "dlqr", "LqrResult", "torque_rate", "zmp_from_wrenches", "preview_gains", "PreviewGains",
+    "lqr", "dlqr", "LqrResult", "solve_qp", "QpResult", "torque_rate", "zmp_from_wrenches", "preview_gains", "PreviewGains",
     "model", "joint_names", "DEFAULT_MODEL",
 ]
 
@@ -221,6 +221,25 @@ def dlqr(A, B, Q, R) -> LqrResult:
     """Discrete-time LQR: the stabilising P of A'PA − P − A'PB(R + B'PB)⁻¹B'PA + Q = 0 and
     K = (R + B'PB)⁻¹B'PA (the MIMO controller's design)."""
     return LqrResult(*_hydroleg.dlqr(_matrix(A), _matrix(B), _matrix(Q), _matrix(R)))
+
+
+QpResult = namedtuple("QpResult", ["status", "x", "lambda_eq", "lambda_in", "cost", "iterations"])
+QpResult.__doc__ = ("A QP's answer: status 'solved', 'infeasible' or 'iteration limit', the minimiser, the "
+                    "multipliers (H x + g = A_eq' l_eq + A_in' l_in, l_in >= 0), the cost, the active-set steps.")
+
+
+def solve_qp(H, g, A_eq=None, b_eq=None, A_in=None, b_in=None) -> QpResult:
+    """min ½ x'Hx + g'x subject to A_eq x = b_eq and A_in x >= b_in, H positive definite: the dense
+    dual active-set solver of the walk's step adjustment (src/control/qp_solver.cpp)."""
+    H = _matrix(H)
+    n = H.shape[0]
+    def rows(A, b):
+        if A is None:
+            return np.zeros((0, n)), np.zeros(0)
+        return np.atleast_2d(np.asarray(A, dtype=float)).reshape(-1, n), np.atleast_1d(np.asarray(b, dtype=float))
+    A_eq, b_eq = rows(A_eq, b_eq)
+    A_in, b_in = rows(A_in, b_in)
+    return QpResult(*_hydroleg.solve_qp(H, np.asarray(g, dtype=float).reshape(n), A_eq, b_eq, A_in, b_in))
 
 
 def _matrix(M) -> np.ndarray:

@@ -21,8 +21,12 @@ void PidController::step(const ControlInput& in, ControlOutput& out) {
         const double u = g.kp * e + g.ki * integral - g.kd * in.rate[i];
         // conditional integration: the integral moves unless the command is saturated and the
         // error pushes it further into saturation
-        if (std::abs(u) < config_.valve_limit || (u > 0) != (e > 0)) integral_[i] = integral;
-        out.valve[i] = g.kp * e + g.ki * integral_[i] - g.kd * in.rate[i];
+        if (std::abs(u) < config_.valve_limit || (u > 0) != (e > 0)) {
+            integral_[i] = integral;
+            out.valve[i] = u;
+        } else {
+            out.valve[i] = g.kp * e + g.ki * integral_[i] - g.kd * in.rate[i];
+        }
         out.k1[i] = g.kp;
     }
     out.l_blend = out.r_blend = 0;  // no gain modes: reported as the middle, fixed

@@ -46,10 +46,22 @@ const char* sensorFaultModeName(SensorFaultMode m) {
     return "?";
 }
 
+std::vector<std::string> sensorChannelNames() {
+    std::vector<std::string> names;
+    for (int c = 0; c <= static_cast<int>(SensorChannel::SpecificForce); ++c)
+        names.push_back(sensorChannelName(static_cast<SensorChannel>(c)));
+    return names;
+}
+
+std::vector<std::string> sensorFaultModeNames() {
+    std::vector<std::string> names;
+    for (int m = 0; m <= static_cast<int>(SensorFaultMode::Spike); ++m)
+        names.push_back(sensorFaultModeName(static_cast<SensorFaultMode>(m)));
+    return names;
+}
+
 void validate(const SensorFault& f) {
-    const bool joint = f.channel == SensorChannel::Angle || f.channel == SensorChannel::Rate ||
-                       f.channel == SensorChannel::Torque;
-    const bool sole = f.channel == SensorChannel::SoleForce || f.channel == SensorChannel::SoleTorque;
+    const bool joint = isJointReading(f.channel), sole = isSoleReading(f.channel);
     if (joint && (f.index < 0 || f.index >= kNumJoints))
         throw std::invalid_argument("sensor fault: joint index " + std::to_string(f.index) + " out of range");
     if (sole && (f.index < 0 || f.index > 1)) throw std::invalid_argument("sensor fault: foot must be 0 or 1");

@@ -121,11 +121,11 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                                 {"mode", sensorFaultModeName(f.mode)}, {"start_s", f.start_s},
                                 {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
                                                                            : nlohmann::json(nullptr)}};
-            if (f.channel == SensorChannel::Angle || f.channel == SensorChannel::Rate || f.channel == SensorChannel::Torque)
+            if (isJointReading(f.channel))
                 v["joint"] = jointNames()[f.index];
             else
                 v["axis"] = std::string(1, char('x' + f.axis));
-            if (f.channel == SensorChannel::SoleForce || f.channel == SensorChannel::SoleTorque)
+            if (isSoleReading(f.channel))
                 v["foot"] = f.index == 0 ? "left" : "right";
             if (f.mode != SensorFaultMode::Stuck) v["value"] = f.value;
             d.push_back(v);

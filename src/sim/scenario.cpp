@@ -218,22 +218,21 @@ ValveFault readValveFault(YamlMap& m) {
 
 SensorFault readSensorFault(YamlMap& m, const Scenario& s, const YamlField& item) {
     SensorFault f;
-    const std::vector<std::string> channels = {"angle", "rate", "torque", "sole_force", "sole_torque", "gyro",
-                                               "specific_force"};
+    const std::vector<std::string> channels = sensorChannelNames(), modes = sensorFaultModeNames();
     const YamlField reading = m.required("reading");
     const std::string c = reading.asChoice(channels);
     f.channel = static_cast<SensorChannel>(std::find(channels.begin(), channels.end(), c) - channels.begin());
-    if (f.channel == SensorChannel::Angle || f.channel == SensorChannel::Rate || f.channel == SensorChannel::Torque) {
+    if (isJointReading(f.channel)) {
         f.index = readJoint(m.required("joint"));
     } else {
         if (s.support != Support::Ground) reading.fail(c + " is read on the ground only: it needs support: ground");
-        if (f.channel == SensorChannel::SoleForce || f.channel == SensorChannel::SoleTorque)
+        if (isSoleReading(f.channel))
             f.index = m.required("foot").asChoice({"left", "right"}) == "left" ? 0 : 1;
         const std::string axis = m.required("axis").asChoice({"x", "y", "z"});
         f.axis = axis[0] - 'x';
     }
-    const std::string mode = m.required("mode").asChoice({"stuck", "dropout", "spike"});
-    f.mode = mode == "stuck" ? SensorFaultMode::Stuck : mode == "dropout" ? SensorFaultMode::Dropout : SensorFaultMode::Spike;
+    const std::string mode = m.required("mode").asChoice(modes);
+    f.mode = static_cast<SensorFaultMode>(std::find(modes.begin(), modes.end(), mode) - modes.begin());
     f.start_s = m.required("start_s").asDouble(0, 3600);
     if (auto d = m.optional("duration_s")) f.duration_s = d->asDouble(1e-4, 3600);
     if (f.mode == SensorFaultMode::Spike) f.value = m.required("value").asDouble(-1e6, 1e6);

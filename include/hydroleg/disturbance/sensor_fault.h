@@ -30,9 +30,17 @@ struct SensorFault {
     double value = 0;    ///< dropout: the value read; spike: the value added (the reading's units)
 };
 
-/// The names of the scenario file: channel, mode.
+/// The names of the scenario file: channel, mode; and every one, in the enums' order.
 const char* sensorChannelName(SensorChannel c);
 const char* sensorFaultModeName(SensorFaultMode m);
+std::vector<std::string> sensorChannelNames();
+std::vector<std::string> sensorFaultModeNames();
+
+/// A joint's reading (angle, rate, torque: `index` a joint), or a sole's (`index` a foot).
+inline bool isJointReading(SensorChannel c) {
+    return c == SensorChannel::Angle || c == SensorChannel::Rate || c == SensorChannel::Torque;
+}
+inline bool isSoleReading(SensorChannel c) { return c == SensorChannel::SoleForce || c == SensorChannel::SoleTorque; }
 
 /// Throws std::invalid_argument naming the field when a fault is not well formed.
 void validate(const SensorFault& f);

@@ -50,8 +50,6 @@ public:
     std::array<double, kNumJoints> supportTorques(const std::array<double, 2>& share,
                                                   const Eigen::Vector3d& pelvis_accel,
                                                   const std::array<double, kNumJoints>& joint_accel) const;
-    /// The believed configuration itself.
-    const BelievedConfiguration& configuration() const { return at_; }
 
 private:
     const NominalDynamics& dynamics_;

@@ -44,6 +44,13 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
+    if (s.footsteps) {
+        const FootstepStats& f = *s.footsteps;
+        j["footsteps"] = {{"qp_solves", f.qp_solves}, {"qp_failures", f.qp_failures}, {"adjustments", f.adjustments},
+                          {"early_touchdowns", f.early_touchdowns}, {"late_touchdowns", f.late_touchdowns},
+                          {"reach_limits", f.reach_limits}, {"max_step_shift_m", f.max_step_shift_m},
+                          {"max_timing_shift_s", f.max_timing_shift_s}};
+    }
     if (s.walking) {
         const WalkingStats& w = *s.walking;
         const auto [stance_max, stance_mean, swing_max] = w.worst();
@@ -236,6 +243,15 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                       "  single support: stance legs max %.4f, worst mean %.4f rad; swing legs max %.4f rad\n",
                       w.touchdowns, w.bounces, w.distance_m, 100 * w.zmp_inside_share, 1e3 * w.min_zmp_margin_m,
                       1e3 * w.max_foot_slip_m, w.peak_foot_fz_N, stance_max, stance_mean, swing_max);
+        out << line;
+    }
+    if (s.footsteps) {
+        const FootstepStats& f = *s.footsteps;
+        std::snprintf(line, sizeof line,
+                      "  footsteps adapted %d times (%d QPs, %d without an answer); touchdowns %d early, %d late, "
+                      "%d at the reach limit; landings moved ≤ %.3f m, touchdowns ≤ %.3f s\n",
+                      f.adjustments, f.qp_solves, f.qp_failures, f.early_touchdowns, f.late_touchdowns,
+                      f.reach_limits, f.max_step_shift_m, f.max_timing_shift_s);
         out << line;
     }
     if (s.interrupted)

@@ -2,6 +2,7 @@
 
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/tree_kinematics.h"
+#include "hydroleg/motion/adaptive_walking.h"
 #include "hydroleg/motion/ground_walking.h"
 #include "hydroleg/motion/zmp_motion.h"
 
@@ -32,14 +33,18 @@ std::unique_ptr<Motion> makeMotion(const Scenario& sc, const RobotModel& model, 
             State s0 = robot.makeStandingState(q0.q);
             robot.system().realize(s0, SimTK::Stage::Position);
             const Vec3 p0 = robot.pelvis().getBodyOriginLocation(s0);
+            const MassCentreFn mass_centre = [tree = TreeKinematics(model.tree, jointNames())](
+                                                 const JointTargets& q, const ::Eigen::Vector3d& pelvis) {
+                return ::Eigen::Vector3d(pelvis + tree.massCentre(q.q));  // the pelvis upright
+            };
+            const ::Eigen::Vector3d start(p0[0], p0[1], p0[2]);
             try {
-                motion = std::make_unique<GroundWalkingMotion>(
-                    sc.walking, left, right, model.feet.sole_center_x_m, ::Eigen::Vector3d(p0[0], p0[1], p0[2]),
-                    model.gravity_mps2,
-                    [tree = TreeKinematics(model.tree, jointNames())](const JointTargets& q,
-                                                                       const ::Eigen::Vector3d& pelvis) {
-                        return ::Eigen::Vector3d(pelvis + tree.massCentre(q.q));  // the pelvis upright
-                    });
+                if (sc.walking.footsteps == FootstepMode::Adaptive)
+                    motion = std::make_unique<AdaptiveWalkingMotion>(sc.walking, left, right, model.feet.sole_center_x_m,
+                                                                     start, model.gravity_mps2, mass_centre);
+                else
+                    motion = std::make_unique<GroundWalkingMotion>(sc.walking, left, right, model.feet.sole_center_x_m,
+                                                                   start, model.gravity_mps2, mass_centre);
             } catch (const std::invalid_argument& e) {
                 throw InputError(sc.file + ": motion: " + e.what());
             }

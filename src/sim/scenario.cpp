@@ -112,6 +112,50 @@ std::vector<std::complex<double>> readPoles(const YamlField& f, std::size_t n) {
     return out;
 }
 
+void readAdaptiveSteps(const YamlField& f, AdaptiveStepSettings& a) {
+    YamlMap m(f);
+    auto read = [&](const char* key, double& v, double lo, double hi) {
+        if (auto x = m.optional(key)) v = x->asDouble(lo, hi);
+    };
+    read("cycle_s", a.cycle_s, 1e-3, 0.1);
+    if (auto x = m.optional("dcm_deadband_m")) {
+        const std::vector<double> v = x->asDoubles(2);
+        for (double b : v)
+            if (!(b >= 0 && b <= 0.3)) x->fail("each of [x, y] must be 0 … 0.3 m");
+        a.dcm_deadband_m = Eigen::Vector2d(v[0], v[1]);
+    }
+    read("bias_s", a.bias_s, 0.01, 100);
+    read("horizon_s", a.horizon_s, 0.01, 10);
+    read("min_width_m", a.min_width_m, 0.05, 0.5);
+    read("max_width_m", a.max_width_m, 0.1, 0.8);
+    read("max_forward_m", a.max_forward_m, 0, 0.8);
+    read("max_backward_m", a.max_backward_m, 0, 0.8);
+    read("min_swing_s", a.min_swing_s, 0.1, 5);
+    read("max_swing_s", a.max_swing_s, 0.1, 10);
+    read("min_remaining_s", a.min_remaining_s, 0.02, 2);
+    read("freeze_phase", a.freeze_phase, 0.1, 0.95);
+    read("step_threshold_m", a.step_threshold_m, 0, 0.1);
+    read("timing_threshold_s", a.timing_threshold_s, 0, 0.5);
+    read("blend_s", a.blend_s, 0.01, 2);
+    read("replan_gain", a.replan_gain, 0, 1);
+    read("rate_filter_s", a.rate_filter_s, 1e-3, 0.5);
+    read("touchdown_phase", a.touchdown_phase, 0.1, 1);
+    read("early_clearance_m", a.early_clearance_m, 0, 0.1);
+    read("touch_N", a.touch_N, 0, 1e4);
+    read("late_after_s", a.late_after_s, 0, 1);
+    read("floor_band_m", a.floor_band_m, 0, 0.2);
+    read("early_confirm_s", a.early_confirm_s, 0, 0.2);
+    if (auto x = m.optional("follow_floor")) a.follow_floor = x->asBool();
+    read("reach_down_mps", a.reach_down_mps, 0.01, 2);
+    read("reach_down_m", a.reach_down_m, 0, 0.15);
+    read("step_weight", a.weights.step, 1e-6, 1e6);
+    read("timing_weight", a.weights.timing, 1e-6, 1e6);
+    read("offset_weight", a.weights.offset, 1e-6, 1e6);
+    if (a.min_width_m >= a.max_width_m) f.fail("min_width_m must be below max_width_m");
+    if (a.min_swing_s >= a.max_swing_s) f.fail("min_swing_s must be below max_swing_s");
+    m.finish();
+}
+
 void readGroundWalking(YamlMap& m, GroundWalkingParams& w) {
     w.steps = static_cast<int>(m.required("steps").asInt(1, 1000));
     w.step_length_m = m.required("step_length_m").asDouble(0, 0.6);
@@ -129,6 +173,12 @@ void readGroundWalking(YamlMap& m, GroundWalkingParams& w) {
     if (auto f = m.optional("stabilizer_time_s")) w.stabilizer.zmp_time_s = f->asDouble(1e-3, 10);
     if (auto f = m.optional("stabilizer_com_gain")) w.stabilizer.com_gain = f->asDouble(-10, 10);
     if (auto f = m.optional("stabilizer_com_time_s")) w.stabilizer.com_time_s = f->asDouble(1e-3, 10);
+    if (auto f = m.optional("footsteps"))
+        w.footsteps = f->asChoice({"fixed", "adaptive"}) == "adaptive" ? FootstepMode::Adaptive : FootstepMode::Fixed;
+    if (auto f = m.optional("adaptive")) {
+        if (w.footsteps != FootstepMode::Adaptive) f->fail("is read only with footsteps: adaptive");
+        readAdaptiveSteps(*f, w.adaptive);
+    }
 }
 
 void readZmpControl(YamlMap& m, ZmpControlParams& z) {

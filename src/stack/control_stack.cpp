@@ -64,6 +64,11 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
     feedback.zmp_y = record.zmp.y;
     feedback.zmp_world = record.zmp.world;
     if (ground_ && motion_.readsMassCentre()) feedback.com_world = believed_.massCentre().head<2>();
+    if (ground_) {
+        feedback.contact = record.contact;
+        feedback.sole_load_N = {read.sole_force[0].z(), read.sole_force[1].z()};
+        feedback.ankle_z = {believed_.footOrigin(0).z(), believed_.footOrigin(1).z()};
+    }
     motion_.observe(motion_t, feedback, record.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(motion_t);
     if (!target.reachable()) {  // a feedback motion's pose, known only now: the run ends here

@@ -78,7 +78,25 @@ struct MotionFeedback {
     Eigen::Vector2d zmp_world = Eigen::Vector2d::Zero();  ///< that ZMP in the estimated world x, y [m]
     /// The mass centre in the estimated world x, y [m] (only for a motion that readsMassCentre())
     Eigen::Vector2d com_world = Eigen::Vector2d::Zero();
+    /// On the ground: each sole on the ground by its sensor (left, right), and each believed
+    /// ankle's height in the estimated world [m].
+    std::array<bool, 2> contact{false, false};
+    std::array<double, 2> sole_load_N{0, 0};  ///< each sole sensor's normal load [N]
+    std::array<double, 2> ankle_z{0, 0};
 };
+
+/// What the adaptation did over a walk (summary.json's "footsteps").
+struct FootstepStats {
+    int qp_solves = 0;         ///< QPs solved (cycles with a DCM error past the dead band)
+    int qp_failures = 0;       ///< QPs without an answer: the plan was kept
+    int adjustments = 0;       ///< answers applied (landing or timing moved)
+    int early_touchdowns = 0;  ///< contacts sensed before the planned touchdown (by > 30 ms)
+    int late_touchdowns = 0;   ///< contacts sensed after it (by > 30 ms)
+    int reach_limits = 0;      ///< feet lowered to reach_down_m without a contact
+    double max_step_shift_m = 0;    ///< the largest move of a landing from its plan at the start
+    double max_timing_shift_s = 0;  ///< the largest move of a touchdown from its plan at the start
+};
+
 
 /// What a feedback motion reports back for the log (NaN where it has nothing to say).
 struct MotionAnnotation {
@@ -120,6 +138,8 @@ public:
     virtual std::optional<PlannedMotion> planned(double /*t*/, const JointTargets& /*now*/) const {
         return std::nullopt;
     }
+    /// What an adapting walk changed of its plan (motion.footsteps: adaptive), else nothing.
+    virtual std::optional<FootstepStats> footstepStats() const { return std::nullopt; }
 };
 
 /// The first motion time in [0, duration_s], sampled every step_s (and at duration_s), at which

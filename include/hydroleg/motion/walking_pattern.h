@@ -11,6 +11,7 @@
 #pragma once
 
 #include "hydroleg/control/walking_stabilizer.h"
+#include "hydroleg/motion/step_adjustment.h"
 
 #include <Eigen/Dense>
 
@@ -19,6 +20,49 @@
 #include <vector>
 
 namespace hydroleg {
+
+/// How `footsteps: adaptive` reacts (motion.adaptive; motion/adaptive_walking.h). The step box is
+/// relative to the stance ankle; widths are ankle to ankle, sideways.
+struct AdaptiveStepSettings {
+    double cycle_s = 0.01;             ///< the step QP's period [s]
+    /// The DCM error left to the ankles and the stabilizer, x and y: the undisturbed walk's
+    /// error reaches 0.028 / 0.018 m in single support; 0.05 / 0.03 bisected best of six pairs
+    /// against pushes at 5.94 s (docs/walking.md) [m]
+    Eigen::Vector2d dcm_deadband_m{0.05, 0.03};
+    /// The DCM error's growth to the touchdown counted over at most this long: e^(ωT) is 16 at
+    /// the shipped walk's 0.8 s swing, and a 3 cm error would move the step 0.5 m [s]
+    double horizon_s = 0.3;
+    double bias_s = 1.0;               ///< the mass centre's slow error from the plan: its low-pass [s]
+    double min_width_m = 0.14;         ///< no crossing: the feet's least lateral distance [m]
+    double max_width_m = 0.45;         ///< [m]
+    double max_forward_m = 0.40, max_backward_m = 0.25;  ///< [m]
+    double min_swing_s = 0.45, max_swing_s = 1.2;        ///< a swing's duration bounds [s]
+    double min_remaining_s = 0.12;     ///< a swing ends no sooner than this after a change [s]
+    double freeze_phase = 0.8;         ///< no change once the swing is this far through [-]
+    double step_threshold_m = 0.005, timing_threshold_s = 0.01;  ///< smaller answers are left
+    /// The share of the sensed error a replanned mass centre starts from (0: the plan's own state) [-]
+    double replan_gain = 0.0;
+    double blend_s = 0.3;              ///< a replanned pelvis joins the new plan over this [s]
+    double rate_filter_s = 0.03;       ///< the mass centre's velocity: its low-pass [s]
+    double touchdown_phase = 0.5;      ///< a contact sensed after this phase ends the swing [-]
+    double early_clearance_m = 0.005;  ///< ... if the foot was meant to be this high; lower is on time [m]
+    /// From the planned touchdown on, a sole loaded past this has landed (the shipped walk's
+    /// soles carry 12-24 N in the last 40 ms before it, and reach the 60 N contact 50 ms after) [N]
+    double touch_N = 20.0;
+    /// ... and one not loaded this long after it is late: it is lowered on from then, and the
+    /// plan waits for it (the shipped walk's soles load 66-74 ms after the planned touchdown) [s]
+    double late_after_s = 0.1;
+    double reach_down_mps = 0.15, reach_down_m = 0.05;   ///< a late foot lowered, to this depth
+    /// Whether a touchdown's floor sets the next stance's pelvis height and the foot's next lift
+    /// (off: measured to fell the 1 cm step up and the 2° slope that the walk survives without it,
+    /// docs/walking.md); a floor found within floor_band_m of the last is the same floor
+    bool follow_floor = false;
+    double floor_band_m = 0.005;       ///< [m]
+    double early_confirm_s = 0.005;    ///< an early contact counts once it has lasted this long (a bounce does not) [s]
+    StepAdjustmentWeights weights;
+};
+
+enum class FootstepMode { Fixed, Adaptive };
 
 struct GroundWalkingParams {
     int steps = 10;
@@ -36,6 +80,8 @@ struct GroundWalkingParams {
     // the stabilizer (control/walking_stabilizer.h; the scenario's stabilizer_gain,
     // stabilizer_time_s, stabilizer_com_gain, stabilizer_com_time_s); both gains 0 = open loop
     StabilizerGains stabilizer;
+    FootstepMode footsteps = FootstepMode::Fixed;  ///< motion.footsteps
+    AdaptiveStepSettings adaptive;                 ///< motion.adaptive (footsteps: adaptive)
 };
 
 /// Throws std::invalid_argument naming the field if a parameter is out of range.

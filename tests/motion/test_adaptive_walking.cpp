@@ -1,0 +1,162 @@
+// The adaptive walk (motion.footsteps: adaptive) on hand-made feedback, without a simulator:
+// undisturbed it plans the fixed walk's targets (GroundWalkingMotion, computed apart); a sensed
+// DCM error moves the landing toward it, within the step box; the sole sensors' readings end a
+// swing early, ignore a bounce, and hold the plan for a late foot while it is lowered on.
+#include "hydroleg/motion/adaptive_walking.h"
+
+#include "hydroleg/motion/ground_walking.h"
+
+#include "approx.h"
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <functional>
+
+using namespace hydroleg;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+constexpr double kG = 9.81, kTick = 1e-3;
+
+LegGeometry leg(double y) {
+    LegGeometry g;
+    g.hip_in_pelvis = Vector3d(0, y, 0);
+    return g;
+}
+
+/// A mass centre that moves with the legs (so the pelvis's fixed point has work to do).
+Vector3d massCentre(const JointTargets& q, const Vector3d& pelvis) {
+    return pelvis + Vector3d(0.02 * (q.q[2] + q.q[9]), 0.02 * (q.q[1] + q.q[8]), 0.1);
+}
+
+const Vector3d kPelvis(0, 0, 0.80);
+
+GroundWalkingParams params(FootstepMode mode) {
+    GroundWalkingParams p;
+    p.steps = 4;
+    p.footsteps = mode;
+    return p;
+}
+
+AdaptiveWalkingMotion adaptive(const GroundWalkingParams& p = params(FootstepMode::Adaptive)) {
+    return AdaptiveWalkingMotion(p, leg(0.0889), leg(-0.0889), 0.05, kPelvis, kG, massCentre);
+}
+
+/// What the sensors would say of a robot on its plan: the plan's mass centre, each planned
+/// stance sole loaded; `edit` changes it before the motion sees it.
+using Edit = std::function<void(double t, MotionFeedback&)>;
+
+void walk(const AdaptiveWalkingMotion& m, double until, const Edit& edit = nullptr) {
+    for (double t = -0.05; t <= until + 1e-9; t += kTick) {
+        MotionFeedback in;
+        in.com_world = m.comPlan(std::max(t, 0.0));
+        for (int f = 0; f < 2; ++f) {
+            in.contact[f] = plannedContact(m.plan(), f == 0, std::max(t, 0.0));
+            in.sole_load_N[f] = in.contact[f] ? 400 : 0;
+        }
+        if (edit) edit(t, in);
+        MotionAnnotation out;
+        m.observe(t, in, out);
+        m.targets(t);
+    }
+}
+}  // namespace
+
+TEST_CASE("undisturbed, the adaptive walk plans the fixed walk's joint targets") {
+    const AdaptiveWalkingMotion a = adaptive();
+    const GroundWalkingMotion fixed(params(FootstepMode::Fixed), leg(0.0889), leg(-0.0889), 0.05, kPelvis, kG, massCentre);
+    double worst = 0;
+    for (double t = -0.05; t <= a.plan().end_s; t += kTick) {
+        MotionFeedback in;
+        in.com_world = a.comPlan(std::max(t, 0.0));
+        for (int f = 0; f < 2; ++f) {
+            in.contact[f] = plannedContact(a.plan(), f == 0, std::max(t, 0.0));
+            in.sole_load_N[f] = in.contact[f] ? 400 : 0;
+        }
+        MotionAnnotation out;
+        a.observe(t, in, out);
+        const JointTargets qa = a.targets(t), qf = fixed.targets(t);
+        for (int i = 0; i < kNumJoints; ++i) worst = std::max(worst, std::abs(qa.q[i] - qf.q[i]));
+    }
+    CHECK_ABS(worst, 0.0, 1e-12);  // rad; observed 2e-15 (the preview sums in another order)
+    const FootstepStats s = *a.footstepStats();
+    CHECK(s.adjustments == 0);
+    CHECK(s.early_touchdowns == 0);
+    CHECK(s.late_touchdowns == 0);
+    CHECK(s.qp_solves > 100);  // it looked every 10 ms of single support and left the plan alone
+}
+
+TEST_CASE("a sensed DCM error moves the landing toward it, within the step box") {
+    // the left foot swings over [2.0, 2.8] s (step 1) with the right foot standing at y = −0.0889;
+    // from 2.2 s the believed mass centre drifts sideways at ±0.3 m/s, as after a push
+    for (double dir : {1.0, -1.0}) {
+        const AdaptiveWalkingMotion m = adaptive();
+        const Footstep planned = m.plan().steps[1];
+        REQUIRE(planned.left);
+        walk(m, 2.5, [&](double t, MotionFeedback& in) {
+            if (t > 2.2) in.com_world.y() += dir * 0.3 * (t - 2.2);
+        });
+        const Footstep& now = m.plan().steps[1];
+        const double moved = now.to.y() - planned.to.y();
+        const FootstepStats s = *m.footstepStats();
+        CHECK(s.adjustments >= 1);
+        CHECK(s.qp_failures == 0);
+        const double stance_y = -0.0889;
+        if (dir > 0) {
+            CHECK(moved > 0.02);  // outward, by centimetres
+            CHECK(now.to.y() <= stance_y + params(FootstepMode::Adaptive).adaptive.max_width_m + 1e-9);
+        } else {
+            CHECK(moved < -0.01);  // inward, but never across
+            CHECK_ABS(now.to.y(), stance_y + params(FootstepMode::Adaptive).adaptive.min_width_m, 1e-9);
+        }
+        // every later footstep moved with it
+        CHECK_ABS(m.plan().steps[2].to.y() - m.initialPlan().steps[2].to.y(), moved, 1e-9);
+    }
+}
+
+TEST_CASE("touchdown from the sole sensors: early, a bounce, and late") {
+    const AdaptiveStepSettings a = params(FootstepMode::Adaptive).adaptive;
+    SUBCASE("a contact with the foot still high ends the swing there, once it has lasted") {
+        const AdaptiveWalkingMotion m = adaptive();
+        const Footstep planned = m.plan().steps[1];  // left, [2.0, 2.8]
+        walk(m, 2.7, [&](double t, MotionFeedback& in) {
+            if (t >= 2.6) in.contact[0] = true, in.sole_load_N[0] = 300;  // at phase 0.75, 17 mm up
+        });
+        const double landed = 2.6 + a.early_confirm_s;
+        CHECK_ABS(m.plan().steps[1].touchdown_s, landed, 1.5 * kTick);  // to the tick
+        CHECK(m.footstepStats()->early_touchdowns == 1);
+        CHECK_ABS(m.plan().steps[2].lift_s, planned.touchdown_s + 0.2, 1e-12);  // the next lift-off as planned
+        // the foot stays where it touched, and settles onto the floor it left
+        const Vector3d foot = m.footAt(true, 2.7);
+        CHECK_ABS(foot.z(), 0.0, 1e-12);
+        CHECK_ABS((foot.head<2>() - m.plan().steps[1].to).norm(), 0.0, 1e-12);
+        CHECK(foot.x() < planned.to.x() - 0.005);  // short of the planned landing
+    }
+    SUBCASE("a contact shorter than early_confirm_s is a bounce: the swing goes on") {
+        const AdaptiveWalkingMotion m = adaptive();
+        const Footstep planned = m.plan().steps[1];
+        walk(m, 2.7, [&](double t, MotionFeedback& in) {
+            if (t >= 2.6 && t < 2.6 + a.early_confirm_s - 2 * kTick) in.contact[0] = true, in.sole_load_N[0] = 300;
+        });
+        CHECK(m.plan().steps[1].touchdown_s == planned.touchdown_s);
+        CHECK(m.footstepStats()->early_touchdowns == 0);
+        CHECK(m.footAt(true, 2.7).z() > 0.001);  // still in the air
+    }
+    SUBCASE("a foot not loaded past late_after_s is lowered on, and the plan waits for it") {
+        const AdaptiveWalkingMotion m = adaptive();
+        const Footstep planned = m.plan().steps[1];
+        const double touch = 2.8 + a.late_after_s + 0.1;  // the floor is found 0.1 s into the reach
+        walk(m, 3.3, [&](double t, MotionFeedback& in) {
+            if (t >= 2.8 && t < touch) in.contact[0] = false, in.sole_load_N[0] = 0;
+        });
+        CHECK(m.footstepStats()->late_touchdowns == 1);
+        CHECK(m.footstepStats()->reach_limits == 0);
+        // lowered at reach_down_mps from late_after_s past the planned touchdown
+        const double reach_from = 2.8 + a.late_after_s + kTick;
+        CHECK_ABS(m.footAt(true, touch - kTick).z(), -a.reach_down_mps * (touch - kTick - reach_from), 2 * kTick * a.reach_down_mps);
+        // the next lift-off waited as long as the foot was late, to a control cycle
+        const double waited = m.plan().steps[2].lift_s - (planned.touchdown_s + 0.2);
+        CHECK_ABS(waited, touch - (2.8 + a.late_after_s), a.cycle_s + kTick);
+    }
+}

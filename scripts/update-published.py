@@ -42,7 +42,7 @@ def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     exe = os.path.join(build, "hydroleg")
     names = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios")) if f.endswith(".yaml"))
-    for sub in ("mimo", "robustness", "pid"):
+    for sub in ("mimo", "robustness", "robustness/adaptive", "pid"):
         names += sorted(sub + "/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", sub)) if f.endswith(".yaml"))
     lines = [
         "# The figures behind what README and docs/ publish of the shipped trials (trials.md, walking.md), as",

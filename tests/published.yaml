@@ -84,6 +84,24 @@ trials:
     worst_mean_abs_error_rad: 0.00260542
     blend_crossings.left: 0
     blend_crossings.right: 0
+  walking_adaptive:
+    fell: false
+    worst_max_abs_error_rad: 0.00496166
+    worst_mean_abs_error_rad: 0.00108688
+    zmp_y_range_m.0: -0.251346
+    zmp_y_range_m.1: 0.250457
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 8
+    walking.distance_m: 2.11366
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0300963
+    walking.max_foot_slip_m: 0.000304663
+    walking.peak_foot_fz_N: 833.068
+    walking.stance_max_abs_error_rad: 0.00496166
+    walking.stance_worst_mean_abs_error_rad: 0.00235459
+    walking.swing_max_abs_error_rad: 0.00352033
   walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.00496166
@@ -284,6 +302,43 @@ trials:
     worst_mean_abs_error_rad: 6.52646e-05
     blend_crossings.left: 0
     blend_crossings.right: 0
+  robustness/walk_push_backward:
+    fell: true
+    fall_time_s: 8.095
+    worst_max_abs_error_rad: 0.133741
+    worst_mean_abs_error_rad: 0.00547525
+    zmp_y_range_m.0: -0.251346
+    zmp_y_range_m.1: 0.285983
+    blend_crossings.left: 6
+    blend_crossings.right: 6
+    walking.touchdowns: 5
+    walking.bounces: 3
+    walking.distance_m: 1.45351
+    walking.zmp_inside_share: 0.990581
+    walking.min_zmp_margin_m: -0.000191115
+    walking.max_foot_slip_m: 0.0950875
+    walking.peak_foot_fz_N: 1883.68
+    walking.stance_max_abs_error_rad: 0.0277845
+    walking.stance_worst_mean_abs_error_rad: 0.00509727
+    walking.swing_max_abs_error_rad: 0.107741
+  robustness/walk_push_forward:
+    fell: false
+    worst_max_abs_error_rad: 0.0276306
+    worst_mean_abs_error_rad: 0.00163926
+    zmp_y_range_m.0: -0.261119
+    zmp_y_range_m.1: 0.301591
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    walking.touchdowns: 10
+    walking.bounces: 5
+    walking.distance_m: 2.00879
+    walking.zmp_inside_share: 0.964526
+    walking.min_zmp_margin_m: -0.00511538
+    walking.max_foot_slip_m: 0.0173604
+    walking.peak_foot_fz_N: 1180.46
+    walking.stance_max_abs_error_rad: 0.0225004
+    walking.stance_worst_mean_abs_error_rad: 0.00251306
+    walking.swing_max_abs_error_rad: 0.0276306
   robustness/walk_push_lateral:
     fell: true
     fall_time_s: 8.006
@@ -303,6 +358,25 @@ trials:
     walking.stance_max_abs_error_rad: 0.0326398
     walking.stance_worst_mean_abs_error_rad: 0.00565544
     walking.swing_max_abs_error_rad: 0.0967969
+  robustness/walk_push_stance:
+    fell: true
+    fall_time_s: 8.109
+    worst_max_abs_error_rad: 0.0547663
+    worst_mean_abs_error_rad: 0.00384723
+    zmp_y_range_m.0: -0.32767
+    zmp_y_range_m.1: 0.28683
+    blend_crossings.left: 5
+    blend_crossings.right: 5
+    walking.touchdowns: 5
+    walking.bounces: 2
+    walking.distance_m: 0.589615
+    walking.zmp_inside_share: 0.944919
+    walking.min_zmp_margin_m: -0.0133349
+    walking.max_foot_slip_m: 0.0504231
+    walking.peak_foot_fz_N: 1308.65
+    walking.stance_max_abs_error_rad: 0.0547663
+    walking.stance_worst_mean_abs_error_rad: 0.00659507
+    walking.swing_max_abs_error_rad: 0.0495746
   robustness/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.00990156
@@ -321,6 +395,44 @@ trials:
     walking.stance_max_abs_error_rad: 0.00520992
     walking.stance_worst_mean_abs_error_rad: 0.00197451
     walking.swing_max_abs_error_rad: 0.00719566
+  robustness/walk_slope_5_down:
+    fell: true
+    fall_time_s: 6.402
+    worst_max_abs_error_rad: 0.108321
+    worst_mean_abs_error_rad: 0.0100975
+    zmp_y_range_m.0: -0.282401
+    zmp_y_range_m.1: 0.233982
+    blend_crossings.left: 4
+    blend_crossings.right: 4
+    walking.touchdowns: 3
+    walking.bounces: 3
+    walking.distance_m: 1.08726
+    walking.zmp_inside_share: 0.854717
+    walking.min_zmp_margin_m: -0.0212712
+    walking.max_foot_slip_m: 0.132007
+    walking.peak_foot_fz_N: 1302.26
+    walking.stance_max_abs_error_rad: 0.0284486
+    walking.stance_worst_mean_abs_error_rad: 0.0053252
+    walking.swing_max_abs_error_rad: 0.108321
+  robustness/walk_slope_5_up:
+    fell: true
+    fall_time_s: 7.709
+    worst_max_abs_error_rad: 0.0893716
+    worst_mean_abs_error_rad: 0.00580985
+    zmp_y_range_m.0: -0.271804
+    zmp_y_range_m.1: 0.306308
+    blend_crossings.left: 6
+    blend_crossings.right: 6
+    walking.touchdowns: 4
+    walking.bounces: 2
+    walking.distance_m: 0.17661
+    walking.zmp_inside_share: 0.783861
+    walking.min_zmp_margin_m: -0.00716461
+    walking.max_foot_slip_m: 0.120487
+    walking.peak_foot_fz_N: 1752.07
+    walking.stance_max_abs_error_rad: 0.0262826
+    walking.stance_worst_mean_abs_error_rad: 0.00583731
+    walking.swing_max_abs_error_rad: 0.0893716
   robustness/walk_step_down:
     fell: true
     fall_time_s: 10.179
@@ -340,6 +452,25 @@ trials:
     walking.stance_max_abs_error_rad: 0.0500289
     walking.stance_worst_mean_abs_error_rad: 0.00476742
     walking.swing_max_abs_error_rad: 0.0254332
+  robustness/walk_step_down_3cm:
+    fell: true
+    fall_time_s: 8.561
+    worst_max_abs_error_rad: 0.0698232
+    worst_mean_abs_error_rad: 0.00435946
+    zmp_y_range_m.0: -0.294823
+    zmp_y_range_m.1: 0.327062
+    blend_crossings.left: 6
+    blend_crossings.right: 6
+    walking.touchdowns: 7
+    walking.bounces: 3
+    walking.distance_m: 1.68362
+    walking.zmp_inside_share: 0.923061
+    walking.min_zmp_margin_m: -0.0204741
+    walking.max_foot_slip_m: 0.056769
+    walking.peak_foot_fz_N: 1674.93
+    walking.stance_max_abs_error_rad: 0.047273
+    walking.stance_worst_mean_abs_error_rad: 0.00362484
+    walking.swing_max_abs_error_rad: 0.0698232
   robustness/walk_step_up:
     fell: true
     fall_time_s: 10.536
@@ -359,6 +490,231 @@ trials:
     walking.stance_max_abs_error_rad: 0.0466101
     walking.stance_worst_mean_abs_error_rad: 0.00597317
     walking.swing_max_abs_error_rad: 0.0771791
+  robustness/walk_step_up_3cm:
+    fell: true
+    fall_time_s: 8.652
+    worst_max_abs_error_rad: 0.0832396
+    worst_mean_abs_error_rad: 0.00433153
+    zmp_y_range_m.0: -0.32615
+    zmp_y_range_m.1: 0.271372
+    blend_crossings.left: 7
+    blend_crossings.right: 7
+    walking.touchdowns: 6
+    walking.bounces: 5
+    walking.distance_m: 0.364218
+    walking.zmp_inside_share: 0.948139
+    walking.min_zmp_margin_m: -0.0228099
+    walking.max_foot_slip_m: 0.0485389
+    walking.peak_foot_fz_N: 1574.34
+    walking.stance_max_abs_error_rad: 0.0305357
+    walking.stance_worst_mean_abs_error_rad: 0.00533764
+    walking.swing_max_abs_error_rad: 0.0832396
+  robustness/adaptive/walk_push_backward:
+    fell: true
+    fall_time_s: 8.584
+    worst_max_abs_error_rad: 0.303084
+    worst_mean_abs_error_rad: 0.00244478
+    zmp_y_range_m.0: -0.294238
+    zmp_y_range_m.1: 0.249101
+    blend_crossings.left: 5
+    blend_crossings.right: 5
+    walking.touchdowns: 6
+    walking.bounces: 4
+    walking.distance_m: 1.21916
+    walking.zmp_inside_share: 0.990297
+    walking.min_zmp_margin_m: -0.00124304
+    walking.max_foot_slip_m: 0.00953393
+    walking.peak_foot_fz_N: 1789.24
+    walking.stance_max_abs_error_rad: 0.0303384
+    walking.stance_worst_mean_abs_error_rad: 0.00479738
+    walking.swing_max_abs_error_rad: 0.0237192
+  robustness/adaptive/walk_push_forward:
+    fell: true
+    fall_time_s: 8.971
+    worst_max_abs_error_rad: 0.271719
+    worst_mean_abs_error_rad: 0.00631938
+    zmp_y_range_m.0: -0.281707
+    zmp_y_range_m.1: 0.288497
+    blend_crossings.left: 13
+    blend_crossings.right: 13
+    walking.touchdowns: 8
+    walking.bounces: 19
+    walking.distance_m: 1.6467
+    walking.zmp_inside_share: 0.952021
+    walking.min_zmp_margin_m: -0.00337567
+    walking.max_foot_slip_m: 0.0652063
+    walking.peak_foot_fz_N: 3777.73
+    walking.stance_max_abs_error_rad: 0.0699379
+    walking.stance_worst_mean_abs_error_rad: 0.00549113
+    walking.swing_max_abs_error_rad: 0.271719
+  robustness/adaptive/walk_push_lateral:
+    fell: false
+    worst_max_abs_error_rad: 0.071273
+    worst_mean_abs_error_rad: 0.00200338
+    zmp_y_range_m.0: -0.289756
+    zmp_y_range_m.1: 0.291862
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    walking.touchdowns: 11
+    walking.bounces: 20
+    walking.distance_m: 2.01355
+    walking.zmp_inside_share: 0.977081
+    walking.min_zmp_margin_m: -0.000294848
+    walking.max_foot_slip_m: 0.0117296
+    walking.peak_foot_fz_N: 2095.02
+    walking.stance_max_abs_error_rad: 0.0284355
+    walking.stance_worst_mean_abs_error_rad: 0.00239248
+    walking.swing_max_abs_error_rad: 0.0379338
+  robustness/adaptive/walk_push_stance:
+    fell: true
+    fall_time_s: 9.139
+    worst_max_abs_error_rad: 0.226655
+    worst_mean_abs_error_rad: 0.00653304
+    zmp_y_range_m.0: -0.256675
+    zmp_y_range_m.1: 0.317788
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    walking.touchdowns: 9
+    walking.bounces: 15
+    walking.distance_m: 1.61851
+    walking.zmp_inside_share: 0.928117
+    walking.min_zmp_margin_m: -0.00870597
+    walking.max_foot_slip_m: 0.0203827
+    walking.peak_foot_fz_N: 4796.51
+    walking.stance_max_abs_error_rad: 0.139992
+    walking.stance_worst_mean_abs_error_rad: 0.00495886
+    walking.swing_max_abs_error_rad: 0.188322
+  robustness/adaptive/walk_slope:
+    fell: false
+    worst_max_abs_error_rad: 0.0264013
+    worst_mean_abs_error_rad: 0.00125354
+    zmp_y_range_m.0: -0.297067
+    zmp_y_range_m.1: 0.290279
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 12
+    walking.distance_m: 2.05968
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0110141
+    walking.max_foot_slip_m: 0.00247516
+    walking.peak_foot_fz_N: 1568.11
+    walking.stance_max_abs_error_rad: 0.00520992
+    walking.stance_worst_mean_abs_error_rad: 0.00205957
+    walking.swing_max_abs_error_rad: 0.00662571
+  robustness/adaptive/walk_slope_5_down:
+    fell: true
+    fall_time_s: 6.149
+    worst_max_abs_error_rad: 0.163691
+    worst_mean_abs_error_rad: 0.005636
+    zmp_y_range_m.0: -0.309896
+    zmp_y_range_m.1: 0.276765
+    blend_crossings.left: 6
+    blend_crossings.right: 6
+    walking.touchdowns: 5
+    walking.bounces: 5
+    walking.distance_m: 1.61208
+    walking.zmp_inside_share: 0.899917
+    walking.min_zmp_margin_m: -0.0222706
+    walking.max_foot_slip_m: 0.0278158
+    walking.peak_foot_fz_N: 3069.75
+    walking.stance_max_abs_error_rad: 0.0252448
+    walking.stance_worst_mean_abs_error_rad: 0.00598216
+    walking.swing_max_abs_error_rad: 0.0251903
+  robustness/adaptive/walk_slope_5_up:
+    fell: true
+    fall_time_s: 7.841
+    worst_max_abs_error_rad: 0.126953
+    worst_mean_abs_error_rad: 0.00454378
+    zmp_y_range_m.0: -0.303929
+    zmp_y_range_m.1: 0.294136
+    blend_crossings.left: 7
+    blend_crossings.right: 7
+    walking.touchdowns: 5
+    walking.bounces: 16
+    walking.distance_m: 0.897096
+    walking.zmp_inside_share: 0.885722
+    walking.min_zmp_margin_m: -0.047799
+    walking.max_foot_slip_m: 0.0977352
+    walking.peak_foot_fz_N: 2203.72
+    walking.stance_max_abs_error_rad: 0.109295
+    walking.stance_worst_mean_abs_error_rad: 0.00563518
+    walking.swing_max_abs_error_rad: 0.126953
+  robustness/adaptive/walk_step_down:
+    fell: true
+    fall_time_s: 11.316
+    worst_max_abs_error_rad: 0.25028
+    worst_mean_abs_error_rad: 0.00447124
+    zmp_y_range_m.0: -0.309142
+    zmp_y_range_m.1: 0.318534
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 9
+    walking.bounces: 10
+    walking.distance_m: 1.98521
+    walking.zmp_inside_share: 0.862469
+    walking.min_zmp_margin_m: -0.0098162
+    walking.max_foot_slip_m: 0.02021
+    walking.peak_foot_fz_N: 3065.94
+    walking.stance_max_abs_error_rad: 0.059722
+    walking.stance_worst_mean_abs_error_rad: 0.00396181
+    walking.swing_max_abs_error_rad: 0.25028
+  robustness/adaptive/walk_step_down_3cm:
+    fell: true
+    fall_time_s: 8.719
+    worst_max_abs_error_rad: 0.150104
+    worst_mean_abs_error_rad: 0.00403685
+    zmp_y_range_m.0: -0.299063
+    zmp_y_range_m.1: 0.250247
+    blend_crossings.left: 6
+    blend_crossings.right: 6
+    walking.touchdowns: 8
+    walking.bounces: 8
+    walking.distance_m: 1.72862
+    walking.zmp_inside_share: 0.992497
+    walking.min_zmp_margin_m: -0.00743902
+    walking.max_foot_slip_m: 0.0141155
+    walking.peak_foot_fz_N: 2851.77
+    walking.stance_max_abs_error_rad: 0.0159265
+    walking.stance_worst_mean_abs_error_rad: 0.00265263
+    walking.swing_max_abs_error_rad: 0.00849078
+  robustness/adaptive/walk_step_up:
+    fell: false
+    worst_max_abs_error_rad: 0.0570727
+    worst_mean_abs_error_rad: 0.0028264
+    zmp_y_range_m.0: -0.33458
+    zmp_y_range_m.1: 0.300024
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 18
+    walking.distance_m: 2.05213
+    walking.zmp_inside_share: 0.841072
+    walking.min_zmp_margin_m: -0.00312905
+    walking.max_foot_slip_m: 0.010101
+    walking.peak_foot_fz_N: 1747.98
+    walking.stance_max_abs_error_rad: 0.0154444
+    walking.stance_worst_mean_abs_error_rad: 0.00337494
+    walking.swing_max_abs_error_rad: 0.0302918
+  robustness/adaptive/walk_step_up_3cm:
+    fell: true
+    fall_time_s: 9.024
+    worst_max_abs_error_rad: 0.108599
+    worst_mean_abs_error_rad: 0.0036254
+    zmp_y_range_m.0: -0.251346
+    zmp_y_range_m.1: 0.250457
+    blend_crossings.left: 10
+    blend_crossings.right: 10
+    walking.touchdowns: 7
+    walking.bounces: 16
+    walking.distance_m: 0.448045
+    walking.zmp_inside_share: 0.90295
+    walking.min_zmp_margin_m: -0.0172477
+    walking.max_foot_slip_m: 0.0371058
+    walking.peak_foot_fz_N: 3573.32
+    walking.stance_max_abs_error_rad: 0.0384393
+    walking.stance_worst_mean_abs_error_rad: 0.00529606
+    walking.swing_max_abs_error_rad: 0.0319693
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242

@@ -105,6 +105,7 @@ HYDROLEG_TRIAL("walking_ground")
 HYDROLEG_TRIAL("walking_ground_fixed")
 HYDROLEG_TRIAL("walking_ground_eq5")
 HYDROLEG_TRIAL("walking_ground_eq5_fixed")
+HYDROLEG_TRIAL("walking_adaptive")
 
 // the MIMO trials (issue 24): their published figures (docs/trials.md), not the integrator claim
 #define HYDROLEG_MIMO_TRIAL(name) \
@@ -121,10 +122,34 @@ HYDROLEG_ROBUSTNESS_TRIAL("walk_push_lateral")
 HYDROLEG_ROBUSTNESS_TRIAL("walk_step_down")
 HYDROLEG_ROBUSTNESS_TRIAL("walk_step_up")
 HYDROLEG_ROBUSTNESS_TRIAL("walk_slope")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_push_stance")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_push_forward")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_push_backward")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_step_down_3cm")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_step_up_3cm")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_slope_5_up")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_slope_5_down")
 HYDROLEG_ROBUSTNESS_TRIAL("side_to_side_mismatch")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_switching")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_fixed")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_mimo")
+
+// the adaptive twins of every disturbed walk (motion.footsteps: adaptive, docs/robustness.md)
+#define HYDROLEG_ADAPTIVE_TRIAL(name)                                   \
+    TEST_CASE("shipped trial robustness/adaptive/" name ": its published figures") { \
+        checkPublished("robustness/adaptive/" name);                    \
+    }
+HYDROLEG_ADAPTIVE_TRIAL("walk_push_lateral")
+HYDROLEG_ADAPTIVE_TRIAL("walk_push_stance")
+HYDROLEG_ADAPTIVE_TRIAL("walk_push_forward")
+HYDROLEG_ADAPTIVE_TRIAL("walk_push_backward")
+HYDROLEG_ADAPTIVE_TRIAL("walk_step_down")
+HYDROLEG_ADAPTIVE_TRIAL("walk_step_up")
+HYDROLEG_ADAPTIVE_TRIAL("walk_step_down_3cm")
+HYDROLEG_ADAPTIVE_TRIAL("walk_step_up_3cm")
+HYDROLEG_ADAPTIVE_TRIAL("walk_slope")
+HYDROLEG_ADAPTIVE_TRIAL("walk_slope_5_up")
+HYDROLEG_ADAPTIVE_TRIAL("walk_slope_5_down")
 
 // the classic hydraulic servo baseline (controller.type pid, docs/trials.md)
 #define HYDROLEG_PID_TRIAL(name) \
@@ -147,11 +172,12 @@ int publishedIn(const YAML::Node& trials, const std::string& folder, const std::
 }
 }  // namespace
 
-TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ and scenarios/pid/ is a shipped trial here and in tests/published.yaml") {
+TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ (adaptive/ too) and scenarios/pid/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
-    CHECK(publishedIn(trials, "", "") == 20);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
+    CHECK(publishedIn(trials, "", "") == 21);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
-    CHECK(publishedIn(trials, "/robustness", "robustness/") == 8);  // the HYDROLEG_ROBUSTNESS_TRIAL list
+    CHECK(publishedIn(trials, "/robustness", "robustness/") == 15);  // the HYDROLEG_ROBUSTNESS_TRIAL list
+    CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 11);  // HYDROLEG_ADAPTIVE_TRIAL
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
-    CHECK(trials.size() == 35);
+    CHECK(trials.size() == 54);
 }

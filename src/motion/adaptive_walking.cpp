@@ -108,6 +108,36 @@ Eigen::Vector2d AdaptiveWalkingMotion::nominalDcmNow(double t) const {
     return nominalDcm(t - f.delay_s) + f.shift + stabilizer_.shift();
 }
 
+struct AdaptiveWalkingMotion::Snapshot {
+    FootstepPlan plan;
+    std::vector<StepState> steps;
+    std::vector<Eigen::Vector3d> cx, cy;
+    std::vector<double> ux, uy;
+    std::vector<Eigen::Vector2d> ref, pelvis_xy;
+    Eigen::Vector2d pelvis_offset;
+    Blend blend;
+};
+
+AdaptiveWalkingMotion::Snapshot AdaptiveWalkingMotion::save() const {
+    return Snapshot{plan_, steps_, cx_, cy_, ux_, uy_, ref_, pelvis_xy_, pelvis_offset_, blend_};
+}
+
+void AdaptiveWalkingMotion::restore(Snapshot&& s) const {
+    plan_ = std::move(s.plan);
+    steps_ = std::move(s.steps);
+    cx_ = std::move(s.cx), cy_ = std::move(s.cy);
+    ux_ = std::move(s.ux), uy_ = std::move(s.uy);
+    ref_ = std::move(s.ref), pelvis_xy_ = std::move(s.pelvis_xy);
+    pelvis_offset_ = s.pelvis_offset;
+    blend_ = s.blend;
+}
+
+bool AdaptiveWalkingMotion::reachable(double t, double until) const {
+    for (double u = t; u <= until; u += 0.02)
+        if (!anglesAt(u, stabilizer_.shift()).reachable()) return false;
+    return true;
+}
+
 void AdaptiveWalkingMotion::track(int i) const {
     const Footstep& s = plan_.steps[i];
     steps_[i].path = SwingPath(s.from, s.to, s.lift_s, s.touchdown_s);
@@ -498,16 +528,24 @@ void AdaptiveWalkingMotion::adjust(double t) const {
     const Eigen::Vector2d du = r.step - (st.path.landing() + sole);  // from the plan as it stands
     const double dT = r.remaining_s - (st.path.touchdown() - t);
     if (du.lpNorm<Eigen::Infinity>() < a.step_threshold_m && std::abs(dT) < a.timing_threshold_s) return;
-    ++stats_.adjustments;
+    Snapshot before = save();
     st.path.reaim(t, du);
     st.path.retime(t, r.remaining_s);
     s.to = st.path.landing();
     s.touchdown_s = st.path.touchdown();
     moveLater(i, du, dT);
+    replan(t);
+    // the stated fall-back for an answer the legs cannot follow: the plan as it was
+    const double next_lift = std::size_t(i + 1) < plan_.steps.size() ? plan_.steps[i + 1].lift_s : plan_.end_s;
+    if (!reachable(t, next_lift + 0.3)) {
+        restore(std::move(before));
+        ++stats_.rejected;
+        return;
+    }
+    ++stats_.adjustments;
     const Footstep& first = initial_.steps[i];
     stats_.max_step_shift_m = std::max(stats_.max_step_shift_m, (s.to - first.to).norm());
     stats_.max_timing_shift_s = std::max(stats_.max_timing_shift_s, std::abs(s.touchdown_s - first.touchdown_s));
-    replan(t);
 }
 
 }  // namespace hydroleg

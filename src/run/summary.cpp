@@ -47,6 +47,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     if (s.footsteps) {
         const FootstepStats& f = *s.footsteps;
         j["footsteps"] = {{"qp_solves", f.qp_solves}, {"qp_failures", f.qp_failures}, {"adjustments", f.adjustments},
+                          {"rejected", f.rejected},
                           {"early_touchdowns", f.early_touchdowns}, {"late_touchdowns", f.late_touchdowns},
                           {"reach_limits", f.reach_limits}, {"max_step_shift_m", f.max_step_shift_m},
                           {"max_timing_shift_s", f.max_timing_shift_s}};
@@ -248,9 +249,9 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
     if (s.footsteps) {
         const FootstepStats& f = *s.footsteps;
         std::snprintf(line, sizeof line,
-                      "  footsteps adapted %d times (%d QPs, %d without an answer); touchdowns %d early, %d late, "
+                      "  footsteps adapted %d times (%d QPs, %d without an answer, %d out of reach); touchdowns %d early, %d late, "
                       "%d at the reach limit; landings moved ≤ %.3f m, touchdowns ≤ %.3f s\n",
-                      f.adjustments, f.qp_solves, f.qp_failures, f.early_touchdowns, f.late_touchdowns,
+                      f.adjustments, f.qp_solves, f.qp_failures, f.rejected, f.early_touchdowns, f.late_touchdowns,
                       f.reach_limits, f.max_step_shift_m, f.max_timing_shift_s);
         out << line;
     }

@@ -104,6 +104,11 @@ private:
     void land(int i, double t, const MotionFeedback& in) const;
     void moveLater(int i, const Eigen::Vector2d& delta, double dt) const;
     void track(int i) const;
+    /// Whether the plan reaches every pose from t until `until` (sampled every 20 ms).
+    bool reachable(double t, double until) const;
+    struct Snapshot;
+    Snapshot save() const;
+    void restore(Snapshot&& s) const;
 
     GroundWalkingParams p_;
     LegGeometry left_, right_;

@@ -90,6 +90,7 @@ struct FootstepStats {
     int qp_solves = 0;         ///< QPs solved (cycles with a DCM error past the dead band)
     int qp_failures = 0;       ///< QPs without an answer: the plan was kept
     int adjustments = 0;       ///< answers applied (landing or timing moved)
+    int rejected = 0;          ///< answers not applied: the plan would have asked for a pose out of reach
     int early_touchdowns = 0;  ///< contacts sensed before the planned touchdown (by > 30 ms)
     int late_touchdowns = 0;   ///< contacts sensed after it (by > 30 ms)
     int reach_limits = 0;      ///< feet lowered to reach_down_m without a contact

@@ -1,3 +1,5 @@
+# The adaptive twin of scenarios/robustness/walk_push_lateral.yaml: the same walk and disturbance with
+# motion.footsteps: adaptive (docs/walking.md, docs/robustness.md). Its header follows.
 # The shipped walk (scenarios/walking_ground.yaml) pushed sideways at mid single support: 30 N·s
 # to the left (+y) on the pelvis origin over 0.1 s, at 5.94 s — the middle of the right leg's stance
 # from 5.50 to 6.37 s (walking_ground's trajectory.csv, l_contact/r_contact). The controller and
@@ -9,7 +11,7 @@ settle_s: 1.5
 support: ground
 motion:
   type: ground_walking
-  footsteps: adaptive
+  footsteps: adaptive          # step position and timing from the believed DCM, sensed touchdowns (docs/walking.md)
   steps: 10
   step_length_m: 0.25
   step_period_s: 1.0

@@ -1,3 +1,5 @@
+# The adaptive twin of scenarios/robustness/walk_slope.yaml: the same walk and disturbance with
+# motion.footsteps: adaptive (docs/walking.md, docs/robustness.md). Its header follows.
 # The shipped walk up a 2° slope from x = 0.38 m (past the first right step's toes): the ground
 # rises 8.7 mm a step the planner does not know of, 6 cm by the last step (docs/robustness.md).
 name: walk_slope_adaptive
@@ -7,7 +9,7 @@ settle_s: 1.5
 support: ground
 motion:
   type: ground_walking
-  footsteps: adaptive
+  footsteps: adaptive          # step position and timing from the believed DCM, sensed touchdowns (docs/walking.md)
   steps: 10
   step_length_m: 0.25
   step_period_s: 1.0

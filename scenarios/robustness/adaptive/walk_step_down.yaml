@@ -1,3 +1,5 @@
+# The adaptive twin of scenarios/robustness/walk_step_down.yaml: the same walk and disturbance with
+# motion.footsteps: adaptive (docs/walking.md, docs/robustness.md). Its header follows.
 # The shipped walk onto a floor 1 cm lower than planned from x = 1.07 m: the left foot at
 # 0.92 m lands with its toes 5 cm over the edge, every later foot on the lower floor (footholds from
 # walking_ground's trajectory.csv). The planner walks the flat floor it knows (docs/robustness.md).
@@ -8,7 +10,7 @@ settle_s: 1.5
 support: ground
 motion:
   type: ground_walking
-  footsteps: adaptive
+  footsteps: adaptive          # step position and timing from the believed DCM, sensed touchdowns (docs/walking.md)
   steps: 10
   step_length_m: 0.25
   step_period_s: 1.0

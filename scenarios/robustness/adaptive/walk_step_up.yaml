@@ -1,3 +1,5 @@
+# The adaptive twin of scenarios/robustness/walk_step_up.yaml: the same walk and disturbance with
+# motion.footsteps: adaptive (docs/walking.md, docs/robustness.md). Its header follows.
 # The shipped walk onto a floor 1 cm higher than planned from x = 1.125 m, just past the toes of
 # the left foot at 0.92 m: the right foot at 1.17 m lands with 5.6 cm of heel short of the step,
 # every later foot on it. The planner walks the flat floor it knows (docs/robustness.md).
@@ -8,7 +10,7 @@ settle_s: 1.5
 support: ground
 motion:
   type: ground_walking
-  footsteps: adaptive
+  footsteps: adaptive          # step position and timing from the believed DCM, sensed touchdowns (docs/walking.md)
   steps: 10
   step_length_m: 0.25
   step_period_s: 1.0

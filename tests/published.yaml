@@ -397,22 +397,22 @@ trials:
     walking.swing_max_abs_error_rad: 0.00719566
   robustness/walk_slope_5_down:
     fell: true
-    fall_time_s: 6.402
+    fall_time_s: 6.447
     worst_max_abs_error_rad: 0.108321
-    worst_mean_abs_error_rad: 0.0100975
+    worst_mean_abs_error_rad: 0.0103108
     zmp_y_range_m.0: -0.282401
     zmp_y_range_m.1: 0.233982
     blend_crossings.left: 4
     blend_crossings.right: 4
     walking.touchdowns: 3
     walking.bounces: 3
-    walking.distance_m: 1.08726
-    walking.zmp_inside_share: 0.854717
-    walking.min_zmp_margin_m: -0.0212712
-    walking.max_foot_slip_m: 0.132007
+    walking.distance_m: 1.13333
+    walking.zmp_inside_share: 0.846382
+    walking.min_zmp_margin_m: -0.0310378
+    walking.max_foot_slip_m: 0.146437
     walking.peak_foot_fz_N: 1302.26
-    walking.stance_max_abs_error_rad: 0.0284486
-    walking.stance_worst_mean_abs_error_rad: 0.0053252
+    walking.stance_max_abs_error_rad: 0.053113
+    walking.stance_worst_mean_abs_error_rad: 0.00625282
     walking.swing_max_abs_error_rad: 0.108321
   robustness/walk_slope_5_up:
     fell: true
@@ -435,35 +435,35 @@ trials:
     walking.swing_max_abs_error_rad: 0.0893716
   robustness/walk_step_down:
     fell: true
-    fall_time_s: 10.179
-    worst_max_abs_error_rad: 0.0500289
-    worst_mean_abs_error_rad: 0.00238905
+    fall_time_s: 10.192
+    worst_max_abs_error_rad: 0.0518985
+    worst_mean_abs_error_rad: 0.00244956
     zmp_y_range_m.0: -0.307836
     zmp_y_range_m.1: 0.282517
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 7
     walking.bounces: 8
-    walking.distance_m: 1.31068
-    walking.zmp_inside_share: 0.882033
+    walking.distance_m: 1.31018
+    walking.zmp_inside_share: 0.882293
     walking.min_zmp_margin_m: -0.0113001
     walking.max_foot_slip_m: 0.0306686
     walking.peak_foot_fz_N: 1784.68
-    walking.stance_max_abs_error_rad: 0.0500289
-    walking.stance_worst_mean_abs_error_rad: 0.00476742
+    walking.stance_max_abs_error_rad: 0.0518985
+    walking.stance_worst_mean_abs_error_rad: 0.00496803
     walking.swing_max_abs_error_rad: 0.0254332
   robustness/walk_step_down_3cm:
     fell: true
-    fall_time_s: 8.561
+    fall_time_s: 8.591
     worst_max_abs_error_rad: 0.0698232
-    worst_mean_abs_error_rad: 0.00435946
+    worst_mean_abs_error_rad: 0.00435461
     zmp_y_range_m.0: -0.294823
     zmp_y_range_m.1: 0.327062
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 7
     walking.bounces: 3
-    walking.distance_m: 1.68362
+    walking.distance_m: 1.71108
     walking.zmp_inside_share: 0.923061
     walking.min_zmp_margin_m: -0.0204741
     walking.max_foot_slip_m: 0.056769
@@ -473,22 +473,22 @@ trials:
     walking.swing_max_abs_error_rad: 0.0698232
   robustness/walk_step_up:
     fell: true
-    fall_time_s: 10.536
+    fall_time_s: 10.528
     worst_max_abs_error_rad: 0.0771791
-    worst_mean_abs_error_rad: 0.00498141
+    worst_mean_abs_error_rad: 0.0049858
     zmp_y_range_m.0: -0.276171
     zmp_y_range_m.1: 0.282003
     blend_crossings.left: 10
     blend_crossings.right: 10
     walking.touchdowns: 7
     walking.bounces: 5
-    walking.distance_m: 1.99946
-    walking.zmp_inside_share: 0.939997
+    walking.distance_m: 1.9946
+    walking.zmp_inside_share: 0.939923
     walking.min_zmp_margin_m: -0.00663801
-    walking.max_foot_slip_m: 0.0521229
+    walking.max_foot_slip_m: 0.0514013
     walking.peak_foot_fz_N: 1427.76
     walking.stance_max_abs_error_rad: 0.0466101
-    walking.stance_worst_mean_abs_error_rad: 0.00597317
+    walking.stance_worst_mean_abs_error_rad: 0.00589971
     walking.swing_max_abs_error_rad: 0.0771791
   robustness/walk_step_up_3cm:
     fell: true
@@ -604,16 +604,16 @@ trials:
     walking.swing_max_abs_error_rad: 0.00662571
   robustness/adaptive/walk_slope_5_down:
     fell: true
-    fall_time_s: 6.149
+    fall_time_s: 6.226
     worst_max_abs_error_rad: 0.163691
-    worst_mean_abs_error_rad: 0.005636
+    worst_mean_abs_error_rad: 0.00621189
     zmp_y_range_m.0: -0.309896
     zmp_y_range_m.1: 0.276765
     blend_crossings.left: 6
     blend_crossings.right: 6
-    walking.touchdowns: 5
+    walking.touchdowns: 6
     walking.bounces: 5
-    walking.distance_m: 1.61208
+    walking.distance_m: 1.75077
     walking.zmp_inside_share: 0.899917
     walking.min_zmp_margin_m: -0.0222706
     walking.max_foot_slip_m: 0.0278158
@@ -623,35 +623,35 @@ trials:
     walking.swing_max_abs_error_rad: 0.0251903
   robustness/adaptive/walk_slope_5_up:
     fell: true
-    fall_time_s: 7.841
+    fall_time_s: 7.808
     worst_max_abs_error_rad: 0.126953
-    worst_mean_abs_error_rad: 0.00454378
+    worst_mean_abs_error_rad: 0.00435013
     zmp_y_range_m.0: -0.303929
     zmp_y_range_m.1: 0.294136
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 5
     walking.bounces: 16
-    walking.distance_m: 0.897096
-    walking.zmp_inside_share: 0.885722
+    walking.distance_m: 0.887565
+    walking.zmp_inside_share: 0.88566
     walking.min_zmp_margin_m: -0.047799
-    walking.max_foot_slip_m: 0.0977352
+    walking.max_foot_slip_m: 0.0974416
     walking.peak_foot_fz_N: 2203.72
     walking.stance_max_abs_error_rad: 0.109295
-    walking.stance_worst_mean_abs_error_rad: 0.00563518
+    walking.stance_worst_mean_abs_error_rad: 0.00558163
     walking.swing_max_abs_error_rad: 0.126953
   robustness/adaptive/walk_step_down:
     fell: true
-    fall_time_s: 11.316
+    fall_time_s: 11.322
     worst_max_abs_error_rad: 0.25028
-    worst_mean_abs_error_rad: 0.00447124
+    worst_mean_abs_error_rad: 0.00449764
     zmp_y_range_m.0: -0.309142
     zmp_y_range_m.1: 0.318534
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 9
     walking.bounces: 10
-    walking.distance_m: 1.98521
+    walking.distance_m: 1.98634
     walking.zmp_inside_share: 0.862469
     walking.min_zmp_margin_m: -0.0098162
     walking.max_foot_slip_m: 0.02021
@@ -661,19 +661,19 @@ trials:
     walking.swing_max_abs_error_rad: 0.25028
   robustness/adaptive/walk_step_down_3cm:
     fell: true
-    fall_time_s: 8.719
+    fall_time_s: 8.754
     worst_max_abs_error_rad: 0.150104
-    worst_mean_abs_error_rad: 0.00403685
+    worst_mean_abs_error_rad: 0.00401973
     zmp_y_range_m.0: -0.299063
     zmp_y_range_m.1: 0.250247
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 8
     walking.bounces: 8
-    walking.distance_m: 1.72862
+    walking.distance_m: 1.74845
     walking.zmp_inside_share: 0.992497
     walking.min_zmp_margin_m: -0.00743902
-    walking.max_foot_slip_m: 0.0141155
+    walking.max_foot_slip_m: 0.0180277
     walking.peak_foot_fz_N: 2851.77
     walking.stance_max_abs_error_rad: 0.0159265
     walking.stance_worst_mean_abs_error_rad: 0.00265263

@@ -73,7 +73,9 @@ FallRule::FallRule(bool ground, double settle_s, RunSummary& summary)
     : ground_(ground), settle_s_(settle_s), summary_(summary) {}
 
 bool FallRule::onTick(const TickSample& s, bool first_tick) {
-    if (first_tick) pelvis_start_z_ = s.pelvis[2];
+    // the pelvis's height over the floor under it (the terrain's, which the controller does not know)
+    const double clearance = s.pelvis[2] - (summary_.terrain.flat() ? 0.0 : summary_.terrain.height(s.pelvis[0], s.pelvis[1]));
+    if (first_tick) pelvis_start_z_ = clearance;
     bool standing = true;
     const auto fall = [&](const std::string& why) {
         standing = false;
@@ -82,7 +84,7 @@ bool FallRule::onTick(const TickSample& s, bool first_tick) {
         summary_.fall_time_s = s.time;
         summary_.fall_reason = inMotion(s, settle_s_) ? why : "during settle, before the motion started: " + why;
     };
-    if (ground_ && s.pelvis[2] < pelvis_start_z_ - kPelvisDropM) fall("the pelvis dropped more than 0.15 m");
+    if (ground_ && clearance < pelvis_start_z_ - kPelvisDropM) fall("the pelvis dropped more than 0.15 m");
     if (ground_ && s.lowest_non_foot_z < 0.0) fall("a link other than a foot touched the ground");
     if (inMotion(s, settle_s_))
         for (int i = 0; i < kNumJoints; ++i)

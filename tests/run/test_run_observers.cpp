@@ -16,6 +16,29 @@ TickSample tick(double t) {
 }
 }  // namespace
 
+TEST_CASE("fall rule: the pelvis's drop is measured from the floor under it") {
+    // a floor 0.2 m lower from x = 1 m: walking down onto it is no fall; sinking 0.15 m toward it is
+    RunSummary sum;
+    sum.terrain.steps.push_back(FloorStep{1.0, -0.2});
+    FallRule rule(true, 1.0, sum);
+    CHECK(rule.onTick(tick(0), true));
+    TickSample s = tick(2.0);
+    s.pelvis = SimTK::Vec3(1.5, 0, 0.9 - 0.2 - 0.149);  // 0.149 m lower over the lower floor
+    CHECK(rule.onTick(s, false));
+    CHECK_FALSE(sum.fell);
+    s.pelvis[2] = 0.9 - 0.2 - 0.151;
+    CHECK_FALSE(rule.onTick(s, false));
+    CHECK(sum.fell);
+    // on the upper floor the same height is a fall by 0.2 m more
+    RunSummary flat;
+    flat.terrain.steps.push_back(FloorStep{1.0, -0.2});
+    FallRule upper(true, 1.0, flat);
+    upper.onTick(tick(0), true);
+    TickSample u = tick(2.0);
+    u.pelvis = SimTK::Vec3(0.5, 0, 0.9 - 0.151);
+    CHECK_FALSE(upper.onTick(u, false));
+}
+
 TEST_CASE("fall rule: the pelvis's drop, a link on the ground, a joint's error, each at its threshold") {
     {
         RunSummary sum;

@@ -73,7 +73,7 @@ public:
 private:
     bool ground_;
     double settle_s_;
-    double pelvis_start_z_ = 0;
+    double pelvis_start_z_ = 0;  ///< the pelvis's height over the floor under it at the start [m]
     RunSummary& summary_;
 };
 

@@ -10,7 +10,15 @@ import json, os, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-def figures(j):
+# figures a trial's docs publish beyond the common ones, as summary.json paths
+EXTRA = {"walking_sidestep": ["walking.end_feet_midpoint_m.1"]}  # how far the side step went (walking.md)
+
+def at(j, path):
+    for part in path.split("."):
+        j = j[int(part)] if isinstance(j, list) else j[part]
+    return j
+
+def figures(j, name=""):
     out = {}
     def put(path, v):
         if isinstance(v, bool) or isinstance(v, int) or isinstance(v, float):
@@ -36,6 +44,8 @@ def figures(j):
     for i, s in enumerate(j.get("zmp_steps", [])):
         put(f"zmp_steps.{i}.mean_abs_error_last_1s_m", s["mean_abs_error_last_1s_m"])
         put(f"zmp_steps.{i}.opposite_swing_m", s["opposite_swing_m"])
+    for path in EXTRA.get(name, []):
+        put(path, at(j, path))
     return out
 
 def main():
@@ -60,7 +70,7 @@ def main():
                             "--out", out], check=True, stdout=subprocess.DEVNULL)
             j = json.load(open(os.path.join(out, "summary.json")))
             lines.append(f"  {n}:")
-            for k, v in figures(j).items():
+            for k, v in figures(j, n).items():
                 text = ("true" if v else "false") if isinstance(v, bool) else (str(v) if isinstance(v, int) else (lambda s: s if any(c in s for c in ".en") else s + ".0")(f"{v:.6g}"))
                 lines.append(f"    {k}: {text}")
     with open(os.path.join(ROOT, "tests", "published.yaml"), "w") as f:

@@ -174,6 +174,25 @@ trials:
     walking.stance_max_abs_error_rad: 0.00623127
     walking.stance_worst_mean_abs_error_rad: 0.00281759
     walking.swing_max_abs_error_rad: 0.0034783
+  walking_sidestep:
+    fell: false
+    worst_max_abs_error_rad: 0.00344858
+    worst_mean_abs_error_rad: 0.000493543
+    zmp_y_range_m.0: -0.137951
+    zmp_y_range_m.1: 0.134887
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    walking.touchdowns: 12
+    walking.bounces: 0
+    walking.distance_m: 0.0224477
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0184511
+    walking.max_foot_slip_m: 0.000153732
+    walking.peak_foot_fz_N: 836.545
+    walking.stance_max_abs_error_rad: 0.00155603
+    walking.stance_worst_mean_abs_error_rad: 0.000886102
+    walking.swing_max_abs_error_rad: 0.00229273
+    walking.end_feet_midpoint_m.1: 0.497993
   zmp_control:
     fell: false
     worst_max_abs_error_rad: 0.00138181

@@ -513,7 +513,8 @@ void AdaptiveWalkingMotion::adjust(double t) const {
     q.offset_nominal = p + (xi_ref - p) * std::exp(omega_ * remaining) - q.step_nominal;
     const double side = s.left ? 1 : -1;
     const double fwd = std::min(a.max_forward_m, reach_m_), back = std::min(a.max_backward_m, reach_m_);
-    const double w_lo = a.min_width_m, w_hi = std::min(a.max_width_m, reach_m_ + std::abs(left_.hip_in_pelvis.y() - right_.hip_in_pelvis.y()));
+    // the least width, or the plan's own where it steps closer (a side step's inner foot)
+    const double w_lo = std::min(a.min_width_m, std::abs(q.step_nominal.y() - p.y())), w_hi = std::min(a.max_width_m, reach_m_ + std::abs(left_.hip_in_pelvis.y() - right_.hip_in_pelvis.y()));
     q.step_lo = Eigen::Vector2d(p.x() - back, side > 0 ? p.y() + w_lo : p.y() - w_hi);
     q.step_hi = Eigen::Vector2d(p.x() + fwd, side > 0 ? p.y() + w_hi : p.y() - w_lo);
     q.remaining_min_s = std::max(a.min_remaining_s, s.lift_s + a.min_swing_s - t);

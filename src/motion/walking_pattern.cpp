@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace hydroleg {
 
@@ -30,9 +32,57 @@ void validate(const GroundWalkingParams& p) {
             "preview_s", p.preview_s, "preview_s, sample_s (≤ 0.05), q_error and r_jerk must be > 0");
 }
 
+namespace {
+
+/// The footsteps of walking commands (planFootsteps' header), feet at `plan`'s starts.
+void commandedSteps(const GroundWalkingParams& p, double half_width, FootstepPlan& plan) {
+    constexpr double kLeastWidth = 0.08;  // [m]: closer is a crossing
+    Eigen::Vector2d at[2] = {plan.left_start, plan.right_start};  // 0 left, 1 right
+    Eigen::Vector2d mid = 0.5 * (plan.left_start + plan.right_start);
+    bool left = p.commands.front().sideways_m > 0;
+    const double swing = (1 - p.double_support_fraction) * p.step_period_s;
+    int k = 0;
+    auto step = [&](const Eigen::Vector2d& to) {
+        Footstep s;
+        s.left = left;
+        s.from = at[left ? 0 : 1];
+        s.to = to;
+        s.lift_s = p.start_s + k * p.step_period_s;
+        s.touchdown_s = s.lift_s + swing;
+        const double width = left ? to.y() - at[1].y() : at[0].y() - to.y();
+        if (width < kLeastWidth)
+            throw std::invalid_argument("ground_walking: commands: step " + std::to_string(k + 1) +
+                                        " would bring the feet within 0.08 m sideways (a crossing): smaller sideways_m");
+        at[left ? 0 : 1] = to;
+        plan.steps.push_back(s);
+        left = !left;
+        ++k;
+    };
+    for (const WalkCommand& c : p.commands)
+        for (int i = 0; i < c.steps; ++i) {
+            mid += (k == 0 ? 0.5 : 1.0) * Eigen::Vector2d(c.forward_m, c.sideways_m);
+            step(mid + Eigen::Vector2d(0, left ? half_width : -half_width));
+        }
+    step(mid + Eigen::Vector2d(0, left ? half_width : -half_width));  // alongside, to stop
+    plan.end_s = p.start_s + k * p.step_period_s + p.end_s;
+}
+
+}  // namespace
+
 FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& left_start,
                            const Eigen::Vector2d& right_start, double sole_center_x) {
     validate(p);
+    if (!p.commands.empty()) {
+        FootstepPlan plan;
+        plan.sole_center_x_m = sole_center_x;
+        const Eigen::Vector2d mid = 0.5 * (left_start + right_start);
+        const double half_width = p.step_width_m ? 0.5 * *p.step_width_m : 0.5 * (left_start - right_start).norm();
+        plan.left_start = mid + Eigen::Vector2d(0, half_width);
+        plan.right_start = mid - Eigen::Vector2d(0, half_width);
+        commandedSteps(p, half_width, plan);
+        plan.zmp_start = mid + Eigen::Vector2d(sole_center_x, 0);
+        return plan;
+    }
     FootstepPlan plan;
     plan.sole_center_x_m = sole_center_x;
     const Eigen::Vector2d mid = 0.5 * (left_start + right_start);

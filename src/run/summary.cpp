@@ -58,6 +58,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
         j["walking"] = {{"touchdowns", w.touchdowns},
                         {"bounces", w.bounces},
                         {"distance_m", w.distance_m},
+                        {"end_feet_midpoint_m", {w.end_feet_midpoint_m.x(), w.end_feet_midpoint_m.y()}},
                         {"min_zmp_margin_m", w.min_zmp_margin_m},
                         {"zmp_inside_share", w.zmp_inside_share},
                         {"single_support_ticks", w.single_support_ticks},

@@ -42,6 +42,7 @@ void WalkingMetrics::add(const WalkingTick& s) {
         prev_contact_ = s.contact;
     }
     w.distance_m = s.pelvis_x - x0_;
+    w.end_feet_midpoint_m = 0.5 * (s.sole_centre[0] + s.sole_centre[1]);
     w.peak_foot_fz_N = std::max({w.peak_foot_fz_N, s.fz[0], s.fz[1]});
     for (int f = 0; f < 2; ++f) {
         if (s.contact[f] != prev_contact_[f]) {

@@ -156,9 +156,32 @@ void readAdaptiveSteps(const YamlField& f, AdaptiveStepSettings& a) {
     m.finish();
 }
 
+void readWalkCommands(const YamlField& f, GroundWalkingParams& w) {
+    if (!f.isSequence() || f.size() == 0) f.fail("must be a list of {steps, forward_m, sideways_m}");
+    int total = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        YamlMap c(f.at(i));
+        WalkCommand cmd;
+        cmd.steps = static_cast<int>(c.required("steps").asInt(1, 1000));
+        if (auto x = c.optional("forward_m")) cmd.forward_m = x->asDouble(-0.3, 0.6);
+        if (auto x = c.optional("sideways_m")) cmd.sideways_m = x->asDouble(-0.15, 0.15);
+        c.finish();
+        total += cmd.steps;
+        w.commands.push_back(cmd);
+    }
+    if (total > 999) f.fail("at most 999 steps in all");
+    w.steps = total + 1;  // and the last, alongside
+}
+
 void readGroundWalking(YamlMap& m, GroundWalkingParams& w) {
-    w.steps = static_cast<int>(m.required("steps").asInt(1, 1000));
-    w.step_length_m = m.required("step_length_m").asDouble(0, 0.6);
+    if (auto c = m.optional("commands")) {
+        readWalkCommands(*c, w);
+        for (const char* key : {"steps", "step_length_m"})
+            if (auto f = m.optional(key)) f->fail("the walk is given by motion.commands: no steps or step_length_m");
+    } else {
+        w.steps = static_cast<int>(m.required("steps").asInt(1, 1000));
+        w.step_length_m = m.required("step_length_m").asDouble(0, 0.6);
+    }
     w.step_period_s = m.required("step_period_s").asDouble(0.3, 10);
     w.double_support_fraction = m.required("double_support_fraction").asDouble(0.01, 0.99);
     if (auto f = m.optional("step_width_m")) w.step_width_m = f->asDouble(0.05, 0.6);

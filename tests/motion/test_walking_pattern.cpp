@@ -112,3 +112,52 @@ TEST_CASE("the support shares: all on the stance foot in single support, the ZMP
     CHECK(worst_jump < 0.0095);
     CHECK(worst_jump > 0.009);
 }
+
+TEST_CASE("walking commands: forward ones are the step list's walk; sideways ones lead with that side's foot") {
+    const Vector2d l0(0, 0.089), r0(0, -0.089);
+    GroundWalkingParams list;  // 10 steps of 0.25 m: the shipped walk
+    GroundWalkingParams commanded;
+    commanded.commands = {WalkCommand{9, 0.25, 0.0}};
+    commanded.steps = 10;
+    const FootstepPlan a = planFootsteps(list, l0, r0, 0.05), b = planFootsteps(commanded, l0, r0, 0.05);
+    REQUIRE(a.steps.size() == b.steps.size());
+    for (std::size_t i = 0; i < a.steps.size(); ++i) {
+        CHECK(a.steps[i].left == b.steps[i].left);
+        CHECK_ABS((a.steps[i].to - b.steps[i].to).norm(), 0.0, 1e-12);
+        CHECK_ABS((a.steps[i].from - b.steps[i].from).norm(), 0.0, 1e-12);
+        CHECK_ABS(a.steps[i].lift_s - b.steps[i].lift_s, 0.0, 1e-12);
+    }
+    CHECK_ABS(a.end_s - b.end_s, 0.0, 1e-12);
+
+    // 0.5 m to the left: 0.025 + 9 × 0.05 + 0.025; the left foot first, then alternating
+    GroundWalkingParams side;
+    side.commands = {WalkCommand{10, 0.0, 0.05}, WalkCommand{1, 0.0, 0.025}};
+    side.steps = 12;
+    const FootstepPlan s = planFootsteps(side, l0, r0, 0.05);
+    REQUIRE(s.steps.size() == 12);
+    CHECK(s.steps[0].left);
+    CHECK_ABS(s.steps[0].to.y(), 0.025 + 0.089, 1e-12);
+    CHECK_ABS(s.steps[1].to.y(), 0.075 - 0.089, 1e-12);  // the right foot closes in: 0.128 m apart
+    CHECK_ABS(s.steps[2].to.y(), 0.125 + 0.089, 1e-12);  // and the left opens out: 0.228 m
+    const Footstep& last = s.steps.back();
+    const Footstep& before = s.steps[s.steps.size() - 2];
+    CHECK(last.left != before.left);
+    CHECK_ABS(0.5 * (last.to.y() + before.to.y()), 0.5, 1e-12);  // the feet side by side about y = 0.5
+    CHECK_ABS(std::abs(last.to.y() - before.to.y()), 0.178, 1e-12);
+    for (const Footstep& f : s.steps) CHECK_ABS(f.to.x(), 0.0, 1e-15);
+    CHECK_ABS(s.end_s, 1.0 + 12 * 1.0 + 1.5, 1e-12);
+
+    // a side step wider than the feet's distance allows would cross them
+    GroundWalkingParams crossing;
+    crossing.commands = {WalkCommand{4, 0.0, 0.15}};
+    crossing.steps = 5;
+    CHECK_THROWS_AS(planFootsteps(crossing, l0, r0, 0.05), std::invalid_argument);
+    // to the right the right foot leads
+    GroundWalkingParams right;
+    right.commands = {WalkCommand{2, 0.1, -0.04}};
+    right.steps = 3;
+    const FootstepPlan rr = planFootsteps(right, l0, r0, 0.05);
+    CHECK_FALSE(rr.steps[0].left);
+    CHECK_ABS((rr.steps[0].to - Vector2d(0.05, -0.02 - 0.089)).norm(), 0.0, 1e-12);
+    CHECK_ABS((rr.steps[1].to - Vector2d(0.15, -0.06 + 0.089)).norm(), 0.0, 1e-12);
+}

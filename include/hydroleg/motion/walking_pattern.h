@@ -64,6 +64,13 @@ struct AdaptiveStepSettings {
 
 enum class FootstepMode { Fixed, Adaptive };
 
+/// A walking command (motion.commands): `steps` steps, each moving the walk's midline by
+/// (forward_m, sideways_m), the walk's first step by half of it.
+struct WalkCommand {
+    int steps = 1;
+    double forward_m = 0, sideways_m = 0;
+};
+
 struct GroundWalkingParams {
     int steps = 10;
     double step_length_m = 0.25;
@@ -80,6 +87,9 @@ struct GroundWalkingParams {
     // the stabilizer (control/walking_stabilizer.h; the scenario's stabilizer_gain,
     // stabilizer_time_s, stabilizer_com_gain, stabilizer_com_time_s); both gains 0 = open loop
     StabilizerGains stabilizer;
+    /// Walking commands in place of `steps` and `step_length_m` (empty: those); the robot still
+    /// starts and stops in place, its feet side by side.
+    std::vector<WalkCommand> commands;
     FootstepMode footsteps = FootstepMode::Fixed;  ///< motion.footsteps
     AdaptiveStepSettings adaptive;                 ///< motion.adaptive (footsteps: adaptive)
 };
@@ -105,7 +115,12 @@ struct FootstepPlan {
 };
 
 /// The steps of the header for feet starting at `left_start`, `right_start` (ankles, in plan);
-/// the lateral width is params.step_width_m or the start's.
+/// the lateral width is params.step_width_m or the start's. With params.commands, the footsteps
+/// they give: step k of the commands lands its foot at P_k ± width/2 (left +), where the midline
+/// P_k has moved by half the first step's (forward_m, sideways_m) and by each later step's whole;
+/// the first foot is the left one if the first command moves left, else the right, and a last
+/// step brings the other foot alongside. Throws std::invalid_argument if two feet would come
+/// closer sideways than 0.08 m (a crossing).
 FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& left_start,
                            const Eigen::Vector2d& right_start, double sole_center_x_m);
 

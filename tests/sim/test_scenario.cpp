@@ -417,3 +417,25 @@ TEST_CASE("overrides: a key set by dotted path, checked as strictly as the file,
     CHECK(overrideError("controller.fixed_mod", "low").find("unknown key 'fixed_mod'") != std::string::npos);
     CHECK(overrideError("settle_s.x", "1").find("'settle_s' is not a block of keys") != std::string::npos);
 }
+
+TEST_CASE("ground_walking's footsteps, adaptive block and commands load, and are refused with file, line and key") {
+    Scratch sc;
+    const Scenario a = loadScenario(kSource + "/scenarios/walking_adaptive.yaml");
+    CHECK(a.walking.footsteps == FootstepMode::Adaptive);
+    CHECK(loadScenario(kSource + "/scenarios/walking_ground.yaml").walking.footsteps == FootstepMode::Fixed);
+    const Scenario side = loadScenario(kSource + "/scenarios/walking_sidestep.yaml");
+    REQUIRE(side.walking.commands.size() == 2);
+    CHECK(side.walking.commands[0].steps == 10);
+    CHECK(side.walking.steps == 12);  // 10 + 1 commanded, and the last alongside
+    std::ifstream in(kSource + "/scenarios/walking_ground.yaml");
+    const std::string walk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto fix = [&](std::string text) {  // the copy's model path from its new folder
+        return replaceLine(text, "model: ../models/hydroleg_humanoid.yaml", "model: " + kSource + "/models/hydroleg_humanoid.yaml");
+    };
+    const std::string block = sc.write("b.yaml", fix(replaceLine(walk, "  steps: 10\n", "  steps: 10\n  adaptive: {cycle_s: 0.02}\n")));
+    CHECK(std::regex_search(errorOf(block), std::regex(":[0-9]+:[0-9]+: motion\\.adaptive: is read only with footsteps: adaptive")));
+    const std::string both = sc.write("c.yaml", fix(replaceLine(walk, "  steps: 10\n", "  steps: 10\n  commands: [{steps: 3, forward_m: 0.2}]\n")));
+    CHECK(std::regex_search(errorOf(both), std::regex(":[0-9]+:[0-9]+: motion\\.steps: the walk is given by motion\\.commands")));
+    const std::string band = sc.write("d.yaml", fix(replaceLine(walk, "  steps: 10\n", "  steps: 10\n  footsteps: adaptive\n  adaptive: {dcm_deadband_m: [0.05]}\n")));
+    CHECK(std::regex_search(errorOf(band), std::regex(":[0-9]+:[0-9]+: motion\\.adaptive\\.dcm_deadband_m: ")));
+}

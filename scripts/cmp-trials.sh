@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 old=$(realpath "$1"); new=$(realpath "${2:-$here}"); work=${3:-$(mktemp -d)}
 for which in old new; do
   root=${!which}
-  (cd "$root" && for f in scenarios/*.yaml scenarios/*/*.yaml; do
+  (cd "$root" && for f in scenarios/*.yaml scenarios/*/*.yaml scenarios/*/*/*.yaml; do
      [ "$which" = new ] && [ ! -f "$old/$f" ] && { echo "only in the new checkout: $f"; continue; }
      d="$work/$which/${f%.yaml}"; mkdir -p "$d"
      rc=0; ./build/hydroleg run "$f" --out "$d" --no-render --quiet > /dev/null 2>&1 || rc=$?

@@ -1,6 +1,7 @@
 #include "hydroleg/motion/adaptive_walking.h"
 
 #include "hydroleg/motion/step_adjustment.h"
+#include "hydroleg/motion/walk_plan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -205,17 +206,8 @@ Eigen::Vector2d AdaptiveWalkingMotion::comPlan(double t) const {
 }
 
 Eigen::Vector3d AdaptiveWalkingMotion::pelvisPlan(double t) const {
-    // cubic Hermite through the samples, slopes by central differences: C¹ between samples
-    const double T = p_.sample_s;
-    const double tt = std::max(t, 0.0);
-    const int k = int(std::floor(tt / T));
-    extendPlan(k);
-    const double s = (tt - k * T) / T;
-    auto at = [&](int i) { return pelvis_xy_[std::max(i, 0)]; };
-    const Eigen::Vector2d m0 = 0.5 * (at(k + 1) - at(k - 1)), m1 = 0.5 * (at(k + 2) - at(k));
-    const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s,
-                 h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-    const Eigen::Vector2d xy = h00 * at(k) + h10 * m0 + h01 * at(k + 1) + h11 * m1;
+    extendPlan(int(std::floor(std::max(t, 0.0) / p_.sample_s)));
+    const Eigen::Vector2d xy = hermiteThroughSamples(pelvis_xy_, p_.sample_s, t);
     return {xy.x(), xy.y(), pelvis_start_.z() + pelvisHeight(t)};
 }
 
@@ -312,21 +304,8 @@ double AdaptiveWalkingMotion::standingGround(bool left, double t) const {
 }
 
 JointTargets AdaptiveWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, double t) const {
-    JointTargets out;
-    int base = 0;
-    const double rise = pelvis.z() - pelvis_start_.z();
-    for (const LegGeometry* g : {&left_, &right_}) {
-        const bool is_left = g == &left_;
-        const Eigen::Vector3d foot = footAt(is_left, t);
-        FootPose f;
-        f.ankle = Eigen::Vector3d(foot.x() - pelvis.x(), foot.y() - pelvis.y(),
-                                  g->hip_in_pelvis.z() - p_.leg_height_m + foot.z() - rise);
-        const LegIkResult ik = legInverseKinematics(*g, f);
-        for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
-        (is_left ? out.left_reachable : out.right_reachable) = ik.reachable;
-        base += kJointsPerLeg;
-    }
-    return out;
+    return walkingLegAngles(left_, right_, p_.leg_height_m, pelvis, footAt(true, t), footAt(false, t),
+                            pelvis.z() - pelvis_start_.z());
 }
 
 JointTargets AdaptiveWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shift) const {
@@ -338,18 +317,9 @@ JointTargets AdaptiveWalkingMotion::anglesAt(double t, const Eigen::Vector2d& sh
 JointTargets AdaptiveWalkingMotion::targets(double t) const { return anglesAt(std::max(t, 0.0), stabilizer_.shift()); }
 
 std::optional<PlannedMotion> AdaptiveWalkingMotion::planned(double t, const JointTargets& now) const {
-    PlannedMotion out;
-    out.share = supportShares(plan_, std::max(t, 0.0));
-    if (t <= 0) return out;
-    constexpr double h = 1e-3;
     const Eigen::Vector2d shift = stabilizer_.shift();
-    const JointTargets before = anglesAt(std::max(t - h, 0.0), shift), after = anglesAt(t + h, shift);
-    for (int i = 0; i < kNumJoints; ++i) {
-        out.rate[i] = (after.q[i] - before.q[i]) / (2 * h);
-        out.accel[i] = (after.q[i] - 2 * now.q[i] + before.q[i]) / (h * h);
-    }
-    out.pelvis_accel = (pelvisPlan(t + h) - 2 * pelvisPlan(t) + pelvisPlan(std::max(t - h, 0.0))) / (h * h);
-    return out;
+    return plannedByDifferences(t, now, supportShares(plan_, std::max(t, 0.0)),
+                                [&](double u) { return anglesAt(u, shift); }, [&](double u) { return pelvisPlan(u); });
 }
 
 // ---- what the robot senses ---------------------------------------------------------------------

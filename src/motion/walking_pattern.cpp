@@ -72,23 +72,17 @@ void commandedSteps(const GroundWalkingParams& p, double half_width, FootstepPla
 FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& left_start,
                            const Eigen::Vector2d& right_start, double sole_center_x) {
     validate(p);
-    if (!p.commands.empty()) {
-        FootstepPlan plan;
-        plan.sole_center_x_m = sole_center_x;
-        const Eigen::Vector2d mid = 0.5 * (left_start + right_start);
-        const double half_width = p.step_width_m ? 0.5 * *p.step_width_m : 0.5 * (left_start - right_start).norm();
-        plan.left_start = mid + Eigen::Vector2d(0, half_width);
-        plan.right_start = mid - Eigen::Vector2d(0, half_width);
-        commandedSteps(p, half_width, plan);
-        plan.zmp_start = mid + Eigen::Vector2d(sole_center_x, 0);
-        return plan;
-    }
     FootstepPlan plan;
     plan.sole_center_x_m = sole_center_x;
     const Eigen::Vector2d mid = 0.5 * (left_start + right_start);
     const double half_width = p.step_width_m ? 0.5 * *p.step_width_m : 0.5 * (left_start - right_start).norm();
     plan.left_start = mid + Eigen::Vector2d(0, half_width);
     plan.right_start = mid - Eigen::Vector2d(0, half_width);
+    if (!p.commands.empty()) {
+        commandedSteps(p, half_width, plan);
+        plan.zmp_start = mid + Eigen::Vector2d(sole_center_x, 0);
+        return plan;
+    }
     Eigen::Vector2d at[2] = {plan.left_start, plan.right_start};  // 0 left, 1 right
     const double swing = (1 - p.double_support_fraction) * p.step_period_s;
     double lead_x = mid.x();  // the foremost foot

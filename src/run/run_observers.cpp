@@ -74,7 +74,7 @@ FallRule::FallRule(bool ground, double settle_s, RunSummary& summary)
 
 bool FallRule::onTick(const TickSample& s, bool first_tick) {
     // the pelvis's height over the floor under it (the terrain's, which the controller does not know)
-    const double clearance = s.pelvis[2] - (summary_.terrain.flat() ? 0.0 : summary_.terrain.height(s.pelvis[0], s.pelvis[1]));
+    const double clearance = s.pelvis[2] - summary_.terrain.height(s.pelvis[0], s.pelvis[1]);  // flat: 0
     if (first_tick) pelvis_start_z_ = clearance;
     bool standing = true;
     const auto fall = [&](const std::string& why) {

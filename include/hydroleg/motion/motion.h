@@ -87,17 +87,16 @@ struct MotionFeedback {
 
 /// What the adaptation did over a walk (summary.json's "footsteps").
 struct FootstepStats {
-    int qp_solves = 0;         ///< QPs solved (cycles with a DCM error past the dead band)
+    int qp_solves = 0;         ///< QPs solved (one each control cycle of single support)
     int qp_failures = 0;       ///< QPs without an answer: the plan was kept
     int adjustments = 0;       ///< answers applied (landing or timing moved)
     int rejected = 0;          ///< answers not applied: the plan would have asked for a pose out of reach
-    int early_touchdowns = 0;  ///< contacts sensed before the planned touchdown (by > 30 ms)
-    int late_touchdowns = 0;   ///< contacts sensed after it (by > 30 ms)
+    int early_touchdowns = 0;  ///< contacts sensed over 30 ms before the planned touchdown
+    int late_touchdowns = 0;   ///< soles not loaded late_after_s after it (lowered on)
     int reach_limits = 0;      ///< feet lowered to reach_down_m without a contact
     double max_step_shift_m = 0;    ///< the largest move of a landing from its plan at the start
     double max_timing_shift_s = 0;  ///< the largest move of a touchdown from its plan at the start
 };
-
 
 /// What a feedback motion reports back for the log (NaN where it has nothing to say).
 struct MotionAnnotation {

@@ -11,7 +11,12 @@ import json, os, subprocess, sys, tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # figures a trial's docs publish beyond the common ones, as summary.json paths
-EXTRA = {"walking_sidestep": ["walking.end_feet_midpoint_m.1"]}  # how far the side step went (walking.md)
+# how far the side step and the turns went, and how far from their commands they ended (walking.md)
+END = ["walking.commanded_end.position_error_m", "walking.commanded_end.heading_error_deg"]
+EXTRA = {"walking_sidestep": ["walking.end_feet_midpoint_m.1"] + END,
+         "walking_turn": ["walking.end_heading_deg"] + END,
+         "walking_turn_arc": ["walking.end_heading_deg", "walking.end_feet_midpoint_m.0",
+                              "walking.end_feet_midpoint_m.1"] + END}
 
 def at(j, path):
     for part in path.split("."):

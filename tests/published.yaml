@@ -193,6 +193,52 @@ trials:
     walking.stance_worst_mean_abs_error_rad: 0.000886102
     walking.swing_max_abs_error_rad: 0.00229273
     walking.end_feet_midpoint_m.1: 0.497993
+    walking.commanded_end.position_error_m: 0.00500374
+    walking.commanded_end.heading_error_deg: 0.31737
+  walking_turn:
+    fell: false
+    worst_max_abs_error_rad: 0.00267724
+    worst_mean_abs_error_rad: 0.000514017
+    zmp_y_range_m.0: -0.108341
+    zmp_y_range_m.1: 0.114743
+    blend_crossings.left: 10
+    blend_crossings.right: 10
+    walking.touchdowns: 11
+    walking.bounces: 0
+    walking.distance_m: 0.058919
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0230721
+    walking.max_foot_slip_m: 0.000105012
+    walking.peak_foot_fz_N: 841.177
+    walking.stance_max_abs_error_rad: 0.00162074
+    walking.stance_worst_mean_abs_error_rad: 0.000747219
+    walking.swing_max_abs_error_rad: 0.00131574
+    walking.end_heading_deg: 89.7862
+    walking.commanded_end.position_error_m: 0.00835044
+    walking.commanded_end.heading_error_deg: -0.21383
+  walking_turn_arc:
+    fell: false
+    worst_max_abs_error_rad: 0.00375774
+    worst_mean_abs_error_rad: 0.000873756
+    zmp_y_range_m.0: -0.178071
+    zmp_y_range_m.1: 0.189205
+    blend_crossings.left: 10
+    blend_crossings.right: 10
+    walking.touchdowns: 11
+    walking.bounces: 0
+    walking.distance_m: 0.919298
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0265628
+    walking.max_foot_slip_m: 0.000215659
+    walking.peak_foot_fz_N: 823.803
+    walking.stance_max_abs_error_rad: 0.00323529
+    walking.stance_worst_mean_abs_error_rad: 0.00152327
+    walking.swing_max_abs_error_rad: 0.00244148
+    walking.end_heading_deg: 90.0536
+    walking.end_feet_midpoint_m.0: 0.916985
+    walking.end_feet_midpoint_m.1: 0.872044
+    walking.commanded_end.position_error_m: 0.0133031
+    walking.commanded_end.heading_error_deg: 0.0535926
   zmp_control:
     fell: false
     worst_max_abs_error_rad: 0.00138181

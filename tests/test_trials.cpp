@@ -107,6 +107,8 @@ HYDROLEG_TRIAL("walking_ground_eq5")
 HYDROLEG_TRIAL("walking_ground_eq5_fixed")
 HYDROLEG_TRIAL("walking_adaptive")
 HYDROLEG_TRIAL("walking_sidestep")
+HYDROLEG_TRIAL("walking_turn")
+HYDROLEG_TRIAL("walking_turn_arc")
 
 // the MIMO trials (issue 24): their published figures (docs/trials.md), not the integrator claim
 #define HYDROLEG_MIMO_TRIAL(name) \
@@ -175,10 +177,10 @@ int publishedIn(const YAML::Node& trials, const std::string& folder, const std::
 
 TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ (adaptive/ too) and scenarios/pid/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
-    CHECK(publishedIn(trials, "", "") == 22);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
+    CHECK(publishedIn(trials, "", "") == 24);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
     CHECK(publishedIn(trials, "/robustness", "robustness/") == 15);  // the HYDROLEG_ROBUSTNESS_TRIAL list
     CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 11);  // HYDROLEG_ADAPTIVE_TRIAL
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
-    CHECK(trials.size() == 55);
+    CHECK(trials.size() == 57);
 }

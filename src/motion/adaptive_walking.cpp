@@ -38,7 +38,7 @@ AdaptiveWalkingMotion::AdaptiveWalkingMotion(const GroundWalkingParams& params, 
     plan_ = planFootsteps(p_, l0, r0, sole_center_x);
     steps_.resize(plan_.steps.size());
     for (std::size_t i = 0; i < plan_.steps.size(); ++i) track(int(i));
-    const Eigen::Vector3d c0 = mass_centre(anglesFor(pelvis_start, 0.0), pelvis_start);
+    const Eigen::Vector3d c0 = mass_centre(anglesFor(pelvis_start, 0.0), pelvis_start, headingsAt(0.0).pelvis);
     plan_.zmp_start = c0.head<2>();
     initial_ = plan_;
     com_height_ = c0.z();
@@ -181,7 +181,7 @@ void AdaptiveWalkingMotion::pelvisSample(int k) const {
     const double z = pelvis_start_.z() + pelvisHeight(t);
     for (int it = 0; it < 3; ++it) {
         const Eigen::Vector3d pel(P.x(), P.y(), z);
-        P += target - mass_centre_(anglesFor(pel, t), pel).head<2>();
+        P += target - mass_centre_(anglesFor(pel, t), pel, headingsAt(t).pelvis).head<2>();
     }
     pelvis_offset_ = P - target;
     pelvis_xy_.resize(k + 1);
@@ -298,6 +298,23 @@ Eigen::Vector3d AdaptiveWalkingMotion::footAt(bool left, double t) const {
     return {xy.x(), xy.y(), st.ground_from - down};
 }
 
+double AdaptiveWalkingMotion::footYaw(bool left, double t) const {
+    const int i = swingIndex(left, t);
+    if (i < 0) return left ? plan_.left_start_yaw : plan_.right_start_yaw;
+    const Footstep& s = plan_.steps[i];
+    const StepState& st = steps_[i];
+    if ((st.landed && t >= st.land_t) || t >= st.path.touchdown()) return s.to_yaw;
+    return s.from_yaw + smoothstep5(st.path.phase(t)) * (s.to_yaw - s.from_yaw);  // along the path's phase
+}
+
+WalkHeadings AdaptiveWalkingMotion::headingsAt(double t) const {
+    WalkHeadings h;
+    h.left = footYaw(true, t);
+    h.right = footYaw(false, t);
+    h.pelvis = 0.5 * (h.left + h.right);
+    return h;
+}
+
 double AdaptiveWalkingMotion::standingGround(bool left, double t) const {
     const int i = swingIndex(left, t);
     return i < 0 ? 0.0 : (steps_[i].landed ? steps_[i].ground : steps_[i].ground_from);
@@ -305,7 +322,7 @@ double AdaptiveWalkingMotion::standingGround(bool left, double t) const {
 
 JointTargets AdaptiveWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, double t) const {
     return walkingLegAngles(left_, right_, p_.leg_height_m, pelvis, footAt(true, t), footAt(false, t),
-                            pelvis.z() - pelvis_start_.z());
+                            pelvis.z() - pelvis_start_.z(), headingsAt(t));
 }
 
 JointTargets AdaptiveWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shift) const {
@@ -463,34 +480,43 @@ void AdaptiveWalkingMotion::adjust(double t) const {
     Footstep& s = plan_.steps[i];
     if (st.path.phase(t) >= p_.adaptive.freeze_phase) return;
     const AdaptiveStepSettings& a = p_.adaptive;
-    const Eigen::Vector2d sole(plan_.sole_center_x_m, 0);
+    // The QP is taken in the stance foot's heading (its box is the foot's), about the plan's
+    // origin: its cost is isotropic, so the turn changes nothing but the box; unturned, the
+    // rotation is exactly the identity.
+    const double heading = footYaw(!s.left, t);
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(heading).toRotationMatrix();
+    const auto local = [&](const Eigen::Vector2d& x) -> Eigen::Vector2d { return R.transpose() * x; };
+    const Eigen::Vector2d sole = R * Eigen::Vector2d(plan_.sole_center_x_m, 0);
     const Eigen::Vector3d stance_ankle = footAt(!s.left, t);
     const Eigen::Vector2d p = stance_ankle.head<2>() + sole;
     // against the nominal walk, moved with the stance foot and delayed with this step: its
     // landing, its touchdown and its DCM, and what the robot's DCM does beyond the dead band
+    // (the band in the stance foot's axes)
     const NominalFrame f = nominalFrame(t);
     const Eigen::Vector2d xi_ref = nominalDcm(t - f.delay_s) + f.shift + stabilizer_.shift();
     const double remaining = initial_.steps[i].touchdown_s + f.delay_s - t;
     if (remaining <= 0) return;
     const double damp = std::exp(omega_ * (std::min(remaining, a.horizon_s) - remaining));  // e^(ω·min(T, h)) / e^(ωT)
-    const Eigen::Vector2d excess = deadBand(dcm_error_, a.dcm_deadband_m);
+    const Eigen::Vector2d excess = deadBand(local(dcm_error_), a.dcm_deadband_m);
     StepAdjustmentInput q;
     q.omega = omega_;
-    q.dcm = xi_ref + damp * excess;
-    q.stance = p;
-    q.step_nominal = initial_.steps[i].to + f.shift + sole;
+    q.dcm = local(xi_ref) + damp * excess;
+    q.stance = local(p);
+    q.step_nominal = local(initial_.steps[i].to + f.shift + sole);
     q.remaining_nominal_s = remaining;
-    q.offset_nominal = p + (xi_ref - p) * std::exp(omega_ * remaining) - q.step_nominal;
+    q.offset_nominal = q.stance + (local(xi_ref) - q.stance) * std::exp(omega_ * remaining) - q.step_nominal;
     const double side = s.left ? 1 : -1;
     const double fwd = std::min(a.max_forward_m, reach_m_), back = std::min(a.max_backward_m, reach_m_);
     // the least width, or the plan's own where it steps closer (a side step's inner foot)
-    const double w_lo = std::min(a.min_width_m, std::abs(q.step_nominal.y() - p.y())), w_hi = std::min(a.max_width_m, reach_m_ + std::abs(left_.hip_in_pelvis.y() - right_.hip_in_pelvis.y()));
-    q.step_lo = Eigen::Vector2d(p.x() - back, side > 0 ? p.y() + w_lo : p.y() - w_hi);
-    q.step_hi = Eigen::Vector2d(p.x() + fwd, side > 0 ? p.y() + w_hi : p.y() - w_lo);
+    const Eigen::Vector2d& ps = q.stance;
+    const double w_lo = std::min(a.min_width_m, std::abs(q.step_nominal.y() - ps.y())), w_hi = std::min(a.max_width_m, reach_m_ + std::abs(left_.hip_in_pelvis.y() - right_.hip_in_pelvis.y()));
+    q.step_lo = Eigen::Vector2d(ps.x() - back, side > 0 ? ps.y() + w_lo : ps.y() - w_hi);
+    q.step_hi = Eigen::Vector2d(ps.x() + fwd, side > 0 ? ps.y() + w_hi : ps.y() - w_lo);
     q.remaining_min_s = std::max(a.min_remaining_s, s.lift_s + a.min_swing_s - t);
     q.remaining_max_s = std::max(q.remaining_min_s, s.lift_s + a.max_swing_s - t);
     q.weights = a.weights;
-    const StepAdjustment r = adjustStep(q);
+    StepAdjustment r = adjustStep(q);
+    r.step = R * r.step;  // back in plan
     ++stats_.qp_solves;
     if (r.status != QpStatus::Solved) {  // the stated fall-back: the plan as it was
         ++stats_.qp_failures;

@@ -27,7 +27,7 @@ GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, cons
     const Eigen::Vector2d r0 = (pelvis_start + right.hip_in_pelvis).head<2>();
     plan_ = planFootsteps(p_, l0, r0, sole_center_x);
     // the standing robot's mass centre: where the ZMP starts, and the cart-table's height
-    const Eigen::Vector3d c0 = mass_centre(anglesFor(pelvis_start, 0.0), pelvis_start);
+    const Eigen::Vector3d c0 = mass_centre(anglesFor(pelvis_start, 0.0), pelvis_start, pelvisYawAt(plan_, 0.0));
     plan_.zmp_start = c0.head<2>();
     com_height_ = c0.z();
     cart_ = cartTable(com_height_, g, p_.sample_s);
@@ -65,7 +65,7 @@ GroundWalkingMotion::GroundWalkingMotion(const GroundWalkingParams& params, cons
                     << " s (pelvis at " << P.x() << ", " << P.y() << " m): shorten the steps or lower leg_height_m";
                 throw std::invalid_argument(msg.str());
             }
-            P += target - mass_centre(q, pel).head<2>();
+            P += target - mass_centre(q, pel, pelvisYawAt(plan_, t)).head<2>();
         }
         offset = P - target;
         pelvis_xy_[k] = P;
@@ -90,7 +90,7 @@ Eigen::Vector3d GroundWalkingMotion::pelvisPlan(double t) const {
 
 JointTargets GroundWalkingMotion::anglesFor(const Eigen::Vector3d& pelvis, double t) const {
     return walkingLegAngles(left_, right_, p_.leg_height_m, pelvis, footAt(plan_, true, t, p_.foot_lift_m),
-                            footAt(plan_, false, t, p_.foot_lift_m));
+                            footAt(plan_, false, t, p_.foot_lift_m), 0.0, plannedHeadings(plan_, t));
 }
 
 JointTargets GroundWalkingMotion::anglesAt(double t, const Eigen::Vector2d& shift) const {

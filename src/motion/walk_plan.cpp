@@ -4,17 +4,29 @@
 
 namespace hydroleg {
 
+WalkHeadings plannedHeadings(const FootstepPlan& plan, double t) {
+    WalkHeadings h;
+    h.left = footYawAt(plan, true, t);
+    h.right = footYawAt(plan, false, t);
+    h.pelvis = 0.5 * (h.left + h.right);
+    return h;
+}
+
 JointTargets walkingLegAngles(const LegGeometry& left, const LegGeometry& right, double leg_height_m,
                               const Eigen::Vector3d& pelvis, const Eigen::Vector3d& left_foot,
-                              const Eigen::Vector3d& right_foot, double pelvis_rise_m) {
+                              const Eigen::Vector3d& right_foot, double pelvis_rise_m, const WalkHeadings& yaw) {
     JointTargets out;
     int base = 0;
+    const double c = std::cos(yaw.pelvis), s = std::sin(yaw.pelvis);
     for (const LegGeometry* g : {&left, &right}) {
         const bool is_left = g == &left;
         const Eigen::Vector3d& foot = is_left ? left_foot : right_foot;
+        const double dx = foot.x() - pelvis.x(), dy = foot.y() - pelvis.y();
         FootPose f;
-        f.ankle = Eigen::Vector3d(foot.x() - pelvis.x(), foot.y() - pelvis.y(),
+        f.ankle = Eigen::Vector3d(c * dx + s * dy, -s * dx + c * dy,  // in the pelvis's heading
                                   g->hip_in_pelvis.z() - leg_height_m + foot.z() - pelvis_rise_m);
+        const double relative = (is_left ? yaw.left : yaw.right) - yaw.pelvis;
+        if (relative != 0) f.R = rotZ(relative);
         const LegIkResult ik = legInverseKinematics(*g, f);
         for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
         (is_left ? out.left_reachable : out.right_reachable) = ik.reachable;

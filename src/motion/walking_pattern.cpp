@@ -38,32 +38,52 @@ namespace {
 void commandedSteps(const GroundWalkingParams& p, double half_width, FootstepPlan& plan) {
     constexpr double kLeastWidth = 0.08;  // [m]: closer is a crossing
     Eigen::Vector2d at[2] = {plan.left_start, plan.right_start};  // 0 left, 1 right
+    double yaw_at[2] = {plan.left_start_yaw, plan.right_start_yaw};
     Eigen::Vector2d mid = 0.5 * (plan.left_start + plan.right_start);
-    bool left = p.commands.front().sideways_m > 0;
+    const double heading0 = 0.5 * (plan.left_start_yaw + plan.right_start_yaw);
+    double heading = heading0;
+    const WalkCommand& first = p.commands.front();
+    bool left = first.turn_deg != 0 ? first.turn_deg > 0 : first.sideways_m > 0;
     const double swing = (1 - p.double_support_fraction) * p.step_period_s;
     int k = 0;
-    auto step = [&](const Eigen::Vector2d& to) {
+    const auto lateral = [](double yaw, double d) { return Eigen::Vector2d(-std::sin(yaw) * d, std::cos(yaw) * d); };
+    auto step = [&]() {
         Footstep s;
         s.left = left;
-        s.from = at[left ? 0 : 1];
-        s.to = to;
+        const int f = left ? 0 : 1;
+        s.from = at[f];
+        s.from_yaw = yaw_at[f];
+        // the midline is the soles' (a turn in place turns about the sole centres' midpoint)
+        const Eigen::Vector2d toe = plan.sole_center_x_m * (Eigen::Vector2d(std::cos(heading0), std::sin(heading0)) -
+                                                            Eigen::Vector2d(std::cos(heading), std::sin(heading)));
+        s.to = mid + lateral(heading, left ? half_width : -half_width) + toe;
+        s.to_yaw = heading;
         s.lift_s = p.start_s + k * p.step_period_s;
         s.touchdown_s = s.lift_s + swing;
-        const double width = left ? to.y() - at[1].y() : at[0].y() - to.y();
+        // the other foot seen across from the new one, in the new foot's heading
+        const Eigen::Vector2d across = left ? s.to - at[1] : at[0] - s.to;
+        const double width = -std::sin(heading) * across.x() + std::cos(heading) * across.y();
         if (width < kLeastWidth)
             throw std::invalid_argument("ground_walking: commands: step " + std::to_string(k + 1) +
-                                        " would bring the feet within 0.08 m sideways (a crossing): smaller sideways_m");
-        at[left ? 0 : 1] = to;
+                                        " would bring the feet within 0.08 m sideways (a crossing): smaller sideways_m or turn_deg");
+        at[f] = s.to;
+        yaw_at[f] = s.to_yaw;
         plan.steps.push_back(s);
         left = !left;
         ++k;
     };
     for (const WalkCommand& c : p.commands)
         for (int i = 0; i < c.steps; ++i) {
-            mid += (k == 0 ? 0.5 : 1.0) * Eigen::Vector2d(c.forward_m, c.sideways_m);
-            step(mid + Eigen::Vector2d(0, left ? half_width : -half_width));
+            const double share = k == 0 ? 0.5 : 1.0;
+            const double turn = share * c.turn_deg * M_PI / 180;
+            const double halfway = heading + 0.5 * turn;
+            const Eigen::Vector2d move(c.forward_m, c.sideways_m);
+            mid += share * Eigen::Vector2d(std::cos(halfway) * move.x() - std::sin(halfway) * move.y(),
+                                           std::sin(halfway) * move.x() + std::cos(halfway) * move.y());
+            heading += turn;
+            step();
         }
-    step(mid + Eigen::Vector2d(0, left ? half_width : -half_width));  // alongside, to stop
+    step();  // alongside, to stop
     plan.end_s = p.start_s + k * p.step_period_s + p.end_s;
 }
 
@@ -124,11 +144,43 @@ Eigen::Vector2d standingAt(const FootstepPlan& plan, bool left, double t) {
     return p;
 }
 
-Eigen::Vector2d soleCentre(const FootstepPlan& plan, const Eigen::Vector2d& ankle) {
-    return ankle + Eigen::Vector2d(plan.sole_center_x_m, 0);
+double standingYaw(const FootstepPlan& plan, bool left, double t) {
+    double yaw = left ? plan.left_start_yaw : plan.right_start_yaw;
+    for (const Footstep& s : plan.steps)
+        if (s.left == left && t >= s.touchdown_s) yaw = s.to_yaw;
+    return yaw;
+}
+
+/// The sole centre of a foot standing at time t.
+Eigen::Vector2d standingSole(const FootstepPlan& plan, bool left, double t) {
+    return soleCentre(plan, standingAt(plan, left, t), standingYaw(plan, left, t));
 }
 
 }  // namespace
+
+Eigen::Vector2d soleCentre(const FootstepPlan& plan, const Eigen::Vector2d& ankle, double yaw) {
+    return ankle + plan.sole_center_x_m * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+}
+
+double footYawAt(const FootstepPlan& plan, bool left, double t) {
+    if (const Footstep* s = swingAt(plan, left, t)) {
+        const double u = (t - s->lift_s) / (s->touchdown_s - s->lift_s);
+        return s->from_yaw + smoothstep5(u) * (s->to_yaw - s->from_yaw);
+    }
+    return standingYaw(plan, left, t);
+}
+
+WalkEnd planEnd(const FootstepPlan& plan) {
+    WalkEnd e;
+    const Eigen::Vector2d l = standingSole(plan, true, plan.end_s), r = standingSole(plan, false, plan.end_s);
+    e.feet_midpoint_m = 0.5 * (l + r);
+    e.heading_deg = 0.5 * (standingYaw(plan, true, plan.end_s) + standingYaw(plan, false, plan.end_s)) * 180 / M_PI;
+    return e;
+}
+
+double pelvisYawAt(const FootstepPlan& plan, double t) {
+    return 0.5 * (footYawAt(plan, true, t) + footYawAt(plan, false, t));
+}
 
 bool plannedContact(const FootstepPlan& plan, bool left, double t) { return !swingAt(plan, left, t); }
 
@@ -146,8 +198,10 @@ Eigen::Vector3d footAt(const FootstepPlan& plan, bool left, double t, double lif
 Eigen::Vector2d zmpReference(const FootstepPlan& plan, double t) {
     const Eigen::Vector2d mid0 = plan.zmp_start;
     // the ZMP's way points: the start between the feet, each swing's stance sole, the end between
-    auto stanceSole = [&](const Footstep& s) {
-        return soleCentre(plan, standingAt(plan, !s.left, s.lift_s));
+    auto stanceSole = [&](const Footstep& s) { return standingSole(plan, !s.left, s.lift_s); };
+    const auto endSoles = [&] {  // the sole centre of a foot between the final two
+        return soleCentre(plan, 0.5 * (standingAt(plan, true, plan.end_s) + standingAt(plan, false, plan.end_s)),
+                          0.5 * (standingYaw(plan, true, plan.end_s) + standingYaw(plan, false, plan.end_s)));
     };
     if (plan.steps.empty()) return mid0;
     const Footstep& first = plan.steps.front();
@@ -160,20 +214,18 @@ Eigen::Vector2d zmpReference(const FootstepPlan& plan, double t) {
         const bool last = i + 1 == plan.steps.size();
         const double next_t = last ? plan.end_s - 0.5 * (plan.end_s - s.touchdown_s) : plan.steps[i + 1].lift_s;
         if (t <= next_t) {
-            const Eigen::Vector2d to = last ? soleCentre(plan, 0.5 * (standingAt(plan, true, plan.end_s) +
-                                                                      standingAt(plan, false, plan.end_s)))
-                                            : stanceSole(plan.steps[i + 1]);
+            const Eigen::Vector2d to = last ? endSoles() : stanceSole(plan.steps[i + 1]);
             return stanceSole(s) + smoothstep5((t - s.touchdown_s) / (next_t - s.touchdown_s)) * (to - stanceSole(s));
         }
     }
-    return soleCentre(plan, 0.5 * (standingAt(plan, true, plan.end_s) + standingAt(plan, false, plan.end_s)));
+    return endSoles();
 }
 
 std::array<double, 2> supportShares(const FootstepPlan& plan, double t) {
     if (swingAt(plan, true, t)) return {0.0, 1.0};
     if (swingAt(plan, false, t)) return {1.0, 0.0};
-    const Eigen::Vector2d l = soleCentre(plan, standingAt(plan, true, t));
-    const Eigen::Vector2d r = soleCentre(plan, standingAt(plan, false, t));
+    const Eigen::Vector2d l = standingSole(plan, true, t);
+    const Eigen::Vector2d r = standingSole(plan, false, t);
     const Eigen::Vector2d rl = l - r;
     const double alpha = std::clamp((zmpReference(plan, t) - r).dot(rl) / rl.squaredNorm(), 0.0, 1.0);
     return {alpha, 1.0 - alpha};

@@ -269,6 +269,7 @@ void integrate(const Scenario& sc, const RunOptions& opts, double end, RunParts&
 /// output error (the first one kept).
 void finishRun(const Scenario& sc, RunParts& p, RunSummary& summary) {
     summary.footsteps = p.motion->footstepStats();
+    summary.commanded_end = p.motion->commandedEnd();
     if (sc.motion == MotionKind::ZmpControl)
         summary.zmp_steps = zmpStepReport(sc.zmp, p.recorder->zmpTrace()->t, p.recorder->zmpTrace()->zmp_y,
                                           summary.duration_s - sc.settle_s);

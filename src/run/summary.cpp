@@ -59,6 +59,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                         {"bounces", w.bounces},
                         {"distance_m", w.distance_m},
                         {"end_feet_midpoint_m", {w.end_feet_midpoint_m.x(), w.end_feet_midpoint_m.y()}},
+                        {"end_heading_deg", w.end_heading_deg},
                         {"min_zmp_margin_m", w.min_zmp_margin_m},
                         {"zmp_inside_share", w.zmp_inside_share},
                         {"single_support_ticks", w.single_support_ticks},
@@ -69,6 +70,14 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                         {"swing_max_abs_error_rad", swing_max},
                         {"sole_length_m", w.sole_length_m},
                         {"sole_width_m", w.sole_width_m}};
+        if (s.commanded_end) {  // where the footsteps were commanded to end, and how far from it the walk did
+            const WalkEnd& e = *s.commanded_end;
+            j["walking"]["commanded_end"] = {
+                {"feet_midpoint_m", {e.feet_midpoint_m.x(), e.feet_midpoint_m.y()}},
+                {"heading_deg", e.heading_deg},
+                {"position_error_m", (w.end_feet_midpoint_m - e.feet_midpoint_m).norm()},
+                {"heading_error_deg", std::remainder(w.end_heading_deg - e.heading_deg, 360.0)}};
+        }
     }
     if (s.estimator)
         j["estimator"] = {{"position_rms_m", s.estimator->positionRms()},
@@ -246,6 +255,14 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                       w.touchdowns, w.bounces, w.distance_m, 100 * w.zmp_inside_share, 1e3 * w.min_zmp_margin_m,
                       1e3 * w.max_foot_slip_m, w.peak_foot_fz_N, stance_max, stance_mean, swing_max);
         out << line;
+        if (s.commanded_end && (s.commanded_end->heading_deg != 0 || s.commanded_end->feet_midpoint_m.y() != 0)) {
+            const WalkEnd& e = *s.commanded_end;
+            std::snprintf(line, sizeof line, "  ended %.1f mm and %+.1f° from the commanded end (%.3f, %.3f) m, %.1f°\n",
+                          1e3 * (w.end_feet_midpoint_m - e.feet_midpoint_m).norm(),
+                          std::remainder(w.end_heading_deg - e.heading_deg, 360.0), e.feet_midpoint_m.x(),
+                          e.feet_midpoint_m.y(), e.heading_deg);
+            out << line;
+        }
     }
     if (s.footsteps) {
         const FootstepStats& f = *s.footsteps;

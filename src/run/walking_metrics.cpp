@@ -43,6 +43,8 @@ void WalkingMetrics::add(const WalkingTick& s) {
     }
     w.distance_m = s.pelvis_x - x0_;
     w.end_feet_midpoint_m = 0.5 * (s.sole_centre[0] + s.sole_centre[1]);
+    w.end_heading_deg = std::atan2(std::sin(s.sole_yaw[0]) + std::sin(s.sole_yaw[1]),
+                                   std::cos(s.sole_yaw[0]) + std::cos(s.sole_yaw[1])) * 180 / M_PI;
     w.peak_foot_fz_N = std::max({w.peak_foot_fz_N, s.fz[0], s.fz[1]});
     for (int f = 0; f < 2; ++f) {
         if (s.contact[f] != prev_contact_[f]) {

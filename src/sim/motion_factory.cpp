@@ -34,8 +34,9 @@ std::unique_ptr<Motion> makeMotion(const Scenario& sc, const RobotModel& model, 
             robot.system().realize(s0, SimTK::Stage::Position);
             const Vec3 p0 = robot.pelvis().getBodyOriginLocation(s0);
             const MassCentreFn mass_centre = [tree = TreeKinematics(model.tree, jointNames())](
-                                                 const JointTargets& q, const ::Eigen::Vector3d& pelvis) {
-                return ::Eigen::Vector3d(pelvis + tree.massCentre(q.q));  // the pelvis upright
+                                                 const JointTargets& q, const ::Eigen::Vector3d& pelvis, double yaw) {
+                const ::Eigen::Vector3d c = tree.massCentre(q.q);  // from the pelvis, upright
+                return ::Eigen::Vector3d(pelvis + (yaw == 0 ? c : ::Eigen::Vector3d(rotZ(yaw) * c)));
             };
             const ::Eigen::Vector3d start(p0[0], p0[1], p0[2]);
             try {

@@ -157,7 +157,7 @@ void readAdaptiveSteps(const YamlField& f, AdaptiveStepSettings& a) {
 }
 
 void readWalkCommands(const YamlField& f, GroundWalkingParams& w) {
-    if (!f.isSequence() || f.size() == 0) f.fail("must be a list of {steps, forward_m, sideways_m}");
+    if (!f.isSequence() || f.size() == 0) f.fail("must be a list of {steps, forward_m, sideways_m, turn_deg}");
     int total = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
         YamlMap c(f.at(i));
@@ -165,6 +165,8 @@ void readWalkCommands(const YamlField& f, GroundWalkingParams& w) {
         cmd.steps = static_cast<int>(c.required("steps").asInt(1, 1000));
         if (auto x = c.optional("forward_m")) cmd.forward_m = x->asDouble(-0.3, 0.6);
         if (auto x = c.optional("sideways_m")) cmd.sideways_m = x->asDouble(-0.15, 0.15);
+        // a foot's heading relative to the pelvis is half a step's turn, on the hip yaw
+        if (auto x = c.optional("turn_deg")) cmd.turn_deg = x->asDouble(-30, 30);
         c.finish();
         total += cmd.steps;
         w.commands.push_back(cmd);

@@ -26,7 +26,7 @@ LegGeometry leg(double y) {
 }
 
 /// A mass centre that moves with the legs (so the pelvis's fixed point has work to do).
-Vector3d massCentre(const JointTargets& q, const Vector3d& pelvis) {
+Vector3d massCentre(const JointTargets& q, const Vector3d& pelvis, double /*yaw: these walks go straight*/) {
     return pelvis + Vector3d(0.02 * (q.q[2] + q.q[9]), 0.02 * (q.q[1] + q.q[8]), 0.1);
 }
 

@@ -161,3 +161,83 @@ TEST_CASE("walking commands: forward ones are the step list's walk; sideways one
     CHECK_ABS((rr.steps[0].to - Vector2d(0.05, -0.02 - 0.089)).norm(), 0.0, 1e-12);
     CHECK_ABS((rr.steps[1].to - Vector2d(0.15, -0.06 + 0.089)).norm(), 0.0, 1e-12);
 }
+
+namespace {
+constexpr double kDeg = M_PI / 180;
+Vector2d heading(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
+Vector2d leftOf(double yaw) { return {-std::sin(yaw), std::cos(yaw)}; }
+}  // namespace
+
+TEST_CASE("walking commands that turn: each foot lands at the midline's heading, a turn in place about the soles' midpoint") {
+    const Vector2d l0(0, 0.089), r0(0, -0.089);
+    const double sole = 0.05;
+    GroundWalkingParams turn;  // 90° to the left: 5 + 8 × 10 + 5, then alongside
+    turn.commands = {WalkCommand{9, 0.0, 0.0, 10.0}, WalkCommand{1, 0.0, 0.0, 5.0}};
+    turn.steps = 11;
+    const FootstepPlan plan = planFootsteps(turn, l0, r0, sole);
+    REQUIRE(plan.steps.size() == 11);
+    CHECK(plan.steps[0].left);  // the side turned to leads
+    const Vector2d s0(sole, 0);  // the soles' midpoint standing
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+        const Footstep& s = plan.steps[k];
+        const double want = k == 0 ? 5.0 : std::min(5.0 + 10.0 * double(k), 90.0);
+        CHECK_ABS(s.to_yaw / kDeg, want, 1e-12);
+        CHECK(s.left == (k % 2 == 0));
+        // its sole centre a half width to its side of the fixed midpoint, across the heading
+        const Vector2d sole_centre = s.to + sole * heading(s.to_yaw);
+        const Vector2d expected = s0 + (s.left ? 0.089 : -0.089) * leftOf(s.to_yaw);
+        CHECK_ABS((sole_centre - expected).norm(), 0.0, 1e-12);
+        if (k > 0) CHECK_ABS(s.from_yaw, plan.steps[k - 1].left == s.left ? plan.steps[k - 1].to_yaw : (k >= 2 ? plan.steps[k - 2].to_yaw : 0.0), 1e-15);
+    }
+    // along a swing the foot turns by the same smoothstep as it moves: half way at mid swing;
+    // the pelvis keeps the feet's mean heading
+    const Footstep& s3 = plan.steps[3];
+    const double mid = 0.5 * (s3.lift_s + s3.touchdown_s);
+    CHECK_ABS(footYawAt(plan, s3.left, mid), 0.5 * (s3.from_yaw + s3.to_yaw), 1e-12);
+    CHECK_ABS(pelvisYawAt(plan, mid), 0.5 * (footYawAt(plan, true, mid) + footYawAt(plan, false, mid)), 1e-15);
+    CHECK_ABS(footYawAt(plan, s3.left, s3.touchdown_s + 0.01), s3.to_yaw, 1e-15);
+    CHECK_ABS(pelvisYawAt(plan, plan.end_s), 90 * kDeg, 1e-12);
+    // the ZMP reference sits on the turned stance sole's centre in single support
+    for (const Footstep& s : plan.steps) {
+        const double t = 0.5 * (s.lift_s + s.touchdown_s);
+        const Vector2d stance = footAt(plan, !s.left, t, 0).head<2>() + sole * heading(footYawAt(plan, !s.left, t));
+        CHECK_ABS((zmpReference(plan, t) - stance).norm(), 0.0, 1e-12);
+    }
+    // and ends between the two turned soles
+    const Vector2d end = zmpReference(plan, plan.end_s);
+    CHECK_ABS((end - s0).norm(), 0.0, 1e-12);
+}
+
+TEST_CASE("walking commands that turn and advance: the midline runs along a circle's chords") {
+    const Vector2d l0(0, 0.089), r0(0, -0.089);
+    GroundWalkingParams arc;  // 8 steps of 0.15 m turning 10° each, the first half of both
+    arc.commands = {WalkCommand{8, 0.15, 0.0, 10.0}};
+    arc.steps = 9;
+    const FootstepPlan plan = planFootsteps(arc, l0, r0, 0.0);
+    REQUIRE(plan.steps.size() == 9);
+    // the first step's half: 0.075 m along 2.5°, to heading 5°; then seven chords of a circle of
+    // radius 0.15 / (2 sin 5°) whose tangent turns from 5° to 75°
+    const Vector2d s1 = Vector2d(0.075 * std::cos(2.5 * kDeg), 0.075 * std::sin(2.5 * kDeg));
+    const double r = 0.15 / (2 * std::sin(5 * kDeg));
+    const Vector2d centre = s1 + r * leftOf(5 * kDeg);
+    const Vector2d s8 = centre - r * leftOf(75 * kDeg);
+    const Footstep& a = plan.steps[7];
+    const Footstep& b = plan.steps[8];  // alongside
+    CHECK_ABS(b.to_yaw / kDeg, 75.0, 1e-12);
+    CHECK_ABS((0.5 * (a.to + b.to) - s8).norm(), 0.0, 1e-12);
+    CHECK_ABS((a.to - b.to).norm(), 0.178, 1e-12);
+    // every landing lies a half width to its side of the circle's midline
+    for (std::size_t k = 1; k + 1 < plan.steps.size(); ++k) {
+        const Footstep& s = plan.steps[k];
+        CHECK_ABS((s.to - centre).norm(), s.left ? r - 0.089 : r + 0.089, 1e-12);
+    }
+    // the crossing is judged across the new foot's heading: turned 90°, the feet stand apart
+    // along x, and a side step to the (turned) left is one, a wide one a crossing
+    GroundWalkingParams turned;
+    turned.commands = {WalkCommand{9, 0.0, 0.0, 10.0}, WalkCommand{1, 0.0, 0.0, 5.0}, WalkCommand{3, 0.0, 0.05, 0.0}};
+    turned.steps = 14;
+    const FootstepPlan t = planFootsteps(turned, l0, r0, 0.0);
+    CHECK_ABS(t.steps.back().to.x() + t.steps[t.steps.size() - 2].to.x(), -2 * 0.15, 1e-12);  // 0.15 m to −x
+    turned.commands.back().sideways_m = 0.15;
+    CHECK_THROWS_WITH_AS(planFootsteps(turned, l0, r0, 0.0), doctest::Contains("a crossing"), std::invalid_argument);
+}

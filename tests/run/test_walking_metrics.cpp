@@ -161,3 +161,17 @@ TEST_CASE("distance and peak force; a foot that starts in the air lands once") {
     CHECK_THROWS_AS(WalkingMetrics(0, 0.1, 0.05), std::invalid_argument);
     CHECK_THROWS_AS(WalkingMetrics(0.2, 0.1, -1), std::invalid_argument);
 }
+
+TEST_CASE("the walk's end: the soles' midpoint and mean heading at the last tick, across ±180°") {
+    std::vector<WalkingTick> ticks;
+    for (long k = 0; k < 10; ++k) ticks.push_back(standing(k));
+    ticks.back().sole_centre = {Eigen::Vector2d(0.3, 0.5), Eigen::Vector2d(0.1, 0.2)};
+    ticks.back().sole_yaw = {80 * M_PI / 180, 100 * M_PI / 180};
+    WalkingStats w = run(ticks);
+    CHECK_ABS((w.end_feet_midpoint_m - Eigen::Vector2d(0.2, 0.35)).norm(), 0.0, 1e-15);
+    CHECK_ABS(w.end_heading_deg, 90.0, 1e-12);
+    // turned past 180°: +170° and −170° mean 180°, not 0°
+    ticks.back().sole_yaw = {170 * M_PI / 180, -170 * M_PI / 180};
+    w = run(ticks);
+    CHECK_ABS(std::abs(w.end_heading_deg), 180.0, 1e-12);
+}

@@ -427,6 +427,10 @@ TEST_CASE("ground_walking's footsteps, adaptive block and commands load, and are
     REQUIRE(side.walking.commands.size() == 2);
     CHECK(side.walking.commands[0].steps == 10);
     CHECK(side.walking.steps == 12);  // 10 + 1 commanded, and the last alongside
+    const Scenario turn = loadScenario(kSource + "/scenarios/walking_turn.yaml");
+    REQUIRE(turn.walking.commands.size() == 2);
+    CHECK(turn.walking.commands[0].turn_deg == 10.0);
+    CHECK(turn.walking.commands[1].turn_deg == 5.0);
     std::ifstream in(kSource + "/scenarios/walking_ground.yaml");
     const std::string walk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     auto fix = [&](std::string text) {  // the copy's model path from its new folder
@@ -438,4 +442,8 @@ TEST_CASE("ground_walking's footsteps, adaptive block and commands load, and are
     CHECK(std::regex_search(errorOf(both), std::regex(":[0-9]+:[0-9]+: motion\\.steps: the walk is given by motion\\.commands")));
     const std::string band = sc.write("d.yaml", fix(replaceLine(walk, "  steps: 10\n", "  steps: 10\n  footsteps: adaptive\n  adaptive: {dcm_deadband_m: [0.05]}\n")));
     CHECK(std::regex_search(errorOf(band), std::regex(":[0-9]+:[0-9]+: motion\\.adaptive\\.dcm_deadband_m: ")));
+    std::ifstream tin(kSource + "/scenarios/walking_turn.yaml");
+    const std::string turning((std::istreambuf_iterator<char>(tin)), std::istreambuf_iterator<char>());
+    const std::string sharp = sc.write("e.yaml", fix(replaceLine(turning, "{steps: 9, turn_deg: 10}", "{steps: 9, turn_deg: 35}")));
+    CHECK(std::regex_search(errorOf(sharp), std::regex(":[0-9]+:[0-9]+: motion\\.commands\\[0\\]\\.turn_deg: ")));
 }

@@ -28,6 +28,7 @@
 #include "hydroleg/motion/ground_walking.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/swing_path.h"
+#include "hydroleg/motion/walk_plan.h"
 #include "hydroleg/motion/walking_pattern.h"
 
 #include <vector>
@@ -48,6 +49,7 @@ public:
     bool readsMassCentre() const override { return true; }
     std::optional<PlannedMotion> planned(double t, const JointTargets& now) const override;
     std::optional<FootstepStats> footstepStats() const override { return stats_; }
+    std::optional<WalkEnd> commandedEnd() const override { return planEnd(initial_); }  ///< before any adaptation
 
     const FootstepPlan& plan() const { return plan_; }     ///< as adapted so far
     const FootstepPlan& initialPlan() const { return initial_; }
@@ -89,7 +91,9 @@ private:
     JointTargets anglesAt(double t, const Eigen::Vector2d& shift) const;
     int swingIndex(bool left, double t) const;  ///< the foot's latest step lifted by t, or −1
     double pelvisHeight(double t) const;
-    double standingGround(bool left, double t) const;  ///< the floor under a standing foot [m]
+    double standingGround(bool left, double t) const;
+    double footYaw(bool left, double t) const;  ///< the foot's heading: turned along its path's phase [rad]
+    WalkHeadings headingsAt(double t) const;     ///< the feet's, and the pelvis's (their mean)  ///< the floor under a standing foot [m]
     /// The mass centre commanded: the cart's plan plus the blend onto it, and its rate.
     Eigen::Vector2d commandedCom(double t, Eigen::Vector2d* rate = nullptr) const;
     /// The mass centre's offset from the plan while it joins a replanned one, and its rate.

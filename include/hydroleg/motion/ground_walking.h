@@ -2,7 +2,8 @@
 // planned from them by ZMP preview control on the cart-table model (preview_control.h), and the
 // pelvis placed so that the whole robot's mass centre — legs included, from the multibody model
 // through `MassCentreFn` — lies on the plan (a fixed-point iteration per sample). The feet follow
-// their swing paths flat; the leg IK gives the joints. A pose out of reach is an error naming the
+// their swing paths flat, turning to each footstep's heading, and the pelvis keeps the mean of
+// the feet's headings (walking_pattern.h's pelvisYawAt); the leg IK gives the joints. A pose out of reach is an error naming the
 // time and the leg, checked over the whole walk when the motion is built.
 //
 // Closed loop: observe() feeds the measured ZMP and mass centre to the stabilizer of
@@ -19,8 +20,9 @@
 namespace hydroleg {
 
 /// The whole robot's mass centre [m, world] for these joint angles with the pelvis origin at
-/// `pelvis` (level, facing +x).
-using MassCentreFn = std::function<Eigen::Vector3d(const JointTargets& q, const Eigen::Vector3d& pelvis)>;
+/// `pelvis`, level and turned by `yaw` about +z (0: facing +x).
+using MassCentreFn =
+    std::function<Eigen::Vector3d(const JointTargets& q, const Eigen::Vector3d& pelvis, double yaw)>;
 
 class GroundWalkingMotion final : public Motion {
 public:
@@ -39,6 +41,7 @@ public:
     /// the stabilizer's present shift, `now` their middle), the pelvis plan's acceleration and the
     /// feet's shares of the weight (supportShares).
     std::optional<PlannedMotion> planned(double t, const JointTargets& now) const override;
+    std::optional<WalkEnd> commandedEnd() const override { return planEnd(plan_); }
 
     const FootstepPlan& plan() const { return plan_; }
     const GroundWalkingParams& params() const { return p_; }

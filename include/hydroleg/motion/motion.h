@@ -98,6 +98,12 @@ struct FootstepStats {
     double max_timing_shift_s = 0;  ///< the largest move of a touchdown from its plan at the start
 };
 
+/// Where a walk is commanded to end standing: its soles' midpoint and their mean heading.
+struct WalkEnd {
+    Eigen::Vector2d feet_midpoint_m = Eigen::Vector2d::Zero();  ///< the sole centres' midpoint [m]
+    double heading_deg = 0;                                     ///< [deg]
+};
+
 /// What a feedback motion reports back for the log (NaN where it has nothing to say).
 struct MotionAnnotation {
     double pelvis_cmd_y = std::numeric_limits<double>::quiet_NaN();   ///< commanded pelvis offset [m]
@@ -140,6 +146,8 @@ public:
     }
     /// What an adapting walk changed of its plan (motion.footsteps: adaptive), else nothing.
     virtual std::optional<FootstepStats> footstepStats() const { return std::nullopt; }
+    /// Where a walk's footsteps, as commanded before it starts, end (ground walking), else nothing.
+    virtual std::optional<WalkEnd> commandedEnd() const { return std::nullopt; }
 };
 
 /// The first motion time in [0, duration_s], sampled every step_s (and at duration_s), at which

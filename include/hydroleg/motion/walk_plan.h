@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hydroleg/motion/motion.h"
+#include "hydroleg/motion/walking_pattern.h"
 
 #include <Eigen/Core>
 
@@ -13,12 +14,23 @@
 
 namespace hydroleg {
 
+/// The headings about +z of the pelvis and the feet, in plan [rad].
+struct WalkHeadings {
+    double pelvis = 0, left = 0, right = 0;
+};
+
+/// The headings a footstep plan asks at time t (pelvisYawAt, footYawAt).
+WalkHeadings plannedHeadings(const FootstepPlan& plan, double t);
+
 /// The joint targets that put the ankles at `left_foot`, `right_foot` (plan x, y and the height
 /// above the stance floor) under a level pelvis at `pelvis` whose height is `pelvis_rise_m` over
-/// its start, the legs' hip-to-ankle height `leg_height_m` when both are 0.
+/// its start, the legs' hip-to-ankle height `leg_height_m` when both are 0, with the pelvis and
+/// the feet turned to `yaw` (the hip yaw takes a foot's heading relative to the pelvis; the ankle
+/// yaw stays 0).
 JointTargets walkingLegAngles(const LegGeometry& left, const LegGeometry& right, double leg_height_m,
                               const Eigen::Vector3d& pelvis, const Eigen::Vector3d& left_foot,
-                              const Eigen::Vector3d& right_foot, double pelvis_rise_m = 0.0);
+                              const Eigen::Vector3d& right_foot, double pelvis_rise_m = 0.0,
+                              const WalkHeadings& yaw = {});
 
 /// The cubic Hermite through samples taken every `sample_s` from t = 0, slopes by central
 /// differences (C¹ between samples), at t clamped to the samples' span.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "hydroleg/control/walking_stabilizer.h"
+#include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/step_adjustment.h"
 
 #include <Eigen/Dense>
@@ -64,11 +65,13 @@ struct AdaptiveStepSettings {
 
 enum class FootstepMode { Fixed, Adaptive };
 
-/// A walking command (motion.commands): `steps` steps, each moving the walk's midline by
-/// (forward_m, sideways_m), the walk's first step by half of it.
+/// A walking command (motion.commands): `steps` steps, each turning the walk's midline by
+/// turn_deg and moving it by (forward_m, sideways_m) in its heading, the walk's first step by
+/// half of both.
 struct WalkCommand {
     int steps = 1;
     double forward_m = 0, sideways_m = 0;
+    double turn_deg = 0;  ///< + to the left (about +z) [deg]
 };
 
 struct GroundWalkingParams {
@@ -97,18 +100,21 @@ struct GroundWalkingParams {
 /// Throws std::invalid_argument naming the field if a parameter is out of range.
 void validate(const GroundWalkingParams& p);
 
-/// One swing: `left` foot moves from `from` to `to` over [lift_s, touchdown_s].
+/// One swing: `left` foot moves from `from` to `to` over [lift_s, touchdown_s], and turns from
+/// heading `from_yaw` to `to_yaw` (about +z, 0 facing +x).
 struct Footstep {
     bool left = false;
     Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
     double lift_s = 0, touchdown_s = 0;
+    double from_yaw = 0, to_yaw = 0;  ///< [rad]
 };
 
 struct FootstepPlan {
     std::vector<Footstep> steps;
     Eigen::Vector2d left_start, right_start;  ///< ankles in plan at t = 0
+    double left_start_yaw = 0, right_start_yaw = 0;  ///< their headings [rad]
     double end_s = 0;                          ///< the motion's end (standing again)
-    double sole_center_x_m = 0;               ///< the sole centre ahead of the ankle
+    double sole_center_x_m = 0;               ///< the sole centre ahead of the ankle, in the foot's heading
     /// Where the ZMP reference starts (the standing robot's mass centre in plan; planFootsteps
     /// sets it between the sole centres).
     Eigen::Vector2d zmp_start = Eigen::Vector2d::Zero();
@@ -119,8 +125,13 @@ struct FootstepPlan {
 /// they give: step k of the commands lands its foot at P_k ± width/2 (left +), where the midline
 /// P_k has moved by half the first step's (forward_m, sideways_m) and by each later step's whole;
 /// the first foot is the left one if the first command moves left, else the right, and a last
-/// step brings the other foot alongside. Throws std::invalid_argument if two feet would come
-/// closer sideways than 0.08 m (a crossing).
+/// step brings the other foot alongside. A command's turn turns the midline's heading ψ, and
+/// its moves are taken in the heading halfway through each step's turn; a foot lands turned to
+/// ψ_k with its sole centre at S_k ± R(ψ_k)·(0, width/2), S_k the soles' midline (P_k plus the
+/// sole centre's offset ahead of the ankle at the start's heading: a turn in place turns about
+/// the sole centres' midpoint). The first foot is the one on the side turned to, if the
+/// first command turns. Throws std::invalid_argument if two feet would come closer sideways
+/// (in the new foot's heading) than 0.08 m: a crossing.
 FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& left_start,
                            const Eigen::Vector2d& right_start, double sole_center_x_m);
 
@@ -128,6 +139,18 @@ FootstepPlan planFootsteps(const GroundWalkingParams& p, const Eigen::Vector2d& 
 /// moves in plan along a quintic smoothstep and lifts by foot_lift·64·s³(1 − s)³, so the foot
 /// leaves and lands with zero velocity and acceleration.
 Eigen::Vector3d footAt(const FootstepPlan& plan, bool left, double t, double foot_lift_m);
+
+/// The foot's heading at time t [rad]: turned along the swing by the same quintic smoothstep.
+double footYawAt(const FootstepPlan& plan, bool left, double t);
+
+/// The pelvis's heading the plan asks at time t: the mean of the feet's [rad].
+double pelvisYawAt(const FootstepPlan& plan, double t);
+
+/// The sole centre of a foot whose ankle is at `ankle` (plan) with heading `yaw`.
+Eigen::Vector2d soleCentre(const FootstepPlan& plan, const Eigen::Vector2d& ankle, double yaw);
+
+/// Where the plan ends standing: the sole centres' midpoint and mean heading at plan.end_s.
+WalkEnd planEnd(const FootstepPlan& plan);
 
 /// Whether the plan has this foot on the ground at time t.
 bool plannedContact(const FootstepPlan& plan, bool left, double t);

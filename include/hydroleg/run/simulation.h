@@ -113,6 +113,7 @@ struct RunSummary {
     std::array<BlendCrossings, 2> blend_crossings{};  ///< left, right, over the motion phase
     std::optional<WalkingStats> walking;             ///< motion ground_walking only
     std::optional<FootstepStats> footsteps;          ///< ground_walking with footsteps: adaptive
+    std::optional<WalkEnd> commanded_end;            ///< ground_walking: where its footsteps end
     std::optional<EstimatorStats> estimator;         ///< ground runs: the estimate against the truth
     std::array<Eigen::Vector2d, 2> foot_start{};
     /// What the scenario did to the robot that its controller does not know (summary.json's

@@ -27,6 +27,7 @@ struct WalkingStats {
     int bounces = 0;                    ///< lifts shorter than the debounce, each with its re-landing
     double distance_m = 0;              ///< pelvis advance along x over the motion
     Eigen::Vector2d end_feet_midpoint_m = Eigen::Vector2d::Zero();  ///< the sole centres' midpoint at the last tick [m]
+    double end_heading_deg = 0;         ///< the soles' mean heading at the last tick (their unit vectors' sum) [deg]
     double min_zmp_margin_m = 0;        ///< least margin of the ZMP in the stance sole (− outside)
     double zmp_inside_share = 0;        ///< share of single-support ticks with the ZMP inside the stance sole
     int single_support_ticks = 0;

@@ -62,13 +62,14 @@ test-python: python build
 	  HYDROLEG_SOURCE=$(CURDIR) $(PYTHON) -m pytest -q -p no:cacheprovider .
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
-# silences leaks inside the uninstrumented Simbody only).
+# silences leaks inside the uninstrumented Simbody only), but the published studies: `make test`
+# runs them, and they run the same code as the push-recovery tests and the trials, 70 bisections over.
 test-sanitize: simbody
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -E '^published study '
 
 # A one-node Slurm on localhost (as root): a sweep plan submitted with sbatch, collected, and
 # compared with the in-process sweep; the daemons it starts are stopped (scripts/test-cluster.sh).

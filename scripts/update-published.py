@@ -53,9 +53,42 @@ def figures(j, name=""):
         put(path, at(j, path))
     return out
 
+# The studies whose figures README and docs/robustness.md publish: `hydroleg ARGS --out DIR
+# --no-plot` run from the source folder, and the figures taken from DIR/FILE (tests/test_studies.cpp
+# reruns each). A bisection's threshold is exact for a build: 1 % holds it to well inside the
+# bisection's own 2 % step, so a bisection 5 % off fails.
+PUSH = "push_recovery.json"
+STUDIES = [
+    ("standing_switching", PUSH, "push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0"),
+    ("standing_fixed", PUSH, "push-recovery scenarios/robustness/standing_fixed.yaml --directions 8 --at 4.0"),
+    ("standing_mimo", PUSH, "push-recovery scenarios/robustness/standing_mimo.yaml --directions 8 --at 4.0"),
+    ("side_to_side_switching", PUSH, "push-recovery scenarios/side_to_side_switching.yaml --directions 4 --at 5.5 6.0"),
+    ("side_to_side_fixed", PUSH, "push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0"),
+    ("mimo_side_to_side_switching", PUSH, "push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0"),
+    ("walking_ground", PUSH, "push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5"),
+    ("walking_adaptive", PUSH, "push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5"),
+]
+
+def study_figures(name, file, j):
+    out = {}
+    if file == PUSH:
+        for i, p in enumerate(j["points"]):
+            out[f"points.{i}.heading_deg"] = p["heading_deg"]
+            out[f"points.{i}.at_s"] = p["at_s"]
+            out[f"points.{i}.largest_survived_Ns"] = p["largest_survived_Ns"]
+    return out
+
+def number(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    s = f"{v:.6g}"
+    return s if any(c in s for c in ".en") else s + ".0"
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
-    exe = os.path.join(build, "hydroleg")
+    exe = os.path.abspath(os.path.join(build, "hydroleg"))
     names = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios")) if f.endswith(".yaml"))
     for sub in ("mimo", "robustness", "robustness/adaptive", "pid"):
         names += sorted(sub + "/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", sub)) if f.endswith(".yaml"))
@@ -65,6 +98,8 @@ def main():
         "# within `tolerance` (relative) of the value here, counts (touchdowns, bounces, blend",
         "# crossings) and verdicts (fell) exact. Written by `scripts/update-published.py build` from the",
         "# build of the commit that last changed them; rerun it only when a result is meant to move.",
+        "# `studies` are the commands whose figures docs/robustness.md publishes (tests/test_studies.cpp):",
+        "# `hydroleg COMMAND --out DIR --no-plot` from the source folder, the figures read from DIR/FILE.",
         "tolerance: 0.01",
         "trials:",
     ]
@@ -76,8 +111,16 @@ def main():
             j = json.load(open(os.path.join(out, "summary.json")))
             lines.append(f"  {n}:")
             for k, v in figures(j, n).items():
-                text = ("true" if v else "false") if isinstance(v, bool) else (str(v) if isinstance(v, int) else (lambda s: s if any(c in s for c in ".en") else s + ".0")(f"{v:.6g}"))
-                lines.append(f"    {k}: {text}")
+                lines.append(f"    {k}: {number(v)}")
+        lines.append("studies:")
+        for name, file, args in STUDIES:
+            out = os.path.join(tmp, "study_" + name)
+            subprocess.run([exe] + args.split() + ["--out", out, "--no-plot"], check=True, cwd=ROOT,
+                           stdout=subprocess.DEVNULL)
+            j = json.load(open(os.path.join(out, file)))
+            lines += [f"  {name}:", f"    command: {args}", f"    file: {file}", "    figures:"]
+            for k, v in study_figures(name, file, j).items():
+                lines.append(f"      {k}: {number(v)}")
     with open(os.path.join(ROOT, "tests", "published.yaml"), "w") as f:
         f.write("\n".join(lines) + "\n")
 

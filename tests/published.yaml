@@ -3,6 +3,8 @@
 # within `tolerance` (relative) of the value here, counts (touchdowns, bounces, blend
 # crossings) and verdicts (fell) exact. Written by `scripts/update-published.py build` from the
 # build of the commit that last changed them; rerun it only when a result is meant to move.
+# `studies` are the commands whose figures docs/robustness.md publishes (tests/test_studies.cpp):
+# `hydroleg COMMAND --out DIR --no-plot` from the source folder, the figures read from DIR/FILE.
 tolerance: 0.01
 trials:
   in_air_walking:
@@ -793,3 +795,204 @@ trials:
     zmp_y_range_m.1: 0.137903
     blend_crossings.left: 0
     blend_crossings.right: 0
+studies:
+  standing_switching:
+    command: push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 4.0
+      points.0.largest_survived_Ns: 49.375
+      points.1.heading_deg: 45.0
+      points.1.at_s: 4.0
+      points.1.largest_survived_Ns: 62.5
+      points.2.heading_deg: 90.0
+      points.2.at_s: 4.0
+      points.2.largest_survived_Ns: 44.375
+      points.3.heading_deg: 135.0
+      points.3.at_s: 4.0
+      points.3.largest_survived_Ns: 60.625
+      points.4.heading_deg: 180.0
+      points.4.at_s: 4.0
+      points.4.largest_survived_Ns: 46.25
+      points.5.heading_deg: 225.0
+      points.5.at_s: 4.0
+      points.5.largest_survived_Ns: 60.625
+      points.6.heading_deg: 270.0
+      points.6.at_s: 4.0
+      points.6.largest_survived_Ns: 44.375
+      points.7.heading_deg: 315.0
+      points.7.at_s: 4.0
+      points.7.largest_survived_Ns: 62.5
+  standing_fixed:
+    command: push-recovery scenarios/robustness/standing_fixed.yaml --directions 8 --at 4.0
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 4.0
+      points.0.largest_survived_Ns: 49.375
+      points.1.heading_deg: 45.0
+      points.1.at_s: 4.0
+      points.1.largest_survived_Ns: 57.5
+      points.2.heading_deg: 90.0
+      points.2.at_s: 4.0
+      points.2.largest_survived_Ns: 41.875
+      points.3.heading_deg: 135.0
+      points.3.at_s: 4.0
+      points.3.largest_survived_Ns: 56.875
+      points.4.heading_deg: 180.0
+      points.4.at_s: 4.0
+      points.4.largest_survived_Ns: 46.25
+      points.5.heading_deg: 225.0
+      points.5.at_s: 4.0
+      points.5.largest_survived_Ns: 56.875
+      points.6.heading_deg: 270.0
+      points.6.at_s: 4.0
+      points.6.largest_survived_Ns: 41.875
+      points.7.heading_deg: 315.0
+      points.7.at_s: 4.0
+      points.7.largest_survived_Ns: 57.5
+  standing_mimo:
+    command: push-recovery scenarios/robustness/standing_mimo.yaml --directions 8 --at 4.0
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 4.0
+      points.0.largest_survived_Ns: 48.75
+      points.1.heading_deg: 45.0
+      points.1.at_s: 4.0
+      points.1.largest_survived_Ns: 50.625
+      points.2.heading_deg: 90.0
+      points.2.at_s: 4.0
+      points.2.largest_survived_Ns: 38.75
+      points.3.heading_deg: 135.0
+      points.3.at_s: 4.0
+      points.3.largest_survived_Ns: 51.25
+      points.4.heading_deg: 180.0
+      points.4.at_s: 4.0
+      points.4.largest_survived_Ns: 41.875
+      points.5.heading_deg: 225.0
+      points.5.at_s: 4.0
+      points.5.largest_survived_Ns: 51.25
+      points.6.heading_deg: 270.0
+      points.6.at_s: 4.0
+      points.6.largest_survived_Ns: 38.75
+      points.7.heading_deg: 315.0
+      points.7.at_s: 4.0
+      points.7.largest_survived_Ns: 50.625
+  side_to_side_switching:
+    command: push-recovery scenarios/side_to_side_switching.yaml --directions 4 --at 5.5 6.0
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 5.5
+      points.0.largest_survived_Ns: 38.125
+      points.1.heading_deg: 0.0
+      points.1.at_s: 6.0
+      points.1.largest_survived_Ns: 29.6875
+      points.2.heading_deg: 90.0
+      points.2.at_s: 5.5
+      points.2.largest_survived_Ns: 24.0625
+      points.3.heading_deg: 90.0
+      points.3.at_s: 6.0
+      points.3.largest_survived_Ns: 11.875
+      points.4.heading_deg: 180.0
+      points.4.at_s: 5.5
+      points.4.largest_survived_Ns: 29.375
+      points.5.heading_deg: 180.0
+      points.5.at_s: 6.0
+      points.5.largest_survived_Ns: 26.25
+      points.6.heading_deg: 270.0
+      points.6.at_s: 5.5
+      points.6.largest_survived_Ns: 11.875
+      points.7.heading_deg: 270.0
+      points.7.at_s: 6.0
+      points.7.largest_survived_Ns: 18.125
+  side_to_side_fixed:
+    command: push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 5.5
+      points.0.largest_survived_Ns: 25.9375
+      points.1.heading_deg: 0.0
+      points.1.at_s: 6.0
+      points.1.largest_survived_Ns: 17.5
+      points.2.heading_deg: 90.0
+      points.2.at_s: 5.5
+      points.2.largest_survived_Ns: 20.0
+      points.3.heading_deg: 90.0
+      points.3.at_s: 6.0
+      points.3.largest_survived_Ns: 4.375
+      points.4.heading_deg: 180.0
+      points.4.at_s: 5.5
+      points.4.largest_survived_Ns: 24.0625
+      points.5.heading_deg: 180.0
+      points.5.at_s: 6.0
+      points.5.largest_survived_Ns: 20.3125
+      points.6.heading_deg: 270.0
+      points.6.at_s: 5.5
+      points.6.largest_survived_Ns: 10.0
+      points.7.heading_deg: 270.0
+      points.7.at_s: 6.0
+      points.7.largest_survived_Ns: 25.3125
+  mimo_side_to_side_switching:
+    command: push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 5.5
+      points.0.largest_survived_Ns: 34.375
+      points.1.heading_deg: 0.0
+      points.1.at_s: 6.0
+      points.1.largest_survived_Ns: 45.625
+      points.2.heading_deg: 90.0
+      points.2.at_s: 5.5
+      points.2.largest_survived_Ns: 20.0
+      points.3.heading_deg: 90.0
+      points.3.at_s: 6.0
+      points.3.largest_survived_Ns: 10.625
+      points.4.heading_deg: 180.0
+      points.4.at_s: 5.5
+      points.4.largest_survived_Ns: 41.25
+      points.5.heading_deg: 180.0
+      points.5.at_s: 6.0
+      points.5.largest_survived_Ns: 36.875
+      points.6.heading_deg: 270.0
+      points.6.at_s: 5.5
+      points.6.largest_survived_Ns: 19.6875
+      points.7.heading_deg: 270.0
+      points.7.at_s: 6.0
+      points.7.largest_survived_Ns: 45.0
+  walking_ground:
+    command: push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 5.94
+      points.0.largest_survived_Ns: 50.0
+      points.1.heading_deg: 90.0
+      points.1.at_s: 5.94
+      points.1.largest_survived_Ns: 27.1875
+      points.2.heading_deg: 180.0
+      points.2.at_s: 5.94
+      points.2.largest_survived_Ns: 29.6875
+      points.3.heading_deg: 270.0
+      points.3.at_s: 5.94
+      points.3.largest_survived_Ns: 16.5625
+  walking_adaptive:
+    command: push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 5.94
+      points.0.largest_survived_Ns: 45.0
+      points.1.heading_deg: 90.0
+      points.1.at_s: 5.94
+      points.1.largest_survived_Ns: 38.125
+      points.2.heading_deg: 180.0
+      points.2.at_s: 5.94
+      points.2.largest_survived_Ns: 34.375
+      points.3.heading_deg: 270.0
+      points.3.at_s: 5.94
+      points.3.largest_survived_Ns: 20.0

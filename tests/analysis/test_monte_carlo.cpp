@@ -138,3 +138,74 @@ TEST_CASE("a Monte Carlo sweep: the same seed gives the same sweep.json in proce
     CHECK(one["plant"]["mass_scale"] == c1["set"]["plant.mass_scale"]);
     std::filesystem::remove_all(d);
 }
+
+TEST_CASE("the Monte Carlo summary on hand-made cells with falls: against scipy and numpy") {
+    // Ten cells that ran, one that did not and one whose run failed (both left out of the rates);
+    // a diverged run counts as a fall. The expected figures are scipy 1.10 / numpy 1.24's:
+    //   x = [0.80, 0.85, …, 1.25]; y = [0,0,0,0,0,0,1,0,1,1]
+    //   scipy.stats.binomtest(3, 10).proportion_ci(method='wilson') = (0.10779126740630102, 0.6032218525388546)
+    //   np.percentile(stood worst max, [5, 50, 95]) = 0.0103, 0.013, 0.0185
+    //   np.percentile(stood distance_m, [5, 50, 95]) = 1.915, 2.05, 2.185
+    //   np.corrcoef(x, y)[0, 1] = 0.7217503175777074 (scipy.stats.pointbiserialr: the same); np.median(x) = 1.025
+    const double xs[] = {0.80, 0.85, 0.90, 0.95, 1.00, 1.05, 1.10, 1.15, 1.20, 1.25};
+    const double stood_max[] = {0.010, 0.012, 0.011, 0.013, 0.015, 0.014, 0.020};
+    const double stood_distance[] = {2.0, 2.1, 1.9, 2.05, 2.2, 1.95, 2.15};
+    std::vector<SweepCell> cells;
+    int stood = 0;
+    for (int i = 0; i < 10; ++i) {
+        SweepCell c;
+        c.scenario = "walk";
+        c.set = {{"plant.c_scale", std::to_string(xs[i])}};
+        c.fell = i == 6 || i == 9;
+        c.diverged = i == 8;
+        if (!c.fell && !c.diverged) {
+            c.worst_max_rad = stood_max[stood];
+            c.walking = {{"distance_m", stood_distance[stood]}};
+            ++stood;
+        } else {
+            c.worst_max_rad = 0.3;  // a fall's error: not in the percentiles
+            c.walking = {{"distance_m", 0.5}};
+        }
+        cells.push_back(c);
+    }
+    SweepCell skipped;
+    skipped.scenario = "walk", skipped.not_run = true, skipped.fell = true, skipped.set = {{"plant.c_scale", "0.5"}};
+    SweepCell failed;
+    failed.scenario = "walk", failed.error = "bad input at a tick", failed.fell = true, failed.set = {{"plant.c_scale", "2.0"}};
+    cells.push_back(skipped);
+    cells.push_back(failed);
+    SweepCell other;  // another scenario's cell stays in its own block
+    other.scenario = "stand", other.fell = true, other.set = {{"plant.c_scale", "1.0"}};
+    cells.push_back(other);
+
+    const nlohmann::json s = monteCarloSummary(cells, {parseVary("plant.c_scale=uniform:0.8:1.2")});
+    REQUIRE(s.size() == 2);
+    const nlohmann::json& w = s[0];
+    CHECK(w.at("samples").get<long>() == 10);
+    CHECK(w.at("not_run").get<long>() == 2);
+    CHECK(w.at("falls").get<long>() == 3);
+    CHECK_REL(w.at("fall_rate").get<double>(), 0.3, 1e-15);
+    CHECK_REL(w.at("fall_rate_wilson95")[0].get<double>(), 0.10779126740630102, 1e-12);
+    CHECK_REL(w.at("fall_rate_wilson95")[1].get<double>(), 0.6032218525388546, 1e-12);
+    const nlohmann::json& e = w.at("worst_max_abs_error_rad");
+    CHECK_REL(e.at("p5").get<double>(), 0.0103, 1e-12);
+    CHECK_REL(e.at("p50").get<double>(), 0.013, 1e-12);
+    CHECK_REL(e.at("p95").get<double>(), 0.0185, 1e-12);
+    const nlohmann::json& d = w.at("walking").at("distance_m");
+    CHECK_REL(d.at("p5").get<double>(), 1.915, 1e-12);
+    CHECK_REL(d.at("p50").get<double>(), 2.05, 1e-12);
+    CHECK_REL(d.at("p95").get<double>(), 2.185, 1e-12);
+    REQUIRE(w.at("falls_follow").size() == 1);
+    const nlohmann::json& f = w.at("falls_follow")[0];
+    CHECK(f.at("key").get<std::string>() == "plant.c_scale");
+    CHECK_REL(f.at("correlation_with_falling").get<double>(), 0.7217503175777074, 1e-12);
+    CHECK_REL(f.at("median").get<double>(), 1.025, 1e-12);
+    CHECK_ABS(f.at("fall_rate_at_or_below_median").get<double>(), 0.0, 1e-15);  // 0 of the 5 at or below
+    CHECK_REL(f.at("fall_rate_above_median").get<double>(), 0.6, 1e-15);        // 3 of the 5 above
+    CHECK(s[1].at("scenario").get<std::string>() == "stand");
+    CHECK(s[1].at("falls").get<long>() == 1);
+    // the table prints what the summary holds
+    const std::string table = monteCarloTable(s);
+    CHECK(table.find("3/10 fell =  30.0 % [ 10.8,  60.3]") != std::string::npos);
+    CHECK(table.find("r = +0.72") != std::string::npos);
+}

@@ -1,0 +1,70 @@
+// The studies behind docs/robustness.md's push-recovery tables and the README's robustness row
+// as regression tests: each command of tests/published.yaml's `studies` run as a user runs it
+// (`hydroleg COMMAND --out DIR --no-plot` from the source folder), each figure of its output file
+// held to the file's tolerance. A bisection's threshold is exact for a build, and its own step is
+// 2 %: one 5 % off fails.
+#include "approx.h"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+const std::string kSource = HYDROLEG_SOURCE_DIR;
+
+const nlohmann::json& at(const nlohmann::json& j, const std::string& path) {
+    const nlohmann::json* p = &j;
+    std::istringstream in(path);
+    for (std::string part; std::getline(in, part, '.');)
+        p = p->is_array() ? &p->at(std::stoul(part)) : &p->at(part);
+    return *p;
+}
+
+void checkStudy(const std::string& name) {
+    namespace fs = std::filesystem;
+    const YAML::Node file = YAML::LoadFile(kSource + "/tests/published.yaml");
+    const double tol = file["tolerance"].as<double>();
+    const YAML::Node study = file["studies"][name];
+    REQUIRE_MESSAGE(study.IsMap(), name << " is not a study in tests/published.yaml (scripts/update-published.py)");
+    const fs::path out = fs::temp_directory_path() / ("hydroleg_study_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    const std::string cmd = "cd '" + kSource + "' && '" + std::string(HYDROLEG_BINARY) + "' " +
+                            study["command"].as<std::string>() + " --out '" + out.string() + "' --no-plot > /dev/null";
+    INFO(cmd);
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream in(out / study["file"].as<std::string>());
+    REQUIRE(in.good());
+    const nlohmann::json j = nlohmann::json::parse(in);
+    REQUIRE(study["figures"].size() > 0);
+    for (const auto& f : study["figures"]) {
+        const std::string key = f.first.as<std::string>();
+        INFO(name << ": " << key);
+        CHECK_REL(at(j, key).get<double>(), f.second.as<double>(), tol);
+    }
+    fs::remove_all(out);
+}
+
+}  // namespace
+
+#define HYDROLEG_STUDY(name) \
+    TEST_CASE("published study " name ": its figures") { checkStudy(name); }
+HYDROLEG_STUDY("standing_switching")
+HYDROLEG_STUDY("standing_fixed")
+HYDROLEG_STUDY("standing_mimo")
+HYDROLEG_STUDY("side_to_side_switching")
+HYDROLEG_STUDY("side_to_side_fixed")
+HYDROLEG_STUDY("mimo_side_to_side_switching")
+HYDROLEG_STUDY("walking_ground")
+HYDROLEG_STUDY("walking_adaptive")
+
+TEST_CASE("every study in tests/published.yaml is a test here") {
+    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 8);  // the HYDROLEG_STUDY list above
+}

@@ -363,6 +363,22 @@ trials:
     worst_mean_abs_error_rad: 4.67462e-05
     blend_crossings.left: 0
     blend_crossings.right: 0
+  robustness/standing_push_fixed:
+    fell: false
+    worst_max_abs_error_rad: 0.0179243
+    worst_mean_abs_error_rad: 0.00400059
+    zmp_y_range_m.0: -0.136027
+    zmp_y_range_m.1: 0.136704
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+  robustness/standing_push_switching:
+    fell: false
+    worst_max_abs_error_rad: 0.00648585
+    worst_mean_abs_error_rad: 0.00151999
+    zmp_y_range_m.0: -0.137251
+    zmp_y_range_m.1: 0.137671
+    blend_crossings.left: 5
+    blend_crossings.right: 5
   robustness/standing_switching:
     fell: false
     worst_max_abs_error_rad: 0.00014098

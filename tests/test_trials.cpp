@@ -136,6 +136,8 @@ HYDROLEG_ROBUSTNESS_TRIAL("side_to_side_mismatch")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_switching")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_fixed")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_mimo")
+HYDROLEG_ROBUSTNESS_TRIAL("standing_push_switching")
+HYDROLEG_ROBUSTNESS_TRIAL("standing_push_fixed")
 
 // the adaptive twins of every disturbed walk (motion.footsteps: adaptive, docs/robustness.md)
 #define HYDROLEG_ADAPTIVE_TRIAL(name)                                   \
@@ -179,8 +181,8 @@ TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ 
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
     CHECK(publishedIn(trials, "", "") == 24);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
-    CHECK(publishedIn(trials, "/robustness", "robustness/") == 15);  // the HYDROLEG_ROBUSTNESS_TRIAL list
+    CHECK(publishedIn(trials, "/robustness", "robustness/") == 17);  // the HYDROLEG_ROBUSTNESS_TRIAL list
     CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 11);  // HYDROLEG_ADAPTIVE_TRIAL
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
-    CHECK(trials.size() == 57);
+    CHECK(trials.size() == 59);
 }

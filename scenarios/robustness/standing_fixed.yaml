@@ -1,5 +1,6 @@
 # Standing in double support with the middle gains fixed (no switching): standing_switching.yaml's
-# contrast, as side_to_side_fixed.yaml is side_to_side_switching.yaml's.
+# contrast, as side_to_side_fixed.yaml is side_to_side_switching.yaml's. At rest neither's blends
+# cross, so the two are equal; standing_push_fixed.yaml is the trial pushed, where switching shows.
 name: standing_fixed
 model: ../../models/hydroleg_humanoid.yaml
 duration_s: 8.0

@@ -1,6 +1,7 @@
 # Standing in double support, eq. (5) with the ZMP gain switching: side_to_side_switching.yaml with no
 # sway (peak to peak 0), the robot at rest on both feet — what `hydroleg push-recovery` pushes for
-# the standing row of docs/robustness.md.
+# the standing row of docs/robustness.md. At rest its blends never cross, so it equals its fixed
+# twin; standing_push_switching.yaml is the trial pushed, where switching shows.
 name: standing_switching
 model: ../../models/hydroleg_humanoid.yaml
 duration_s: 8.0

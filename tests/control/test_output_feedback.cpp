@@ -1,8 +1,8 @@
 // The structured output-feedback LQR (control/output_feedback.h) against answers found another
 // way: with every state seen and one full block it is the DARE's gain (solveDlqr); on two plants
 // that do not interact, a decentralised gain is each plant's own DARE gain; on two that do, the
-// result is stationary, J's finite-difference gradient over the free entries vanishing, and J
-// never rose from its start.
+// result is stationary, J's finite-difference gradient over the free entries vanishing (and
+// not at the start), with one block held too.
 #include "hydroleg/control/output_feedback.h"
 #include "hydroleg/control/lqr.h"
 
@@ -91,22 +91,35 @@ TEST_CASE("Output-feedback LQR: coupled plants, each input seeing its own plant'
     CHECK(r.cost < r.cost_start);
     CHECK(r.radius < 1);
     CHECK_REL(cost(A, B, C, Q, R, X0, r.F), r.cost, 1e-12);
-    // J's central-difference gradient over the free entries, against J's own size
-    double worst = 0;
-    for (const auto& [i, j] : std::vector<std::pair<int, int>>{{0, 0}, {0, 1}, {1, 2}, {1, 3}}) {
-        const double h = 1e-5 * (1 + std::abs(r.F(i, j)));
-        MatrixXd Fp = r.F, Fm = r.F;
-        Fp(i, j) += h, Fm(i, j) -= h;
-        const double g = (cost(A, B, C, Q, R, X0, Fp) - cost(A, B, C, Q, R, X0, Fm)) / (2 * h);
-        worst = std::max(worst, std::abs(g) * (1 + std::abs(r.F(i, j))) / r.cost);
-    }
+    // J's central-difference gradient over the given entries, against J's own size
+    const auto gradient = [&](const MatrixXd& F, const std::vector<std::pair<int, int>>& entries) {
+        double worst = 0;
+        for (const auto& [i, j] : entries) {
+            const double h = 1e-5 * (1 + std::abs(F(i, j)));
+            MatrixXd Fp = F, Fm = F;
+            Fp(i, j) += h, Fm(i, j) -= h;
+            const double g = (cost(A, B, C, Q, R, X0, Fp) - cost(A, B, C, Q, R, X0, Fm)) / (2 * h);
+            worst = std::max(worst, std::abs(g) * (1 + std::abs(F(i, j))) / cost(A, B, C, Q, R, X0, F));
+        }
+        return worst;
+    };
+    const double worst = gradient(r.F, {{0, 0}, {0, 1}, {1, 2}, {1, 3}});
     MESSAGE("largest relative gradient " << worst);
     CHECK(worst < 1e-6);  // observed 6.7e-8
-    // a held block keeps its values
-    const OutputFeedbackResult held = solveOutputFeedbackLqr(A, B, C, Q, R, X0, {{0, 1, 0, 2, true}, {1, 1, 2, 2, false}}, F0);
+    CHECK(gradient(F0, {{0, 0}, {0, 1}}) > 1e-3);  // the start is not stationary: the test above has work to see
+    // a held block keeps its values, and the free one is optimised with it held: stationary over
+    // the free entries, J its own, no better than the fully free optimum
+    const OutputFeedbackResult held =
+        solveOutputFeedbackLqr(A, B, C, Q, R, X0, {{0, 1, 0, 2, true}, {1, 1, 2, 2, false}}, F0, 500, 1e-15);
     CHECK(held.F(1, 2) == F0(1, 2));
     CHECK(held.F(1, 3) == F0(1, 3));
-    CHECK(held.cost <= held.cost_start);
+    CHECK(held.iterations > 0);
+    const double held_gradient = gradient(held.F, {{0, 0}, {0, 1}});
+    MESSAGE("held: J " << held.cost_start << " -> " << held.cost << ", largest relative gradient " << held_gradient);
+    CHECK(held_gradient < 1e-6);
+    CHECK_REL(cost(A, B, C, Q, R, X0, held.F), held.cost, 1e-12);
+    CHECK_REL(cost(A, B, C, Q, R, X0, F0), held.cost_start, 1e-12);
+    CHECK(held.cost >= r.cost * (1 - 1e-12));
     // a start that does not stabilise is refused
     CHECK_THROWS_AS(solveOutputFeedbackLqr(A, B, C, Q, R, X0, blocks, -100 * F0), std::invalid_argument);
 }

@@ -189,10 +189,21 @@ TEST_CASE("MIMO designs, standing: output feedback on the whole plant, stable, c
                         << x->poles.cwiseAbs().maxCoeff() << ", coupling " << x->coupling);
         CHECK(x->poles.cwiseAbs().maxCoeff() < 1);
         CHECK(x->cost < 0.9 * x->cost_start);  // observed 0.63 (double support) and 0.78 (stance)
-        CHECK((x->F.block(0, 0, kJointsPerLeg, 3 * kJointsPerLeg) - x->K).norm() == 0);  // K is F's left block
     }
-    CHECK((d.double_support[1].F.block(kJointsPerLeg, 3 * kJointsPerLeg, kJointsPerLeg, 3 * kJointsPerLeg) -
-           d.double_support[1].K).norm() == 0);
+    // the legs' K, closed on the plant standing at the standard posture by closeOnStandingPlant
+    // (its own linearization and its own placing of each K in the 14-valve gain), give the
+    // design's poles: the K the controller runs are the whole-plant design's gains
+    Humanoid standard(model(), Support::Ground, 1.0);
+    standard.system().realizeTopology();
+    std::array<double, kNumJoints> q0{};
+    for (int i = 0; i < kNumJoints; ++i) q0[i] = model().standardAngle(jointNames()[i]);
+    const StandingLoop closed = closeOnStandingPlant(standard, holdingState(standard, q0), d.double_support, 1e-3);
+    CHECK_REL(closed.radius, d.double_support[0].poles.cwiseAbs().maxCoeff(), 1e-9);
+    CHECK_REL(closed.radius, d.double_support[1].poles.cwiseAbs().maxCoeff(), 1e-9);
+    // and swapping the legs' gains (each leg on the other's) does not: the check sees which is which
+    const std::array<LegLqrDesign, 2> swapped{d.double_support[1], d.double_support[0]};
+    CHECK(std::abs(closeOnStandingPlant(standard, holdingState(standard, q0), swapped, 1e-3).radius - closed.radius) >
+          1e-6);
     // the stance design keeps the unloaded (right) leg on its swing gains; the right leg's stance
     // is the left's mirrored
     CHECK((d.stance[0].F.block(kJointsPerLeg, 3 * kJointsPerLeg, kJointsPerLeg, 3 * kJointsPerLeg) - d.swing[1].K).norm() == 0);

@@ -1,7 +1,9 @@
 // Failed writes are seen, named and never pass for a result: the CSV writer and the whole-file
-// writer against /dev/full (an injected "no space" on every write), a real full tmpfs and a
-// read-only one (mounted where the test may, skipped with a message where it may not), and the
-// CLI's exit codes and summary.json for each.
+// writer against /dev/full (an injected "no space" on every write), a file-size limit
+// (RLIMIT_FSIZE: the write that passes it fails with EFBIG, as a full disk fails mid-file) and a
+// folder this process may not write (its mode 0555; as root, the run is dropped to nobody with
+// setpriv, as root passes any mode), and the CLI's exit codes and summary.json for each. None
+// needs root or a mount, and none skips.
 #include "hydroleg/io/csv_writer.h"
 #include "hydroleg/io/external_tool.h"
 #include "hydroleg/io/file_write.h"
@@ -10,12 +12,13 @@
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
-#include <sys/mount.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
 
+#include <csignal>
 #include <filesystem>
 #include <thread>
 #include <fstream>
@@ -30,31 +33,41 @@ namespace {
 
 const std::string kSource = HYDROLEG_SOURCE_DIR;
 
-/// A tmpfs with `options` (its size) at a scratch folder's mnt/, unmounted and the folder removed
-/// on destruction; mounted() is false where this process may not mount (not root, or no
-/// CAP_SYS_ADMIN in a container).
-class ScratchMount {
+/// This process's file-size limit set to `bytes` while it lives, SIGXFSZ ignored (so a write past
+/// the limit fails with EFBIG instead of ending the process); both restored after.
+class FileSizeLimit {
 public:
-    ScratchMount(const std::string& name, const std::string& options)
-        : root_(test::scratchDir(name)), dir_(root_ / "mnt") {
-        fs::create_directories(dir_);
-        mounted_ = ::mount("tmpfs", dir_.c_str(), "tmpfs", 0, options.c_str()) == 0;
+    explicit FileSizeLimit(rlim_t bytes) {
+        REQUIRE(::getrlimit(RLIMIT_FSIZE, &old_) == 0);
+        old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit lim = old_;
+        lim.rlim_cur = bytes;
+        REQUIRE(::setrlimit(RLIMIT_FSIZE, &lim) == 0);
     }
-    ~ScratchMount() {
-        if (mounted_) ::umount(dir_.c_str());
-        std::error_code ec;
-        fs::remove_all(root_, ec);
+    ~FileSizeLimit() {
+        ::setrlimit(RLIMIT_FSIZE, &old_);
+        std::signal(SIGXFSZ, old_handler_);
     }
-    const fs::path& dir() const { return dir_; }
-    bool mounted() const { return mounted_; }
-    void remountReadOnly() { CHECK(::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0); }
 
 private:
-    fs::path root_, dir_;
-    bool mounted_ = false;
+    rlimit old_{};
+    void (*old_handler_)(int) = SIG_DFL;
 };
 
-void skipUnmounted() { MESSAGE("skipped: cannot mount a tmpfs here (needs root with CAP_SYS_ADMIN)"); }
+/// argv run with a file-size limit of `kib` KiB and SIGXFSZ ignored (bash's ulimit -f counts KiB;
+/// an ignored signal stays ignored through exec).
+std::vector<std::string> withFileSizeLimit(int kib, std::vector<std::string> argv) {
+    argv.insert(argv.begin(), {"bash", "-c", "trap '' XFSZ; ulimit -f " + std::to_string(kib) + "; exec \"$0\" \"$@\""});
+    return argv;
+}
+
+/// argv run as a user that the folder's mode binds: as root (who passes any mode) dropped to
+/// nobody with setpriv.
+std::vector<std::string> unprivileged(std::vector<std::string> argv) {
+    if (::geteuid() == 0)
+        argv.insert(argv.begin(), {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"});
+    return argv;
+}
 
 /// Every line of a CSV has the header's number of fields and the file ends on a newline.
 void checkWholeRows(const fs::path& csv, std::size_t* rows) {
@@ -113,45 +126,49 @@ TEST_CASE("CsvWriter: no space on every write (/dev/full) throws WriteError nami
     CHECK_THROWS_AS(CsvWriter("/proc/hydroleg/t.csv", {"a"}), WriteError);
 }
 
-TEST_CASE("CsvWriter on a full tmpfs keeps only whole rows") {
-    ScratchMount m("csv_full", "size=64k");
-    if (!m.mounted()) return skipUnmounted();
-    const fs::path csv = m.dir() / "t.csv";
+TEST_CASE("CsvWriter past a 64 KiB file-size limit (EFBIG) keeps only whole rows") {
+    const fs::path d = test::scratchDir("csv_fsize");
+    const fs::path csv = d / "t.csv";
     std::size_t written = 0;
-    try {
-        CsvWriter w(csv.string(), {"t", "x", "y", "z"});
-        for (int i = 0; i < 100000; ++i, ++written) w.writeRow({i * 1e-3, 1.0 / (i + 3), -0.125 * i, 3.0e-7 * i});
-        w.close();
-        FAIL("a 64 KiB file system took 100000 rows");
-    } catch (const WriteError& e) {
-        CHECK(std::string(e.what()).find("No space left on device") != std::string::npos);
+    {
+        FileSizeLimit limit(64 * 1024);
+        try {
+            CsvWriter w(csv.string(), {"t", "x", "y", "z"});
+            for (int i = 0; i < 100000; ++i, ++written) w.writeRow({i * 1e-3, 1.0 / (i + 3), -0.125 * i, 3.0e-7 * i});
+            w.close();
+            FAIL("a 64 KiB file took 100000 rows");
+        } catch (const WriteError& e) {
+            CHECK(std::string(e.what()) == csv.string() + ": cannot write (File too large)");
+        }
     }
     std::size_t rows = 0;
     checkWholeRows(csv, &rows);
     CHECK(rows > 100);       // what fitted stayed
     CHECK(rows <= written);  // and no row the writer never finished
     CHECK(fs::file_size(csv) <= 64 * 1024);
+    fs::remove_all(d);
 }
 
-TEST_CASE("hydroleg run: a full disk is exit 1 naming trajectory.csv; what was written stays whole") {
-    ScratchMount m("run_full", "size=1m");
-    if (!m.mounted()) return skipUnmounted();
-    const fs::path out = m.dir() / "run";
-    const ToolResult r = runTool({HYDROLEG_BINARY, "run", kSource + "/scenarios/side_to_side_switching.yaml",
-                                  "--no-render", "--quiet", "--out", out.string()});
+TEST_CASE("hydroleg run: a trajectory.csv that cannot grow past 1 MiB (EFBIG) is exit 1 naming it; its rows stay whole, summary.json says so") {
+    const fs::path out = test::scratchDir("run_fsize");
+    const ToolResult r = runTool(withFileSizeLimit(1024, {HYDROLEG_BINARY, "run", kSource + "/scenarios/side_to_side_switching.yaml",
+                                                         "--no-render", "--quiet", "--out", out.string()}));
     INFO(r.output);
     CHECK(r.exit_code == 1);
-    CHECK(r.output.find((out / "trajectory.csv").string() + ": cannot write (No space left on device)") !=
-          std::string::npos);
-    CHECK(r.output.find("wrote ") == std::string::npos);  // never reported as written
+    CHECK(r.output.find((out / "trajectory.csv").string() + ": cannot write (File too large)") != std::string::npos);
+    CHECK(r.output.find("wrote " + (out / "trajectory.csv").string()) == std::string::npos);  // never reported as written
     std::size_t rows = 0;
     checkWholeRows(out / "trajectory.csv", &rows);
     CHECK(rows > 100);
-    // the disk is full, so summary.json could not be written either: named, and no half file
-    CHECK(r.output.find((out / "summary.json").string() + ": cannot write") != std::string::npos);
-    CHECK_FALSE(fs::exists(out / "summary.json"));
+    CHECK(fs::file_size(out / "trajectory.csv") <= 1024 * 1024);
+    // summary.json is small enough to be written, and says what failed and when
+    const nlohmann::json j = nlohmann::json::parse(test::slurp(out / "summary.json"));
+    REQUIRE(j.at("output_error").is_string());
+    CHECK(j.at("output_error").get<std::string>().find("File too large") != std::string::npos);
+    CHECK(j.at("duration_s").get<double>() < 15);  // the run stopped at the failure
     for (const auto& e : fs::directory_iterator(out))
         CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+    fs::remove_all(out);
 }
 
 TEST_CASE("hydroleg run: a trajectory.csv that takes no bytes (a link to /dev/full) is exit 1, and summary.json says so") {
@@ -169,27 +186,44 @@ TEST_CASE("hydroleg run: a trajectory.csv that takes no bytes (a link to /dev/fu
     fs::remove_all(out);
 }
 
-TEST_CASE("hydroleg run into a read-only folder is exit 2 naming it, before anything runs") {
-    ScratchMount m("run_ro", "size=1m");
-    if (!m.mounted()) return skipUnmounted();
-    fs::create_directories(m.dir() / "run");
-    m.remountReadOnly();
-    const ToolResult r = runTool({HYDROLEG_BINARY, "run", kSource + "/scenarios/up_down.yaml", "--no-render",
-                                  "--quiet", "--out", (m.dir() / "run").string()});
+TEST_CASE("hydroleg run into a folder it may not write is exit 2 naming it, before anything runs") {
+    const fs::path d = test::scratchDir("run_ro");
+    const fs::path run = d / "run";
+    fs::create_directories(run);
+    fs::permissions(d, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                           fs::perms::others_exec);
+    fs::permissions(run, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                             fs::perms::others_read | fs::perms::others_exec);  // 0555
+    const ToolResult r = runTool(unprivileged({HYDROLEG_BINARY, "run", kSource + "/scenarios/up_down.yaml", "--no-render",
+                                               "--quiet", "--out", run.string()}));
     INFO(r.output);
     CHECK(r.exit_code == 2);
-    CHECK(r.output.find((m.dir() / "run").string() + ": output directory is not writable") != std::string::npos);
+    CHECK(r.output.find(run.string() + ": output directory is not writable") != std::string::npos);
+    CHECK(fs::is_empty(run));
+    fs::permissions(run, fs::perms::owner_all, fs::perm_options::add);
+    fs::remove_all(d);
 }
 
-TEST_CASE("a failed whole-file write over a model file (as tune/zmp-identify --write) leaves it as it was") {
-    ScratchMount m("model_write", "size=1m");
-    if (!m.mounted()) return skipUnmounted();
-    const fs::path model = m.dir() / "model.yaml";
+TEST_CASE("a failed whole-file write over a model file (as tune/zmp-identify --write) leaves it as it was, and no temporary") {
+    const fs::path d = test::scratchDir("model_write");
+    const fs::path model = d / "model.yaml";
     fs::copy_file(kSource + "/models/hydroleg_humanoid.yaml", model);
     const std::string before = test::slurp(model);
-    m.remountReadOnly();
-    CHECK_THROWS_AS(writeFileAtomic(model.string(), "cut"), WriteError);
+    {
+        FileSizeLimit limit(1024);  // the new text is 100 KiB: its temporary fails part-way
+        try {
+            writeFileAtomic(model.string(), std::string(100 * 1024, 'x'));
+            FAIL("a 100 KiB write under a 1 KiB limit succeeded");
+        } catch (const WriteError& e) {
+            CHECK(std::string(e.what()).find(model.string()) != std::string::npos);
+            CHECK(e.why() == "File too large");
+        }
+    }
     CHECK(test::slurp(model) == before);
+    std::size_t left = 0;
+    for (const auto& e : fs::directory_iterator(d)) left += e.path().filename() != "model.yaml";
+    CHECK(left == 0);
+    fs::remove_all(d);
 }
 
 TEST_CASE("hydroleg run: an I/O error on trajectory.csv (a pipe whose reader leaves: EPIPE) is exit 1 naming the file") {

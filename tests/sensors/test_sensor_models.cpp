@@ -56,7 +56,7 @@ TEST_CASE("SensorNoise: a seed and stream give the same numbers; normals with me
 }
 
 TEST_CASE("lag: a step reaches 1 − e^(−1) one time constant later, exactly; no cutoff, no lag") {
-    const double f = 5.0, tau = 1 / (2 * M_PI * f);
+    const double tau = 32 * kDt, f = 1 / (2 * M_PI * tau);  // τ = 32 ticks exactly (f ≈ 4.97 Hz)
     CHECK_REL(lagStep(f, kDt), 1 - std::exp(-2 * M_PI * f * kDt), 1e-14);
     CHECK(lagStep(0, kDt) == 1.0);
     CHECK(lagStep(INFINITY, kDt) == 1.0);
@@ -65,9 +65,11 @@ TEST_CASE("lag: a step reaches 1 − e^(−1) one time constant later, exactly; 
     ScalarSensor s(p, kDt, SensorNoise(1, 0));
     CHECK(s.read(0.0) == 0.0);  // the lag starts at its first value
     double y = 0;
-    const long k_tau = 1000;  // ticks to t = k·dt; (1 − α)^k = exp(−k·dt/τ)
-    for (long k = 1; k <= k_tau; ++k) y = s.read(1.0);
-    CHECK_REL(y, 1 - std::exp(-k_tau * kDt / tau), 1e-12);
+    // (1 − α)^k = exp(−k·dt/τ): half a time constant, then one
+    for (long k = 1; k <= 16; ++k) y = s.read(1.0);
+    CHECK_REL(y, 1 - std::exp(-0.5), 1e-12);
+    for (long k = 17; k <= 32; ++k) y = s.read(1.0);
+    CHECK_REL(y, 1 - std::exp(-1.0), 1e-12);  // 0.632: without the lag it would read 1
 }
 
 TEST_CASE("ScalarSensor: bias and noise as set; through the lag the noise's variance is σ²·α/(2 − α)") {

@@ -1,6 +1,6 @@
 # One doctest binary; tests/<folder>/test_<name>.cpp covers src/<folder>/<name>.cpp.
 add_executable(hydroleg_tests
-  test_main.cpp test_layout.cpp test_docs.cpp test_trials.cpp test_studies.cpp
+  test_main.cpp test_layout.cpp test_docs.cpp test_trials.cpp test_studies.cpp test_outputs_doc.cpp
   util/test_parallel.cpp
   io/test_file_write.cpp io/test_number_format.cpp io/test_yaml_override.cpp
   actuation/test_hydraulic_actuator.cpp

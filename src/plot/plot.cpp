@@ -113,8 +113,15 @@ std::vector<JointError> trackingErrors(const CsvTable& csv, double settle_s) {
     return out;
 }
 
+/// The ZMP y the blends were computed from: the sensed one where the run logged it (on the
+/// ground), else zmp_y (-1 if neither).
+int schedulerZmpColumn(const CsvTable& csv) {
+    const int sensed = csv.column("sensed_zmp_y");
+    return sensed >= 0 ? sensed : csv.column("zmp_y");
+}
+
 std::optional<double> inferZmpBoundary(const CsvTable& csv) {
-    const int y = csv.column("zmp_y"), b = csv.column("l_blend");
+    const int y = schedulerZmpColumn(csv), b = csv.column("l_blend");
     if (y < 0 || b < 0) return std::nullopt;
     std::vector<double> estimates;
     for (size_t r = 0; r < csv.rows(); ++r) {
@@ -178,8 +185,10 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
         gp << "unset multiplot\nunset xlabel\n";
     }
 
-    // Fig. 9, lower panel: the ZMP with the switching boundaries, and the legs' blends.
-    const int zy = csv.column("zmp_y");
+    // Fig. 9, lower panel: the ZMP the blends were computed from (the sensed one, with the true
+    // one beside it where both were logged), the switching boundaries, and the legs' blends.
+    const int zy = schedulerZmpColumn(csv), true_zy = csv.column("zmp_y");
+    const bool sensed = zy >= 0 && zy != true_zy;
     bool have_zmp = false;
     if (zy >= 0)
         for (double v : csv.columns[zy]) have_zmp = have_zmp || std::isfinite(v);
@@ -188,10 +197,14 @@ std::vector<std::string> plotRun(const std::string& run_dir) {
         pngs.push_back(png);
         gp << "\nset terminal pngcairo noenhanced size 1000,650 font 'DejaVu Sans,9'\nset output " << quoted(png) << "\n"
            << settle_line << "set multiplot layout 2,1 title "
-           << quoted(info.scenario + ": measured ZMP and the gain switching") << "\n"
+           << quoted(info.scenario + (sensed ? ": the ZMP the scheduler read, and the gain switching"
+                                             : ": ZMP and the gain switching")) << "\n"
            << "set lmargin 12\nset ylabel 'ZMP y [m]'\nunset xlabel\n";
-        std::string plot = "plot " + data + " using 1:" + std::to_string(zy + 1) +
-                           " with lines lw 1.2 lc rgb '#7b2d8e' title 'ZMP y (left +)'";
+        // the true ZMP first, under the sensed one
+        std::string plot = "plot " + data;
+        if (sensed) plot += " using 1:" + std::to_string(true_zy + 1) + " with lines lw 2.5 lc rgb '#bbbbbb' title 'true ZMP y', \\\n     ''";
+        plot += " using 1:" + std::to_string(zy + 1) + " with lines lw 1.2 lc rgb '#7b2d8e' title " +
+                (sensed ? "'sensed ZMP y (left +): the blends follow it'" : "'ZMP y (left +)'");
         if (info.boundary) {
             const double b = *info.boundary;
             int tag = 10;

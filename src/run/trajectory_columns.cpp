@@ -52,6 +52,9 @@ std::vector<TrajectoryColumn> makeColumns() {
     add("zmp_world_y", W::Ground, [](const TickSample& s, int) { return s.zmp_valid ? s.zmp_world.y() : kNan; });
     add("zmp_ref_x", W::Ground, [](const TickSample& s, int) { return s.annotation.zmp_ref_x; });
     add("zmp_ref_y", W::Ground, [](const TickSample& s, int) { return s.annotation.zmp_ref_y; });
+    // the ZMP the scheduler read (sensors and belief), beside the true one (zmp_x, zmp_y)
+    add("sensed_zmp_x", W::Ground, [](const TickSample& s, int) { return s.sensed_zmp.valid ? s.sensed_zmp.x : kNan; });
+    add("sensed_zmp_y", W::Ground, [](const TickSample& s, int) { return s.sensed_zmp.valid ? s.sensed_zmp.y : kNan; });
     for (int i = 0; i < kNumJoints; ++i)
         add(jointNames()[i] + "_tau_ff", W::Feedforward, [](const TickSample& s, int k) { return s.tau_plan[k]; }, i);
     for (int k = 0; k < 4; ++k)

@@ -57,6 +57,7 @@ bool JointControllerHandler::update(State& s) const {
     ValveCommands commands;
     StackRecord record;
     stack_.step(read, t, commands, record);
+    sample.sensed_zmp = record.zmp;
     sample.l_blend = record.l_blend;
     sample.r_blend = record.r_blend;
     sample.estimate_valid = record.estimate_valid;

@@ -713,3 +713,30 @@ TEST_CASE("the ground CSV's full base state: a unit quaternion, and velocities t
     CHECK(worst < 6e-5);
     fs::remove_all(d);
 }
+
+TEST_CASE("sensed_zmp_*: the ZMP the stack read, beside the true one; ideal sensors read it to 0.5 mm, realistic ones do not") {
+    // side to side for 3 s (the sway under way): ideal sensors and the believed feet give the true
+    // ZMP to 26 µm at most (observed; the belief's feet against the plant's); the realistic preset's
+    // 200 Hz force sensors, a tick late and noisy, read it 0.088 m off at the worst (observed)
+    double worst[2] = {0, 0};
+    int k = 0;
+    for (const char* file : {"side_to_side_switching.yaml", "realistic/side_to_side_switching.yaml"}) {
+        CAPTURE(file);
+        const Loaded l = onGround(file);
+        const fs::path d = scratch(std::string("sensed_zmp_") + std::to_string(k));
+        runQuiet(l, 3.0, d);
+        const CsvTable csv = readCsv((d / "trajectory.csv").string());
+        const auto &t = csv.at("time"), &truth = csv.at("zmp_y"), &sensed = csv.at("sensed_zmp_y");
+        int both = 0;
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (t[i] > 2.0 && std::isfinite(truth[i]) && std::isfinite(sensed[i]))
+                worst[k] = std::max(worst[k], std::abs(truth[i] - sensed[i])), ++both;
+        CHECK(both > 900);
+        fs::remove_all(d);
+        ++k;
+    }
+    MESSAGE("largest |sensed − true| ZMP y, ideal " << worst[0] << " m, realistic " << worst[1] << " m");
+    CHECK(worst[0] > 0);       // two computations, not one column twice
+    CHECK(worst[0] < 5e-4);
+    CHECK(worst[1] > 0.01);
+}

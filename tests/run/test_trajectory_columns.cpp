@@ -35,6 +35,8 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
     s.soles[1].force = Eigen::Vector3d(10, 11, 12);
     s.soles[1].moment = Eigen::Vector3d(13, 14, 15);
     s.annotation.zmp_y_ref = 0.04;
+    s.zmp_valid = true, s.zmp_x = 0.011, s.zmp_y = -0.022;  // the true ZMP
+    s.sensed_zmp.valid = true, s.sensed_zmp.x = 0.013, s.sensed_zmp.y = -0.017;  // the one the stack read
     s.estimate.position = Eigen::Vector3d(0.11, 0.21, 0.31);
     s.estimate.orientation = Eigen::Quaterniond(0.5, -0.5, 0.5, 0.5);
     s.estimate.velocity = Eigen::Vector3d(7.5, 8.5, 9.5);
@@ -48,7 +50,7 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
         CHECK(names.size() == header.size());
         CHECK(header.front() == "time");
         CHECK(header[1] == "l_hip_yaw_des");
-        CHECK(header.size() == 1 + 5 * kNumJoints + 11 + (annotated ? 4 : 0) + (ground ? 12 + 22 + 10 : 0) +
+        CHECK(header.size() == 1 + 5 * kNumJoints + 11 + (annotated ? 4 : 0) + (ground ? 12 + 22 + 10 + 2 : 0) +
                                    (ff ? kNumJoints : 0));
         CHECK(valueOf(cols, "time", s) == 1.25);
         CHECK(valueOf(cols, "l_knee_pitch_des", s) == 0.03);
@@ -69,6 +71,9 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
             CHECK(valueOf(cols, "est_pelvis_qw", s) == 0.5);
             CHECK(valueOf(cols, "est_pelvis_qx", s) == -0.5);
             CHECK(valueOf(cols, "est_pelvis_vz", s) == 9.5);
+            CHECK(valueOf(cols, "zmp_y", s) == -0.022);  // the truth, and beside it what was read
+            CHECK(valueOf(cols, "sensed_zmp_x", s) == 0.013);
+            CHECK(valueOf(cols, "sensed_zmp_y", s) == -0.017);
             // the full state, then the estimate, come last, after every column that existed before
             CHECK(header[header.size() - 11] == "r_sole_mz");
             CHECK(header.back() == "est_pelvis_vz");

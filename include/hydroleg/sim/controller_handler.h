@@ -39,7 +39,9 @@ struct TickSample {
     double l_blend = 0, r_blend = 0;  ///< gain blend per leg, −1 low … +1 high
     SimTK::Vec3 pelvis{0, 0, 0};      ///< pelvis origin in ground [m]
     bool zmp_valid = false;           ///< false in the air or with (almost) no sole load
-    double zmp_x = 0, zmp_y = 0;      ///< ZMP in the ZMP frame [m] (NaN when not valid)
+    /// The plant's true ZMP in the ZMP frame, from the simulated sole wrenches and feet [m] (NaN
+    /// when not valid); the controller reads `sensed_zmp` instead
+    double zmp_x = 0, zmp_y = 0;
     double l_foot_fz = 0, r_foot_fz = 0;  ///< vertical force on each sole [N]
     double lowest_non_foot_z = 1e9;   ///< lowest body origin that is not a foot [m]
     std::array<Eigen::Vector2d, 2> foot_xy{};  ///< foot origins on the ground plane (left, right) [m]
@@ -68,6 +70,9 @@ struct TickSample {
     bool estimate_valid = false;
     BaseEstimate estimate;
     double zmp_D = 0;                 ///< the ZMP frame's D at this tick [m] (if valid)
+    /// The ZMP the control stack read this tick: from the sole sensors' readings and the believed
+    /// feet (what the gain scheduler's blends and the motion's feedback were computed from)
+    FramedZmp sensed_zmp;
     MotionAnnotation annotation;      ///< what a feedback motion reported (NaN otherwise)
     /// The state at this tick, realized to Velocity; valid only during onTick (renderers read it).
     const SimTK::State* state = nullptr;

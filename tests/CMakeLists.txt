@@ -19,6 +19,7 @@ add_executable(hydroleg_tests
   analysis/test_bode.cpp analysis/test_monte_carlo.cpp analysis/test_push_recovery.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
   plot/test_plot.cpp plot/test_sweep_plot.cpp
   view/test_replay_page.cpp
+  cli/test_model_commands.cpp
   test_fuzz_regressions.cpp ${PROJECT_SOURCE_DIR}/fuzz/loader_probe.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)

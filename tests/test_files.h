@@ -27,4 +27,10 @@ inline std::string slurp(const std::filesystem::path& p) {
     return ss.str();
 }
 
+/// Writes `text` to `p` (a test's input file).
+inline void writeText(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream out(p);
+    out << text;
+}
+
 }  // namespace hydroleg::test

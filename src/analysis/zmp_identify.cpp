@@ -18,6 +18,9 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
                                       const std::string& out_dir) {
     if (sc.motion != MotionKind::PelvisStep)
         throw InputError(sc.file + ": zmp-identify needs a scenario with motion type pelvis_step");
+    if (sc.plant.any())
+        refuseScenarioKey(sc, "plant", "zmp-identify fits the nominal model's pendulum, and --write keeps it in the model "
+                                       "file; a plant: block would fit the mismatched plant instead: remove it");
     Scenario run = sc;
     run.output.render.enabled = false;
     RunOptions opts;
@@ -42,7 +45,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     const CsvTable csv = readCsv(out_dir + "/trajectory.csv");
     const auto& t = csv.at("time");
     const auto& y = csv.at("pelvis_cmd_y");
-    const auto& p = csv.at("zmp_y");
+    const auto& p = csv.at("sensed_zmp_y");  // what the robot's sole sensors give, not the plant's truth
     std::vector<double> ts, ys, ps;
     for (size_t k = 0; k < t.size(); ++k)
         if (t[k] >= sc.settle_s - 1e-9 && std::isfinite(p[k])) {

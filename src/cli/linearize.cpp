@@ -1,4 +1,5 @@
-// hydroleg linearize SCENARIO [--time T] [--json]: the plant's linear model at the posture the
+// hydroleg linearize SCENARIO [--time T] [--json]: the scenario's plant (its ground: and plant: blocks
+// applied, as a run simulates it) linearized at the posture the nominal model's
 // scenario's motion asks for at motion time T, held still (sim/linearize.h), each joint's
 // diagonal beside eq. (1)'s row of its paper model and our locked-joint figures (hydroleg joints).
 #include "commands.h"
@@ -7,6 +8,7 @@
 #include "hydroleg/sim/linearize.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/robot_model.h"
+#include "hydroleg/run/simulation.h"
 #include "hydroleg/sim/motion_factory.h"
 #include "hydroleg/sim/scenario.h"
 
@@ -29,8 +31,12 @@ struct LinearizeArgs {
 int linearizeCommand(const LinearizeArgs& a) {
     const Scenario sc = loadScenario(a.scenario_path);
     const RobotModel model = loadRobotModel(sc.model_file);
-    Humanoid robot(model, sc.support, sc.pelvis_height_m);
-    const std::unique_ptr<Motion> motion = makeMotion(sc, model, robot);
+    // the posture from the nominal model, as the controller plans it; the plant linearized there
+    // is the scenario's (its ground: and plant: blocks applied, as `hydroleg run` simulates it)
+    const RobotModel plant = plantModel(model, sc);
+    Humanoid nominal(model, sc.support, sc.pelvis_height_m);
+    const std::unique_ptr<Motion> motion = makeMotion(sc, model, nominal);
+    Humanoid robot(plant, sc.support, sc.pelvis_height_m);
     robot.system().realizeTopology();
     const JointTargets target = motion->targets(a.time_s);
     if (!target.reachable())
@@ -38,7 +44,7 @@ int linearizeCommand(const LinearizeArgs& a) {
                          " s is out of reach of the " + target.unreachableLegs());
     const SimTK::State s = holdingState(robot, target.q);
     const Linearization L = linearize(robot, s);
-    const auto calibration = calibrateJoints(model);
+    const auto calibration = calibrateJoints(plant);
     nlohmann::json joints = nlohmann::json::object();
     for (int i = 0; i < kNumJoints; ++i) {
         const JointCalibration& c = calibration[i];
@@ -58,6 +64,8 @@ int linearizeCommand(const LinearizeArgs& a) {
         for (Eigen::Index k = 0; k < ev.size(); ++k) eig.push_back({ev(k).real(), ev(k).imag()});
         const nlohmann::json j = {{"scenario", sc.name},
                                   {"time_s", a.time_s},
+                                  {"plant_scaled", sc.plant.any()},
+                                  {"ground_override", sc.ground.any()},
                                   {"states", L.states},
                                   {"inputs", std::vector<std::string>(jointNames().begin(), jointNames().end())},
                                   {"A", matrixJson(L.A)},
@@ -71,6 +79,9 @@ int linearizeCommand(const LinearizeArgs& a) {
     std::printf("Linearization of %s at motion time %g s, held still: %d states, 14 valve inputs\n"
                 "  (central differences of Simbody's derivatives; step residual %.1e)\n",
                 sc.name.c_str(), a.time_s, int(L.A.rows()), L.step_residual);
+    if (sc.plant.any() || sc.ground.any())
+        std::printf("  the scenario's plant: its %s applied (the posture is the nominal model's)\n",
+                    sc.plant.any() && sc.ground.any() ? "plant: and ground: blocks" : sc.plant.any() ? "plant: block" : "ground: block");
     std::printf("  %-14s %12s %12s %10s | %10s %10s %10s | %10s %9s\n", "joint", "dθ̈/dθ", "dθ̈/dθ̇",
                 "dθ̈/dτ", "paper", "paper", "paper", "1/I locked", "-mgl/I");
     for (int i = 0; i < kNumJoints; ++i) {

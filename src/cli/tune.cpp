@@ -98,9 +98,13 @@ std::string commandLine(const TuneArgs& a, const TuneOptions& opts) {
 int tuneCommand(const TuneArgs& a) {
     std::vector<Scenario> scenarios;
     for (const auto& p : a.scenario_paths) scenarios.push_back(loadScenario(p));
-    for (const auto& sc : scenarios)
+    for (const auto& sc : scenarios) {
         if (sc.model_file != scenarios.front().model_file)
             throw InputError(sc.file + ": all tuned scenarios must use the same model file");
+        if (a.write && sc.plant.any())
+            refuseScenarioKey(sc, "plant", "tune --write keeps its gains in the model file; tuned on a plant: block they "
+                                           "would be the mismatched plant's: tune without --write, or remove it");
+    }
     const RobotModel model = loadRobotModel(scenarios.front().model_file);
     const TuneOptions opts = tuneOptions(a);
     const std::string cmd = commandLine(a, opts);

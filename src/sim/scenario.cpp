@@ -529,6 +529,12 @@ void readPlantBlock(YamlMap& top, Scenario& s) {
 
 Scenario loadScenario(const std::string& path) { return loadScenario(path, {}); }
 
+void refuseScenarioKey(const Scenario& sc, const std::string& key, const std::string& message) {
+    YamlMap root(YamlField(loadYamlFile(sc.file), sc.file, ""));
+    if (const auto f = root.optional(key)) f->fail(message);
+    throw InputError(sc.file + ": " + key + ": " + message);  // set by an override, not in the file
+}
+
 Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides) {
     Scenario s;
     s.file = path;

@@ -1,6 +1,7 @@
 // `hydroleg zmp-identify`: the pendulum of the ZMP controller identified from the simulated
 // robot. A pelvis_step scenario moves the standing robot's pelvis sideways by a small smooth
-// step; the measured ZMP's response is fitted by the flexible-joint pendulum (zmp_pendulum.h)
+// step; the ZMP's response as the sole sensors read it (sensed_zmp_y: the robot's own
+// measurement, never the simulator's truth) is fitted by the flexible-joint pendulum (zmp_pendulum.h)
 // with the robot's mass and its mass centre's height from Simbody, giving the spring K, the
 // damper c and the share α of the mass that moves with the pelvis.
 #pragma once
@@ -22,7 +23,9 @@ struct ZmpIdentification {
     std::string out_dir;  ///< where the step run's CSV is
 };
 
-/// Runs the pelvis_step scenario (writing its CSV into out_dir) and fits the pendulum.
+/// Runs the pelvis_step scenario (writing its CSV into out_dir) and fits the pendulum. A
+/// scenario with a plant: block is refused (InputError naming its line): the fit is the nominal
+/// model's.
 ZmpIdentification identifyZmpPendulum(const Scenario& scenario, const RobotModel& model,
                                       const std::string& out_dir);
 

@@ -117,4 +117,8 @@ Scenario loadScenario(const std::string& path);
 /// strictly as the file itself: an error in an override names the file and the key, no line.
 Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides);
 
+/// Refuses a top-level key the scenario has, for a command that cannot honour it: InputError
+/// "file:line:col: key: message" (exit 2).
+[[noreturn]] void refuseScenarioKey(const Scenario& sc, const std::string& key, const std::string& message);
+
 }  // namespace hydroleg

@@ -186,3 +186,30 @@ TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ 
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
     CHECK(trials.size() == 59);
 }
+
+TEST_CASE("in the air against Table III joint by joint (README): every row met but the knees' mean, missed by 36-43 %") {
+    // models/paper_results.yaml's Table III gives the left leg; the right leg is held to the same
+    // rows. Measured: the knees' mean 0.0019 (left) and 0.0020 (right) against 0.0014; everything
+    // else within its row (the nearest, the right hip pitch's mean, 0.0024 against 0.0025)
+    const YAML::Node rows = YAML::LoadFile(kSource + "/models/paper_results.yaml")["table_iii"]["joints"];
+    const nlohmann::json j = summaryJson(runTrial("in_air_walking", false));
+    int met = 0, missed = 0;
+    for (const std::string& name : jointNames()) {
+        const std::string row = "l" + name.substr(1);  // the left leg's row for either leg
+        CAPTURE(name);
+        const double max = j.at("joints").at(name).at("max_abs_error_rad").get<double>();
+        const double mean = j.at("joints").at(name).at("mean_abs_error_rad").get<double>();
+        CHECK(max <= rows[row]["max"].as<double>());
+        const double paper_mean = rows[row]["mean"].as<double>();
+        if (name.find("knee") != std::string::npos) {
+            CHECK(mean > 1.3 * paper_mean);  // missed, as README says
+            CHECK(mean < 1.5 * paper_mean);
+            ++missed;
+        } else {
+            CHECK(mean <= paper_mean);
+            ++met;
+        }
+    }
+    CHECK(met == 12);
+    CHECK(missed == 2);
+}

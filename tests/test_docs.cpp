@@ -103,3 +103,17 @@ TEST_CASE("the link finder sees links and images, skips web addresses, and makes
           "matching-the-papers-joint-models-and-where-one-rigid-leg-cannot");
     CHECK(anchorsOf("# Top\ntext\n## The scenarios\n") == std::set<std::string>{"top", "the-scenarios"});
 }
+
+TEST_CASE("every source, header or test file the pages name exists (a moved test leaves no stale path)") {
+    const std::regex path_re(R"(\b(?:tests|src|include)/[A-Za-z0-9_./+-]*\.(?:cpp|h|yaml))");
+    int named = 0;
+    for (const fs::path& page : markdownPages()) {
+        const std::string text = hydroleg::test::slurp(page);
+        for (std::sregex_iterator m(text.begin(), text.end(), path_re), end; m != end; ++m) {
+            INFO(page.filename().string() << " names " << m->str());
+            CHECK(fs::exists(kRoot / m->str()));
+            ++named;
+        }
+    }
+    CHECK(named > 100);
+}

@@ -46,6 +46,10 @@ def figures(j, name=""):
                   "peak_foot_fz_N", "stance_max_abs_error_rad", "stance_worst_mean_abs_error_rad",
                   "swing_max_abs_error_rad"]:
             put("walking." + k, j["walking"][k])
+    if "estimator" in j:  # the base estimate's error against the truth (sensors.md); below 1e-7 it is rounding
+        for k in ["position_rms_m", "velocity_rms_mps", "tilt_rms_rad"]:
+            if abs(j["estimator"][k]) >= 1e-7:
+                put("estimator." + k, j["estimator"][k])
     for i, s in enumerate(j.get("zmp_steps", [])):
         put(f"zmp_steps.{i}.mean_abs_error_last_1s_m", s["mean_abs_error_last_1s_m"])
         put(f"zmp_steps.{i}.opposite_swing_m", s["opposite_swing_m"])
@@ -90,7 +94,7 @@ def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     exe = os.path.abspath(os.path.join(build, "hydroleg"))
     names = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios")) if f.endswith(".yaml"))
-    for sub in ("mimo", "robustness", "robustness/adaptive", "pid"):
+    for sub in ("mimo", "robustness", "robustness/adaptive", "pid", "realistic"):
         names += sorted(sub + "/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", sub)) if f.endswith(".yaml"))
     lines = [
         "# The figures behind what README and docs/ publish of the shipped trials (trials.md, walking.md), as",

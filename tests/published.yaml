@@ -23,6 +23,9 @@ trials:
     zmp_y_range_m.1: 0.0362432
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 4.90788e-05
+    estimator.velocity_rms_mps: 0.000168767
+    estimator.tilt_rms_rad: 6.50281e-05
   side_to_side_fixed:
     fell: false
     worst_max_abs_error_rad: 0.0134022
@@ -31,6 +34,9 @@ trials:
     zmp_y_range_m.1: 0.133308
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 0.00129195
+    estimator.velocity_rms_mps: 0.00198433
+    estimator.tilt_rms_rad: 0.000285352
   side_to_side_fixed_soft_ground:
     fell: true
     fall_time_s: 5.837
@@ -40,6 +46,9 @@ trials:
     zmp_y_range_m.1: 0.131691
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 0.00754466
+    estimator.velocity_rms_mps: 0.019512
+    estimator.tilt_rms_rad: 0.000406489
   side_to_side_switching:
     fell: false
     worst_max_abs_error_rad: 0.00268433
@@ -48,6 +57,9 @@ trials:
     zmp_y_range_m.1: 0.11009
     blend_crossings.left: 8
     blend_crossings.right: 8
+    estimator.position_rms_m: 0.000267877
+    estimator.velocity_rms_mps: 0.000979136
+    estimator.tilt_rms_rad: 0.000275682
   side_to_side_switching_fast:
     fell: false
     worst_max_abs_error_rad: 0.00293103
@@ -56,6 +68,9 @@ trials:
     zmp_y_range_m.1: 0.111871
     blend_crossings.left: 10
     blend_crossings.right: 10
+    estimator.position_rms_m: 0.000529223
+    estimator.velocity_rms_mps: 0.00152492
+    estimator.tilt_rms_rad: 0.000619177
   side_to_side_switching_lossless_soles:
     fell: false
     worst_max_abs_error_rad: 0.00421668
@@ -64,6 +79,9 @@ trials:
     zmp_y_range_m.1: 0.130708
     blend_crossings.left: 22
     blend_crossings.right: 22
+    estimator.position_rms_m: 0.000848075
+    estimator.velocity_rms_mps: 0.00181761
+    estimator.tilt_rms_rad: 0.000817501
   side_to_side_switching_slow:
     fell: false
     worst_max_abs_error_rad: 0.00145087
@@ -72,6 +90,9 @@ trials:
     zmp_y_range_m.1: 0.0443584
     blend_crossings.left: 3
     blend_crossings.right: 3
+    estimator.position_rms_m: 3.68516e-05
+    estimator.velocity_rms_mps: 0.000148954
+    estimator.tilt_rms_rad: 4.83883e-05
   side_to_side_switching_soft_ground:
     fell: false
     worst_max_abs_error_rad: 0.0028151
@@ -80,12 +101,18 @@ trials:
     zmp_y_range_m.1: 0.105776
     blend_crossings.left: 8
     blend_crossings.right: 8
+    estimator.position_rms_m: 0.000630046
+    estimator.velocity_rms_mps: 0.00125002
+    estimator.tilt_rms_rad: 0.000296218
   up_down:
     fell: false
     worst_max_abs_error_rad: 0.00465956
     worst_mean_abs_error_rad: 0.00260542
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 9.87929e-06
+    estimator.velocity_rms_mps: 2.75036e-05
+    estimator.tilt_rms_rad: 4.77798e-06
   walking_adaptive:
     fell: false
     worst_max_abs_error_rad: 0.00496166
@@ -104,6 +131,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00496166
     walking.stance_worst_mean_abs_error_rad: 0.00235459
     walking.swing_max_abs_error_rad: 0.00352033
+    estimator.position_rms_m: 0.00211411
+    estimator.velocity_rms_mps: 0.00214608
+    estimator.tilt_rms_rad: 0.000591825
   walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.00496166
@@ -122,6 +152,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00496166
     walking.stance_worst_mean_abs_error_rad: 0.00235459
     walking.swing_max_abs_error_rad: 0.00352033
+    estimator.position_rms_m: 0.00211427
+    estimator.velocity_rms_mps: 0.00214611
+    estimator.tilt_rms_rad: 0.000591841
   walking_ground_eq5:
     fell: false
     worst_max_abs_error_rad: 0.0159586
@@ -140,6 +173,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.012565
     walking.stance_worst_mean_abs_error_rad: 0.00634918
     walking.swing_max_abs_error_rad: 0.0159586
+    estimator.position_rms_m: 0.00758082
+    estimator.velocity_rms_mps: 0.00298745
+    estimator.tilt_rms_rad: 0.000608693
   walking_ground_eq5_fixed:
     fell: false
     worst_max_abs_error_rad: 0.026653
@@ -158,6 +194,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0234874
     walking.stance_worst_mean_abs_error_rad: 0.0141603
     walking.swing_max_abs_error_rad: 0.026653
+    estimator.position_rms_m: 0.00292567
+    estimator.velocity_rms_mps: 0.00327413
+    estimator.tilt_rms_rad: 0.000822143
   walking_ground_fixed:
     fell: false
     worst_max_abs_error_rad: 0.00623127
@@ -176,6 +215,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00623127
     walking.stance_worst_mean_abs_error_rad: 0.00281759
     walking.swing_max_abs_error_rad: 0.0034783
+    estimator.position_rms_m: 0.00374249
+    estimator.velocity_rms_mps: 0.00196735
+    estimator.tilt_rms_rad: 0.000628975
   walking_sidestep:
     fell: false
     worst_max_abs_error_rad: 0.00344858
@@ -194,6 +236,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00155603
     walking.stance_worst_mean_abs_error_rad: 0.000886102
     walking.swing_max_abs_error_rad: 0.00229273
+    estimator.position_rms_m: 0.00172832
+    estimator.velocity_rms_mps: 0.00108043
+    estimator.tilt_rms_rad: 0.000277541
     walking.end_feet_midpoint_m.1: 0.497993
     walking.commanded_end.position_error_m: 0.00500374
     walking.commanded_end.heading_error_deg: 0.31737
@@ -215,6 +260,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00162074
     walking.stance_worst_mean_abs_error_rad: 0.000747219
     walking.swing_max_abs_error_rad: 0.00131574
+    estimator.position_rms_m: 0.00136983
+    estimator.velocity_rms_mps: 0.00105781
+    estimator.tilt_rms_rad: 0.00026415
     walking.end_heading_deg: 89.7862
     walking.commanded_end.position_error_m: 0.00835044
     walking.commanded_end.heading_error_deg: -0.21383
@@ -236,6 +284,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00323529
     walking.stance_worst_mean_abs_error_rad: 0.00152327
     walking.swing_max_abs_error_rad: 0.00244148
+    estimator.position_rms_m: 0.00326136
+    estimator.velocity_rms_mps: 0.00175058
+    estimator.tilt_rms_rad: 0.000360997
     walking.end_heading_deg: 90.0536
     walking.end_feet_midpoint_m.0: 0.916985
     walking.end_feet_midpoint_m.1: 0.872044
@@ -249,6 +300,9 @@ trials:
     zmp_y_range_m.1: 0.0623422
     blend_crossings.left: 1
     blend_crossings.right: 1
+    estimator.position_rms_m: 2.15045e-05
+    estimator.velocity_rms_mps: 0.000110086
+    estimator.tilt_rms_rad: 2.63297e-05
     zmp_steps.0.mean_abs_error_last_1s_m: 0.00017835
     zmp_steps.0.opposite_swing_m: 0.0130667
     zmp_steps.1.mean_abs_error_last_1s_m: 0.000356348
@@ -263,6 +317,9 @@ trials:
     zmp_y_range_m.1: 0.0640124
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 2.3175e-05
+    estimator.velocity_rms_mps: 9.22066e-05
+    estimator.tilt_rms_rad: 2.57983e-05
     zmp_steps.0.mean_abs_error_last_1s_m: 0.000113339
     zmp_steps.0.opposite_swing_m: 0.0123821
     zmp_steps.1.mean_abs_error_last_1s_m: 0.000226179
@@ -277,6 +334,9 @@ trials:
     zmp_y_range_m.1: 0.0750047
     blend_crossings.left: 3
     blend_crossings.right: 3
+    estimator.position_rms_m: 0.000104763
+    estimator.velocity_rms_mps: 0.000808161
+    estimator.tilt_rms_rad: 0.000132208
   zmp_identify_fixed_gains:
     fell: false
     worst_max_abs_error_rad: 0.00288287
@@ -285,6 +345,9 @@ trials:
     zmp_y_range_m.1: 0.0749481
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 0.000108772
+    estimator.velocity_rms_mps: 0.000858451
+    estimator.tilt_rms_rad: 0.000133835
   zmp_identify_lossless_soles:
     fell: false
     worst_max_abs_error_rad: 0.00237857
@@ -293,6 +356,9 @@ trials:
     zmp_y_range_m.1: 0.0882928
     blend_crossings.left: 10
     blend_crossings.right: 10
+    estimator.position_rms_m: 0.000303481
+    estimator.velocity_rms_mps: 0.00177039
+    estimator.tilt_rms_rad: 0.000372052
   mimo/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.0232358
@@ -305,12 +371,18 @@ trials:
     zmp_y_range_m.1: 0.112696
     blend_crossings.left: 7
     blend_crossings.right: 7
+    estimator.position_rms_m: 0.000144023
+    estimator.velocity_rms_mps: 0.000505472
+    estimator.tilt_rms_rad: 0.000184531
   mimo/up_down:
     fell: false
     worst_max_abs_error_rad: 0.0147217
     worst_mean_abs_error_rad: 0.00778648
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 1.26108e-05
+    estimator.velocity_rms_mps: 3.42643e-05
+    estimator.tilt_rms_rad: 7.1448e-06
   mimo/walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.0467306
@@ -329,6 +401,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0225523
     walking.stance_worst_mean_abs_error_rad: 0.0060787
     walking.swing_max_abs_error_rad: 0.0441608
+    estimator.position_rms_m: 0.0199786
+    estimator.velocity_rms_mps: 0.00721557
+    estimator.tilt_rms_rad: 0.00047817
   mimo/zmp_control:
     fell: false
     worst_max_abs_error_rad: 0.00777322
@@ -337,6 +412,9 @@ trials:
     zmp_y_range_m.1: 0.0560055
     blend_crossings.left: 1
     blend_crossings.right: 1
+    estimator.position_rms_m: 2.89511e-05
+    estimator.velocity_rms_mps: 0.000107474
+    estimator.tilt_rms_rad: 3.69846e-05
     zmp_steps.0.mean_abs_error_last_1s_m: 0.00325866
     zmp_steps.0.opposite_swing_m: 0.00798799
     zmp_steps.1.mean_abs_error_last_1s_m: 0.00632314
@@ -351,18 +429,27 @@ trials:
     zmp_y_range_m.1: 0.119004
     blend_crossings.left: 10
     blend_crossings.right: 10
+    estimator.position_rms_m: 0.000256605
+    estimator.velocity_rms_mps: 0.00095467
+    estimator.tilt_rms_rad: 0.000260389
   robustness/standing_fixed:
     fell: false
     worst_max_abs_error_rad: 0.00014098
     worst_mean_abs_error_rad: 6.52648e-05
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 7.70168e-06
+    estimator.velocity_rms_mps: 1.37367e-05
+    estimator.tilt_rms_rad: 2.19481e-06
   robustness/standing_mimo:
     fell: false
     worst_max_abs_error_rad: 0.000130119
     worst_mean_abs_error_rad: 4.67462e-05
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 8.27991e-06
+    estimator.velocity_rms_mps: 1.73651e-06
+    estimator.tilt_rms_rad: 5.23136e-07
   robustness/standing_push_fixed:
     fell: false
     worst_max_abs_error_rad: 0.0179243
@@ -371,6 +458,9 @@ trials:
     zmp_y_range_m.1: 0.136704
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 0.00217087
+    estimator.velocity_rms_mps: 0.00682336
+    estimator.tilt_rms_rad: 0.000395948
   robustness/standing_push_switching:
     fell: false
     worst_max_abs_error_rad: 0.00648585
@@ -379,12 +469,18 @@ trials:
     zmp_y_range_m.1: 0.137671
     blend_crossings.left: 5
     blend_crossings.right: 5
+    estimator.position_rms_m: 0.00163469
+    estimator.velocity_rms_mps: 0.00621169
+    estimator.tilt_rms_rad: 0.000536006
   robustness/standing_switching:
     fell: false
     worst_max_abs_error_rad: 0.00014098
     worst_mean_abs_error_rad: 6.52646e-05
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 7.70168e-06
+    estimator.velocity_rms_mps: 1.37367e-05
+    estimator.tilt_rms_rad: 2.19481e-06
   robustness/walk_push_backward:
     fell: true
     fall_time_s: 8.095
@@ -404,6 +500,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0277845
     walking.stance_worst_mean_abs_error_rad: 0.00509727
     walking.swing_max_abs_error_rad: 0.107741
+    estimator.position_rms_m: 0.0304512
+    estimator.velocity_rms_mps: 0.114523
+    estimator.tilt_rms_rad: 0.00116433
   robustness/walk_push_forward:
     fell: false
     worst_max_abs_error_rad: 0.0276306
@@ -422,6 +521,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0225004
     walking.stance_worst_mean_abs_error_rad: 0.00251306
     walking.swing_max_abs_error_rad: 0.0276306
+    estimator.position_rms_m: 0.0215585
+    estimator.velocity_rms_mps: 0.0121071
+    estimator.tilt_rms_rad: 0.00108361
   robustness/walk_push_lateral:
     fell: true
     fall_time_s: 8.006
@@ -441,6 +543,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0326398
     walking.stance_worst_mean_abs_error_rad: 0.00565544
     walking.swing_max_abs_error_rad: 0.0967969
+    estimator.position_rms_m: 0.0213545
+    estimator.velocity_rms_mps: 0.0760885
+    estimator.tilt_rms_rad: 0.00115024
   robustness/walk_push_stance:
     fell: true
     fall_time_s: 8.109
@@ -460,6 +565,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0547663
     walking.stance_worst_mean_abs_error_rad: 0.00659507
     walking.swing_max_abs_error_rad: 0.0495746
+    estimator.position_rms_m: 0.0223398
+    estimator.velocity_rms_mps: 0.0550796
+    estimator.tilt_rms_rad: 0.00169534
   robustness/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.00990156
@@ -478,6 +586,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00520992
     walking.stance_worst_mean_abs_error_rad: 0.00197451
     walking.swing_max_abs_error_rad: 0.00719566
+    estimator.position_rms_m: 0.00596239
+    estimator.velocity_rms_mps: 0.00254759
+    estimator.tilt_rms_rad: 0.00059258
   robustness/walk_slope_5_down:
     fell: true
     fall_time_s: 6.447
@@ -497,6 +608,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.053113
     walking.stance_worst_mean_abs_error_rad: 0.00625282
     walking.swing_max_abs_error_rad: 0.108321
+    estimator.position_rms_m: 0.0480022
+    estimator.velocity_rms_mps: 0.103418
+    estimator.tilt_rms_rad: 0.00192238
   robustness/walk_slope_5_up:
     fell: true
     fall_time_s: 7.709
@@ -516,6 +630,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0262826
     walking.stance_worst_mean_abs_error_rad: 0.00583731
     walking.swing_max_abs_error_rad: 0.0893716
+    estimator.position_rms_m: 0.0305896
+    estimator.velocity_rms_mps: 0.0622314
+    estimator.tilt_rms_rad: 0.0014265
   robustness/walk_step_down:
     fell: true
     fall_time_s: 10.192
@@ -535,6 +652,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0518985
     walking.stance_worst_mean_abs_error_rad: 0.00496803
     walking.swing_max_abs_error_rad: 0.0254332
+    estimator.position_rms_m: 0.0179612
+    estimator.velocity_rms_mps: 0.0366634
+    estimator.tilt_rms_rad: 0.00103028
   robustness/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.591
@@ -554,6 +674,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.047273
     walking.stance_worst_mean_abs_error_rad: 0.00362484
     walking.swing_max_abs_error_rad: 0.0698232
+    estimator.position_rms_m: 0.0122512
+    estimator.velocity_rms_mps: 0.0451982
+    estimator.tilt_rms_rad: 0.000948733
   robustness/walk_step_up:
     fell: true
     fall_time_s: 10.528
@@ -573,6 +696,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0466101
     walking.stance_worst_mean_abs_error_rad: 0.00589971
     walking.swing_max_abs_error_rad: 0.0771791
+    estimator.position_rms_m: 0.0193243
+    estimator.velocity_rms_mps: 0.0489848
+    estimator.tilt_rms_rad: 0.0014364
   robustness/walk_step_up_3cm:
     fell: true
     fall_time_s: 8.652
@@ -592,6 +718,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0305357
     walking.stance_worst_mean_abs_error_rad: 0.00533764
     walking.swing_max_abs_error_rad: 0.0832396
+    estimator.position_rms_m: 0.0213928
+    estimator.velocity_rms_mps: 0.0481048
+    estimator.tilt_rms_rad: 0.000876188
   robustness/adaptive/walk_push_backward:
     fell: true
     fall_time_s: 8.584
@@ -611,6 +740,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0303384
     walking.stance_worst_mean_abs_error_rad: 0.00479738
     walking.swing_max_abs_error_rad: 0.0237192
+    estimator.position_rms_m: 0.00469918
+    estimator.velocity_rms_mps: 0.012339
+    estimator.tilt_rms_rad: 0.000914384
   robustness/adaptive/walk_push_forward:
     fell: true
     fall_time_s: 8.971
@@ -630,6 +762,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0699379
     walking.stance_worst_mean_abs_error_rad: 0.00549113
     walking.swing_max_abs_error_rad: 0.271719
+    estimator.position_rms_m: 0.0328223
+    estimator.velocity_rms_mps: 0.0962746
+    estimator.tilt_rms_rad: 0.00400816
   robustness/adaptive/walk_push_lateral:
     fell: false
     worst_max_abs_error_rad: 0.071273
@@ -648,6 +783,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0284355
     walking.stance_worst_mean_abs_error_rad: 0.00239248
     walking.swing_max_abs_error_rad: 0.0379338
+    estimator.position_rms_m: 0.00459649
+    estimator.velocity_rms_mps: 0.0116623
+    estimator.tilt_rms_rad: 0.00191745
   robustness/adaptive/walk_push_stance:
     fell: true
     fall_time_s: 9.139
@@ -667,6 +805,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.139992
     walking.stance_worst_mean_abs_error_rad: 0.00495886
     walking.swing_max_abs_error_rad: 0.188322
+    estimator.position_rms_m: 0.0268409
+    estimator.velocity_rms_mps: 0.066746
+    estimator.tilt_rms_rad: 0.00371139
   robustness/adaptive/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.0264013
@@ -685,6 +826,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.00520992
     walking.stance_worst_mean_abs_error_rad: 0.00205957
     walking.swing_max_abs_error_rad: 0.00662571
+    estimator.position_rms_m: 0.00647292
+    estimator.velocity_rms_mps: 0.00328446
+    estimator.tilt_rms_rad: 0.00071394
   robustness/adaptive/walk_slope_5_down:
     fell: true
     fall_time_s: 6.226
@@ -704,6 +848,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0252448
     walking.stance_worst_mean_abs_error_rad: 0.00598216
     walking.swing_max_abs_error_rad: 0.0251903
+    estimator.position_rms_m: 0.0259598
+    estimator.velocity_rms_mps: 0.0655206
+    estimator.tilt_rms_rad: 0.00354575
   robustness/adaptive/walk_slope_5_up:
     fell: true
     fall_time_s: 7.808
@@ -723,6 +870,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.109295
     walking.stance_worst_mean_abs_error_rad: 0.00558163
     walking.swing_max_abs_error_rad: 0.126953
+    estimator.position_rms_m: 0.0158966
+    estimator.velocity_rms_mps: 0.0505297
+    estimator.tilt_rms_rad: 0.00169716
   robustness/adaptive/walk_step_down:
     fell: true
     fall_time_s: 11.322
@@ -742,6 +892,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.059722
     walking.stance_worst_mean_abs_error_rad: 0.00396181
     walking.swing_max_abs_error_rad: 0.25028
+    estimator.position_rms_m: 0.0154131
+    estimator.velocity_rms_mps: 0.0370429
+    estimator.tilt_rms_rad: 0.00189669
   robustness/adaptive/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.754
@@ -761,6 +914,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0159265
     walking.stance_worst_mean_abs_error_rad: 0.00265263
     walking.swing_max_abs_error_rad: 0.00849078
+    estimator.position_rms_m: 0.00807835
+    estimator.velocity_rms_mps: 0.0345945
+    estimator.tilt_rms_rad: 0.00245615
   robustness/adaptive/walk_step_up:
     fell: false
     worst_max_abs_error_rad: 0.0570727
@@ -779,6 +935,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0154444
     walking.stance_worst_mean_abs_error_rad: 0.00337494
     walking.swing_max_abs_error_rad: 0.0302918
+    estimator.position_rms_m: 0.00985626
+    estimator.velocity_rms_mps: 0.0079249
+    estimator.tilt_rms_rad: 0.002044
   robustness/adaptive/walk_step_up_3cm:
     fell: true
     fall_time_s: 9.024
@@ -798,6 +957,9 @@ trials:
     walking.stance_max_abs_error_rad: 0.0384393
     walking.stance_worst_mean_abs_error_rad: 0.00529606
     walking.swing_max_abs_error_rad: 0.0319693
+    estimator.position_rms_m: 0.0291864
+    estimator.velocity_rms_mps: 0.0558781
+    estimator.tilt_rms_rad: 0.00418945
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242
@@ -811,6 +973,299 @@ trials:
     zmp_y_range_m.1: 0.137903
     blend_crossings.left: 0
     blend_crossings.right: 0
+    estimator.position_rms_m: 0.0161611
+    estimator.velocity_rms_mps: 0.0287629
+    estimator.tilt_rms_rad: 0.02029
+  realistic/in_air_walking:
+    fell: false
+    worst_max_abs_error_rad: 0.0378346
+    worst_mean_abs_error_rad: 0.0230745
+  realistic/in_air_walking_paper_gains:
+    fell: false
+    worst_max_abs_error_rad: 0.0377241
+    worst_mean_abs_error_rad: 0.0230901
+  realistic/side_to_side_double_support:
+    fell: false
+    worst_max_abs_error_rad: 0.00186773
+    worst_mean_abs_error_rad: 0.000792001
+    zmp_y_range_m.0: -0.0411849
+    zmp_y_range_m.1: 0.0405772
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    estimator.position_rms_m: 0.000330759
+    estimator.velocity_rms_mps: 0.000654546
+    estimator.tilt_rms_rad: 0.000350344
+  realistic/side_to_side_fixed:
+    fell: true
+    fall_time_s: 4.558
+    worst_max_abs_error_rad: 0.30516
+    worst_mean_abs_error_rad: 0.00844862
+    zmp_y_range_m.0: -0.130761
+    zmp_y_range_m.1: 0.156717
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    estimator.position_rms_m: 0.0081661
+    estimator.velocity_rms_mps: 0.0506852
+    estimator.tilt_rms_rad: 0.000564459
+  realistic/side_to_side_fixed_soft_ground:
+    fell: true
+    fall_time_s: 3.459
+    worst_max_abs_error_rad: 0.310659
+    worst_mean_abs_error_rad: 0.0138058
+    zmp_y_range_m.0: -0.176169
+    zmp_y_range_m.1: 0.146557
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    estimator.position_rms_m: 0.0198861
+    estimator.velocity_rms_mps: 0.13572
+    estimator.tilt_rms_rad: 0.00114689
+  realistic/side_to_side_switching:
+    fell: true
+    fall_time_s: 5.609
+    worst_max_abs_error_rad: 0.30126
+    worst_mean_abs_error_rad: 0.0120304
+    zmp_y_range_m.0: -0.18635
+    zmp_y_range_m.1: 0.210829
+    blend_crossings.left: 364
+    blend_crossings.right: 364
+    estimator.position_rms_m: 0.0933844
+    estimator.velocity_rms_mps: 0.123541
+    estimator.tilt_rms_rad: 0.00822155
+  realistic/side_to_side_switching_fast:
+    fell: true
+    fall_time_s: 4.045
+    worst_max_abs_error_rad: 0.301681
+    worst_mean_abs_error_rad: 0.0141434
+    zmp_y_range_m.0: -0.149621
+    zmp_y_range_m.1: 0.179884
+    blend_crossings.left: 155
+    blend_crossings.right: 155
+    estimator.position_rms_m: 0.0400238
+    estimator.velocity_rms_mps: 0.0930457
+    estimator.tilt_rms_rad: 0.00680851
+  realistic/side_to_side_switching_lossless_soles:
+    fell: true
+    fall_time_s: 6.73
+    worst_max_abs_error_rad: 0.301045
+    worst_mean_abs_error_rad: 0.013736
+    zmp_y_range_m.0: -0.139957
+    zmp_y_range_m.1: 0.172901
+    blend_crossings.left: 430
+    blend_crossings.right: 430
+    estimator.position_rms_m: 0.0992641
+    estimator.velocity_rms_mps: 0.240056
+    estimator.tilt_rms_rad: 0.0142751
+  realistic/side_to_side_switching_slow:
+    fell: false
+    worst_max_abs_error_rad: 0.00642363
+    worst_mean_abs_error_rad: 0.000963156
+    zmp_y_range_m.0: -0.0654825
+    zmp_y_range_m.1: 0.0654114
+    blend_crossings.left: 4
+    blend_crossings.right: 4
+    estimator.position_rms_m: 0.000662756
+    estimator.velocity_rms_mps: 0.00222256
+    estimator.tilt_rms_rad: 0.00081651
+  realistic/side_to_side_switching_soft_ground:
+    fell: false
+    worst_max_abs_error_rad: 0.034351
+    worst_mean_abs_error_rad: 0.0123578
+    zmp_y_range_m.0: -0.142214
+    zmp_y_range_m.1: 0.141954
+    blend_crossings.left: 396
+    blend_crossings.right: 396
+    estimator.position_rms_m: 0.0957272
+    estimator.velocity_rms_mps: 0.154657
+    estimator.tilt_rms_rad: 0.018664
+  realistic/up_down:
+    fell: false
+    worst_max_abs_error_rad: 0.00396418
+    worst_mean_abs_error_rad: 0.00210501
+    zmp_y_range_m.0: -0.00786896
+    zmp_y_range_m.1: 0.00819436
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    estimator.position_rms_m: 0.000327291
+    estimator.velocity_rms_mps: 0.000640452
+    estimator.tilt_rms_rad: 0.000342116
+  realistic/walking_adaptive:
+    fell: true
+    fall_time_s: 5.55
+    worst_max_abs_error_rad: 0.307552
+    worst_mean_abs_error_rad: 0.0146672
+    zmp_y_range_m.0: -0.354331
+    zmp_y_range_m.1: 0.325278
+    blend_crossings.left: 3
+    blend_crossings.right: 3
+    walking.touchdowns: 3
+    walking.bounces: 258
+    walking.distance_m: 0.601899
+    walking.zmp_inside_share: 0.675367
+    walking.min_zmp_margin_m: -0.000989074
+    walking.max_foot_slip_m: 0.0309152
+    walking.peak_foot_fz_N: 6637.66
+    walking.stance_max_abs_error_rad: 0.0343976
+    walking.stance_worst_mean_abs_error_rad: 0.0141163
+    walking.swing_max_abs_error_rad: 0.0394367
+    estimator.position_rms_m: 0.0744191
+    estimator.velocity_rms_mps: 0.0720247
+    estimator.tilt_rms_rad: 0.0137453
+  realistic/walking_ground:
+    fell: true
+    fall_time_s: 5.085
+    worst_max_abs_error_rad: 0.305607
+    worst_mean_abs_error_rad: 0.0154289
+    zmp_y_range_m.0: -0.269133
+    zmp_y_range_m.1: 0.356526
+    blend_crossings.left: 2
+    blend_crossings.right: 2
+    walking.touchdowns: 3
+    walking.bounces: 198
+    walking.distance_m: 0.466883
+    walking.zmp_inside_share: 0.647111
+    walking.min_zmp_margin_m: -0.00478097
+    walking.max_foot_slip_m: 0.0435723
+    walking.peak_foot_fz_N: 15290.0
+    walking.stance_max_abs_error_rad: 0.0673666
+    walking.stance_worst_mean_abs_error_rad: 0.0144314
+    walking.swing_max_abs_error_rad: 0.0376972
+    estimator.position_rms_m: 0.0671641
+    estimator.velocity_rms_mps: 0.0885202
+    estimator.tilt_rms_rad: 0.00725057
+  realistic/walking_ground_eq5:
+    fell: true
+    fall_time_s: 3.575
+    worst_max_abs_error_rad: 0.305016
+    worst_mean_abs_error_rad: 0.010804
+    zmp_y_range_m.0: -0.274508
+    zmp_y_range_m.1: 0.201699
+    blend_crossings.left: 1
+    blend_crossings.right: 1
+    walking.touchdowns: 1
+    walking.bounces: 124
+    walking.distance_m: 0.0968917
+    walking.zmp_inside_share: 0.626437
+    walking.min_zmp_margin_m: -0.00225515
+    walking.max_foot_slip_m: 0.0149042
+    walking.peak_foot_fz_N: 7502.73
+    walking.stance_max_abs_error_rad: 0.0250133
+    walking.stance_worst_mean_abs_error_rad: 0.0148097
+    walking.swing_max_abs_error_rad: 0.0396287
+    estimator.position_rms_m: 0.0438526
+    estimator.velocity_rms_mps: 0.0800705
+    estimator.tilt_rms_rad: 0.00608371
+  realistic/walking_ground_eq5_fixed:
+    fell: true
+    fall_time_s: 2.873
+    worst_max_abs_error_rad: 0.322964
+    worst_mean_abs_error_rad: 0.020933
+    zmp_y_range_m.0: -0.104715
+    zmp_y_range_m.1: 0.200062
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    walking.touchdowns: 0
+    walking.bounces: 16
+    walking.distance_m: 0.00567267
+    walking.zmp_inside_share: 0.0
+    walking.min_zmp_margin_m: 0.0
+    walking.max_foot_slip_m: 0.00115478
+    walking.peak_foot_fz_N: 8190.63
+    walking.stance_max_abs_error_rad: 0.0
+    walking.stance_worst_mean_abs_error_rad: 0.0
+    walking.swing_max_abs_error_rad: 0.0
+    estimator.position_rms_m: 0.0187373
+    estimator.velocity_rms_mps: 0.134485
+    estimator.tilt_rms_rad: 0.000699352
+  realistic/walking_ground_fixed:
+    fell: true
+    fall_time_s: 2.814
+    worst_max_abs_error_rad: 0.310163
+    worst_mean_abs_error_rad: 0.0154853
+    zmp_y_range_m.0: -0.101392
+    zmp_y_range_m.1: 0.177592
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    walking.touchdowns: 0
+    walking.bounces: 18
+    walking.distance_m: 0.00442076
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.039912
+    walking.max_foot_slip_m: 6.87818e-05
+    walking.peak_foot_fz_N: 7066.66
+    walking.stance_max_abs_error_rad: 0.00130656
+    walking.stance_worst_mean_abs_error_rad: 0.00095928
+    walking.swing_max_abs_error_rad: 0.0143951
+    estimator.position_rms_m: 0.0116866
+    estimator.velocity_rms_mps: 0.0867225
+    estimator.tilt_rms_rad: 0.000654967
+  realistic/zmp_control:
+    fell: true
+    fall_time_s: 9.598
+    worst_max_abs_error_rad: 0.31726
+    worst_mean_abs_error_rad: 0.00919155
+    zmp_y_range_m.0: -0.199076
+    zmp_y_range_m.1: 0.152847
+    blend_crossings.left: 477
+    blend_crossings.right: 477
+    estimator.position_rms_m: 0.0908149
+    estimator.velocity_rms_mps: 0.0815034
+    estimator.tilt_rms_rad: 0.0104992
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.00945302
+    zmp_steps.0.opposite_swing_m: 0.0167703
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.0627031
+    zmp_steps.1.opposite_swing_m: 0.0707852
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.0
+    zmp_steps.2.opposite_swing_m: 0.0
+  realistic/zmp_control_fixed_gains:
+    fell: false
+    worst_max_abs_error_rad: 0.00293626
+    worst_mean_abs_error_rad: 0.00115601
+    zmp_y_range_m.0: -0.0561533
+    zmp_y_range_m.1: 0.0690931
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    estimator.position_rms_m: 0.000439358
+    estimator.velocity_rms_mps: 0.000779251
+    estimator.tilt_rms_rad: 0.000536176
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.00157344
+    zmp_steps.0.opposite_swing_m: 0.0157348
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.00158216
+    zmp_steps.1.opposite_swing_m: 0.0290931
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.00165672
+    zmp_steps.2.opposite_swing_m: 0.0161533
+  realistic/zmp_identify:
+    fell: false
+    worst_max_abs_error_rad: 0.0352223
+    worst_mean_abs_error_rad: 0.0120135
+    zmp_y_range_m.0: -0.139174
+    zmp_y_range_m.1: 0.142124
+    blend_crossings.left: 285
+    blend_crossings.right: 285
+    estimator.position_rms_m: 0.043689
+    estimator.velocity_rms_mps: 0.0731552
+    estimator.tilt_rms_rad: 0.00591607
+  realistic/zmp_identify_fixed_gains:
+    fell: false
+    worst_max_abs_error_rad: 0.00304365
+    worst_mean_abs_error_rad: 0.000755956
+    zmp_y_range_m.0: -0.057969
+    zmp_y_range_m.1: 0.0785044
+    blend_crossings.left: 0
+    blend_crossings.right: 0
+    estimator.position_rms_m: 0.000151783
+    estimator.velocity_rms_mps: 0.00125538
+    estimator.tilt_rms_rad: 0.000208178
+  realistic/zmp_identify_lossless_soles:
+    fell: false
+    worst_max_abs_error_rad: 0.0276385
+    worst_mean_abs_error_rad: 0.00882452
+    zmp_y_range_m.0: -0.106304
+    zmp_y_range_m.1: 0.135194
+    blend_crossings.left: 258
+    blend_crossings.right: 258
+    estimator.position_rms_m: 0.0165954
+    estimator.velocity_rms_mps: 0.0385902
+    estimator.tilt_rms_rad: 0.00465988
 studies:
   standing_switching:
     command: push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0

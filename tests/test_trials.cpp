@@ -162,6 +162,32 @@ HYDROLEG_ADAPTIVE_TRIAL("walk_slope_5_down")
 HYDROLEG_PID_TRIAL("in_air_walking")
 HYDROLEG_PID_TRIAL("side_to_side")
 
+// the trials with the robot's sensors (sensors: {preset: realistic}, docs/sensors.md): their
+// published figures, falls included
+#define HYDROLEG_REALISTIC_TRIAL(name) \
+    TEST_CASE("shipped trial realistic/" name ": its published figures") { checkPublished("realistic/" name); }
+HYDROLEG_REALISTIC_TRIAL("in_air_walking")
+HYDROLEG_REALISTIC_TRIAL("in_air_walking_paper_gains")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_double_support")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_fixed")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_fixed_soft_ground")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_switching")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_switching_fast")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_switching_lossless_soles")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_switching_slow")
+HYDROLEG_REALISTIC_TRIAL("side_to_side_switching_soft_ground")
+HYDROLEG_REALISTIC_TRIAL("up_down")
+HYDROLEG_REALISTIC_TRIAL("walking_adaptive")
+HYDROLEG_REALISTIC_TRIAL("walking_ground")
+HYDROLEG_REALISTIC_TRIAL("walking_ground_eq5")
+HYDROLEG_REALISTIC_TRIAL("walking_ground_eq5_fixed")
+HYDROLEG_REALISTIC_TRIAL("walking_ground_fixed")
+HYDROLEG_REALISTIC_TRIAL("zmp_control")
+HYDROLEG_REALISTIC_TRIAL("zmp_control_fixed_gains")
+HYDROLEG_REALISTIC_TRIAL("zmp_identify")
+HYDROLEG_REALISTIC_TRIAL("zmp_identify_fixed_gains")
+HYDROLEG_REALISTIC_TRIAL("zmp_identify_lossless_soles")
+
 namespace {
 /// How many scenario files `folder` (under scenarios/) holds, each checked to be a trial of
 /// published.yaml under `prefix` + its stem.
@@ -177,14 +203,15 @@ int publishedIn(const YAML::Node& trials, const std::string& folder, const std::
 }
 }  // namespace
 
-TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ (adaptive/ too) and scenarios/pid/ is a shipped trial here and in tests/published.yaml") {
+TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ (adaptive/ too), scenarios/pid/ and scenarios/realistic/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
     CHECK(publishedIn(trials, "", "") == 24);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
     CHECK(publishedIn(trials, "/robustness", "robustness/") == 17);  // the HYDROLEG_ROBUSTNESS_TRIAL list
     CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 11);  // HYDROLEG_ADAPTIVE_TRIAL
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
-    CHECK(trials.size() == 59);
+    CHECK(publishedIn(trials, "/realistic", "realistic/") == 21);  // the HYDROLEG_REALISTIC_TRIAL list
+    CHECK(trials.size() == 80);
 }
 
 TEST_CASE("in the air against Table III joint by joint (README): every row met but the knees' mean, missed by 36-43 %") {

@@ -721,6 +721,28 @@ trials:
     estimator.position_rms_m: 0.0213928
     estimator.velocity_rms_mps: 0.0481048
     estimator.tilt_rms_rad: 0.000876188
+  robustness/walk_uneven:
+    fell: true
+    fall_time_s: 7.382
+    worst_max_abs_error_rad: 0.106969
+    worst_mean_abs_error_rad: 0.00899004
+    zmp_y_range_m.0: -0.287137
+    zmp_y_range_m.1: 0.245898
+    blend_crossings.left: 5
+    blend_crossings.right: 5
+    walking.touchdowns: 4
+    walking.bounces: 3
+    walking.distance_m: 1.47173
+    walking.zmp_inside_share: 0.86249
+    walking.min_zmp_margin_m: -0.0100519
+    walking.max_foot_slip_m: 0.0810187
+    walking.peak_foot_fz_N: 1389.75
+    walking.stance_max_abs_error_rad: 0.028432
+    walking.stance_worst_mean_abs_error_rad: 0.00697551
+    walking.swing_max_abs_error_rad: 0.106969
+    estimator.position_rms_m: 0.0408807
+    estimator.velocity_rms_mps: 0.101367
+    estimator.tilt_rms_rad: 0.00157788
   robustness/adaptive/walk_push_backward:
     fell: true
     fall_time_s: 8.584
@@ -960,6 +982,28 @@ trials:
     estimator.position_rms_m: 0.0291864
     estimator.velocity_rms_mps: 0.0558781
     estimator.tilt_rms_rad: 0.00418945
+  robustness/adaptive/walk_uneven:
+    fell: true
+    fall_time_s: 7.871
+    worst_max_abs_error_rad: 0.158675
+    worst_mean_abs_error_rad: 0.00538388
+    zmp_y_range_m.0: -0.278879
+    zmp_y_range_m.1: 0.232047
+    blend_crossings.left: 7
+    blend_crossings.right: 7
+    walking.touchdowns: 7
+    walking.bounces: 14
+    walking.distance_m: 1.33853
+    walking.zmp_inside_share: 0.787307
+    walking.min_zmp_margin_m: -0.00545093
+    walking.max_foot_slip_m: 0.0251907
+    walking.peak_foot_fz_N: 3544.66
+    walking.stance_max_abs_error_rad: 0.0456596
+    walking.stance_worst_mean_abs_error_rad: 0.00584793
+    walking.swing_max_abs_error_rad: 0.0343044
+    estimator.position_rms_m: 0.0256602
+    estimator.velocity_rms_mps: 0.0644066
+    estimator.tilt_rms_rad: 0.00218871
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242

@@ -138,6 +138,7 @@ HYDROLEG_ROBUSTNESS_TRIAL("standing_fixed")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_mimo")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_push_switching")
 HYDROLEG_ROBUSTNESS_TRIAL("standing_push_fixed")
+HYDROLEG_ROBUSTNESS_TRIAL("walk_uneven")
 
 // the adaptive twins of every disturbed walk (motion.footsteps: adaptive, docs/robustness.md)
 #define HYDROLEG_ADAPTIVE_TRIAL(name)                                   \
@@ -155,6 +156,7 @@ HYDROLEG_ADAPTIVE_TRIAL("walk_step_up_3cm")
 HYDROLEG_ADAPTIVE_TRIAL("walk_slope")
 HYDROLEG_ADAPTIVE_TRIAL("walk_slope_5_up")
 HYDROLEG_ADAPTIVE_TRIAL("walk_slope_5_down")
+HYDROLEG_ADAPTIVE_TRIAL("walk_uneven")
 
 // the classic hydraulic servo baseline (controller.type pid, docs/trials.md)
 #define HYDROLEG_PID_TRIAL(name) \
@@ -207,11 +209,11 @@ TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ 
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
     CHECK(publishedIn(trials, "", "") == 24);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
-    CHECK(publishedIn(trials, "/robustness", "robustness/") == 17);  // the HYDROLEG_ROBUSTNESS_TRIAL list
-    CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 11);  // HYDROLEG_ADAPTIVE_TRIAL
+    CHECK(publishedIn(trials, "/robustness", "robustness/") == 18);  // the HYDROLEG_ROBUSTNESS_TRIAL list
+    CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 12);  // HYDROLEG_ADAPTIVE_TRIAL
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
     CHECK(publishedIn(trials, "/realistic", "realistic/") == 21);  // the HYDROLEG_REALISTIC_TRIAL list
-    CHECK(trials.size() == 80);
+    CHECK(trials.size() == 82);
 }
 
 TEST_CASE("in the air against Table III joint by joint (README): every row met but the knees' mean, missed by 36-43 %") {

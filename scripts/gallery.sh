@@ -48,6 +48,13 @@ cp renders/bode_l_hip_pitch/fig_bode.png "$OUT/bode_l_hip_pitch.png"
   --out renders/sweep_stiffness_frequency > /dev/null
 "$BIN" plot renders/sweep_stiffness_frequency > /dev/null
 cp renders/sweep_stiffness_frequency/fig_sweep_map.png "$OUT/sweep_stiffness_frequency.png"
+# the sensing eq. (5) needs: the joint torque sensors' bandwidth x the readings' delay, on ideal
+# sensors otherwise (docs/sensors.md)
+"$BIN" sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml \
+  --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2 \
+  --out renders/sweep_sensing > /dev/null
+"$BIN" plot renders/sweep_sensing > /dev/null
+cp renders/sweep_sensing/fig_sweep_map.png "$OUT/sweep_sensing.png"
 # robustness: the walk's 30 N·s lateral push at mid single support (the red arrow), and how hard a
 # push the standing robot survives by heading (docs/robustness.md)
 "$BIN" run scenarios/robustness/walk_push_lateral.yaml --out renders/walk_push_lateral --quiet > /dev/null

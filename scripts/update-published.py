@@ -57,20 +57,23 @@ def figures(j, name=""):
         put(path, at(j, path))
     return out
 
-# The studies whose figures README and docs/robustness.md publish: `hydroleg ARGS --out DIR
-# --no-plot` run from the source folder, and the figures taken from DIR/FILE (tests/test_studies.cpp
+# The studies whose figures README, docs/robustness.md and docs/sensors.md publish: `hydroleg ARGS
+# --out DIR` run from the source folder, and the figures taken from DIR/FILE (tests/test_studies.cpp
 # reruns each). A bisection's threshold is exact for a build: 1 % holds it to well inside the
 # bisection's own 2 % step, so a bisection 5 % off fails.
-PUSH = "push_recovery.json"
+PUSH, SWEEP = "push_recovery.json", "sweep.json"
 STUDIES = [
-    ("standing_switching", PUSH, "push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0"),
-    ("standing_fixed", PUSH, "push-recovery scenarios/robustness/standing_fixed.yaml --directions 8 --at 4.0"),
-    ("standing_mimo", PUSH, "push-recovery scenarios/robustness/standing_mimo.yaml --directions 8 --at 4.0"),
-    ("side_to_side_switching", PUSH, "push-recovery scenarios/side_to_side_switching.yaml --directions 4 --at 5.5 6.0"),
-    ("side_to_side_fixed", PUSH, "push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0"),
-    ("mimo_side_to_side_switching", PUSH, "push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0"),
-    ("walking_ground", PUSH, "push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5"),
-    ("walking_adaptive", PUSH, "push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5"),
+    ("standing_switching", PUSH, "push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0 --no-plot"),
+    ("standing_fixed", PUSH, "push-recovery scenarios/robustness/standing_fixed.yaml --directions 8 --at 4.0 --no-plot"),
+    ("standing_mimo", PUSH, "push-recovery scenarios/robustness/standing_mimo.yaml --directions 8 --at 4.0 --no-plot"),
+    ("side_to_side_switching", PUSH, "push-recovery scenarios/side_to_side_switching.yaml --directions 4 --at 5.5 6.0 --no-plot"),
+    ("side_to_side_fixed", PUSH, "push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0 --no-plot"),
+    ("mimo_side_to_side_switching", PUSH, "push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0 --no-plot"),
+    ("walking_ground", PUSH, "push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5 --no-plot"),
+    ("walking_adaptive", PUSH, "push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5 --no-plot"),
+    ("sensing_map", SWEEP, "sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml "
+                           "scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 "
+                           "--set sensors.delay_ticks=0,1,2"),
 ]
 
 def study_figures(name, file, j):
@@ -80,6 +83,14 @@ def study_figures(name, file, j):
             out[f"points.{i}.heading_deg"] = p["heading_deg"]
             out[f"points.{i}.at_s"] = p["at_s"]
             out[f"points.{i}.largest_survived_Ns"] = p["largest_survived_Ns"]
+    if file == SWEEP:
+        for i, c in enumerate(j["cells"]):
+            out[f"cells.{i}.fell"] = c["fell"]
+            if c["fell"]:
+                out[f"cells.{i}.fall_time_s"] = c["fall_time_s"]
+            else:
+                out[f"cells.{i}.worst_max_abs_error_rad"] = c["worst_max_abs_error_rad"]
+                out[f"cells.{i}.worst_mean_abs_error_rad"] = c["worst_mean_abs_error_rad"]
     return out
 
 def number(v):
@@ -103,7 +114,7 @@ def main():
         "# crossings) and verdicts (fell) exact. Written by `scripts/update-published.py build` from the",
         "# build of the commit that last changed them; rerun it only when a result is meant to move.",
         "# `studies` are the commands whose figures docs/robustness.md publishes (tests/test_studies.cpp):",
-        "# `hydroleg COMMAND --out DIR --no-plot` from the source folder, the figures read from DIR/FILE.",
+        "# `hydroleg COMMAND --out DIR` from the source folder, the figures read from DIR/FILE.",
         "tolerance: 0.01",
         "trials:",
     ]
@@ -119,8 +130,8 @@ def main():
         lines.append("studies:")
         for name, file, args in STUDIES:
             out = os.path.join(tmp, "study_" + name)
-            subprocess.run([exe] + args.split() + ["--out", out, "--no-plot"], check=True, cwd=ROOT,
-                           stdout=subprocess.DEVNULL)
+            subprocess.run([exe] + args.split() + ["--out", out], check=True, cwd=ROOT,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             j = json.load(open(os.path.join(out, file)))
             lines += [f"  {name}:", f"    command: {args}", f"    file: {file}", "    figures:"]
             for k, v in study_figures(name, file, j).items():

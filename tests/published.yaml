@@ -4,7 +4,7 @@
 # crossings) and verdicts (fell) exact. Written by `scripts/update-published.py build` from the
 # build of the commit that last changed them; rerun it only when a result is meant to move.
 # `studies` are the commands whose figures docs/robustness.md publishes (tests/test_studies.cpp):
-# `hydroleg COMMAND --out DIR --no-plot` from the source folder, the figures read from DIR/FILE.
+# `hydroleg COMMAND --out DIR` from the source folder, the figures read from DIR/FILE.
 tolerance: 0.01
 trials:
   in_air_walking:
@@ -1312,7 +1312,7 @@ trials:
     estimator.tilt_rms_rad: 0.00465988
 studies:
   standing_switching:
-    command: push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0
+    command: push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1340,7 +1340,7 @@ studies:
       points.7.at_s: 4.0
       points.7.largest_survived_Ns: 62.5
   standing_fixed:
-    command: push-recovery scenarios/robustness/standing_fixed.yaml --directions 8 --at 4.0
+    command: push-recovery scenarios/robustness/standing_fixed.yaml --directions 8 --at 4.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1368,7 +1368,7 @@ studies:
       points.7.at_s: 4.0
       points.7.largest_survived_Ns: 57.5
   standing_mimo:
-    command: push-recovery scenarios/robustness/standing_mimo.yaml --directions 8 --at 4.0
+    command: push-recovery scenarios/robustness/standing_mimo.yaml --directions 8 --at 4.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1396,7 +1396,7 @@ studies:
       points.7.at_s: 4.0
       points.7.largest_survived_Ns: 50.625
   side_to_side_switching:
-    command: push-recovery scenarios/side_to_side_switching.yaml --directions 4 --at 5.5 6.0
+    command: push-recovery scenarios/side_to_side_switching.yaml --directions 4 --at 5.5 6.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1424,7 +1424,7 @@ studies:
       points.7.at_s: 6.0
       points.7.largest_survived_Ns: 18.125
   side_to_side_fixed:
-    command: push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0
+    command: push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1452,7 +1452,7 @@ studies:
       points.7.at_s: 6.0
       points.7.largest_survived_Ns: 25.3125
   mimo_side_to_side_switching:
-    command: push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0
+    command: push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1480,7 +1480,7 @@ studies:
       points.7.at_s: 6.0
       points.7.largest_survived_Ns: 45.0
   walking_ground:
-    command: push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5
+    command: push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1496,7 +1496,7 @@ studies:
       points.3.at_s: 5.94
       points.3.largest_survived_Ns: 16.5625
   walking_adaptive:
-    command: push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5
+    command: push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
@@ -1511,3 +1511,155 @@ studies:
       points.3.heading_deg: 270.0
       points.3.at_s: 5.94
       points.3.largest_survived_Ns: 20.0
+  sensing_map:
+    command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2
+    file: sweep.json
+    figures:
+      cells.0.fell: false
+      cells.0.worst_max_abs_error_rad: 0.00938757
+      cells.0.worst_mean_abs_error_rad: 0.00232683
+      cells.1.fell: false
+      cells.1.worst_max_abs_error_rad: 0.152112
+      cells.1.worst_mean_abs_error_rad: 0.0792803
+      cells.2.fell: false
+      cells.2.worst_max_abs_error_rad: 0.20747
+      cells.2.worst_mean_abs_error_rad: 0.108119
+      cells.3.fell: false
+      cells.3.worst_max_abs_error_rad: 0.00967858
+      cells.3.worst_mean_abs_error_rad: 0.00236673
+      cells.4.fell: false
+      cells.4.worst_max_abs_error_rad: 0.0368027
+      cells.4.worst_mean_abs_error_rad: 0.0225403
+      cells.5.fell: false
+      cells.5.worst_max_abs_error_rad: 0.206649
+      cells.5.worst_mean_abs_error_rad: 0.108933
+      cells.6.fell: false
+      cells.6.worst_max_abs_error_rad: 0.0099015
+      cells.6.worst_mean_abs_error_rad: 0.00239719
+      cells.7.fell: false
+      cells.7.worst_max_abs_error_rad: 0.00957305
+      cells.7.worst_mean_abs_error_rad: 0.00206383
+      cells.8.fell: false
+      cells.8.worst_max_abs_error_rad: 0.207074
+      cells.8.worst_mean_abs_error_rad: 0.111605
+      cells.9.fell: false
+      cells.9.worst_max_abs_error_rad: 0.00993517
+      cells.9.worst_mean_abs_error_rad: 0.00240194
+      cells.10.fell: false
+      cells.10.worst_max_abs_error_rad: 0.00960882
+      cells.10.worst_mean_abs_error_rad: 0.00206946
+      cells.11.fell: false
+      cells.11.worst_max_abs_error_rad: 0.206405
+      cells.11.worst_mean_abs_error_rad: 0.112233
+      cells.12.fell: false
+      cells.12.worst_max_abs_error_rad: 0.00993666
+      cells.12.worst_mean_abs_error_rad: 0.00240215
+      cells.13.fell: false
+      cells.13.worst_max_abs_error_rad: 0.00961041
+      cells.13.worst_mean_abs_error_rad: 0.0020697
+      cells.14.fell: false
+      cells.14.worst_max_abs_error_rad: 0.206936
+      cells.14.worst_mean_abs_error_rad: 0.112208
+      cells.15.fell: false
+      cells.15.worst_max_abs_error_rad: 0.00993666
+      cells.15.worst_mean_abs_error_rad: 0.00240215
+      cells.16.fell: false
+      cells.16.worst_max_abs_error_rad: 0.00961041
+      cells.16.worst_mean_abs_error_rad: 0.0020697
+      cells.17.fell: false
+      cells.17.worst_max_abs_error_rad: 0.207221
+      cells.17.worst_mean_abs_error_rad: 0.112209
+      cells.18.fell: false
+      cells.18.worst_max_abs_error_rad: 0.00267746
+      cells.18.worst_mean_abs_error_rad: 0.000946869
+      cells.19.fell: false
+      cells.19.worst_max_abs_error_rad: 0.0826637
+      cells.19.worst_mean_abs_error_rad: 0.0317966
+      cells.20.fell: true
+      cells.20.fall_time_s: 0.895
+      cells.21.fell: false
+      cells.21.worst_max_abs_error_rad: 0.00268176
+      cells.21.worst_mean_abs_error_rad: 0.000958759
+      cells.22.fell: false
+      cells.22.worst_max_abs_error_rad: 0.0478156
+      cells.22.worst_mean_abs_error_rad: 0.0160917
+      cells.23.fell: true
+      cells.23.fall_time_s: 1.015
+      cells.24.fell: false
+      cells.24.worst_max_abs_error_rad: 0.00268368
+      cells.24.worst_mean_abs_error_rad: 0.000965781
+      cells.25.fell: false
+      cells.25.worst_max_abs_error_rad: 0.0122212
+      cells.25.worst_mean_abs_error_rad: 0.0014152
+      cells.26.fell: true
+      cells.26.fall_time_s: 1.445
+      cells.27.fell: false
+      cells.27.worst_max_abs_error_rad: 0.00268391
+      cells.27.worst_mean_abs_error_rad: 0.000966761
+      cells.28.fell: false
+      cells.28.worst_max_abs_error_rad: 0.00880124
+      cells.28.worst_mean_abs_error_rad: 0.00110121
+      cells.29.fell: true
+      cells.29.fall_time_s: 1.505
+      cells.30.fell: false
+      cells.30.worst_max_abs_error_rad: 0.00268392
+      cells.30.worst_mean_abs_error_rad: 0.000966803
+      cells.31.fell: false
+      cells.31.worst_max_abs_error_rad: 0.00856136
+      cells.31.worst_mean_abs_error_rad: 0.00109285
+      cells.32.fell: true
+      cells.32.fall_time_s: 1.406
+      cells.33.fell: false
+      cells.33.worst_max_abs_error_rad: 0.00268392
+      cells.33.worst_mean_abs_error_rad: 0.000966803
+      cells.34.fell: false
+      cells.34.worst_max_abs_error_rad: 0.00856058
+      cells.34.worst_mean_abs_error_rad: 0.00109298
+      cells.35.fell: true
+      cells.35.fall_time_s: 1.37
+      cells.36.fell: false
+      cells.36.worst_max_abs_error_rad: 0.013294
+      cells.36.worst_mean_abs_error_rad: 0.00411916
+      cells.37.fell: true
+      cells.37.fall_time_s: 1.499
+      cells.38.fell: true
+      cells.38.fall_time_s: 0.87
+      cells.39.fell: false
+      cells.39.worst_max_abs_error_rad: 0.0133841
+      cells.39.worst_mean_abs_error_rad: 0.00416501
+      cells.40.fell: true
+      cells.40.fall_time_s: 7.137
+      cells.41.fell: true
+      cells.41.fall_time_s: 1.002
+      cells.42.fell: false
+      cells.42.worst_max_abs_error_rad: 0.0134035
+      cells.42.worst_mean_abs_error_rad: 0.00420528
+      cells.43.fell: false
+      cells.43.worst_max_abs_error_rad: 0.013118
+      cells.43.worst_mean_abs_error_rad: 0.00409143
+      cells.44.fell: true
+      cells.44.fall_time_s: 1.275
+      cells.45.fell: false
+      cells.45.worst_max_abs_error_rad: 0.0134033
+      cells.45.worst_mean_abs_error_rad: 0.0042065
+      cells.46.fell: false
+      cells.46.worst_max_abs_error_rad: 0.0131412
+      cells.46.worst_mean_abs_error_rad: 0.00412185
+      cells.47.fell: true
+      cells.47.fall_time_s: 1.367
+      cells.48.fell: false
+      cells.48.worst_max_abs_error_rad: 0.0134033
+      cells.48.worst_mean_abs_error_rad: 0.00420661
+      cells.49.fell: false
+      cells.49.worst_max_abs_error_rad: 0.0131445
+      cells.49.worst_mean_abs_error_rad: 0.0041253
+      cells.50.fell: true
+      cells.50.fall_time_s: 1.413
+      cells.51.fell: false
+      cells.51.worst_max_abs_error_rad: 0.0134033
+      cells.51.worst_mean_abs_error_rad: 0.00420661
+      cells.52.fell: false
+      cells.52.worst_max_abs_error_rad: 0.0131446
+      cells.52.worst_mean_abs_error_rad: 0.0041253
+      cells.53.fell: true
+      cells.53.fall_time_s: 1.372

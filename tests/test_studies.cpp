@@ -1,6 +1,6 @@
-// The studies behind docs/robustness.md's push-recovery tables and the README's robustness row
-// as regression tests: each command of tests/published.yaml's `studies` run as a user runs it
-// (`hydroleg COMMAND --out DIR --no-plot` from the source folder), each figure of its output file
+// The studies behind docs/robustness.md's push-recovery tables, the README's robustness row and
+// docs/sensors.md's sensing map as regression tests: each command of tests/published.yaml's `studies` run as a user runs it
+// (`hydroleg COMMAND --out DIR` from the source folder), each figure of its output file
 // held to the file's tolerance. A bisection's threshold is exact for a build, and its own step is
 // 2 %: one 5 % off fails.
 #include "approx.h"
@@ -37,7 +37,7 @@ void checkStudy(const std::string& name) {
     const fs::path out = fs::temp_directory_path() / ("hydroleg_study_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(out);
     const std::string cmd = "cd '" + kSource + "' && '" + std::string(HYDROLEG_BINARY) + "' " +
-                            study["command"].as<std::string>() + " --out '" + out.string() + "' --no-plot > /dev/null";
+                            study["command"].as<std::string>() + " --out '" + out.string() + "' > /dev/null 2>&1";
     INFO(cmd);
     REQUIRE(std::system(cmd.c_str()) == 0);
     std::ifstream in(out / study["file"].as<std::string>());
@@ -47,7 +47,9 @@ void checkStudy(const std::string& name) {
     for (const auto& f : study["figures"]) {
         const std::string key = f.first.as<std::string>();
         INFO(name << ": " << key);
-        CHECK_REL(at(j, key).get<double>(), f.second.as<double>(), tol);
+        const std::string text = f.second.as<std::string>();
+        if (text == "true" || text == "false") CHECK(at(j, key).get<bool>() == (text == "true"));  // a verdict: exact
+        else CHECK_REL(at(j, key).get<double>(), f.second.as<double>(), tol);
     }
     fs::remove_all(out);
 }
@@ -64,7 +66,8 @@ HYDROLEG_STUDY("side_to_side_fixed")
 HYDROLEG_STUDY("mimo_side_to_side_switching")
 HYDROLEG_STUDY("walking_ground")
 HYDROLEG_STUDY("walking_adaptive")
+HYDROLEG_STUDY("sensing_map")
 
 TEST_CASE("every study in tests/published.yaml is a test here") {
-    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 8);  // the HYDROLEG_STUDY list above
+    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 9);  // the HYDROLEG_STUDY list above
 }

@@ -161,7 +161,11 @@ std::string sweepPy(const std::vector<std::string>& scenarios, const std::vector
         py::gil_scoped_release free;
         cells = runSweep(plan, opts);
     }
-    return sweepJson(cells).dump();
+    nlohmann::json j = sweepJson(cells);
+    if (samples > 0)  // sweep.json's Monte Carlo block, as the CLI writes it: what drew the samples, and the statistics
+        j["monte_carlo"] = {{"samples", samples}, {"seed", seed}, {"vary", vary},
+                            {"scenarios", monteCarloSummary(cells, varied)}};
+    return j.dump();
 }
 
 py::dict actuatorDict(const ActuatorParams& p) {

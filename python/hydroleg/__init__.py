@@ -25,7 +25,7 @@ from . import _hydroleg
 from ._hydroleg import Scenario
 
 __all__ = [
-    "InputError", "Scenario", "Run", "load_scenario", "run", "load_run", "sweep",
+    "InputError", "Scenario", "Run", "load_scenario", "run", "load_run", "sweep", "SweepCells",
     "lqr", "dlqr", "LqrResult", "solve_qp", "QpResult", "torque_rate", "zmp_from_wrenches", "preview_gains", "PreviewGains",
     "model", "joint_names", "DEFAULT_MODEL",
 ]
@@ -186,12 +186,14 @@ def load_run(directory: Union[str, os.PathLike]) -> Run:
 def sweep(scenarios: Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]],
           set: Optional[Mapping[str, Union[Iterable[Any], str]]] = None, threads: Optional[int] = None,
           duration: Optional[float] = None, samples: int = 0, seed: int = 1, vary: Optional[Mapping[str, str]] = None,
-          keep_runs: Optional[Union[str, os.PathLike]] = None) -> List[Dict[str, Any]]:
+          keep_runs: Optional[Union[str, os.PathLike]] = None) -> "SweepCells":
     """Every scenario at every combination of the keys' values (``set={"motion.frequency_hz":
     [0.3, 0.5]}``, or a ``"START:STOP:N"`` string), run in process on ``threads`` threads (default:
-    every core), as ``hydroleg sweep``: the cells of its sweep.json, as dicts. ``samples``,
+    every core), as ``hydroleg sweep``: the cells of its sweep.json, as a list of dicts. ``samples``,
     ``seed`` and ``vary`` (``{"plant.mass_scale": "normal:1:0.05"}``) make it a Monte Carlo
-    sweep; ``keep_runs=DIR`` keeps each cell's run in DIR/runs/NNNN."""
+    sweep, whose statistics (sweep.json's ``monte_carlo`` block: the fall rate and its Wilson
+    interval, percentiles, what the falls follow) are the list's ``monte_carlo``;
+    ``keep_runs=DIR`` keeps each cell's run in DIR/runs/NNNN."""
     paths = [os.fspath(scenarios)] if isinstance(scenarios, (str, os.PathLike)) else [os.fspath(s) for s in scenarios]
     sets = []
     for key, values in (set or {}).items():
@@ -204,7 +206,17 @@ def sweep(scenarios: Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]],
     with tempfile.TemporaryDirectory(prefix="hydroleg_sweep_") as cells:
         text = _hydroleg.sweep(paths, sets, os.path.join(cells, "cells"), int(n), duration, int(samples), int(seed),
                                varied, os.fspath(keep_runs) if keep_runs is not None else "")
-    return json.loads(text)["cells"]
+    j = json.loads(text)
+    return SweepCells(j["cells"], j.get("monte_carlo"))
+
+
+class SweepCells(list):
+    """A sweep's cells (a list of dicts, as sweep.json's ``cells``), and for a Monte Carlo sweep
+    its ``monte_carlo`` block (None otherwise)."""
+
+    def __init__(self, cells: Iterable[Dict[str, Any]], monte_carlo: Optional[Dict[str, Any]] = None):
+        super().__init__(cells)
+        self.monte_carlo = monte_carlo
 
 
 LqrResult = namedtuple("LqrResult", ["K", "P", "poles", "relative_residual"])

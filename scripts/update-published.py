@@ -74,6 +74,9 @@ STUDIES = [
     ("sensing_map", SWEEP, "sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml "
                            "scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 "
                            "--set sensors.delay_ticks=0,1,2"),
+    # docs/sensors.md's realistic columns (force sensors at 200 Hz and at 1 kHz) and the README's
+    # "with 1 kHz force sensors Tables III and IV are met again"
+    ("realistic_force_bandwidth", SWEEP, "sweep scenarios/realistic/*.yaml --set sensors.actuator_force.bandwidth_hz=200,1000"),
 ]
 
 def study_figures(name, file, j):
@@ -130,7 +133,8 @@ def main():
         lines.append("studies:")
         for name, file, args in STUDIES:
             out = os.path.join(tmp, "study_" + name)
-            subprocess.run([exe] + args.split() + ["--out", out], check=True, cwd=ROOT,
+            # through the shell, as the test runs it (a glob in the command expands there)
+            subprocess.run(f"'{exe}' {args} --out '{out}'", shell=True, check=True, cwd=ROOT,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             j = json.load(open(os.path.join(out, file)))
             lines += [f"  {name}:", f"    command: {args}", f"    file: {file}", "    figures:"]

@@ -67,7 +67,8 @@ HYDROLEG_STUDY("mimo_side_to_side_switching")
 HYDROLEG_STUDY("walking_ground")
 HYDROLEG_STUDY("walking_adaptive")
 HYDROLEG_STUDY("sensing_map")
+HYDROLEG_STUDY("realistic_force_bandwidth")
 
 TEST_CASE("every study in tests/published.yaml is a test here") {
-    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 9);  // the HYDROLEG_STUDY list above
+    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 10);  // the HYDROLEG_STUDY list above
 }

@@ -3,7 +3,7 @@
 // (`hydroleg COMMAND --out DIR` from the source folder), each figure of its output file
 // held to the file's tolerance. A bisection's threshold is exact for a build, and its own step is
 // 2 %: one 5 % off fails.
-#include "approx.h"
+#include "published_figures.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -19,14 +19,6 @@
 namespace {
 
 const std::string kSource = HYDROLEG_SOURCE_DIR;
-
-const nlohmann::json& at(const nlohmann::json& j, const std::string& path) {
-    const nlohmann::json* p = &j;
-    std::istringstream in(path);
-    for (std::string part; std::getline(in, part, '.');)
-        p = p->is_array() ? &p->at(std::stoul(part)) : &p->at(part);
-    return *p;
-}
 
 void checkStudy(const std::string& name) {
     namespace fs = std::filesystem;
@@ -44,13 +36,7 @@ void checkStudy(const std::string& name) {
     REQUIRE(in.good());
     const nlohmann::json j = nlohmann::json::parse(in);
     REQUIRE(study["figures"].size() > 0);
-    for (const auto& f : study["figures"]) {
-        const std::string key = f.first.as<std::string>();
-        INFO(name << ": " << key);
-        const std::string text = f.second.as<std::string>();
-        if (text == "true" || text == "false") CHECK(at(j, key).get<bool>() == (text == "true"));  // a verdict: exact
-        else CHECK_REL(at(j, key).get<double>(), f.second.as<double>(), tol);
-    }
+    hydroleg::test::checkFigures(name, study["figures"], j, tol);
     fs::remove_all(out);
 }
 

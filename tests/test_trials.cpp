@@ -10,6 +10,7 @@
 #include "hydroleg/sim/scenario.h"
 
 #include "approx.h"
+#include "published_figures.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -36,15 +37,6 @@ RunSummary runTrial(const std::string& name, bool reference_integrator) {
     return runScenario(sc, loadRobotModel(sc.model_file), o);
 }
 
-/// The value at a dotted path ("walking.distance_m", "zmp_y_range_m.0") of a summary.
-const nlohmann::json& at(const nlohmann::json& j, const std::string& path) {
-    const nlohmann::json* p = &j;
-    std::istringstream in(path);
-    for (std::string part; std::getline(in, part, '.');)
-        p = p->is_array() ? &p->at(std::stoul(part)) : &p->at(part);
-    return *p;
-}
-
 void checkPublished(const std::string& name) {
     const YAML::Node file = YAML::LoadFile(kSource + "/tests/published.yaml");
     const double tol = file["tolerance"].as<double>();
@@ -52,19 +44,7 @@ void checkPublished(const std::string& name) {
     REQUIRE_MESSAGE(figures.IsMap(), name << " has no figures in tests/published.yaml (scripts/update-published.py)");
     const nlohmann::json j = summaryJson(runTrial(name, false));
     CHECK_FALSE(j.at("diverged").get<bool>());
-    for (const auto& f : figures) {
-        const std::string key = f.first.as<std::string>();
-        INFO(name << ": " << key);
-        const nlohmann::json& v = at(j, key);
-        const std::string text = f.second.as<std::string>();
-        if (text == "true" || text == "false") {
-            CHECK(v.get<bool>() == (text == "true"));
-        } else if (text.find_first_of(".eE") == std::string::npos) {  // a count: exact
-            CHECK(v.get<long>() == f.second.as<long>());
-        } else {
-            CHECK_REL(v.get<double>(), f.second.as<double>(), tol);
-        }
-    }
+    test::checkFigures(name, figures, j, tol);
 }
 
 /// Heun at 1e-2 (every scenario's) against Runge–Kutta–Merson at 1e-6: the worst joint's max and

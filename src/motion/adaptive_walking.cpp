@@ -307,13 +307,7 @@ double AdaptiveWalkingMotion::footYaw(bool left, double t) const {
     return s.from_yaw + smoothstep5(st.path.phase(t)) * (s.to_yaw - s.from_yaw);  // along the path's phase
 }
 
-WalkHeadings AdaptiveWalkingMotion::headingsAt(double t) const {
-    WalkHeadings h;
-    h.left = footYaw(true, t);
-    h.right = footYaw(false, t);
-    h.pelvis = 0.5 * (h.left + h.right);
-    return h;
-}
+WalkHeadings AdaptiveWalkingMotion::headingsAt(double t) const { return feetHeadings(footYaw(true, t), footYaw(false, t)); }
 
 double AdaptiveWalkingMotion::standingGround(bool left, double t) const {
     const int i = swingIndex(left, t);

@@ -5,11 +5,7 @@
 namespace hydroleg {
 
 WalkHeadings plannedHeadings(const FootstepPlan& plan, double t) {
-    WalkHeadings h;
-    h.left = footYawAt(plan, true, t);
-    h.right = footYawAt(plan, false, t);
-    h.pelvis = 0.5 * (h.left + h.right);
-    return h;
+    return feetHeadings(footYawAt(plan, true, t), footYawAt(plan, false, t));
 }
 
 JointTargets walkingLegAngles(const LegGeometry& left, const LegGeometry& right, double leg_height_m,
@@ -26,7 +22,7 @@ JointTargets walkingLegAngles(const LegGeometry& left, const LegGeometry& right,
         f.ankle = Eigen::Vector3d(c * dx + s * dy, -s * dx + c * dy,  // in the pelvis's heading
                                   g->hip_in_pelvis.z() - leg_height_m + foot.z() - pelvis_rise_m);
         const double relative = (is_left ? yaw.left : yaw.right) - yaw.pelvis;
-        if (relative != 0) f.R = rotZ(relative);
+        f.R = rotZ(relative);
         const LegIkResult ik = legInverseKinematics(*g, f);
         for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
         (is_left ? out.left_reachable : out.right_reachable) = ik.reachable;

@@ -25,6 +25,16 @@ PaperTable loadPaperTable(const std::string& file, const std::string& table) {
     return out;
 }
 
+namespace {
+/// How far a walk ended from its commanded end: the soles' midpoint [m] and heading [deg, ±180].
+struct EndError {
+    double position_m, heading_deg;
+};
+EndError endError(const WalkingStats& w, const WalkEnd& e) {
+    return {(w.end_feet_midpoint_m - e.feet_midpoint_m).norm(), std::remainder(w.end_heading_deg - e.heading_deg, 360.0)};
+}
+}  // namespace
+
 nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>& paper) {
     nlohmann::json j;
     j["scenario"] = s.scenario;
@@ -72,11 +82,11 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                         {"sole_width_m", w.sole_width_m}};
         if (s.commanded_end) {  // where the footsteps were commanded to end, and how far from it the walk did
             const WalkEnd& e = *s.commanded_end;
-            j["walking"]["commanded_end"] = {
-                {"feet_midpoint_m", {e.feet_midpoint_m.x(), e.feet_midpoint_m.y()}},
-                {"heading_deg", e.heading_deg},
-                {"position_error_m", (w.end_feet_midpoint_m - e.feet_midpoint_m).norm()},
-                {"heading_error_deg", std::remainder(w.end_heading_deg - e.heading_deg, 360.0)}};
+            const EndError off = endError(w, e);
+            j["walking"]["commanded_end"] = {{"feet_midpoint_m", {e.feet_midpoint_m.x(), e.feet_midpoint_m.y()}},
+                                             {"heading_deg", e.heading_deg},
+                                             {"position_error_m", off.position_m},
+                                             {"heading_error_deg", off.heading_deg}};
         }
     }
     if (s.estimator)
@@ -257,10 +267,10 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
         out << line;
         if (s.commanded_end && (s.commanded_end->heading_deg != 0 || s.commanded_end->feet_midpoint_m.y() != 0)) {
             const WalkEnd& e = *s.commanded_end;
+            const EndError off = endError(w, e);
             std::snprintf(line, sizeof line, "  ended %.1f mm and %+.1f° from the commanded end (%.3f, %.3f) m, %.1f°\n",
-                          1e3 * (w.end_feet_midpoint_m - e.feet_midpoint_m).norm(),
-                          std::remainder(w.end_heading_deg - e.heading_deg, 360.0), e.feet_midpoint_m.x(),
-                          e.feet_midpoint_m.y(), e.heading_deg);
+                          1e3 * off.position_m, off.heading_deg, e.feet_midpoint_m.x(), e.feet_midpoint_m.y(),
+                          e.heading_deg);
             out << line;
         }
     }

@@ -36,7 +36,7 @@ std::unique_ptr<Motion> makeMotion(const Scenario& sc, const RobotModel& model, 
             const MassCentreFn mass_centre = [tree = TreeKinematics(model.tree, jointNames())](
                                                  const JointTargets& q, const ::Eigen::Vector3d& pelvis, double yaw) {
                 const ::Eigen::Vector3d c = tree.massCentre(q.q);  // from the pelvis, upright
-                return ::Eigen::Vector3d(pelvis + (yaw == 0 ? c : ::Eigen::Vector3d(rotZ(yaw) * c)));
+                return ::Eigen::Vector3d(pelvis + rotZ(yaw) * c);
             };
             const ::Eigen::Vector3d start(p0[0], p0[1], p0[2]);
             try {

@@ -19,6 +19,9 @@ struct WalkHeadings {
     double pelvis = 0, left = 0, right = 0;
 };
 
+/// The feet's headings, and the pelvis keeping their mean.
+inline WalkHeadings feetHeadings(double left, double right) { return {0.5 * (left + right), left, right}; }
+
 /// The headings a footstep plan asks at time t (pelvisYawAt, footYawAt).
 WalkHeadings plannedHeadings(const FootstepPlan& plan, double t);
 

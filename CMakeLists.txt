@@ -54,6 +54,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # output.format: hdf5 (Debian: libhdf5-dev)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)  # its chunks deflated (Debian: zlib1g-dev)
 find_package(PNG REQUIRED)
 
 # Two libraries hold everything but the CLI, so tests link the same code the CLI runs. One line
@@ -65,7 +67,7 @@ find_package(PNG REQUIRED)
 # on its include path, so a Simbody include anywhere in it fails the build.
 add_library(hydroleg_control STATIC
   src/util/interrupt.cpp
-  src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/file_write.cpp src/io/number_format.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
+  src/io/background_rows.cpp src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/file_write.cpp src/io/number_format.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
   src/actuation/hydraulic_actuator.cpp src/actuation/joint_stop.cpp
   src/sensors/sensor_models.cpp src/sensors/sensor_suite.cpp
   src/contact/contact_laws.cpp src/contact/hunt_crossley.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
@@ -83,6 +85,7 @@ target_compile_options(hydroleg_control PRIVATE -Wall -Wextra)
 
 # hydroleg_core: the plant in Simbody (sim/) and all that runs, records, analyses and shows it.
 add_library(hydroleg_core STATIC
+  src/io/hdf5_file.cpp src/io/run_files.cpp
   src/sim/actuator_force.cpp src/sim/contact_force.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/linearize.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp src/sim/simbody_dynamics.cpp
   src/design/controller_factory.cpp src/design/mimo_design.cpp
   src/render/frame_recorder.cpp src/render/replay_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
@@ -92,7 +95,7 @@ add_library(hydroleg_core STATIC
   src/view/replay_page.cpp src/view/sweep_index.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
-target_link_libraries(hydroleg_core PUBLIC hydroleg_control ${Simbody_LIBRARIES} Eigen3::Eigen
+target_link_libraries(hydroleg_core PUBLIC hydroleg_control ${Simbody_LIBRARIES} PkgConfig::HDF5 PkgConfig::ZLIB Eigen3::Eigen
   yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 # OSMesa's headers only: the renderer opens libOSMesa (and the LLVM it links) on first use, so
 # a run without frames does not pay ~60 ms of library start-up (src/render/offscreen_renderer.cpp).

@@ -11,6 +11,7 @@
 #include "hydroleg/control/qp_solver.h"
 #include "hydroleg/control/preview_control.h"
 #include "hydroleg/io/csv_table.h"
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/output_lock.h"
 #include "hydroleg/io/yaml_check.h"
@@ -130,6 +131,15 @@ py::tuple readCsvPy(const std::string& path) {
     {
         py::gil_scoped_release free;
         t = readCsv(path);
+    }
+    return py::make_tuple(t.header, adoptColumns(t.columns));
+}
+
+py::tuple readRunTablePy(const std::string& dir, const std::string& name) {
+    CsvTable t;
+    {
+        py::gil_scoped_release free;
+        t = readRunTable(dir, name);
     }
     return py::make_tuple(t.header, adoptColumns(t.columns));
 }
@@ -289,6 +299,7 @@ PYBIND11_MODULE(_hydroleg, m) {
           py::arg("path"), py::arg("overrides"));
     m.def("run", &runScenarioPy, py::arg("scenario"), py::arg("duration"), py::arg("render"), py::arg("out"));
     m.def("read_csv", &readCsvPy, py::arg("path"));
+    m.def("read_run_table", &readRunTablePy, py::arg("dir"), py::arg("name"));
     m.def("sweep", &sweepPy, py::arg("scenarios"), py::arg("sets"), py::arg("cells_dir"), py::arg("threads"),
           py::arg("duration"), py::arg("samples"), py::arg("seed"), py::arg("vary"), py::arg("keep_runs_dir"));
     m.def("model", &modelDict, py::arg("path"));

@@ -20,6 +20,8 @@ PACKAGES=(
   libosmesa6-dev        # off-screen software rendering
   libpng-dev            # PNG frames
   nlohmann-json3-dev    # JSON output (summary, --json)
+  libhdf5-dev zlib1g-dev  # output.format: hdf5 (trajectory.h5, its chunks deflated)
+  python3-h5py          # the tests read trajectory.h5 with h5py too, without hydroleg
   gnuplot-nox           # hydroleg plot (pngcairo terminal)
   fonts-dejavu-core     # the plots' font
   parallel              # GNU parallel: runs a sweep plan's jobs.txt (and its test)

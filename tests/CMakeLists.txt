@@ -2,7 +2,7 @@
 add_executable(hydroleg_tests
   test_main.cpp test_layout.cpp test_docs.cpp test_trials.cpp test_studies.cpp test_outputs_doc.cpp
   util/test_parallel.cpp
-  io/test_file_write.cpp io/test_number_format.cpp io/test_yaml_override.cpp
+  io/test_background_rows.cpp io/test_file_write.cpp io/test_hdf5_file.cpp io/test_number_format.cpp io/test_run_files.cpp io/test_yaml_override.cpp
   actuation/test_hydraulic_actuator.cpp
   sensors/test_sensor_models.cpp sensors/test_sensor_suite.cpp
   control/test_eq5_controller.cpp control/test_pid_controller.cpp control/test_qp_solver.cpp control/test_mimo_lqr_controller.cpp control/test_gain_scheduler.cpp control/test_joint_controller.cpp control/test_lqr.cpp control/test_output_feedback.cpp control/test_preview_control.cpp control/test_walking_stabilizer.cpp control/test_zmp_pendulum.cpp

@@ -167,14 +167,16 @@ def run(scenario: Union[Scenario, str, os.PathLike], duration: Optional[float] =
 
 def load_run(directory: Union[str, os.PathLike]) -> Run:
     """A finished run's folder (``hydroleg run``'s or ``run(out=...)``'s) as a :class:`Run`: the
-    arrays from trajectory.csv (nine digits), the summary from summary.json."""
+    arrays from trajectory.csv (nine digits) or trajectory.h5 (full precision; ``output.format:
+    hdf5``), the summary from summary.json."""
     d = os.fspath(directory)
-    traj, summ = os.path.join(d, "trajectory.csv"), os.path.join(d, "summary.json")
-    if not os.path.isfile(traj) and not os.path.isfile(summ):
-        raise InputError(f"{d}: no run here (no trajectory.csv or summary.json)")
+    summ = os.path.join(d, "summary.json")
+    has_traj = any(os.path.isfile(os.path.join(d, f)) for f in ("trajectory.csv", "trajectory.h5"))
+    if not has_traj and not os.path.isfile(summ):
+        raise InputError(f"{d}: no run here (no trajectory.csv, trajectory.h5 or summary.json)")
     if not os.path.isfile(summ):
         raise InputError(f"{summ}: missing (the run did not finish writing it)")
-    header, columns = _hydroleg.read_csv(traj)
+    header, columns = _hydroleg.read_run_table(d, "trajectory")
     try:
         with open(summ) as f:
             summary = json.load(f)

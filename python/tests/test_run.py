@@ -112,3 +112,24 @@ def test_load_run_bad_input(tmp_path):
     with pytest.raises(hydroleg.InputError) as e:
         hydroleg.load_run(tmp_path)
     assert e.value.file == str(tmp_path / "trajectory.csv") and e.value.line == 3
+
+
+def test_load_run_of_an_hdf5_run_is_the_run_at_full_precision(tmp_path):
+    """output.format: hdf5 — load_run reads trajectory.h5's columns, the run's own doubles, and
+    h5py reads the same file without hydroleg (docs/outputs.md's two lines)."""
+    sc = hydroleg.load_scenario(SIDE, {"output.format": "hdf5"})
+    r = hydroleg.run(sc, duration=2.5, out=tmp_path / "h5")
+    assert (tmp_path / "h5" / "trajectory.h5").is_file() and not (tmp_path / "h5" / "trajectory.csv").exists()
+    back = hydroleg.load_run(tmp_path / "h5")
+    assert list(back.trajectory) == list(r.trajectory)
+    for name, a in r.trajectory.items():
+        assert np.array_equal(a, back.trajectory[name], equal_nan=True), name  # bit for bit, not nine digits
+    assert back.summary["output_format"] == "hdf5" and back.summary["csv_rows"] == 2500
+    import h5py  # Debian's python3-h5py (scripts/install-deps.sh): never skipped
+    import pandas as pd
+    with h5py.File(tmp_path / "h5" / "trajectory.h5", "r") as f:
+        df = pd.DataFrame({n: f["trajectory"][n][:] for n in f["trajectory"].attrs["columns"]})
+        assert f["trajectory"]["l_knee_pitch_pos"].attrs["unit"] == "rad"
+        assert json.loads(f.attrs["summary_json"]) == back.summary
+    assert list(df.columns) == list(r.trajectory)
+    assert np.array_equal(df["l_knee_pitch_pos"].to_numpy(), r.trajectory["l_knee_pitch_pos"])

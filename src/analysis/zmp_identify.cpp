@@ -1,4 +1,5 @@
 #include "hydroleg/analysis/zmp_identify.h"
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/io/file_write.h"
 
 #include "hydroleg/io/csv_table.h"
@@ -42,7 +43,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
         known.com_height_m = robot.matter().calcSystemMassCenterLocationInGround(s)[2];
     }
 
-    const CsvTable csv = readCsv(out_dir + "/trajectory.csv");
+    const CsvTable csv = readRunTable(out_dir, "trajectory");
     const auto& t = csv.at("time");
     const auto& y = csv.at("pelvis_cmd_y");
     const auto& p = csv.at("sensed_zmp_y");  // what the robot's sole sensors give, not the plant's truth

@@ -29,10 +29,23 @@ struct RunArgs {
     std::string scenario_path, out_dir;
     bool no_render = false, quiet = false, video = false, html = false;
     std::optional<double> duration;
+    std::vector<std::string> sets;  ///< KEY=VALUE, as sweep's --set with one value
 };
 
+/// --set KEY=VALUE's pairs; InputError for one without '='.
+std::vector<std::pair<std::string, std::string>> overrides(const std::vector<std::string>& sets) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const std::string& s : sets) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw InputError("--set " + s + ": expected KEY=VALUE (e.g. output.format=hdf5)");
+        out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    }
+    return out;
+}
+
 int runCommand(const RunArgs& a) {
-    Scenario sc = loadScenario(a.scenario_path);
+    Scenario sc = loadScenario(a.scenario_path, overrides(a.sets));
     if (a.no_render) sc.output.render.enabled = false;
     if (a.video && !sc.output.render.enabled)
         throw InputError("--video needs rendered frames: this run has none (" +
@@ -74,6 +87,7 @@ int runCommand(const RunArgs& a) {
     opts.progress = !a.quiet;
     opts.duration_override = a.duration;
     const RunSummary summary = runScenario(sc, model, opts);
+    const std::string trajectory = trajectoryFileName(sc.output.format);
     const std::string summary_file = (fs::path(out_dir) / "summary.json").string();
     std::string summary_error;
     try {
@@ -86,7 +100,7 @@ int runCommand(const RunArgs& a) {
     if (!summary.output_error.empty() || !summary_error.empty()) {
         if (!summary.output_error.empty())
             std::cerr << "hydroleg: error: " << summary.output_error << "; the run stopped at t = "
-                      << summary.duration_s << " s, trajectory.csv keeps its " << summary.rows
+                      << summary.duration_s << " s, " << trajectory << " keeps its " << summary.rows
                       << " complete rows\n";
         if (!summary_error.empty())
             std::cerr << "hydroleg: error: " << summary_error << "\n";
@@ -94,7 +108,7 @@ int runCommand(const RunArgs& a) {
             std::cerr << "hydroleg: " << summary_file << " records the failure (output_error)\n";
         return 1;
     }
-    std::cout << "  wrote " << (fs::path(out_dir) / "trajectory.csv").string() << " ("
+    std::cout << "  wrote " << (fs::path(out_dir) / trajectory).string() << " ("
               << summary.rows << " rows) and summary.json\n";
     if (a.html) {  // also for a run that fell, diverged or was interrupted: the page shows it
         ViewOptions view;
@@ -109,12 +123,12 @@ int runCommand(const RunArgs& a) {
     }
     if (summary.interrupted) {
         std::cerr << "hydroleg: interrupted by signal " << summary.interrupt_signal << " at t = "
-                  << summary.duration_s << " s; trajectory.csv and summary.json hold the run so far\n";
+                  << summary.duration_s << " s; " << trajectory << " and summary.json hold the run so far\n";
         return 128 + summary.interrupt_signal;
     }
     if (summary.diverged) {
         std::cerr << "hydroleg: error: the simulation diverged at t = " << summary.diverge_time_s
-                  << " s (" << summary.diverge_reason << "); trajectory.csv holds the rows before it\n";
+                  << " s (" << summary.diverge_reason << "); " << trajectory << " holds the rows before it\n";
         return 1;
     }
     if (a.video) {
@@ -129,7 +143,7 @@ int runCommand(const RunArgs& a) {
 Command addRunCommand(CLI::App& app) {
     auto a = std::make_shared<RunArgs>();
     auto duration = std::make_shared<double>(0);
-    auto* run = app.add_subcommand("run", "Run a scenario: trajectory.csv, summary.json, table");
+    auto* run = app.add_subcommand("run", "Run a scenario: trajectory.csv (or .h5), summary.json, table");
     run->add_option("scenario", a->scenario_path, "scenario YAML")->required();
     run->add_option("--out", a->out_dir, "output folder (default renders/<name>/)");
     run->add_flag("--no-render", a->no_render, "do not render frames");
@@ -138,6 +152,8 @@ Command addRunCommand(CLI::App& app) {
     run->add_flag("--quiet", a->quiet, "no progress on stderr");
     run->add_flag("--video", a->video, "also assemble the frames into run.mp4 (needs ffmpeg)");
     run->add_flag("--html", a->html, "also write replay.html, the run to scrub in a browser (hydroleg view)");
+    run->add_option("--set", a->sets, "KEY=VALUE: set any scenario key by its dotted path (e.g. output.format=hdf5); "
+                                      "repeat for more");
     return {run, [a, duration, dur] {
                 if (dur->count()) a->duration = *duration;
                 return runCommand(*a);

@@ -1,6 +1,7 @@
 // hydroleg view DIR: a run's self-contained browser replay, or a sweep's index of them.
 #include "commands.h"
 
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/view/replay_page.h"
 
 #include <filesystem>
@@ -27,7 +28,7 @@ Command addViewCommand(CLI::App& app) {
                 ViewOptions opts;
                 opts.plot_hz = a->plot_hz;
                 const bool sweep =
-                    fs::exists(fs::path(a->dir) / "sweep.json") && !fs::exists(fs::path(a->dir) / "trajectory.csv");
+                    fs::exists(fs::path(a->dir) / "sweep.json") && !hasRunTable(a->dir, "trajectory");
                 if (sweep) {
                     for (const std::string& p : writeSweepIndex(a->dir, a->out, opts)) std::cout << "  wrote " << p << "\n";
                 } else {

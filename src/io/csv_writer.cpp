@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -65,6 +66,7 @@ void CsvWriter::writeRow(const std::vector<double>& row) {
         p = formatSignificant9(p, row[i]);
     }
     *p++ = '\n';
+    ++rows_buffered_;
     append(line_.data(), static_cast<std::size_t>(p - line_.data()));
 }
 
@@ -74,6 +76,8 @@ void CsvWriter::flush() {
     const std::size_t done = writeAll(fd_, buffer_.data(), buffer_.size());
     if (done == buffer_.size()) {
         committed_ += done;
+        rows_committed_ += rows_buffered_;
+        rows_buffered_ = 0;
         buffer_.clear();
         return;
     }
@@ -82,6 +86,11 @@ void CsvWriter::flush() {
     const std::size_t last_newline = buffer_.rfind('\n', done == 0 ? 0 : done - 1);
     const std::size_t whole = (done == 0 || last_newline == std::string::npos) ? 0 : last_newline + 1;
     committed_ += whole;
+    // the header is the buffer's first line until the first flush: it is no row
+    const std::size_t lines = static_cast<std::size_t>(std::count(buffer_.begin(), buffer_.begin() + whole, '\n'));
+    const bool header_here = committed_ == whole;
+    rows_committed_ += header_here && lines > 0 ? lines - 1 : lines;
+    rows_buffered_ = 0;
     if (::ftruncate(fd_, static_cast<off_t>(committed_)) != 0) {  // nothing more to do if it fails
     }
     buffer_.clear();

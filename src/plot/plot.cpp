@@ -1,5 +1,7 @@
 #include "hydroleg/plot/plot.h"
+#include "hydroleg/io/csv_writer.h"
 #include "hydroleg/io/file_write.h"
+#include "hydroleg/io/run_files.h"
 
 #include "hydroleg/plot/gnuplot.h"
 #include "hydroleg/io/yaml_check.h"
@@ -136,18 +138,30 @@ std::optional<double> inferZmpBoundary(const CsvTable& csv) {
 
 std::vector<std::string> plotRun(const std::string& run_dir) {
     const fs::path dir(run_dir);
-    const fs::path csv_path = dir / "trajectory.csv";
     if (!fs::is_directory(dir)) throw InputError(run_dir + ": not a run folder");
-    if (!fs::exists(csv_path)) throw InputError(run_dir + ": no trajectory.csv (run a scenario first)");
-    const CsvTable csv = readCsv(csv_path.string());
-    if (csv.rows() < 2) throw InputError(csv_path.string() + ": fewer than two rows to plot");
+    if (!hasRunTable(run_dir, "trajectory"))
+        throw InputError(run_dir + ": no trajectory.csv or trajectory.h5 (run a scenario first)");
+    const CsvTable csv = readRunTable(run_dir, "trajectory");
+    if (csv.rows() < 2) throw InputError(csv.file + ": fewer than two rows to plot");
     const RunInfo info = readRunInfo(dir, csv);
     const std::vector<std::string> joints = csvJoints(csv);
-    if (joints.empty()) throw InputError(csv_path.string() + ": no <joint>_des/_pos columns");
+    if (joints.empty()) throw InputError(csv.file + ": no <joint>_des/_pos columns");
     requireGnuplot("hydroleg plot");
 
     const fs::path work = dir / "plots";
     fs::create_directories(work);
+    // gnuplot reads text: an HDF5 run's trajectory is written out for it, as the CSV it would be
+    fs::path csv_path = dir / "trajectory.csv";
+    if (!fs::exists(csv_path)) {
+        csv_path = work / "trajectory.csv";
+        CsvWriter out(csv_path.string(), csv.header);
+        std::vector<double> row(csv.header.size());
+        for (std::size_t r = 0; r < csv.rows(); ++r) {
+            for (std::size_t c = 0; c < row.size(); ++c) row[c] = csv.columns[c][r];
+            out.writeRow(row);
+        }
+        out.close();
+    }
     std::vector<std::string> pngs;
     std::ostringstream gp;
     const std::string data = quoted(csv_path.string());

@@ -53,6 +53,30 @@ std::vector<std::string> ReplayRecorder::header(const std::vector<BodyShapes>& b
     return h;
 }
 
+std::vector<ColumnInfo> ReplayRecorder::columns(const std::vector<BodyShapes>& bodies, std::size_t pushes) {
+    std::vector<ColumnInfo> out;
+    for (const std::string& name : header(bodies, pushes)) {
+        const auto ends = [&](const std::string& tail) {
+            return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+        };
+        ColumnInfo c{name, "m", ""};
+        if (name == "time") c = {name, "s", "simulated time"};
+        else if (ends("_qw") || ends("_qx") || ends("_qy") || ends("_qz")) c.unit = "1", c.meaning = "the body's orientation in the world, unit quaternion";
+        else if (ends("_touch")) c.unit = "1", c.meaning = "bit k set: the sole's point k touches the floor";
+        else if (ends("_yaw")) c.unit = "rad", c.meaning = "the ZMP frame's heading";
+        else if (ends("_D")) c.meaning = "half the distance between the ankles";
+        else if (name.find("force_") != std::string::npos || ends("_fx") || ends("_fy") || ends("_fz"))
+            c.unit = "N", c.meaning = name.rfind("push", 0) == 0 ? "the push's force while it acts" : "the sole's ground reaction";
+        else if (name.rfind("push", 0) == 0) c.meaning = "the push's point in the world";
+        else if (name.find("cop_") != std::string::npos) c.meaning = "the sole's centre of pressure in the world";
+        else if (name.find("zmp_frame") != std::string::npos) c.meaning = "the ZMP frame's origin in the world";
+        else if (name.rfind("zmp_", 0) == 0) c.meaning = "the measured ZMP on the floor, in the world";
+        else c.meaning = "the body's origin in the world";
+        out.push_back(c);
+    }
+    return out;
+}
+
 nlohmann::json ReplayRecorder::sceneJson(const Humanoid& robot, const Scenario& sc,
                                          const std::vector<BodyShapes>& bodies) {
     const RobotModel& model = robot.model();
@@ -91,15 +115,17 @@ nlohmann::json ReplayRecorder::sceneJson(const Humanoid& robot, const Scenario& 
     return j;
 }
 
-ReplayRecorder::ReplayRecorder(const Humanoid& robot, const Scenario& sc, const std::string& out_dir)
+ReplayRecorder::ReplayRecorder(const Humanoid& robot, const Scenario& sc, const std::string& out_dir,
+                               RunFiles& files)
     : robot_(robot), hz_(sc.output.replay_hz) {
     const RobotSceneBuilder builder(robot, sc.output.render.camera);
     bodies_ = builder.bodyShapes();
     for (const BodyShapes& b : bodies_) mobilized_.push_back(&robot.body(b.link));
     writeFileAtomic(out_dir + "/scene.json", sceneJson(robot, sc, bodies_).dump(1) + "\n");
     const std::size_t pushes = robot.pushes() ? robot.pushes()->pushes().size() : 0;
-    csv_ = std::make_unique<CsvWriter>(out_dir + "/poses.csv", header(bodies_, pushes));
-    row_.reserve(csv_->columns());
+    // chunks of 256 rows: 2.56 s at 100 Hz, what a SIGKILL may take from the replay at most
+    poses_ = &files.table("poses", columns(bodies_, pushes), 256);
+    row_.reserve(poses_->columns());
 }
 
 bool ReplayRecorder::onTick(const TickSample& s) {
@@ -157,12 +183,8 @@ bool ReplayRecorder::onTick(const TickSample& s) {
         }
     }
     ++rows_;
-    csv_->writeRow(row_);  // throws WriteError, which ends the run with output_error
+    poses_->writeRow(row_);  // throws WriteError, which ends the run with output_error
     return true;
-}
-
-void ReplayRecorder::close() {
-    if (csv_) csv_->close();
 }
 
 }  // namespace hydroleg

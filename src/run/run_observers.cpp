@@ -13,7 +13,7 @@ namespace {
 bool inMotion(const TickSample& s, double settle_s) { return s.time >= settle_s - 1e-9; }
 }  // namespace
 
-CsvRows::CsvRows(CsvWriter* csv, TrajectoryTable* table, std::vector<const TrajectoryColumn*> columns, long log_every,
+CsvRows::CsvRows(RowSink* csv, TrajectoryTable* table, std::vector<const TrajectoryColumn*> columns, long log_every,
                  RunSummary& summary)
     : csv_(csv), table_(table), columns_(std::move(columns)), log_every_(log_every), summary_(summary) {
     row_.reserve(columns_.size());
@@ -184,7 +184,7 @@ void ZmpTrace::onTick(const TickSample& s) {
     zmp_y.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
 }
 
-RunRecorder::RunRecorder(const Scenario& sc, CsvWriter* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
+RunRecorder::RunRecorder(const Scenario& sc, RowSink* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
                          double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s)
     : summary_(summary),
       stop_(wall_limit_s, summary),

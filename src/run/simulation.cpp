@@ -128,7 +128,8 @@ struct RunParts {
     std::unique_ptr<NominalHumanoid> nominal;
     std::unique_ptr<Humanoid> robot;
     std::unique_ptr<Motion> motion;
-    std::unique_ptr<CsvWriter> csv;
+    std::unique_ptr<RunFiles> files;  ///< the run's tables in its folder (none without one)
+    RowSink* trajectory = nullptr;    ///< owned by files
     std::unique_ptr<RunRecorder> recorder;
     TickFanout observers;
     JointControllerHandler* handler = nullptr;  ///< owned by the robot's system
@@ -178,12 +179,19 @@ ControlPlan controlPlan(const Scenario& sc, const RobotModel& base_model, const 
 void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts, RunSummary& summary,
                 RunParts& p) {
     const bool ground = sc.support == Support::Ground;
-    if (!opts.out_dir.empty())
-        p.csv = std::make_unique<CsvWriter>(opts.out_dir + "/trajectory.csv",
-                                            trajectoryHeader(p.motion->annotates(), ground, sc.controller.feedforward));
+    if (!opts.out_dir.empty()) {
+        p.files = std::make_unique<RunFiles>(opts.out_dir, sc.output.format,
+                                             std::vector<std::pair<std::string, std::string>>{
+                                                 {"scenario_file", sc.file}, {"scenario_yaml", sc.yaml}});
+        // HDF5 chunks of 2048 rows: at most 2 s of a 1 kHz trajectory lost to a SIGKILL (smaller
+        // chunks leave an in-air run over half its CSV: docs/outputs.md)
+        p.trajectory = &p.files->table(
+            "trajectory", trajectoryColumnInfo(p.motion->annotates(), ground, sc.controller.feedforward), 2048);
+    }
+    summary.output_format = sc.output.format == OutputFormat::Hdf5 ? "hdf5" : "csv";
     summary.settle_s = sc.settle_s;
     ControlPlan plan = controlPlan(sc, base_model, *p.motion);
-    p.recorder = std::make_unique<RunRecorder>(sc, p.csv.get(), opts.table, summary, ground, plan.schedule.boundary_fraction,
+    p.recorder = std::make_unique<RunRecorder>(sc, p.trajectory, opts.table, summary, ground, plan.schedule.boundary_fraction,
                                                p.motion->annotates(), p.plant(base_model), opts.wall_limit_s);
     p.observers.add(p.recorder.get());
     p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion,
@@ -200,11 +208,11 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
     }
     if (!opts.out_dir.empty()) {
         std::error_code ec;  // a previous run's replay files never pass for this one's
-        for (const char* name : {"scene.json", "poses.csv", "replay.html"})
+        for (const char* name : {"scene.json", "poses.csv", "replay.html"})  // trajectory.h5: RunFiles
             std::filesystem::remove(std::filesystem::path(opts.out_dir) / name, ec);
     }
     if (sc.output.replay_hz > 0 && !opts.out_dir.empty()) {
-        p.replay = std::make_unique<ReplayRecorder>(*p.robot, sc, opts.out_dir);
+        p.replay = std::make_unique<ReplayRecorder>(*p.robot, sc, opts.out_dir, *p.files);
         p.observers.add(p.replay.get());
     }
 }
@@ -277,16 +285,13 @@ void finishRun(const Scenario& sc, RunParts& p, RunSummary& summary) {
         summary.frames = p.frames->frames();
         summary.render_wall_s = p.frames->renderSeconds();
     }
-    auto close = [&](auto& file) {
-        if (!file) return;
-        try {
-            file->close();
-        } catch (const WriteError& e) {
-            if (summary.output_error.empty()) summary.output_error = e.what();
-        }
-    };
-    close(p.replay);
-    close(p.csv);
+    if (!p.files) return;
+    try {  // every row the run took written, then the files closed
+        p.files->close();
+    } catch (const WriteError& e) {
+        if (summary.output_error.empty()) summary.output_error = e.what();
+    }
+    summary.rows = p.trajectory->rowsWritten();
 }
 
 }  // namespace
@@ -302,7 +307,12 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     const double duration = opts.duration_override.value_or(sc.duration_s);
     RunParts parts;
     buildPlant(sc, base_model, duration, parts);
-    attachTick(sc, base_model, opts, summary, parts);
+    try {
+        attachTick(sc, base_model, opts, summary, parts);
+    } catch (const WriteError& e) {  // a file that cannot even be begun: no run, and the summary says why
+        summary.output_error = e.what();
+        return summary;
+    }
     const auto q0 = parts.motion->targets(0).q;
     State state = sc.support == Support::Ground ? parts.robot->makeStandingState(q0) : parts.robot->makeState(q0);
     summary.accuracy = sc.integrator.accuracy;

@@ -1,10 +1,12 @@
 #include "hydroleg/run/summary.h"
 
 #include "hydroleg/io/file_write.h"
+#include "hydroleg/io/hdf5_file.h"
 #include "hydroleg/io/yaml_check.h"
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 namespace hydroleg {
@@ -48,7 +50,8 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     j["render_wall_time_s"] = s.render_wall_s;
     j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"steps", s.steps}};
     j["control_ticks"] = s.ticks;
-    j["csv_rows"] = s.rows;
+    j["csv_rows"] = s.rows;  // the trajectory's rows, in either format
+    j["output_format"] = s.output_format;
     j["zmp_y_range_m"] = s.zmp_seen ? nlohmann::json({s.zmp_y_min, s.zmp_y_max}) : nlohmann::json(nullptr);
     j["pelvis_range_m"] = {{"x", {s.pelvis_min[0], s.pelvis_max[0]}},
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
@@ -189,7 +192,12 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
 
 void writeSummaryJson(const std::string& path, const RunSummary& summary,
                       const std::optional<PaperTable>& paper) {
-    writeFileAtomic(path, summaryJson(summary, paper).dump(2) + "\n");
+    const std::string text = summaryJson(summary, paper).dump(2) + "\n";
+    writeFileAtomic(path, text);
+    // an HDF5 run keeps its summary beside its tables too (the file is closed by now)
+    const std::string h5 = (std::filesystem::path(path).parent_path() / "trajectory.h5").string();
+    if (summary.output_format == "hdf5" && summary.output_error.empty() && std::filesystem::exists(h5))
+        writeHdf5Text(h5, "summary_json", text);
 }
 
 void printTrackingTable(std::ostream& out, const RunSummary& s,

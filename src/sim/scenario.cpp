@@ -483,6 +483,8 @@ void readIntegrator(YamlMap& top, Scenario& s) {
 /// The output block: the CSV's decimation, the replay's rate and the frames.
 void readOutput(YamlMap& top, Scenario& s) {
     YamlMap out(top.required("output"));
+    if (auto f = out.optional("format"))
+        s.output.format = f->asChoice({"csv", "hdf5"}) == "hdf5" ? OutputFormat::Hdf5 : OutputFormat::Csv;
     s.output.log_every = static_cast<int>(out.required("log_every").asInt(1, 1000000));
     if (auto f = out.optional("replay_hz")) {
         s.output.replay_hz = f->asDouble(0, 1000);
@@ -541,6 +543,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::
     YAML::Node root = loadYamlFile(path);
     if (!overrides.empty() && !root.IsMap()) throw InputError(path + ": a scenario file is a block of keys");
     for (const auto& [key, value] : overrides) setYamlNode(root, key, overrideValue(key, value));
+    s.yaml = yamlText(root);
     YamlMap top(YamlField(root, path, ""));
     s.name = top.required("name").asString();
     if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)

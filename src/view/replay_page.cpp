@@ -1,5 +1,6 @@
 #include "hydroleg/view/replay_page.h"
 
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/io/csv_table.h"
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/yaml_check.h"
@@ -149,8 +150,10 @@ std::string replayBundleDir() {
 nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) {
     const fs::path dir(run_dir);
     if (!fs::is_directory(dir)) throw InputError(run_dir + ": no such folder");
-    const fs::path traj = dir / "trajectory.csv", summary_path = dir / "summary.json";
-    const fs::path scene_path = dir / "scene.json", poses_path = dir / "poses.csv";
+    // either format's tables: trajectory.csv and poses.csv, or trajectory.h5's groups
+    const bool h5 = !fs::exists(dir / "trajectory.csv") && fs::exists(dir / "trajectory.h5");
+    const fs::path traj = h5 ? dir / "trajectory.h5" : dir / "trajectory.csv", summary_path = dir / "summary.json";
+    const fs::path scene_path = dir / "scene.json", poses_path = h5 ? dir / "trajectory.h5" : dir / "poses.csv";
     if (!fs::exists(traj) && !fs::exists(summary_path))
         throw InputError(run_dir + ": no run here (no trajectory.csv or summary.json; `hydroleg run` writes them)");
     if (!fs::exists(traj)) throw InputError(traj.string() + ": missing (summary.json is here, the trajectory is not)");
@@ -170,17 +173,17 @@ nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) 
     data["scene"] = scene;
 
     // poses: every column, every row; the bodies scene.json names must all be there
-    const CsvTable poses = readCsv(poses_path.string());
-    if (poses.rows() == 0) throw InputError(poses_path.string() + ": no rows (the run stopped before its first tick)");
+    const CsvTable poses = readRunTable(run_dir, "poses");
+    if (poses.rows() == 0) throw InputError(poses.file + ": no rows (the run stopped before its first tick)");
     for (const auto& b : scene["bodies"]) {
         const std::string link = b.value("link", "");
         for (const char* c : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"})
             if (poses.column(link + c) < 0)
-                throw InputError(poses_path.string() + ":1: no column '" + link + c + "' (scene.json has the body " +
+                throw InputError(poses.file + ":1: no column '" + link + c + "' (scene.json has the body " +
                                  link + ")");
     }
     if (poses.header.empty() || poses.header[0] != "time")
-        throw InputError(poses_path.string() + ":1: the first column is not 'time'");
+        throw InputError(poses.file + ":1: the first column is not 'time'");
     std::vector<std::size_t> all(poses.rows());
     for (std::size_t r = 0; r < all.size(); ++r) all[r] = r;
     std::vector<std::string> pose_names(poses.header.begin() + 1, poses.header.end());
@@ -190,9 +193,9 @@ nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) 
                      {"data", base64Floats(packColumns(poses, pose_names, all))}};
 
     // the plots: trajectory.csv's columns the page draws, every k-th row for plot_hz
-    const CsvTable csv = readCsv(traj.string());
-    if (csv.rows() == 0) throw InputError(traj.string() + ": no rows");
-    if (csv.header.empty() || csv.header[0] != "time") throw InputError(traj.string() + ":1: the first column is not 'time'");
+    const CsvTable csv = readRunTable(run_dir, "trajectory");
+    if (csv.rows() == 0) throw InputError(csv.file + ": no rows");
+    if (csv.header.empty() || csv.header[0] != "time") throw InputError(csv.file + ":1: the first column is not 'time'");
     const std::vector<double>& t = csv.columns[0];
     const double dt = csv.rows() > 1 ? (t.back() - t.front()) / double(csv.rows() - 1) : 1.0;
     const std::size_t every = std::max<std::size_t>(1, std::size_t(std::floor(1.0 / (opts.plot_hz * dt) + 1e-9)));

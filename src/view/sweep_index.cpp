@@ -1,6 +1,7 @@
 // hydroleg view SWEEP_DIR: the robustness map as a page, each cell linking to its run's replay.
 #include "hydroleg/view/replay_page.h"
 
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/yaml_check.h"
 
@@ -48,8 +49,8 @@ nlohmann::json sweepPageData(const std::string& sweep_dir, std::vector<std::stri
         const auto run = runs.find(c["index"].get<long>());
         cell["replay"] = nullptr;
         if (run != runs.end()) {
-            const bool recorded = fs::exists(run->second / "poses.csv") && fs::exists(run->second / "scene.json") &&
-                                  fs::exists(run->second / "trajectory.csv");
+            const bool recorded = fs::exists(run->second / "scene.json") && hasRunTable(run->second.string(), "poses") &&
+                                  hasRunTable(run->second.string(), "trajectory");
             if (recorded) {
                 replays.push_back(run->second.string());
                 cell["replay"] = (fs::path("runs") / run->second.filename() / "replay.html").generic_string();

@@ -10,7 +10,7 @@
 // It only reads the state, so the trajectory is the same with it or without (tested).
 #pragma once
 
-#include "hydroleg/io/csv_writer.h"
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/render/robot_scene.h"
 #include "hydroleg/sim/controller_handler.h"
 #include "hydroleg/sim/humanoid.h"
@@ -26,12 +26,11 @@ namespace hydroleg {
 
 class ReplayRecorder final : public TickObserver {
 public:
-    /// Writes `out_dir`/scene.json and opens `out_dir`/poses.csv; throws WriteError.
-    ReplayRecorder(const Humanoid& robot, const Scenario& scenario, const std::string& out_dir);
-    /// False when a row could not be written (the error is kept: error()).
+    /// Writes `out_dir`/scene.json and opens the run's table `poses` in `files` (poses.csv, or
+    /// trajectory.h5's group), which closes it; throws WriteError.
+    ReplayRecorder(const Humanoid& robot, const Scenario& scenario, const std::string& out_dir, RunFiles& files);
+    /// Throws the WriteError of a row that could not be written (which ends the run).
     bool onTick(const TickSample& sample) override;
-    /// Closes poses.csv; throws WriteError.
-    void close();
 
     long rows() const { return rows_; }
 
@@ -40,12 +39,14 @@ public:
                                     const std::vector<BodyShapes>& bodies);
     /// poses.csv's header for these bodies and pushes.
     static std::vector<std::string> header(const std::vector<BodyShapes>& bodies, std::size_t pushes);
+    /// The header's columns with their units and meanings (trajectory.h5's group `poses`).
+    static std::vector<ColumnInfo> columns(const std::vector<BodyShapes>& bodies, std::size_t pushes);
 
 private:
     const Humanoid& robot_;
     std::vector<BodyShapes> bodies_;
     std::vector<const SimTK::MobilizedBody*> mobilized_;
-    std::unique_ptr<CsvWriter> csv_;
+    RowSink* poses_;  ///< owned by the run's files
     double hz_;
     long rows_ = 0;
     std::vector<double> row_;

@@ -11,7 +11,7 @@
 // verdict to stop.
 #pragma once
 
-#include "hydroleg/io/csv_writer.h"
+#include "hydroleg/io/row_sink.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/run/walking_metrics.h"
@@ -28,7 +28,7 @@ namespace hydroleg {
 /// stay whole.
 class CsvRows {
 public:
-    CsvRows(CsvWriter* csv, TrajectoryTable* table, std::vector<const TrajectoryColumn*> columns, long log_every,
+    CsvRows(RowSink* csv, TrajectoryTable* table, std::vector<const TrajectoryColumn*> columns, long log_every,
             RunSummary& summary);
     /// False when the row could not be written.
     bool onTick(const TickSample& s);
@@ -36,7 +36,7 @@ public:
     bool flush();
 
 private:
-    CsvWriter* csv_;
+    RowSink* csv_;
     TrajectoryTable* table_;
     std::vector<const TrajectoryColumn*> columns_;
     long log_every_;
@@ -130,7 +130,7 @@ private:
 /// statistics. The run goes on while this returns true.
 class RunRecorder final : public TickObserver {
 public:
-    RunRecorder(const Scenario& sc, CsvWriter* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
+    RunRecorder(const Scenario& sc, RowSink* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
                 double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s);
     bool onTick(const TickSample& s) override;
     /// The end of the run: the walk's figures to the summary.

@@ -3,6 +3,7 @@
 // (docs/outputs.md describes each column).
 #pragma once
 
+#include "hydroleg/io/row_sink.h"
 #include "hydroleg/sim/controller_handler.h"
 
 #include <string>
@@ -24,6 +25,8 @@ struct TrajectoryColumn {
     ColumnWhen when = ColumnWhen::Always;
     double (*value)(const TickSample& s, int arg) = nullptr;
     int arg = 0;  ///< a joint or foot index, for the columns that need one
+    std::string unit;     ///< "m", "rad", "1" for a pure number (trajectory.h5's attributes)
+    std::string meaning;  ///< one line (docs/outputs.md says it in full)
 };
 
 /// A run's trajectory in memory: the CSV's header and, per column, its value at every logged
@@ -45,6 +48,9 @@ const std::vector<TrajectoryColumn>& trajectoryColumns();
 /// sensor's force and moment in the world, then the base-state estimator's pelvis position,
 /// orientation and velocity; `feedforward` adds each joint's planned torque.
 std::vector<const TrajectoryColumn*> activeColumns(bool annotated, bool ground, bool feedforward);
+
+/// activeColumns' names, units and meanings, in order (trajectory.h5's datasets).
+std::vector<ColumnInfo> trajectoryColumnInfo(bool annotated, bool ground, bool feedforward);
 
 /// The names of activeColumns, in order.
 std::vector<std::string> trajectoryHeader(bool annotated = false, bool ground = false, bool feedforward = false);

@@ -7,6 +7,7 @@
 #include "hydroleg/disturbance/push.h"
 #include "hydroleg/disturbance/sensor_fault.h"
 #include "hydroleg/disturbance/valve_fault.h"
+#include "hydroleg/io/run_files.h"
 #include "hydroleg/model/plant_scaling.h"
 #include "hydroleg/sensors/sensor_suite.h"
 #include "hydroleg/control/mimo_design_kind.h"
@@ -64,6 +65,8 @@ struct RenderConfig {
 };
 
 struct OutputConfig {
+    /// csv: trajectory.csv and poses.csv; hdf5: one trajectory.h5 (io/run_files.h, docs/outputs.md)
+    OutputFormat format = OutputFormat::Csv;
     int log_every = 1;  ///< one CSV row every N control ticks
     /// poses.csv's rate for the browser replay (render/replay_recorder.h); 0: no scene.json or
     /// poses.csv. 100 Hz keeps the 15.5 s walk's replay.html under 5 MB (docs/replay.md) [Hz]
@@ -82,6 +85,7 @@ struct GroundOverride {
 
 struct Scenario {
     std::string file;        ///< the scenario YAML
+    std::string yaml;        ///< the document as run: the file with the overrides set (no comments)
     std::string name;
     std::string model_file;  ///< resolved against the scenario's folder
     double duration_s = 0;   ///< simulated time, settle phase included [s]

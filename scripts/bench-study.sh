@@ -10,6 +10,7 @@ cd "$(dirname "$0")/.."
 hydroleg=$(realpath "${1:?usage: bench-study.sh BUILD_DIR [SAMPLES] [WORK_DIR]}")/hydroleg
 samples=${2:-200}
 work=${3:-$(mktemp -d)}
+mkdir -p "$work"
 jobs=$(nproc)
 mc=(scenarios/walking_ground.yaml --samples "$samples" --seed 2025 --vary plant.mass_scale=normal:1:0.05
     --vary plant.actuator_c_scale=uniform:0.8:1.2)

@@ -144,7 +144,7 @@ if(HYDROLEG_PYTHON)
   target_link_options(hydroleg_python PRIVATE -Wl,--exclude-libs,ALL)  # export only the module's init
   set(HYDROLEG_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
   configure_file(python/hydroleg/_paths.py.in "${HYDROLEG_PYTHON_OUT}/hydroleg/_paths.py" @ONLY)
-  foreach(f __init__.py __init__.pyi py.typed)
+  foreach(f __init__.py __init__.pyi py.typed controllers.py env.py)
     configure_file(python/hydroleg/${f} "${HYDROLEG_PYTHON_OUT}/hydroleg/${f}" COPYONLY)
   endforeach()
 endif()

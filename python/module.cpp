@@ -7,6 +7,9 @@
 #include "hydroleg/analysis/monte_carlo.h"
 #include "hydroleg/analysis/sweep.h"
 #include "hydroleg/contact/zmp.h"
+#include "hydroleg/control/controller.h"
+#include "hydroleg/control/gain_scheduler.h"
+#include "hydroleg/control/joint_controller.h"
 #include "hydroleg/control/lqr.h"
 #include "hydroleg/control/qp_solver.h"
 #include "hydroleg/control/preview_control.h"
@@ -26,6 +29,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -81,9 +85,129 @@ private:
     static struct sigaction& savedTerm() { static struct sigaction s {}; return s; }
 };
 
+/// A controller written in Python behind the C++ seam (control/controller.h): the object's
+/// step(t, readings) gives the 14 valve commands at each control tick. `readings` is one object
+/// for the whole run whose arrays are numpy views of buffers here, refilled each tick (no array
+/// is made per tick; they are read-only): angle, rate, torque (the joint sensors), target (the
+/// motion's desired angles), blend (each leg's gain blend from the scheduler on the sensed ZMP,
+/// as eq5's), plan_torque, plan_rate (the plan's feed-forward, zeros without one), and the
+/// scalars tick, zmp_valid, zmp_y, zmp_D, planned. An optional start(info) first gets the
+/// plan: the joints' names, their gain rows (14 × low/middle/high × k1..k4), the tick and
+/// whether the scenario asks for the feed-forward. The GIL is taken for each tick only.
+class PyController final : public Controller {
+public:
+    /// `error`: where the exception step raises is kept for the caller (who holds it, and the GIL
+    /// when it reads it).
+    PyController(py::object obj, const ControlPlan& plan, py::object* error)
+        : obj_(std::move(obj)), error_(error), schedule_(plan.schedule, plan.tick_s), gains_(plan.gains),
+          buffers_(std::make_shared<Buffers>()) {
+        py::gil_scoped_acquire gil;
+        if (!py::hasattr(obj_, "step")) throw InputError("controller: the object has no step(t, readings) method");
+        step_ = obj_.attr("step");
+        wants_plan_ = py::hasattr(obj_, "wants_plan") && obj_.attr("wants_plan").cast<bool>();
+        const py::capsule keep(new std::shared_ptr<Buffers>(buffers_),
+                               [](void* p) { delete static_cast<std::shared_ptr<Buffers>*>(p); });
+        const auto view = [&](double* data, std::size_t n) {
+            py::array_t<double> a({n}, {sizeof(double)}, data, keep);
+            py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+            return a;
+        };
+        Buffers& b = *buffers_;
+        readings_ = py::module_::import("types").attr("SimpleNamespace")();
+        readings_.attr("angle") = view(b.angle.data(), kNumJoints);
+        readings_.attr("rate") = view(b.rate.data(), kNumJoints);
+        readings_.attr("torque") = view(b.torque.data(), kNumJoints);
+        readings_.attr("target") = view(b.target.data(), kNumJoints);
+        readings_.attr("blend") = view(b.blend.data(), 2);
+        readings_.attr("plan_torque") = view(b.plan_torque.data(), kNumJoints);
+        readings_.attr("plan_rate") = view(b.plan_rate.data(), kNumJoints);
+        if (py::hasattr(obj_, "start")) {
+            py::array_t<double> g({kNumJoints, 3, 4});
+            auto w = g.mutable_unchecked<3>();
+            for (int i = 0; i < kNumJoints; ++i) {
+                const GainRow* rows[3] = {&plan.gains[i].low, &plan.gains[i].middle, &plan.gains[i].high};
+                for (int m = 0; m < 3; ++m) {
+                    w(i, m, 0) = rows[m]->k1, w(i, m, 1) = rows[m]->k2;
+                    w(i, m, 2) = rows[m]->k3, w(i, m, 3) = rows[m]->k4;
+                }
+            }
+            py::list names;
+            for (const std::string& n : jointNames()) names.append(n);
+            obj_.attr("start")(py::dict(py::arg("joint_names") = names, py::arg("gains") = g,
+                                        py::arg("tick_s") = plan.tick_s, py::arg("feedforward") = plan.feedforward));
+        }
+    }
+    ~PyController() override {
+        py::gil_scoped_acquire gil;  // the Python objects go with the GIL held
+        step_ = py::object();
+        readings_ = py::object();
+        obj_ = py::object();
+    }
+
+    bool wantsPlan() const override { return wants_plan_; }
+
+    void step(const ControlInput& in, ControlOutput& out) override {
+        const LegBlends blends = schedule_.update(in.zmp_valid, in.zmp_y, in.zmp_D);
+        Buffers& b = *buffers_;
+        b.angle = in.angle, b.rate = in.rate, b.torque = in.torque, b.target = in.target;
+        b.blend = {blends.left, blends.right};
+        b.plan_torque = in.plan ? in.plan->torque : std::array<double, kNumJoints>{};
+        b.plan_rate = in.plan ? in.plan->rate : std::array<double, kNumJoints>{};
+        {
+            py::gil_scoped_acquire gil;
+            try {
+                readings_.attr("tick") = tick_;
+                readings_.attr("zmp_valid") = in.zmp_valid;
+                readings_.attr("zmp_y") = in.zmp_y;
+                readings_.attr("zmp_D") = in.zmp_D;
+                readings_.attr("planned") = in.plan != nullptr && in.plan->planned;
+                const py::object r = step_(in.time, readings_);
+                const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(r);
+                if (!a || a.ndim() != 1 || a.shape(0) != kNumJoints)
+                    throw InputError(at(in.time) + ": the controller's step returned " + shapeOf(r) +
+                                     ", not the 14 valve commands");
+                for (int i = 0; i < kNumJoints; ++i) {
+                    out.valve[i] = a.data()[i];
+                    if (!std::isfinite(out.valve[i]))
+                        throw InputError(at(in.time) + ": the controller's valve command for " + jointNames()[i] +
+                                         " is " + std::to_string(out.valve[i]));
+                }
+            } catch (py::error_already_set& e) {  // ends the run at this tick; the caller re-raises it
+                *error_ = e.value();
+                throw ControllerStopped(at(in.time) + ": the controller raised " +
+                                        std::string(py::str(e.type().attr("__name__"))) + ": " +
+                                        std::string(py::str(e.value())));
+            }
+        }
+        out.l_blend = blends.left, out.r_blend = blends.right;
+        for (int i = 0; i < kNumJoints; ++i) out.k1[i] = blendGains(gains_[i], i < kJointsPerLeg ? blends.left : blends.right).k1;
+        ++tick_;
+    }
+
+private:
+    struct Buffers {
+        std::array<double, kNumJoints> angle{}, rate{}, torque{}, target{}, plan_torque{}, plan_rate{};
+        std::array<double, 2> blend{};
+    };
+    std::string at(double t) const { return "tick " + std::to_string(tick_) + " (t = " + std::to_string(t) + " s)"; }
+    static std::string shapeOf(const py::object& r) {
+        const std::string type = py::str(py::type::of(r).attr("__name__"));
+        if (py::hasattr(r, "shape")) return std::string(py::str(r.attr("shape"))) + " (" + type + ")";
+        return "a " + type;
+    }
+
+    py::object obj_, step_, readings_;
+    py::object* error_;
+    BlendSchedule schedule_;
+    std::array<GainTable, kNumJoints> gains_;
+    std::shared_ptr<Buffers> buffers_;
+    bool wants_plan_ = false;
+    long tick_ = 0;
+};
+
 /// One run in process: what `hydroleg run` does, with its files only when `out` is given.
 py::tuple runScenarioPy(const Scenario& given, std::optional<double> duration, bool render,
-                        std::optional<std::string> out) {
+                        std::optional<std::string> out, py::object controller) {
     Scenario sc = given;
     if (!render) sc.output.render.enabled = false;
     if (duration && *duration <= sc.settle_s)
@@ -105,6 +229,11 @@ py::tuple runScenarioPy(const Scenario& given, std::optional<double> duration, b
     opts.progress = false;
     opts.duration_override = duration;
     opts.table = &table;
+    py::object controller_error = py::none();  // what a Python controller raised, re-raised by run()
+    if (!controller.is_none())
+        opts.controller = [&](const ControlPlan& plan) -> std::unique_ptr<Controller> {
+            return std::make_unique<PyController>(controller, plan, &controller_error);
+        };
     RunSummary summary;
     int signal = 0;
     {
@@ -123,7 +252,7 @@ py::tuple runScenarioPy(const Scenario& given, std::optional<double> duration, b
     }
     const std::string json = summaryJson(summary, paper).dump();
     return py::make_tuple(json, table.header, adoptColumns(table.columns), signal,
-                          summary.output_error.empty() ? summary_error : summary.output_error);
+                          summary.output_error.empty() ? summary_error : summary.output_error, controller_error);
 }
 
 py::tuple readCsvPy(const std::string& path) {
@@ -288,6 +417,7 @@ PYBIND11_MODULE(_hydroleg, m) {
         .def_readonly("model_file", &Scenario::model_file)
         .def_readonly("duration_s", &Scenario::duration_s)
         .def_readonly("settle_s", &Scenario::settle_s)
+        .def_property_readonly("controller_rate_hz", [](const Scenario& s) { return s.controller.rate_hz; })
         .def_property_readonly("ground", [](const Scenario& s) { return s.support == Support::Ground; })
         .def_property_readonly("replay_hz", [](const Scenario& s) { return s.output.replay_hz; })
         .def("__repr__", [](const Scenario& s) {
@@ -297,7 +427,8 @@ PYBIND11_MODULE(_hydroleg, m) {
     m.def("load_scenario",
           py::overload_cast<const std::string&, const std::vector<std::pair<std::string, std::string>>&>(&loadScenario),
           py::arg("path"), py::arg("overrides"));
-    m.def("run", &runScenarioPy, py::arg("scenario"), py::arg("duration"), py::arg("render"), py::arg("out"));
+    m.def("run", &runScenarioPy, py::arg("scenario"), py::arg("duration"), py::arg("render"), py::arg("out"),
+          py::arg("controller") = py::none());
     m.def("read_csv", &readCsvPy, py::arg("path"));
     m.def("read_run_table", &readRunTablePy, py::arg("dir"), py::arg("name"));
     m.def("sweep", &sweepPy, py::arg("scenarios"), py::arg("sets"), py::arg("cells_dir"), py::arg("threads"),

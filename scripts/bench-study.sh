@@ -18,6 +18,7 @@ now() { date +%s.%N; }
 report() {  # name start end dir
   local du="-"; [ -d "$4/runs" ] && du=$(du -sb "$4/runs" | awk '{ printf "%.0f MB", $1 / 1e6 }')
   printf '%-34s %8.1f s   %s\n' "$1" "$(awk -v s="$2" -v e="$3" 'BEGIN { print e - s }')" "$du"
+  rm -rf "$4/runs"  # gigabytes: the next configuration needs the disk
 }
 printf '%-34s %10s   %s\n' "$samples walks on $jobs cores" "wall" "runs on disk"
 for fmt in none csv hdf5; do
@@ -31,7 +32,7 @@ for fmt in csv hdf5; do
   extra=(); [ "$fmt" = hdf5 ] && extra=(--set output.format=hdf5)
   s=$(now)
   "$hydroleg" sweep "${mc[@]}" "${extra[@]}" --plan "$d" > "$d.log" 2>&1
-  parallel --jobs "$jobs" < "$d/jobs.txt"
+  parallel --jobs "$jobs" < "$d/jobs.txt" || { echo "bench-study: jobs failed (see $d/runs/*.log)" >&2; exit 1; }
   "$hydroleg" sweep --collect "$d" >> "$d.log" 2>&1
   e=$(now)
   report "GNU parallel, $fmt" "$s" "$e" "$d"

@@ -27,7 +27,7 @@ from ._hydroleg import Scenario
 __all__ = [
     "InputError", "Scenario", "Run", "load_scenario", "run", "load_run", "sweep", "SweepCells",
     "lqr", "dlqr", "LqrResult", "solve_qp", "QpResult", "torque_rate", "zmp_from_wrenches", "preview_gains", "PreviewGains",
-    "model", "joint_names", "DEFAULT_MODEL",
+    "model", "joint_names", "DEFAULT_MODEL", "Env", "Box", "controllers",
 ]
 
 from ._paths import SOURCE_DIR
@@ -136,7 +136,7 @@ def _scenario(s: Union[Scenario, str, os.PathLike]) -> Scenario:
 
 
 def run(scenario: Union[Scenario, str, os.PathLike], duration: Optional[float] = None, render: bool = False,
-        out: Optional[Union[str, os.PathLike]] = None) -> Run:
+        out: Optional[Union[str, os.PathLike]] = None, controller: Any = None) -> Run:
     """Runs a scenario in process and returns its :class:`Run`.
 
     ``duration`` overrides the file's (settle included); ``render`` draws frames (needs ``out``);
@@ -146,13 +146,25 @@ def run(scenario: Union[Scenario, str, os.PathLike], duration: Optional[float] =
     the run so far (its folder keeps complete CSV rows and a summary with ``"interrupted": true``,
     as ``hydroleg run`` keeps them); SIGTERM stops it likewise, then ends the process as Python's
     own handler would.
+
+    ``controller``: an object whose ``step(t, readings)`` returns the 14 valve commands [D/A
+    units, before saturation] at each control tick, in place of the scenario's ``controller.type``
+    (docs/python.md). It sees the sensors' readings only (``readings.angle``, ``.rate``,
+    ``.torque``, the motion's ``.target``, the scheduler's ``.blend``, the plan's ``.plan_torque``
+    and ``.plan_rate``, and ``.tick``, ``.zmp_valid``, ``.zmp_y``, ``.zmp_D``); an optional
+    ``start(info)`` gets the gain rows first. An exception it raises ends the run at that tick and
+    is raised here, its ``run`` attribute the run so far (files kept as after an interrupt); a
+    wrong shape or a non-finite command is an :class:`InputError` naming the tick.
     """
     sc = _scenario(scenario)
     if render and out is None:
         raise InputError("render=True needs out= (the frames are files)")
     target = os.fspath(out) if out is not None else None
-    summary_json, header, columns, sig, write_error = _hydroleg.run(sc, duration, render, target)
+    summary_json, header, columns, sig, write_error, raised = _hydroleg.run(sc, duration, render, target, controller)
     result = Run(dict(zip(header, columns)), json.loads(summary_json), target)
+    if raised is not None:
+        raised.run = result
+        raise raised
     if sig == _signal.SIGINT:
         # a plain KeyboardInterrupt, so an uncaught one ends Python by SIGINT (exit 130) as the CLI
         stop = KeyboardInterrupt(f"run interrupted at t = {result.summary.get('duration_s', float('nan')):.3f} s")
@@ -299,3 +311,7 @@ def model(path: Optional[Union[str, os.PathLike]] = None) -> Dict[str, Any]:
 def joint_names() -> List[str]:
     """The 14 joints in hydroleg's order (docs/architecture.md)."""
     return list(_hydroleg.joint_names())
+
+
+from . import controllers  # noqa: E402 - controllers written in Python (hydroleg.controllers.Eq5)
+from .env import Box, Env  # noqa: E402 - a scenario as a Gymnasium-style environment

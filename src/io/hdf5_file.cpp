@@ -41,32 +41,30 @@ public:
     ChunkEncoder& operator=(const ChunkEncoder&) = delete;
 
     /// `n` doubles shuffled (byte b of element i to b·n + i, as H5Z_FILTER_SHUFFLE with an
-    /// 8-byte element), then deflated in zlib's format (as H5Z_FILTER_DEFLATE); false if zlib fails.
-    bool encode(const double* values, std::size_t n) {
+    /// 8-byte element), then deflated in zlib's format (as H5Z_FILTER_DEFLATE) into `out`, cut
+    /// to its length; false if zlib fails.
+    bool encode(const double* values, std::size_t n, std::vector<unsigned char>& out) {
         if (!ok_) return false;
         const std::size_t bytes = n * sizeof(double);
         shuffled_.resize(bytes);
         const auto* in = reinterpret_cast<const unsigned char*>(values);
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t b = 0; b < sizeof(double); ++b) shuffled_[b * n + i] = in[i * sizeof(double) + b];
-        out_.resize(deflateBound(&stream_, static_cast<uLong>(bytes)));
+        out.resize(deflateBound(&stream_, static_cast<uLong>(bytes)));
         if (deflateReset(&stream_) != Z_OK) return false;
         stream_.next_in = shuffled_.data();
         stream_.avail_in = static_cast<uInt>(bytes);
-        stream_.next_out = out_.data();
-        stream_.avail_out = static_cast<uInt>(out_.size());
+        stream_.next_out = out.data();
+        stream_.avail_out = static_cast<uInt>(out.size());
         if (deflate(&stream_, Z_FINISH) != Z_STREAM_END) return false;
-        size_ = out_.size() - stream_.avail_out;
+        out.resize(out.size() - stream_.avail_out);
         return true;
     }
-    const unsigned char* data() const { return out_.data(); }
-    std::size_t size() const { return size_; }
 
 private:
     z_stream stream_{};
     bool ok_ = false;
-    std::vector<unsigned char> shuffled_, out_;
-    std::size_t size_ = 0;
+    std::vector<unsigned char> shuffled_;
 };
 
 /// One lock for every call here: the file's state (Shared) and HDF5's, whose own thread-safe
@@ -242,6 +240,7 @@ public:
         const Id attr(H5Acreate2(group_, "columns", type, aspace, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
         if (!attr.ok() || H5Awrite(attr, type, names.data()) < 0) file_->fail(failureReason());
         buffer_.assign(columns_ * chunk_, 0.0);
+        encoded_.resize(columns_);
     }
 
     ~Hdf5Table() override {
@@ -292,21 +291,26 @@ public:
 private:
     /// The rows held here to every column's dataset as its current chunk, encoded here and
     /// written whole (H5Dwrite_chunk; a part-filled chunk is padded and written again once it
-    /// fills), then the file flushed: in SWMR mode what is on disk is then a readable file.
+    /// fills), then the file flushed: in SWMR mode what is on disk is then a readable file. The
+    /// encoding takes no lock: the runs of a sweep compress side by side, and only HDF5's calls
+    /// are one at a time.
     void writePending() {
         if (pending_ == 0 || pending_ == flushed_) return;
+        file_->check();
+        for (std::size_t c = 0; c < columns_; ++c) {
+            double* col = buffer_.data() + c * chunk_;
+            std::fill(col + pending_, col + chunk_, 0.0);  // beyond the extent: never read
+            if (!encoder_.encode(col, chunk_, encoded_[c])) file_->fail("zlib could not deflate a chunk of " + name_);
+        }
         std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
         quietErrors();
         file_->check();
         file_->startAppending();
         const hsize_t offset = rows_, total = rows_ + pending_;
         for (std::size_t c = 0; c < columns_; ++c) {
-            double* col = buffer_.data() + c * chunk_;
-            std::fill(col + pending_, col + chunk_, 0.0);  // beyond the extent: never read
-            if (!encoder_.encode(col, chunk_)) file_->fail("zlib could not deflate a chunk of " + name_);
             hid_t ds = datasets_[c];
             if (H5Dset_extent(ds, &total) < 0 ||
-                H5Dwrite_chunk(ds, H5P_DEFAULT, 0, &offset, encoder_.size(), encoder_.data()) < 0)
+                H5Dwrite_chunk(ds, H5P_DEFAULT, 0, &offset, encoded_[c].size(), encoded_[c].data()) < 0)
                 file_->fail(failureReason());
         }
         if (H5Fflush(file_->file, H5F_SCOPE_GLOBAL) < 0) file_->fail(failureReason());
@@ -324,6 +328,7 @@ private:
     std::size_t pending_ = 0;  ///< rows of the current chunk held here
     std::size_t flushed_ = 0;  ///< of which already written (a flush wrote the chunk part-filled)
     ChunkEncoder encoder_;
+    std::vector<std::vector<unsigned char>> encoded_;  ///< each column's chunk, encoded, to write
     bool closed_ = false;
 };
 

@@ -194,8 +194,16 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
     p.recorder = std::make_unique<RunRecorder>(sc, p.trajectory, opts.table, summary, ground, plan.schedule.boundary_fraction,
                                                p.motion->annotates(), p.plant(base_model), opts.wall_limit_s);
     p.observers.add(p.recorder.get());
-    p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion,
-                                           makeController(plan, base_model, sc.controller.rate_hz),
+    std::unique_ptr<Controller> controller;
+    if (opts.controller) {  // the caller's own, on the same plan
+        ControlPlan own = plan;
+        own.nominal = &base_model;
+        own.tick_s = 1.0 / sc.controller.rate_hz;
+        controller = opts.controller(own);
+    } else {
+        controller = makeController(plan, base_model, sc.controller.rate_hz);
+    }
+    p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion, std::move(controller),
                                            sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors);
     p.handler->setValveFaults(sc.valve_faults);
     p.handler->setSensorFaults(sc.sensor_faults);
@@ -256,6 +264,8 @@ void integrate(const Scenario& sc, const RunOptions& opts, double end, RunParts&
         }
     } catch (const InputError&) {
         throw;  // bad input found at a tick (a pose out of reach) stays bad input
+    } catch (const ControllerStopped& e) {  // the controller's own failure: the run ends at that tick
+        summary.controller_error = e.what();
     } catch (const WriteError& e) {  // a frame that could not be written: the run stops, and says why
         summary.output_error = e.what();
     } catch (const std::exception& e) {

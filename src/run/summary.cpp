@@ -52,6 +52,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     j["control_ticks"] = s.ticks;
     j["csv_rows"] = s.rows;  // the trajectory's rows, in either format
     j["output_format"] = s.output_format;
+    j["controller_error"] = s.controller_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.controller_error);
     j["zmp_y_range_m"] = s.zmp_seen ? nlohmann::json({s.zmp_y_min, s.zmp_y_max}) : nlohmann::json(nullptr);
     j["pelvis_range_m"] = {{"x", {s.pelvis_min[0], s.pelvis_max[0]}},
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace hydroleg {
@@ -42,6 +43,14 @@ struct ControlOutput {
     std::array<double, kNumJoints> valve{};  ///< commands before saturation [D/A units]
     double l_blend = 0, r_blend = 0;         ///< each leg's gain blend, −1 low … +1 high
     std::array<double, kNumJoints> k1{};     ///< the angle gain applied (the run's k4 fits read it)
+};
+
+/// Thrown by a controller's step() to end the run at this tick (its own failure: a Python
+/// controller's exception): the run stops there and keeps its files, as after an interrupt, and
+/// the summary's controller_error says why. Bad input (InputError) stays bad input.
+class ControllerStopped : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 class Controller {

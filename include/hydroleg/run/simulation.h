@@ -2,6 +2,7 @@
 // controller ticking, stream trajectory.csv, and gather what summary.json and the table report.
 #pragma once
 
+#include "hydroleg/control/controller_registry.h"
 #include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
@@ -13,6 +14,8 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,6 +90,8 @@ struct RunSummary {
     /// A write that failed (trajectory.csv, a frame): the run stopped at that tick and keeps what
     /// was written whole; "" when every write went through.
     std::string output_error;
+    /// The controller ended the run at a tick (ControllerStopped): why; "" otherwise.
+    std::string controller_error;
     bool wall_limited = false;     ///< RunOptions::wall_limit_s ended the run at a tick
     double wall_time_s = 0, real_time_factor = 0;
     std::string integrator;
@@ -139,6 +144,9 @@ struct RunOptions {
     /// Non-null: the trajectory's rows also kept here, at full precision (the Python module's
     /// arrays; the CSV has them to nine digits).
     TrajectoryTable* table = nullptr;
+    /// Set: the run's controller, built from the plan, in place of controller.type's (the Python
+    /// module's controllers written in Python). It sees what any controller sees (controller.h).
+    std::function<std::unique_ptr<Controller>(const ControlPlan& plan)> controller;
 };
 
 /// Thrown at a tick whose state is non-finite; runScenario catches it and ends the run as

@@ -54,7 +54,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # output.format: hdf5 (Debian: libhdf5-dev)
+# output.format: hdf5 (Debian: libhdf5-dev): its header at build time, the library opened on first
+# use (src/io/hdf5_file.cpp), by the real path of the one pkg-config names
+pkg_check_modules(HDF5 REQUIRED hdf5)
+find_library(HYDROLEG_HDF5_SO NAMES hdf5 hdf5_serial HINTS ${HDF5_LIBRARY_DIRS} REQUIRED)
+get_filename_component(HYDROLEG_HDF5_SO_REAL "${HYDROLEG_HDF5_SO}" REALPATH)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)  # its chunks deflated (Debian: zlib1g-dev)
 find_package(PNG REQUIRED)
 
@@ -95,11 +99,13 @@ add_library(hydroleg_core STATIC
   src/view/replay_page.cpp src/view/sweep_index.cpp
 )
 target_include_directories(hydroleg_core PUBLIC include ${Simbody_INCLUDE_DIR})
-target_link_libraries(hydroleg_core PUBLIC hydroleg_control ${Simbody_LIBRARIES} PkgConfig::HDF5 PkgConfig::ZLIB Eigen3::Eigen
+target_link_libraries(hydroleg_core PUBLIC hydroleg_control ${Simbody_LIBRARIES} PkgConfig::ZLIB Eigen3::Eigen
   yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 # OSMesa's headers only: the renderer opens libOSMesa (and the LLVM it links) on first use, so
 # a run without frames does not pay ~60 ms of library start-up (src/render/offscreen_renderer.cpp).
-target_include_directories(hydroleg_core PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_include_directories(hydroleg_core PRIVATE ${OSMESA_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+set_source_files_properties(src/io/hdf5_file.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HYDROLEG_HDF5_LIBRARY=\"${HYDROLEG_HDF5_SO_REAL}\"")
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
 
 if(HYDROLEG_FUZZ)

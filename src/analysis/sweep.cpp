@@ -261,6 +261,8 @@ std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const Sw
         sc.output.render.enabled = false;  // as `hydroleg run --no-render`
         RunOptions ro;
         ro.progress = false;
+        // with a run on every core, a writer thread a run only competes with them (bench-study.sh)
+        ro.background_writes = opts.threads < usableCores();
         ro.duration_override = opts.duration_s;
         try {
             if (!opts.keep_runs_dir.empty()) {

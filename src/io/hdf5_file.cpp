@@ -3,6 +3,7 @@
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/yaml_check.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <hdf5.h>
 #include <unistd.h>
@@ -19,6 +20,72 @@
 namespace hydroleg {
 
 namespace {
+
+// libhdf5 is opened on first use (dlopen), as the renderer opens OSMesa: linked, it and the
+// libraries it needs (curl, OpenSSL, LDAP, Kerberos: 32 more) cost every hydroleg process 10 ms
+// of start-up, 3-6 % of a trial, whether or not it writes HDF5. Its header gives the types and
+// constants; its functions and the globals behind its macros come through lib().
+#define HYDROLEG_HDF5_FUNCTIONS(X) \
+    X(H5Aclose) X(H5Acreate2) X(H5Adelete) X(H5Aexists) \
+    X(H5Aget_space) X(H5Aopen) X(H5Aread) X(H5Awrite) \
+    X(H5Dclose) X(H5Dcreate2) X(H5Dget_space) X(H5Dopen2) \
+    X(H5Dread) X(H5Dset_extent) X(H5Dwrite_chunk) X(H5Eclear2) \
+    X(H5Eset_auto2) X(H5Ewalk2) X(H5Fclose) X(H5Fcreate) \
+    X(H5Fflush) X(H5Fget_vfd_handle) X(H5Fopen) X(H5Fstart_swmr_write) \
+    X(H5Gclose) X(H5Gcreate2) X(H5Gopen2) X(H5Lexists) \
+    X(H5Pclose) X(H5Pcreate) X(H5Pset_chunk) X(H5Pset_deflate) \
+    X(H5Pset_fill_time) X(H5Pset_libver_bounds) X(H5Pset_link_creation_order) X(H5Pset_shuffle) \
+    X(H5Sclose) X(H5Screate) X(H5Screate_simple) X(H5Sget_simple_extent_dims) \
+    X(H5Tclose) X(H5Tcopy) X(H5Tset_cset) X(H5Tset_size) \
+    X(H5dont_atexit) X(H5free_memory) X(H5open)
+
+// the access flags without the macros' H5check()/H5open() calls (H5Fpublic.h's values)
+constexpr unsigned kAccReadOnly = 0x0000u, kAccReadWrite = 0x0001u, kAccTruncate = 0x0002u, kAccSwmrRead = 0x0040u;
+
+struct Library {
+#define X(name) decltype(&::name) name = nullptr;
+    HYDROLEG_HDF5_FUNCTIONS(X)
+#undef X
+    hid_t T_C_S1 = -1, T_IEEE_F64LE = -1, T_NATIVE_DOUBLE = -1;
+    hid_t P_FILE_ACCESS = -1, P_GROUP_CREATE = -1, P_DATASET_CREATE = -1;
+    std::string error;  ///< why it could not be loaded; "" when it was
+};
+
+Library loadLibrary() {
+    Library l;
+    void* so = ::dlopen(HYDROLEG_HDF5_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+    if (!so) {
+        const char* e = ::dlerror();
+        l.error = std::string("cannot load HDF5 (") + (e ? e : HYDROLEG_HDF5_LIBRARY) + "; apt-get install libhdf5-103-1)";
+        return l;
+    }
+    bool ok = true;
+#define X(name) ok = ok && (l.name = reinterpret_cast<decltype(&::name)>(::dlsym(so, #name))) != nullptr;
+    HYDROLEG_HDF5_FUNCTIONS(X)
+#undef X
+    const auto global = [&](const char* name) {
+        const void* p = ::dlsym(so, name);
+        ok = ok && p;
+        return p ? *static_cast<const hid_t*>(p) : hid_t(-1);
+    };
+    if (ok) l.H5dont_atexit();  // before the library starts: see quietErrors()
+    if (ok && l.H5open() < 0) ok = false;  // the globals below are set by it
+    l.T_C_S1 = global("H5T_C_S1_g");
+    l.T_IEEE_F64LE = global("H5T_IEEE_F64LE_g");
+    l.T_NATIVE_DOUBLE = global("H5T_NATIVE_DOUBLE_g");
+    l.P_FILE_ACCESS = global("H5P_CLS_FILE_ACCESS_ID_g");
+    l.P_GROUP_CREATE = global("H5P_CLS_GROUP_CREATE_ID_g");
+    l.P_DATASET_CREATE = global("H5P_CLS_DATASET_CREATE_ID_g");
+    if (!ok) l.error = std::string(HYDROLEG_HDF5_LIBRARY) + " lacks the HDF5 1.10 functions hydroleg uses";
+    return l;
+}
+
+/// The library, loaded once; std::runtime_error if it cannot be.
+const Library& lib() {
+    static const Library l = loadLibrary();
+    if (!l.error.empty()) throw std::runtime_error(l.error);
+    return l;
+}
 
 // Shuffle (bytes of equal significance together) then deflate, HDF5's own filters, applied here
 // (Chunk below) and the chunks written as they are: the filters' pipeline would set up zlib and
@@ -75,14 +142,12 @@ std::recursive_mutex& hdf5Lock() {
 }
 
 /// HDF5's own report stays off stderr: its reason reaches the caller in the WriteError. (Debian's
-/// libhdf5 is built thread-safe, so the setting is each thread's own.)
-/// The library is told first not to close files at the process's exit: a file whose writes
-/// failed cannot close (below), and HDF5's own exit handler crashes closing it again.
+/// libhdf5 is built thread-safe, so the setting is each thread's own.) The library was told, as
+/// it was loaded, not to close files at the process's exit: a file whose writes failed cannot
+/// close (below), and HDF5's own exit handler crashes closing it again.
 void quietErrors() {
-    static std::once_flag once;
-    std::call_once(once, [] { H5dont_atexit(); });  // fails, harmlessly, if h5py started HDF5 first
     thread_local bool quiet = false;
-    if (!quiet) H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), quiet = true;
+    if (!quiet) lib().H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), quiet = true;
 }
 
 /// The reason of the last failure on this thread's HDF5 error stack: the OS's, where the file
@@ -92,7 +157,7 @@ std::string failureReason() {
     struct Walk {
         std::string os, innermost;
     } w;
-    H5Ewalk2(
+    lib().H5Ewalk2(
         H5E_DEFAULT, H5E_WALK_UPWARD,
         [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
             auto* w = static_cast<Walk*>(data);
@@ -107,7 +172,7 @@ std::string failureReason() {
             return 0;
         },
         &w);
-    H5Eclear2(H5E_DEFAULT);
+    lib().H5Eclear2(H5E_DEFAULT);
     if (!w.os.empty()) return w.os;
     if (!w.innermost.empty()) return "HDF5: " + w.innermost;
     return errno ? std::strerror(errno) : "HDF5 error";
@@ -139,33 +204,33 @@ private:
 };
 
 Id stringType() {
-    Id t(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(t, H5T_VARIABLE);
-    H5Tset_cset(t, H5T_CSET_UTF8);
+    Id t(lib().H5Tcopy(lib().T_C_S1), lib().H5Tclose);
+    lib().H5Tset_size(t, H5T_VARIABLE);
+    lib().H5Tset_cset(t, H5T_CSET_UTF8);
     return t;
 }
 
 /// A scalar string attribute `name` = `text` on `object`; false on failure.
 bool putText(hid_t object, const std::string& name, const std::string& text) {
     const Id type = stringType();
-    const Id space(H5Screate(H5S_SCALAR), H5Sclose);
-    if (H5Aexists(object, name.c_str()) > 0 && H5Adelete(object, name.c_str()) < 0) return false;
-    const Id attr(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    const Id space(lib().H5Screate(H5S_SCALAR), lib().H5Sclose);
+    if (lib().H5Aexists(object, name.c_str()) > 0 && lib().H5Adelete(object, name.c_str()) < 0) return false;
+    const Id attr(lib().H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), lib().H5Aclose);
     if (!attr.ok()) return false;
     const char* p = text.c_str();
-    return H5Awrite(attr, type, &p) >= 0;
+    return lib().H5Awrite(attr, type, &p) >= 0;
 }
 
 /// A string attribute (scalar) of `object`, or nullopt.
 std::optional<std::string> getText(hid_t object, const std::string& name) {
-    if (H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
-    const Id attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+    if (lib().H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
+    const Id attr(lib().H5Aopen(object, name.c_str(), H5P_DEFAULT), lib().H5Aclose);
     if (!attr.ok()) return std::nullopt;
     const Id type = stringType();
     char* p = nullptr;
-    if (H5Aread(attr, type, &p) < 0 || !p) return std::nullopt;
+    if (lib().H5Aread(attr, type, &p) < 0 || !p) return std::nullopt;
     std::string s(p);
-    H5free_memory(p);
+    lib().H5free_memory(p);
     return s;
 }
 
@@ -186,7 +251,7 @@ struct Hdf5File::Shared {
     /// flush, which opens and reads whole (SWMR).
     void seal() {
         void* handle = nullptr;
-        if (!file.ok() || H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) < 0 || !handle) return;
+        if (!file.ok() || lib().H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) < 0 || !handle) return;
         const int fd = *static_cast<int*>(handle);
         const int ro = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
         if (ro < 0) return;
@@ -199,7 +264,7 @@ struct Hdf5File::Shared {
     /// SWMR from the first row on: every object is made by then.
     void startAppending() {
         if (appending) return;
-        if (H5Fstart_swmr_write(file) < 0) fail(failureReason());
+        if (lib().H5Fstart_swmr_write(file) < 0) fail(failureReason());
         appending = true;
     }
 };
@@ -213,20 +278,20 @@ public:
         : file_(std::move(file)), chunk_(std::max<std::size_t>(1, chunk_rows)), columns_(columns.size()) {
         path_ = file_->path;
         name_ = group;
-        Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
-        H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-        group_ = Id(H5Gcreate2(file_->file, group.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
+        Id gcpl(lib().H5Pcreate(lib().P_GROUP_CREATE), lib().H5Pclose);
+        lib().H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+        group_ = Id(lib().H5Gcreate2(file_->file, group.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), lib().H5Gclose);
         if (!group_.ok()) file_->fail(failureReason());
-        Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        Id dcpl(lib().H5Pcreate(lib().P_DATASET_CREATE), lib().H5Pclose);
         const hsize_t chunk = chunk_;
-        H5Pset_chunk(dcpl, 1, &chunk);
-        H5Pset_shuffle(dcpl);
-        H5Pset_deflate(dcpl, kDeflateLevel);
-        H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER);  // every element is written
+        lib().H5Pset_chunk(dcpl, 1, &chunk);
+        lib().H5Pset_shuffle(dcpl);
+        lib().H5Pset_deflate(dcpl, kDeflateLevel);
+        lib().H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER);  // every element is written
         const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
-        const Id space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
+        const Id space(lib().H5Screate_simple(1, &zero, &unlimited), lib().H5Sclose);
         for (const ColumnInfo& c : columns) {
-            Id ds(H5Dcreate2(group_, c.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
+            Id ds(lib().H5Dcreate2(group_, c.name.c_str(), lib().T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), lib().H5Dclose);
             if (!ds.ok() || !putText(ds, "unit", c.unit) || !putText(ds, "meaning", c.meaning))
                 file_->fail(failureReason() + ", column " + c.name);
             datasets_.push_back(std::move(ds));
@@ -236,9 +301,9 @@ public:
         for (const ColumnInfo& c : columns) names.push_back(c.name.c_str());
         const hsize_t n = names.size();
         const Id type = stringType();
-        const Id aspace(H5Screate_simple(1, &n, nullptr), H5Sclose);
-        const Id attr(H5Acreate2(group_, "columns", type, aspace, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-        if (!attr.ok() || H5Awrite(attr, type, names.data()) < 0) file_->fail(failureReason());
+        const Id aspace(lib().H5Screate_simple(1, &n, nullptr), lib().H5Sclose);
+        const Id attr(lib().H5Acreate2(group_, "columns", type, aspace, H5P_DEFAULT, H5P_DEFAULT), lib().H5Aclose);
+        if (!attr.ok() || lib().H5Awrite(attr, type, names.data()) < 0) file_->fail(failureReason());
         buffer_.assign(columns_ * chunk_, 0.0);
         encoded_.resize(columns_);
     }
@@ -290,7 +355,7 @@ public:
 
 private:
     /// The rows held here to every column's dataset as its current chunk, encoded here and
-    /// written whole (H5Dwrite_chunk; a part-filled chunk is padded and written again once it
+    /// written whole (lib().H5Dwrite_chunk; a part-filled chunk is padded and written again once it
     /// fills), then the file flushed: in SWMR mode what is on disk is then a readable file. The
     /// encoding takes no lock: the runs of a sweep compress side by side, and only HDF5's calls
     /// are one at a time.
@@ -309,11 +374,11 @@ private:
         const hsize_t offset = rows_, total = rows_ + pending_;
         for (std::size_t c = 0; c < columns_; ++c) {
             hid_t ds = datasets_[c];
-            if (H5Dset_extent(ds, &total) < 0 ||
-                H5Dwrite_chunk(ds, H5P_DEFAULT, 0, &offset, encoded_[c].size(), encoded_[c].data()) < 0)
+            if (lib().H5Dset_extent(ds, &total) < 0 ||
+                lib().H5Dwrite_chunk(ds, H5P_DEFAULT, 0, &offset, encoded_[c].size(), encoded_[c].data()) < 0)
                 file_->fail(failureReason());
         }
-        if (H5Fflush(file_->file, H5F_SCOPE_GLOBAL) < 0) file_->fail(failureReason());
+        if (lib().H5Fflush(file_->file, H5F_SCOPE_GLOBAL) < 0) file_->fail(failureReason());
         flushed_ = pending_;
         if (pending_ == chunk_) rows_ += chunk_, pending_ = 0, flushed_ = 0;
     }
@@ -337,10 +402,10 @@ private:
 Id openForReading(const std::string& path) {
     quietErrors();
     if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
-    Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    Id f(lib().H5Fopen(path.c_str(), kAccReadOnly, H5P_DEFAULT), lib().H5Fclose);
     if (!f.ok()) {
-        H5Eclear2(H5E_DEFAULT);
-        f = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT), H5Fclose);
+        lib().H5Eclear2(H5E_DEFAULT);
+        f = Id(lib().H5Fopen(path.c_str(), kAccReadOnly | kAccSwmrRead, H5P_DEFAULT), lib().H5Fclose);
     }
     if (!f.ok()) throw InputError(path + ": not a readable HDF5 file (" + failureReason() + ")");
     return f;
@@ -352,10 +417,10 @@ Hdf5File::Hdf5File(const std::string& path) : file_(std::make_shared<Shared>()) 
     std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
     quietErrors();
     file_->path = path;
-    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // SWMR needs the latest format
+    Id fapl(lib().H5Pcreate(lib().P_FILE_ACCESS), lib().H5Pclose);
+    lib().H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // SWMR needs the latest format
     errno = 0;
-    file_->file = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+    file_->file = Id(lib().H5Fcreate(path.c_str(), kAccTruncate, H5P_DEFAULT, fapl), lib().H5Fclose);
     if (!file_->file.ok()) {
         const int err = errno;
         const std::string why = failureReason();
@@ -399,31 +464,31 @@ void Hdf5File::close() {
 CsvTable readHdf5Table(const std::string& path, const std::string& group) {
     std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
     const Id f = openForReading(path);
-    if (H5Lexists(f, group.c_str(), H5P_DEFAULT) <= 0) throw InputError(path + ": no group '" + group + "'");
-    const Id g(H5Gopen2(f, group.c_str(), H5P_DEFAULT), H5Gclose);
+    if (lib().H5Lexists(f, group.c_str(), H5P_DEFAULT) <= 0) throw InputError(path + ": no group '" + group + "'");
+    const Id g(lib().H5Gopen2(f, group.c_str(), H5P_DEFAULT), lib().H5Gclose);
     if (!g.ok()) throw InputError(path + ": group '" + group + "' does not open (" + failureReason() + ")");
     CsvTable t;
     t.file = path + ":/" + group;
     {
-        const Id attr(H5Aopen(g, "columns", H5P_DEFAULT), H5Aclose);
+        const Id attr(lib().H5Aopen(g, "columns", H5P_DEFAULT), lib().H5Aclose);
         if (!attr.ok()) throw InputError(t.file + ": no 'columns' attribute (not written by hydroleg)");
-        const Id space(H5Aget_space(attr), H5Sclose);
+        const Id space(lib().H5Aget_space(attr), lib().H5Sclose);
         hsize_t n = 0;
-        H5Sget_simple_extent_dims(space, &n, nullptr);
+        lib().H5Sget_simple_extent_dims(space, &n, nullptr);
         std::vector<char*> names(n, nullptr);
         const Id type = stringType();
-        if (n && H5Aread(attr, type, names.data()) < 0) throw InputError(t.file + ": its 'columns' do not read");
-        for (char* p : names) t.header.emplace_back(p ? p : ""), H5free_memory(p);
+        if (n && lib().H5Aread(attr, type, names.data()) < 0) throw InputError(t.file + ": its 'columns' do not read");
+        for (char* p : names) t.header.emplace_back(p ? p : ""), lib().H5free_memory(p);
     }
     std::size_t rows = std::numeric_limits<std::size_t>::max();
     for (const std::string& name : t.header) {
-        const Id ds(H5Dopen2(g, name.c_str(), H5P_DEFAULT), H5Dclose);
+        const Id ds(lib().H5Dopen2(g, name.c_str(), H5P_DEFAULT), lib().H5Dclose);
         if (!ds.ok()) throw InputError(t.file + ": no column '" + name + "'");
-        const Id space(H5Dget_space(ds), H5Sclose);
+        const Id space(lib().H5Dget_space(ds), lib().H5Sclose);
         hsize_t n = 0;
-        H5Sget_simple_extent_dims(space, &n, nullptr);
+        lib().H5Sget_simple_extent_dims(space, &n, nullptr);
         std::vector<double> col(n);
-        if (n && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, col.data()) < 0)
+        if (n && lib().H5Dread(ds, lib().T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, col.data()) < 0)
             throw InputError(t.file + "/" + name + ": does not read (" + failureReason() + ")");
         rows = std::min<std::size_t>(rows, n);
         t.columns.push_back(std::move(col));
@@ -441,9 +506,9 @@ std::optional<std::string> readHdf5Text(const std::string& path, const std::stri
 void writeHdf5Text(const std::string& path, const std::string& name, const std::string& text) {
     std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
     quietErrors();
-    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
-    Id f(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
+    Id fapl(lib().H5Pcreate(lib().P_FILE_ACCESS), lib().H5Pclose);
+    lib().H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+    Id f(lib().H5Fopen(path.c_str(), kAccReadWrite, fapl), lib().H5Fclose);
     if (!f.ok()) throw WriteError(path, failureReason());
     if (!putText(f, name, text)) throw WriteError(path, failureReason());
     if (f.reset() < 0) throw WriteError(path, failureReason());

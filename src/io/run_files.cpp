@@ -6,6 +6,8 @@
 #include "hydroleg/io/hdf5_file.h"
 #include "hydroleg/io/yaml_check.h"
 
+#include <sched.h>
+
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -22,9 +24,16 @@ const char* trajectoryFileName(OutputFormat format) {
     return format == OutputFormat::Hdf5 ? "trajectory.h5" : "trajectory.csv";
 }
 
+int usableCores() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
+    return CPU_COUNT(&set);
+}
+
 RunFiles::RunFiles(const std::string& dir, OutputFormat format,
-                   const std::vector<std::pair<std::string, std::string>>& texts)
-    : dir_(dir), format_(format) {
+                   const std::vector<std::pair<std::string, std::string>>& texts, bool background)
+    : dir_(dir), format_(format), background_(background) {
     std::error_code ec;  // the other format's tables, from a run before, never pass for this one's
     if (format == OutputFormat::Hdf5) {
         for (const char* old : {"trajectory.csv", "poses.csv"}) fs::remove(fs::path(dir) / old, ec);
@@ -55,7 +64,10 @@ RowSink& RunFiles::table(const std::string& name, const std::vector<ColumnInfo>&
         for (const ColumnInfo& c : columns) header.push_back(c.name);
         sink = std::make_unique<CsvWriter>(pathOf(name), header);
     }
-    tables_.push_back(std::make_unique<BackgroundRows>(std::move(sink), kBlockRows));
+    if (background_)
+        tables_.push_back(std::make_unique<BackgroundRows>(std::move(sink), kBlockRows));
+    else
+        tables_.push_back(std::move(sink));
     return *tables_.back();
 }
 

@@ -182,7 +182,8 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
     if (!opts.out_dir.empty()) {
         p.files = std::make_unique<RunFiles>(opts.out_dir, sc.output.format,
                                              std::vector<std::pair<std::string, std::string>>{
-                                                 {"scenario_file", sc.file}, {"scenario_yaml", sc.yaml}});
+                                                 {"scenario_file", sc.file}, {"scenario_yaml", sc.yaml}},
+                                             opts.background_writes && usableCores() > 1);
         // HDF5 chunks of 2048 rows: at most 2 s of a 1 kHz trajectory lost to a SIGKILL (smaller
         // chunks leave an in-air run over half its CSV: docs/outputs.md)
         p.trajectory = &p.files->table(

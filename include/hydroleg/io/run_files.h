@@ -2,7 +2,9 @@
 //   - csv: trajectory.csv and poses.csv, "%.9g" text (csv_writer.h);
 //   - hdf5: one trajectory.h5 with the groups `trajectory` and `poses` and the scenario as text
 //     (hdf5_file.h).
-// Each table is written on a thread of its own (background_rows.h). A folder keeps one format:
+// Each table is written on a thread of its own (background_rows.h) where the process has a core to
+// spare: on one core (or with every core running a sweep's runs) the thread only adds its
+// switches, 4-9 % of a trial's wall time (docs/performance.md). A folder keeps one format:
 // opening a run's files removes the other format's tables a previous run left there.
 #pragma once
 
@@ -24,7 +26,10 @@ class RunFiles {
 public:
     /// Opens the run's files in `dir` (trajectory.h5 at once, with `texts` as its root's string
     /// attributes; a CSV at its table()); throws WriteError.
-    RunFiles(const std::string& dir, OutputFormat format, const std::vector<std::pair<std::string, std::string>>& texts);
+    /// `background`: each table written on its own thread (background_rows.h); else as the run
+    /// goes, on its thread.
+    RunFiles(const std::string& dir, OutputFormat format, const std::vector<std::pair<std::string, std::string>>& texts,
+             bool background = true);
     /// Closes without throwing (call close() to learn of a failure).
     ~RunFiles();
     RunFiles(const RunFiles&) = delete;
@@ -42,10 +47,14 @@ public:
 private:
     std::string dir_;
     OutputFormat format_;
+    bool background_;
     std::unique_ptr<Hdf5File> h5_;
     std::vector<std::unique_ptr<RowSink>> tables_;
     bool closed_ = false;
 };
+
+/// The cores this process may run on (its CPU affinity: a Slurm task's, taskset's).
+int usableCores();
 
 /// The file name a run writes its trajectory to: "trajectory.csv" or "trajectory.h5".
 const char* trajectoryFileName(OutputFormat format);

@@ -147,6 +147,9 @@ struct RunOptions {
     /// Set: the run's controller, built from the plan, in place of controller.type's (the Python
     /// module's controllers written in Python). It sees what any controller sees (controller.h).
     std::function<std::unique_ptr<Controller>(const ControlPlan& plan)> controller;
+    /// The run's files written on a thread of their own (io/run_files.h), where the process may
+    /// use more than one core: a sweep that keeps every core busy with runs turns it off.
+    bool background_writes = true;
 };
 
 /// Thrown at a tick whose state is non-finite; runScenario catches it and ends the run as

@@ -402,7 +402,23 @@ FootWrench wrenchFrom(const py::object& o) {
 
 PYBIND11_MODULE(_hydroleg, m) {
     m.doc() = "hydroleg's C++ core (use the hydroleg package, which wraps it)";
-    py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+    // InputError with the C++ error's own parts as attributes (file, line, column, key, message;
+    // None where the thrower did not know them): never read back from the text
+    static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const InputError& e) {
+            const InputWhere& w = e.where();
+            py::object err = py::reinterpret_borrow<py::object>(input_error.ptr())(e.what());  // an instance
+            err.attr("file") = w.file.empty() ? py::object(py::none()) : py::object(py::str(w.file));
+            err.attr("line") = w.line > 0 ? py::object(py::int_(w.line)) : py::object(py::none());
+            err.attr("column") = w.column > 0 ? py::object(py::int_(w.column)) : py::object(py::none());
+            err.attr("key") = w.key.empty() ? py::object(py::none()) : py::object(py::str(w.key));
+            err.attr("message") = py::str(e.message());
+            PyErr_SetObject(input_error.ptr(), err.ptr());
+        }
+    });
     py::register_exception_translator([](std::exception_ptr p) {  // a failed write: the OS's reason, as OSError
         try {
             if (p) std::rethrow_exception(p);

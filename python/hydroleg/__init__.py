@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import re
 import signal as _signal
 import tempfile
 from collections import namedtuple
@@ -42,27 +41,17 @@ Its text is the CLI's (``FILE:LINE:COLUMN: KEY: message``); ``file``, ``line``, 
 ``key`` give its parts (``line`` and ``column`` are None where the input has no place in a file,
 such as an override), ``message`` the rest."""
 
-_WHERE = re.compile(r"^(?P<file>[^:]+?)(?::(?P<line>\d+)(?::(?P<column>\d+))?)?: (?P<rest>.*)$", re.S)
-
-
-def _parts(err: BaseException) -> Dict[str, Any]:
-    text = str(err)
-    m = _WHERE.match(text)
-    if not m:
-        return {"file": None, "line": None, "column": None, "key": None, "message": text}
-    rest = m.group("rest")
-    key, message = None, rest
-    k = re.match(r"^(?P<key>[A-Za-z_][\w.\[\]]*|\(top level\)): (?P<msg>.*)$", rest, re.S)
-    if k:
-        key, message = k.group("key"), k.group("msg")
-    line = m.group("line")
-    column = m.group("column")
-    return {"file": m.group("file"), "line": int(line) if line else None,
-            "column": int(column) if column else None, "key": key, "message": message}
-
-
 for _name in ("file", "line", "column", "key", "message"):
-    setattr(InputError, _name, property(lambda self, _n=_name: _parts(self)[_n]))
+    setattr(InputError, _name, None)  # the C++ error sets its own; one raised here sets what it knows
+
+
+def _input_error(message: str, file: Optional[str] = None, line: Optional[int] = None,
+                 column: Optional[int] = None) -> InputError:
+    """An InputError raised by the package itself, with its parts, in the C++ one's form."""
+    where = "".join([file or "", f":{line}" if line else "", f":{column}" if line and column else ""])
+    err = InputError(f"{where}: {message}" if file else message)
+    err.file, err.line, err.column, err.message = file, line, column, message
+    return err
 
 
 class Run:
@@ -158,7 +147,7 @@ def run(scenario: Union[Scenario, str, os.PathLike], duration: Optional[float] =
     """
     sc = _scenario(scenario)
     if render and out is None:
-        raise InputError("render=True needs out= (the frames are files)")
+        raise _input_error("render=True needs out= (the frames are files)")
     target = os.fspath(out) if out is not None else None
     summary_json, header, columns, sig, write_error, raised = _hydroleg.run(sc, duration, render, target, controller)
     result = Run(dict(zip(header, columns)), json.loads(summary_json), target)
@@ -185,15 +174,15 @@ def load_run(directory: Union[str, os.PathLike]) -> Run:
     summ = os.path.join(d, "summary.json")
     has_traj = any(os.path.isfile(os.path.join(d, f)) for f in ("trajectory.csv", "trajectory.h5"))
     if not has_traj and not os.path.isfile(summ):
-        raise InputError(f"{d}: no run here (no trajectory.csv, trajectory.h5 or summary.json)")
+        raise _input_error("no run here (no trajectory.csv, trajectory.h5 or summary.json)", d)
     if not os.path.isfile(summ):
-        raise InputError(f"{summ}: missing (the run did not finish writing it)")
+        raise _input_error("missing (the run did not finish writing it)", summ)
     header, columns = _hydroleg.read_run_table(d, "trajectory")
     try:
         with open(summ) as f:
             summary = json.load(f)
     except json.JSONDecodeError as e:
-        raise InputError(f"{summ}:{e.lineno}:{e.colno}: not JSON ({e.msg})") from None
+        raise _input_error(f"not JSON ({e.msg})", summ, e.lineno, e.colno) from None
     return Run(dict(zip(header, columns)), summary, d)
 
 

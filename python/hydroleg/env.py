@@ -105,16 +105,16 @@ class Env:
 
     def __init__(self, scenario: Union[str, os.PathLike, Any], action: str = "targets",
                  control_period_s: float = 0.01, duration: Optional[float] = None):
-        from . import InputError, load_scenario, joint_names, model, Scenario  # the package, once loaded
+        from . import _input_error, load_scenario, joint_names, model, Scenario  # the package, once loaded
         if action not in ("targets", "valves"):
-            raise InputError(f"Env: action must be 'targets' or 'valves', not {action!r}")
+            raise _input_error(f"Env: action must be 'targets' or 'valves', not {action!r}")
         self._load, self._scenario_arg = load_scenario, scenario
         self._path = None if isinstance(scenario, Scenario) else os.fspath(scenario)
         base = scenario if isinstance(scenario, Scenario) else load_scenario(self._path)
         tick = 1.0 / base.controller_rate_hz
         every = round(control_period_s / tick)
         if every < 1 or abs(every * tick - control_period_s) > 1e-9:
-            raise InputError(f"Env: control_period_s {control_period_s} is not a whole number of {tick} s ticks")
+            raise _input_error(f"Env: control_period_s {control_period_s} is not a whole number of {tick} s ticks")
         self.action_mode, self.every, self.duration, self.tick_s = action, every, duration, tick
         names = joint_names()
         self.obs_names: List[str] = ([n + "_angle" for n in names] + [n + "_rate" for n in names] +

@@ -42,3 +42,25 @@ def test_a_bad_override_names_the_file_and_key_but_no_line():
 def test_a_missing_file():
     with pytest.raises(hydroleg.InputError, match="cannot open"):
         hydroleg.load_scenario("/nonexistent/x.yaml")
+
+
+def test_the_parts_are_the_cpp_error_s_own_not_its_text_read_back(tmp_path):
+    """A folder named like a place in a file ("x:12:3: y") cannot fool the parts: they come from
+    the C++ InputError's own fields, and an error that knows no line says None."""
+    text = open(SIDE).read().replace("duration_s: 10.0", "duration_s: -1")
+    model = next(t for t in text.splitlines() if t.startswith("model:"))
+    text = text.replace(model, "model: " + os.path.normpath(os.path.join(os.path.dirname(SIDE), model.split()[1])))
+    odd = tmp_path / "x:12:3: y"
+    odd.mkdir()
+    bad = odd / "bad.yaml"
+    bad.write_text(text)
+    with pytest.raises(hydroleg.InputError) as e:
+        hydroleg.load_scenario(bad)
+    assert e.value.file == str(bad) and e.value.key == "duration_s" and e.value.line > 1
+    assert e.value.message.startswith("value -1 out of range")
+    (odd / "run").mkdir()
+    (odd / "run" / "summary.json").write_text("{}\n")
+    (odd / "run" / "trajectory.csv").write_text("")
+    with pytest.raises(hydroleg.InputError) as e:  # the CSV reader's: a file, no line
+        hydroleg.load_run(odd / "run")
+    assert e.value.file == str(odd / "run" / "trajectory.csv") and e.value.line is None and e.value.key is None

@@ -95,7 +95,7 @@ nlohmann::json lqrJson(const RobotModel& model) {
 
 nlohmann::json gainsJson(const RobotModel& model, double rate_hz) {
     if (!model.zmp_pendulum)
-        throw InputError(model.file + ": no zmp_pendulum block; the stance analysis needs the "
+        throw InputError(model.file, "no zmp_pendulum block; the stance analysis needs the "
                                       "body's mass and mass-centre height");
     if (!(rate_hz > 0)) throw std::invalid_argument("gains: the controller rate must be positive");
     const auto calibration = calibrateJoints(model);

@@ -61,7 +61,7 @@ bool stands(const Scenario& base, const RobotModel& model, const std::optional<P
 }  // namespace
 
 std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel& model, const PushRecoveryOptions& o) {
-    if (sc.support != Support::Ground) throw InputError(sc.file + ": push-recovery needs support: ground");
+    if (sc.support != Support::Ground) throw InputError(sc.file, "push-recovery needs support: ground");
     std::vector<double> at = o.at_s;
     if (at.empty()) at.push_back(0.5 * (sc.settle_s + sc.duration_s));
     for (double t : at)
@@ -71,7 +71,7 @@ std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel
     double last_end = 0;
     for (double t : at) last_end = std::max(last_end, std::min(sc.duration_s, t + o.duration_s + o.horizon_s));
     if (!stands(sc, model, std::nullopt, last_end))
-        throw InputError(sc.file + ": falls (or diverges) without a push by t = " + std::to_string(last_end) + " s");
+        throw InputError(sc.file, "falls (or diverges) without a push by t = " + std::to_string(last_end) + " s");
 
     std::vector<PushRecoveryPoint> points;
     for (int d = 0; d < o.directions; ++d)
@@ -97,7 +97,7 @@ std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel
 std::vector<SweepPlanCell> planPushRecovery(const std::string& path, const Scenario& sc, const PushRecoveryOptions& o,
                                             int grid, const std::string& dir) {
     namespace fs = std::filesystem;
-    if (sc.support != Support::Ground) throw InputError(sc.file + ": push-recovery needs support: ground");
+    if (sc.support != Support::Ground) throw InputError(sc.file, "push-recovery needs support: ground");
     if (grid < 1) throw InputError("push-recovery: --grid must be at least 1");
     std::vector<double> at = o.at_s;
     if (at.empty()) at.push_back(0.5 * (sc.settle_s + sc.duration_s));

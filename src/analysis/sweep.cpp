@@ -112,7 +112,7 @@ SweepAxis numberAxis(const std::string& key, const std::vector<double>& values) 
 
 std::string resolvedScenarioYaml(const std::string& scenario_path, const KeyValues& set) {
     YAML::Node root = loadYamlFile(scenario_path);
-    if (!root.IsMap()) throw InputError(scenario_path + ": a scenario file is a block of keys");
+    if (!root.IsMap()) throw InputError(scenario_path, "a scenario file is a block of keys");
     for (const auto& [k, v] : set) setYamlKey(root, k, v);
     const YAML::Node model = root["model"];
     if (model && model.IsScalar()) {  // the cell file lives elsewhere: its model path must not move
@@ -148,7 +148,7 @@ std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenar
     if (total > 1000000) throw InputError("sweep: " + std::to_string(total) + " cells is more than a million");
     std::error_code ec;
     fs::create_directories(cells_dir, ec);
-    if (!fs::is_directory(cells_dir)) throw InputError(cells_dir + ": cannot create the cells folder");
+    if (!fs::is_directory(cells_dir)) throw InputError(cells_dir, "cannot create the cells folder");
     const int width = std::max<int>(4, int(std::to_string(total - 1).size()));
 
     std::vector<SweepPlanCell> cells;
@@ -193,7 +193,7 @@ std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenar
 
 void checkSweepable(const Scenario& sc) {
     if (sc.motion != MotionKind::PelvisMotion)
-        throw InputError(sc.file + ": --peak-to-peak / --frequencies need an up_down or side_to_side motion "
+        throw InputError(sc.file, "--peak-to-peak / --frequencies need an up_down or side_to_side motion "
                                    "(sweep other keys with --set KEY=V1,V2,...)");
 }
 
@@ -269,7 +269,7 @@ std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const Sw
                 ro.out_dir = (fs::path(opts.keep_runs_dir) / sweepRunFolder(plan[i])).string();
                 std::error_code ec;
                 fs::create_directories(ro.out_dir, ec);
-                if (ec) throw InputError(ro.out_dir + ": cannot create the cell's run folder (" + ec.message() + ")");
+                if (ec) throw InputError(ro.out_dir, "cannot create the cell's run folder (" + ec.message() + ")");
             }
             const RunSummary s = runScenario(sc, *models.at(sc.model_file), ro);
             if (!ro.out_dir.empty()) {  // a kept run is a whole run folder, as `hydroleg run` leaves it

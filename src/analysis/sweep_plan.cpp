@@ -60,7 +60,7 @@ std::string sweepJobCommand(const std::string& dir, const SweepPlanCell& cell, c
 void prepareSweepPlanDir(const std::string& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (!fs::is_directory(dir)) throw InputError(dir + ": cannot create the plan folder");
+    if (!fs::is_directory(dir)) throw InputError(dir, "cannot create the plan folder");
     const bool earlier_plan = fs::exists(fs::path(dir) / "plan.json");
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string n = e.path().filename().string();
@@ -68,7 +68,7 @@ void prepareSweepPlanDir(const std::string& dir) {
                           n == "slurm.sbatch" || n == "sweep.json" || n == "push_recovery.json" ||
                           n == "fig_push_recovery.png" || n == "plots";
         if (!ours || !earlier_plan)
-            throw InputError(dir + ": not empty and not an earlier plan (holds " + n + "); plan into a new folder");
+            throw InputError(dir, "not empty and not an earlier plan (holds " + n + "); plan into a new folder");
     }
     for (const char* sub : {"cells", "runs", "slurm"}) fs::remove_all(fs::path(dir) / sub);
     for (const char* f : {"sweep.json", "push_recovery.json", "fig_push_recovery.png"}) fs::remove(fs::path(dir) / f, ec);
@@ -115,12 +115,12 @@ void writeSweepPlan(const std::string& dir, const std::vector<SweepPlanCell>& ce
 CollectedSweep collectSweepPlan(const std::string& dir) {
     const fs::path d(dir), plan_file = d / "plan.json";
     if (!fs::is_regular_file(plan_file))
-        throw InputError(dir + ": no plan.json (make one with hydroleg sweep ... --plan " + dir + ")");
+        throw InputError(dir, "no plan.json (make one with hydroleg sweep ... --plan " + dir + ")");
     nlohmann::json plan;
     try {
         plan = nlohmann::json::parse(readText(plan_file));
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(plan_file.string() + ": " + e.what());
+        throw InputError(plan_file.string(), e.what());
     }
     CollectedSweep out;
     if (plan.contains("monte_carlo")) out.monte_carlo = plan.at("monte_carlo");

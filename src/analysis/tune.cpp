@@ -185,7 +185,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     }
     const double period = 1.0 / scenarios.front().controller.rate_hz;
     if (opts.min_stance_damping && !model.zmp_pendulum)
-        throw InputError(model.file + ": --min-stance-damping needs the zmp_pendulum block");
+        throw InputError(model.file, "--min-stance-damping needs the zmp_pendulum block");
     auto stanceModel = [&](const std::string& g) {
         return stanceJointModel(*model.zmp_pendulum, model.joint_damping, model.actuator("l_" + g));
     };
@@ -368,7 +368,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
 void writeGainRows(const std::string& model_file, GainMode mode,
                    const std::map<std::string, GainRow>& rows, const std::string& source) {
     std::ifstream in(model_file);
-    if (!in) throw InputError(model_file + ": cannot read");
+    if (!in) throw InputError(model_file, "cannot read");
     std::vector<std::string> lines;
     for (std::string l; std::getline(in, l);) lines.push_back(l);
     const std::string key = gainModeName(mode);

@@ -18,7 +18,7 @@ namespace hydroleg {
 ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& model,
                                       const std::string& out_dir) {
     if (sc.motion != MotionKind::PelvisStep)
-        throw InputError(sc.file + ": zmp-identify needs a scenario with motion type pelvis_step");
+        throw InputError(sc.file, "zmp-identify needs a scenario with motion type pelvis_step");
     if (sc.plant.any())
         refuseScenarioKey(sc, "plant", "zmp-identify fits the nominal model's pendulum, and --write keeps it in the model "
                                        "file; a plant: block would fit the mismatched plant instead: remove it");
@@ -78,7 +78,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
 
 void writeZmpPendulum(const std::string& model_file, const PendulumParams& p, const std::string& source) {
     std::ifstream in(model_file);
-    if (!in) throw InputError(model_file + ": cannot read");
+    if (!in) throw InputError(model_file, "cannot read");
     std::vector<std::string> lines;
     for (std::string l; std::getline(in, l);) lines.push_back(l);
     in.close();

@@ -40,7 +40,7 @@ int linearizeCommand(const LinearizeArgs& a) {
     robot.system().realizeTopology();
     const JointTargets target = motion->targets(a.time_s);
     if (!target.reachable())
-        throw InputError(sc.file + ": motion: the pose at motion time " + std::to_string(a.time_s) +
+        throw InputError(sc.file, "motion: the pose at motion time " + std::to_string(a.time_s) +
                          " s is out of reach of the " + target.unreachableLegs());
     const SimTK::State s = holdingState(robot, target.q);
     const Linearization L = linearize(robot, s);

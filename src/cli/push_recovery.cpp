@@ -58,7 +58,7 @@ int planCommand(const PushRecoveryArgs& a) {
 int collectCommand(const PushRecoveryArgs& a) {
     const std::string dir = fs::absolute(a.collect).lexically_normal().string();
     const CollectedSweep c = collectSweepPlan(dir);
-    if (c.push_recovery.is_null()) throw InputError(dir + ": not a push-recovery plan (hydroleg push-recovery ... --plan)");
+    if (c.push_recovery.is_null()) throw InputError(dir, "not a push-recovery plan (hydroleg push-recovery ... --plan)");
     const auto points = pushRecoveryFromCells(c.cells);
     PushRecoveryOptions o;
     o.duration_s = c.push_recovery.at("duration_s").get<double>();
@@ -92,7 +92,7 @@ int pushRecoveryCommand(const PushRecoveryArgs& a) {
     const std::string out = a.out.empty() ? (fs::path("renders") / ("push_recovery_" + sc.name)).string() : a.out;
     std::error_code ec;
     fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out)) throw InputError(out + ": cannot create output directory (" + ec.message() + ")");
+    if (ec || !fs::is_directory(out)) throw InputError(out, "cannot create output directory (" + ec.message() + ")");
     const OutputLock lock(out);
     installInterruptHandlers();
     const auto points = pushRecovery(sc, model, a.opts);

@@ -70,13 +70,13 @@ int runCommand(const RunArgs& a) {
     std::error_code ec;
     fs::create_directories(out_dir, ec);
     if (ec || !fs::is_directory(out_dir))
-        throw InputError(out_dir + ": cannot create output directory (" + ec.message() + ")");
+        throw InputError(out_dir, "cannot create output directory (" + ec.message() + ")");
     const fs::path probe = fs::path(out_dir) / ".hydroleg_write_test";
     if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
         std::fclose(f);
         fs::remove(probe, ec);
     } else {
-        throw InputError(out_dir + ": output directory is not writable");
+        throw InputError(out_dir, "output directory is not writable");
     }
 
     const OutputLock lock(out_dir);  // one run per folder

@@ -138,7 +138,7 @@ int sweepCommand(SweepArgs a) {
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out))
-        throw InputError(out + ": cannot create output directory (" + ec.message() + ")");
+        throw InputError(out, "cannot create output directory (" + ec.message() + ")");
     const OutputLock lock(out);  // one sweep (or run) per folder
     const std::string file = (fs::path(out) / "sweep.json").string();
     fs::remove_all(fs::path(out) / "cells", ec);

@@ -100,7 +100,7 @@ int tuneCommand(const TuneArgs& a) {
     for (const auto& p : a.scenario_paths) scenarios.push_back(loadScenario(p));
     for (const auto& sc : scenarios) {
         if (sc.model_file != scenarios.front().model_file)
-            throw InputError(sc.file + ": all tuned scenarios must use the same model file");
+            throw InputError(sc.file, "all tuned scenarios must use the same model file");
         if (a.write && sc.plant.any())
             refuseScenarioKey(sc, "plant", "tune --write keeps its gains in the model file; tuned on a plant: block they "
                                            "would be the mismatched plant's: tune without --write, or remove it");

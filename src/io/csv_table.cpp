@@ -16,17 +16,17 @@ int CsvTable::column(const std::string& name) const {
 
 const std::vector<double>& CsvTable::at(const std::string& name) const {
     const int c = column(name);
-    if (c < 0) throw InputError(file + ": no column '" + name + "'");
+    if (c < 0) throw InputError(file, "no column '" + name + "'");
     return columns[c];
 }
 
 CsvTable readCsv(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open");
+    if (!in) throw InputError(path, "cannot open");
     CsvTable t;
     t.file = path;
     std::string line;
-    if (!std::getline(in, line) || line.empty()) throw InputError(path + ": empty file (no header)");
+    if (!std::getline(in, line) || line.empty()) throw InputError(path, "empty file (no header)");
     {
         std::stringstream ss(line);
         std::string name;
@@ -43,17 +43,17 @@ CsvTable readCsv(const std::string& path) {
             char* end = nullptr;
             const double v = std::strtod(p, &end);
             if (end == p || c >= t.header.size())
-                throw InputError(path + ":" + std::to_string(line_no) + ": not a row of " +
+                throw InputError(InputWhere{path, static_cast<int>(line_no)}, "not a row of " +
                                  std::to_string(t.header.size()) + " numbers");
             t.columns[c++].push_back(v);
             if (*end == '\0') break;
             if (*end != ',')
-                throw InputError(path + ":" + std::to_string(line_no) + ": unexpected '" +
+                throw InputError(InputWhere{path, static_cast<int>(line_no)}, "unexpected '" +
                                  std::string(1, *end) + "'");
             p = end + 1;
         }
         if (c != t.header.size())
-            throw InputError(path + ":" + std::to_string(line_no) + ": " + std::to_string(c) +
+            throw InputError(InputWhere{path, static_cast<int>(line_no)}, std::to_string(c) +
                              " values, the header has " + std::to_string(t.header.size()));
     }
     return t;

@@ -401,13 +401,13 @@ private:
 /// killed mid-write); InputError when neither opens.
 Id openForReading(const std::string& path) {
     quietErrors();
-    if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+    if (!std::filesystem::exists(path)) throw InputError(path, "no such file");
     Id f(lib().H5Fopen(path.c_str(), kAccReadOnly, H5P_DEFAULT), lib().H5Fclose);
     if (!f.ok()) {
         lib().H5Eclear2(H5E_DEFAULT);
         f = Id(lib().H5Fopen(path.c_str(), kAccReadOnly | kAccSwmrRead, H5P_DEFAULT), lib().H5Fclose);
     }
-    if (!f.ok()) throw InputError(path + ": not a readable HDF5 file (" + failureReason() + ")");
+    if (!f.ok()) throw InputError(path, "not a readable HDF5 file (" + failureReason() + ")");
     return f;
 }
 
@@ -464,26 +464,26 @@ void Hdf5File::close() {
 CsvTable readHdf5Table(const std::string& path, const std::string& group) {
     std::lock_guard<std::recursive_mutex> lock(hdf5Lock());
     const Id f = openForReading(path);
-    if (lib().H5Lexists(f, group.c_str(), H5P_DEFAULT) <= 0) throw InputError(path + ": no group '" + group + "'");
+    if (lib().H5Lexists(f, group.c_str(), H5P_DEFAULT) <= 0) throw InputError(path, "no group '" + group + "'");
     const Id g(lib().H5Gopen2(f, group.c_str(), H5P_DEFAULT), lib().H5Gclose);
-    if (!g.ok()) throw InputError(path + ": group '" + group + "' does not open (" + failureReason() + ")");
+    if (!g.ok()) throw InputError(path, "group '" + group + "' does not open (" + failureReason() + ")");
     CsvTable t;
     t.file = path + ":/" + group;
     {
         const Id attr(lib().H5Aopen(g, "columns", H5P_DEFAULT), lib().H5Aclose);
-        if (!attr.ok()) throw InputError(t.file + ": no 'columns' attribute (not written by hydroleg)");
+        if (!attr.ok()) throw InputError(t.file, "no 'columns' attribute (not written by hydroleg)");
         const Id space(lib().H5Aget_space(attr), lib().H5Sclose);
         hsize_t n = 0;
         lib().H5Sget_simple_extent_dims(space, &n, nullptr);
         std::vector<char*> names(n, nullptr);
         const Id type = stringType();
-        if (n && lib().H5Aread(attr, type, names.data()) < 0) throw InputError(t.file + ": its 'columns' do not read");
+        if (n && lib().H5Aread(attr, type, names.data()) < 0) throw InputError(t.file, "its 'columns' do not read");
         for (char* p : names) t.header.emplace_back(p ? p : ""), lib().H5free_memory(p);
     }
     std::size_t rows = std::numeric_limits<std::size_t>::max();
     for (const std::string& name : t.header) {
         const Id ds(lib().H5Dopen2(g, name.c_str(), H5P_DEFAULT), lib().H5Dclose);
-        if (!ds.ok()) throw InputError(t.file + ": no column '" + name + "'");
+        if (!ds.ok()) throw InputError(t.file, "no column '" + name + "'");
         const Id space(lib().H5Dget_space(ds), lib().H5Sclose);
         hsize_t n = 0;
         lib().H5Sget_simple_extent_dims(space, &n, nullptr);

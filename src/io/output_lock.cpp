@@ -15,14 +15,14 @@ namespace hydroleg {
 OutputLock::OutputLock(const std::string& dir) {
     const std::string path = dir + "/.hydroleg.lock";
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError(path + ": cannot create the output folder's lock (" + std::strerror(errno) + ")");
+    if (fd_ < 0) throw InputError(path, std::string("cannot create the output folder's lock (") + std::strerror(errno) + ")");
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
         char buf[32] = {0};
         const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
         ::close(fd_);
         fd_ = -1;
         const std::string holder = n > 0 ? std::string(buf, buf + n) : std::string("another process");
-        throw InputError(dir + ": another hydroleg run is writing into this folder (process " +
+        throw InputError(dir, "another hydroleg run is writing into this folder (process " +
                          holder.substr(0, holder.find('\n')) + "); wait for it or choose another --out");
     }
     const std::string pid = std::to_string(::getpid()) + "\n";

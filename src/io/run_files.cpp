@@ -101,7 +101,7 @@ CsvTable readRunTable(const std::string& dir, const std::string& name) {
     const fs::path csv = fs::path(dir) / (name + ".csv"), h5 = fs::path(dir) / "trajectory.h5";
     if (fs::exists(csv)) return readCsv(csv.string());
     if (fs::exists(h5)) return readHdf5Table(h5.string(), name);
-    throw InputError(csv.string() + ": missing (nor is there a trajectory.h5)");
+    throw InputError(csv.string(), "missing (nor is there a trajectory.h5)");
 }
 
 }  // namespace hydroleg

@@ -11,14 +11,11 @@ namespace hydroleg {
 
 YAML::Node loadYamlFile(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file");
+    if (!in) throw InputError(path, "cannot open file");
     try {
         return YAML::Load(in);
     } catch (const YAML::Exception& e) {
-        std::ostringstream msg;
-        msg << path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
-            << ": YAML syntax error: " << e.msg;
-        throw InputError(msg.str());
+        throw InputError(InputWhere{path, e.mark.line + 1, e.mark.column + 1, ""}, "YAML syntax error: " + e.msg);
     }
 }
 
@@ -31,12 +28,9 @@ YamlField::YamlField(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 void YamlField::fail(const std::string& message) const {
-    std::ostringstream msg;
-    msg << file_;
-    if (node_.IsDefined() && !node_.Mark().is_null())
-        msg << ":" << node_.Mark().line + 1 << ":" << node_.Mark().column + 1;
-    msg << ": " << (path_.empty() ? "(top level)" : path_) << ": " << message;
-    throw InputError(msg.str());
+    InputWhere w{file_, 0, 0, path_.empty() ? "(top level)" : path_};
+    if (node_.IsDefined() && !node_.Mark().is_null()) w.line = node_.Mark().line + 1, w.column = node_.Mark().column + 1;
+    throw InputError(w, message);
 }
 
 double YamlField::asDouble() const {

@@ -34,13 +34,13 @@ std::string jointGroup(const std::string& joint_name) {
 const UrdfLink& UrdfTree::link(const std::string& name) const {
     for (const auto& l : links)
         if (l.name == name) return l;
-    throw InputError(file + ": URDF has no link '" + name + "'");
+    throw InputError(file, "URDF has no link '" + name + "'");
 }
 
 const UrdfJoint& UrdfTree::joint(const std::string& name) const {
     for (const auto& j : joints)
         if (j.name == name) return j;
-    throw InputError(file + ": URDF has no joint '" + name + "'");
+    throw InputError(file, "URDF has no joint '" + name + "'");
 }
 
 double UrdfTree::totalMass() const {
@@ -60,13 +60,13 @@ Eigen::Matrix3d toEigen(const urdf::Rotation& r) {
 }  // namespace
 
 UrdfTree loadUrdf(const std::string& path) {
-    if (!isRegularFile(path)) throw InputError(path + ": URDF file not found (or not a regular file)");
+    if (!isRegularFile(path)) throw InputError(path, "URDF file not found (or not a regular file)");
     urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
-    if (!model) throw InputError(path + ": not a valid URDF (urdfdom could not parse it)");
+    if (!model) throw InputError(path, "not a valid URDF (urdfdom could not parse it)");
     UrdfTree tree;
     tree.file = path;
     const auto root = model->getRoot();
-    if (!root) throw InputError(path + ": URDF has no root link");
+    if (!root) throw InputError(path, "URDF has no root link");
     tree.root = root->name;
 
     std::function<void(const urdf::LinkConstSharedPtr&)> visit =
@@ -74,7 +74,7 @@ UrdfTree loadUrdf(const std::string& path) {
             UrdfLink out;
             out.name = link->name;
             if (!link->inertial || !(link->inertial->mass > 0))
-                throw InputError(path + ": link '" + link->name + "' needs <inertial> with mass > 0");
+                throw InputError(path, "link '" + link->name + "' needs <inertial> with mass > 0");
             const auto& in = *link->inertial;
             out.mass = in.mass;
             out.com = toEigen(in.origin.position);
@@ -84,7 +84,7 @@ UrdfTree loadUrdf(const std::string& path) {
             out.inertia_com = R * I * R.transpose();
             const Eigen::Vector3d pm = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
             if (pm.minCoeff() <= 0 || pm(0) + pm(1) < pm(2) * (1 - 1e-9))
-                throw InputError(path + ": link '" + link->name +
+                throw InputError(path, "link '" + link->name +
                                  "' inertia is not physical (principal moments must be positive "
                                  "and obey the triangle inequality)");
             if (link->visual && link->visual->geometry &&
@@ -103,22 +103,22 @@ UrdfTree loadUrdf(const std::string& path) {
                 if (j->type == urdf::Joint::REVOLUTE) {
                     uj.revolute = true;
                     if (!j->limits)
-                        throw InputError(path + ": revolute joint '" + j->name + "' needs <limit>");
+                        throw InputError(path, "revolute joint '" + j->name + "' needs <limit>");
                     uj.lower = j->limits->lower;
                     uj.upper = j->limits->upper;
                     if (!(uj.lower < uj.upper))
-                        throw InputError(path + ": joint '" + j->name + "' limit lower >= upper");
+                        throw InputError(path, "joint '" + j->name + "' limit lower >= upper");
                 } else if (j->type == urdf::Joint::FIXED) {
                     uj.revolute = false;
                 } else {
-                    throw InputError(path + ": joint '" + j->name +
+                    throw InputError(path, "joint '" + j->name +
                                      "': only revolute and fixed joints are supported");
                 }
                 uj.origin_xyz = toEigen(j->parent_to_joint_origin_transform.position);
                 uj.origin_R = toEigen(j->parent_to_joint_origin_transform.rotation);
                 uj.axis = toEigen(j->axis);
                 if (uj.revolute && uj.axis.norm() < 1e-9)
-                    throw InputError(path + ": joint '" + j->name + "' has a zero axis");
+                    throw InputError(path, "joint '" + j->name + "' has a zero axis");
                 uj.axis.normalize();
                 tree.joints.push_back(uj);
                 for (const auto& child : link->child_links)
@@ -131,7 +131,7 @@ UrdfTree loadUrdf(const std::string& path) {
 
 const JointGroupConfig& RobotModel::group(const std::string& joint_name) const {
     const auto it = groups.find(jointGroup(joint_name));
-    if (it == groups.end()) throw InputError(file + ": no joint group for '" + joint_name + "'");
+    if (it == groups.end()) throw InputError(file, "no joint group for '" + joint_name + "'");
     return it->second;
 }
 
@@ -197,18 +197,18 @@ void checkLegChain(const RobotModel& m) {
         const std::string& name = jointNames()[i];
         const UrdfJoint& j = m.tree.joint(name);
         const int k = i % kJointsPerLeg;
-        if (!j.revolute) throw InputError(m.urdf_file + ": joint '" + name + "' must be revolute");
+        if (!j.revolute) throw InputError(m.urdf_file, "joint '" + name + "' must be revolute");
         if ((j.axis - axes[k]).norm() > 1e-9 || !j.origin_R.isIdentity(1e-9))
-            throw InputError(m.urdf_file + ": joint '" + name +
+            throw InputError(m.urdf_file, "joint '" + name +
                              "' must have the axis of docs/architecture.md's conventions and no origin rotation");
         const bool at_joint_centre = (k == 1 || k == 2 || k == 5 || k == 6);
         if (at_joint_centre && j.origin_xyz.norm() > 1e-9)
-            throw InputError(m.urdf_file + ": joint '" + name +
+            throw InputError(m.urdf_file, "joint '" + name +
                              "' must sit at its predecessor's origin (coincident axes)");
         if ((k == 3 || k == 4) && j.origin_xyz.head<2>().norm() > 1e-9)
-            throw InputError(m.urdf_file + ": joint '" + name + "' must be straight below");
+            throw InputError(m.urdf_file, "joint '" + name + "' must be straight below");
         if (k > 0 && j.parent != m.tree.joint(jointNames()[i - 1]).child)
-            throw InputError(m.urdf_file + ": joint '" + name + "' must follow '" +
+            throw InputError(m.urdf_file, "joint '" + name + "' must follow '" +
                              jointNames()[i - 1] + "' in the chain");
     }
 }

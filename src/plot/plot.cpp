@@ -29,7 +29,7 @@ bool endsWith(const std::string& s, const std::string& tail) {
 /// gnuplot's 1-based column number of a named CSV column.
 int gpColumn(const CsvTable& csv, const std::string& name) {
     const int c = csv.column(name);
-    if (c < 0) throw InputError(csv.file + ": no column '" + name + "'");
+    if (c < 0) throw InputError(csv.file, "no column '" + name + "'");
     return c + 1;
 }
 
@@ -54,7 +54,7 @@ RunInfo readRunInfo(const fs::path& dir, const CsvTable& csv) {
         try {
             in >> j;
         } catch (const std::exception& e) {
-            throw InputError(summary.string() + ": not valid JSON (" + e.what() + ")");
+            throw InputError(summary.string(), std::string("not valid JSON (") + e.what() + ")");
         }
         if (j.contains("scenario") && j["scenario"].is_string()) info.scenario = j["scenario"];
         if (j.contains("settle_s") && j["settle_s"].is_number()) info.settle_s = j["settle_s"];
@@ -138,14 +138,14 @@ std::optional<double> inferZmpBoundary(const CsvTable& csv) {
 
 std::vector<std::string> plotRun(const std::string& run_dir) {
     const fs::path dir(run_dir);
-    if (!fs::is_directory(dir)) throw InputError(run_dir + ": not a run folder");
+    if (!fs::is_directory(dir)) throw InputError(run_dir, "not a run folder");
     if (!hasRunTable(run_dir, "trajectory"))
-        throw InputError(run_dir + ": no trajectory.csv or trajectory.h5 (run a scenario first)");
+        throw InputError(run_dir, "no trajectory.csv or trajectory.h5 (run a scenario first)");
     const CsvTable csv = readRunTable(run_dir, "trajectory");
-    if (csv.rows() < 2) throw InputError(csv.file + ": fewer than two rows to plot");
+    if (csv.rows() < 2) throw InputError(csv.file, "fewer than two rows to plot");
     const RunInfo info = readRunInfo(dir, csv);
     const std::vector<std::string> joints = csvJoints(csv);
-    if (joints.empty()) throw InputError(csv.file + ": no <joint>_des/_pos columns");
+    if (joints.empty()) throw InputError(csv.file, "no <joint>_des/_pos columns");
     requireGnuplot("hydroleg plot");
 
     const fs::path work = dir / "plots";

@@ -162,12 +162,12 @@ std::vector<std::string> plotSweep(const std::string& sweep_dir) {
     nlohmann::json sweep;
     {
         std::ifstream in(file);
-        if (!in) throw InputError(sweep_dir + ": no sweep.json (run a sweep, or collect a plan, first)");
+        if (!in) throw InputError(sweep_dir, "no sweep.json (run a sweep, or collect a plan, first)");
         try {
             in >> sweep;
             (void)sweep.at("cells");
         } catch (const std::exception& e) {
-            throw InputError(file.string() + ": not a sweep.json (" + e.what() + ")");
+            throw InputError(file.string(), std::string("not a sweep.json (") + e.what() + ")");
         }
     }
     const nlohmann::json& cells = sweep["cells"];
@@ -176,10 +176,10 @@ std::vector<std::string> plotSweep(const std::string& sweep_dir) {
     try {
         keys = sweptKeys(sweep);
     } catch (const std::exception& e) {
-        throw InputError(file.string() + ": cells without the same \"set\" keys (" + e.what() + ")");
+        throw InputError(file.string(), std::string("cells without the same \"set\" keys (") + e.what() + ")");
     }
     if (keys.empty() || keys.size() > 2)
-        throw InputError(file.string() + ": a map needs one or two swept keys; this sweep varies " +
+        throw InputError(file.string(), "a map needs one or two swept keys; this sweep varies " +
                          std::to_string(keys.size()));
     requireGnuplot("hydroleg plot");
     const std::vector<std::string> scenarios = scenariosOf(cells);

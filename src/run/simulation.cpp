@@ -95,7 +95,7 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const Mult
 RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     RobotModel m = model;
     if (m.contact.law != "zener_pad" && (sc.ground.dissipation_s_per_m || sc.ground.loss_factor))
-        throw InputError(sc.file + ": ground: dissipation_s_per_m and loss_factor are the rubber pad's figures; " +
+        throw InputError(sc.file, "ground: dissipation_s_per_m and loss_factor are the rubber pad's figures; " +
                          model.file + "'s contact.law has none");
     if (sc.ground.stiffness_N_per_m) m.contact.stiffness_N_per_m = *sc.ground.stiffness_N_per_m;
     if (sc.ground.dissipation_s_per_m) m.contact.dissipation_s_per_m = *sc.ground.dissipation_s_per_m;
@@ -104,7 +104,7 @@ RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     try {
         validate(m.contact);
     } catch (const std::invalid_argument& e) {
-        throw InputError(sc.file + ": ground: " + e.what());
+        throw InputError(sc.file, std::string("ground: ") + e.what());
     }
     return m;
 }
@@ -115,7 +115,7 @@ RobotModel plantModel(const RobotModel& base, const Scenario& sc) {
     try {
         return scaledPlant(m, sc.plant);
     } catch (const std::invalid_argument& e) {
-        throw InputError(sc.file + ": plant: " + e.what());
+        throw InputError(sc.file, std::string("plant: ") + e.what());
     }
 }
 
@@ -147,7 +147,7 @@ void buildPlant(const Scenario& sc, const RobotModel& base_model, double duratio
     try {
         p.robot = std::make_unique<Humanoid>(p.plant(base_model), sc.support, sc.pelvis_height_m, sc.terrain, sc.pushes);
     } catch (const std::invalid_argument& e) {
-        throw InputError(sc.file + ": " + e.what());
+        throw InputError(sc.file, e.what());
     }
     p.motion = makeMotion(sc, base_model, p.nominal->humanoid());
     if (p.motion->openLoop()) {  // a pose out of reach is bad input, found before the run
@@ -156,7 +156,7 @@ void buildPlant(const Scenario& sc, const RobotModel& base_model, double duratio
         try {
             checkReachable(*p.motion, std::max(0.0, duration - sc.settle_s), 0.01);
         } catch (const std::invalid_argument& e) {
-            throw InputError(sc.file + ": motion: " + e.what());
+            throw InputError(sc.file, std::string("motion: ") + e.what());
         }
     }
 }

@@ -13,7 +13,7 @@ namespace hydroleg {
 
 PaperTable loadPaperTable(const std::string& file, const std::string& table) {
     YamlMap top(YamlField(loadYamlFile(file), file, ""));
-    if (!top.has(table)) throw InputError(file + ": no table '" + table + "'");
+    if (!top.has(table)) throw InputError(file, "no table '" + table + "'");
     YamlMap t(top.required(table));
     PaperTable out;
     out.title = t.required("title").asString();

@@ -47,13 +47,13 @@ std::unique_ptr<Motion> makeMotion(const Scenario& sc, const RobotModel& model, 
                     motion = std::make_unique<GroundWalkingMotion>(sc.walking, left, right, model.feet.sole_center_x_m,
                                                                    start, model.gravity_mps2, mass_centre);
             } catch (const std::invalid_argument& e) {
-                throw InputError(sc.file + ": motion: " + e.what());
+                throw InputError(sc.file, std::string("motion: ") + e.what());
             }
             break;
         }
         case MotionKind::ZmpControl:
             if (!model.zmp_pendulum)
-                throw InputError(model.file + ": zmp_control needs the model's zmp_pendulum block "
+                throw InputError(model.file, "zmp_control needs the model's zmp_pendulum block "
                                  "(identify it: hydroleg zmp-identify scenarios/zmp_identify.yaml --write)");
             motion = std::make_unique<ZmpControlMotion>(sc.zmp, *model.zmp_pendulum,
                                                         1.0 / sc.controller.rate_hz, left, right);

@@ -534,14 +534,14 @@ Scenario loadScenario(const std::string& path) { return loadScenario(path, {}); 
 void refuseScenarioKey(const Scenario& sc, const std::string& key, const std::string& message) {
     YamlMap root(YamlField(loadYamlFile(sc.file), sc.file, ""));
     if (const auto f = root.optional(key)) f->fail(message);
-    throw InputError(sc.file + ": " + key + ": " + message);  // set by an override, not in the file
+    throw InputError(sc.file, key + ": " + message);  // set by an override, not in the file
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides) {
     Scenario s;
     s.file = path;
     YAML::Node root = loadYamlFile(path);
-    if (!overrides.empty() && !root.IsMap()) throw InputError(path + ": a scenario file is a block of keys");
+    if (!overrides.empty() && !root.IsMap()) throw InputError(path, "a scenario file is a block of keys");
     for (const auto& [key, value] : overrides) setYamlNode(root, key, overrideValue(key, value));
     s.yaml = yamlText(root);
     YamlMap top(YamlField(root, path, ""));

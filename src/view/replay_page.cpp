@@ -24,7 +24,7 @@ namespace {
 
 std::string readText(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError(p.string() + ": cannot open");
+    if (!in) throw InputError(p.string(), "cannot open");
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
@@ -149,14 +149,14 @@ std::string replayBundleDir() {
 
 nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) {
     const fs::path dir(run_dir);
-    if (!fs::is_directory(dir)) throw InputError(run_dir + ": no such folder");
+    if (!fs::is_directory(dir)) throw InputError(run_dir, "no such folder");
     // either format's tables: trajectory.csv and poses.csv, or trajectory.h5's groups
     const bool h5 = !fs::exists(dir / "trajectory.csv") && fs::exists(dir / "trajectory.h5");
     const fs::path traj = h5 ? dir / "trajectory.h5" : dir / "trajectory.csv", summary_path = dir / "summary.json";
     const fs::path scene_path = dir / "scene.json", poses_path = h5 ? dir / "trajectory.h5" : dir / "poses.csv";
     if (!fs::exists(traj) && !fs::exists(summary_path))
-        throw InputError(run_dir + ": no run here (no trajectory.csv or summary.json; `hydroleg run` writes them)");
-    if (!fs::exists(traj)) throw InputError(traj.string() + ": missing (summary.json is here, the trajectory is not)");
+        throw InputError(run_dir, "no run here (no trajectory.csv or summary.json; `hydroleg run` writes them)");
+    if (!fs::exists(traj)) throw InputError(traj.string(), "missing (summary.json is here, the trajectory is not)");
     if (!fs::exists(poses_path) || !fs::exists(scene_path))
         throw InputError((fs::exists(poses_path) ? scene_path : poses_path).string() +
                          ": missing — the run was recorded without the replay's poses (output.replay_hz: 0, or a "
@@ -169,12 +169,12 @@ nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) 
     data["summary"] = fs::exists(summary_path) ? readJsonFile(summary_path.string()) : nlohmann::json(nullptr);
     const nlohmann::json scene = readJsonFile(scene_path.string());
     if (!scene.is_object() || scene.value("format", 0) != 1 || !scene.contains("bodies") || !scene["bodies"].is_array())
-        throw InputError(scene_path.string() + ": not a hydroleg scene.json (format 1 with bodies)");
+        throw InputError(scene_path.string(), "not a hydroleg scene.json (format 1 with bodies)");
     data["scene"] = scene;
 
     // poses: every column, every row; the bodies scene.json names must all be there
     const CsvTable poses = readRunTable(run_dir, "poses");
-    if (poses.rows() == 0) throw InputError(poses.file + ": no rows (the run stopped before its first tick)");
+    if (poses.rows() == 0) throw InputError(poses.file, "no rows (the run stopped before its first tick)");
     for (const auto& b : scene["bodies"]) {
         const std::string link = b.value("link", "");
         for (const char* c : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"})
@@ -194,7 +194,7 @@ nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) 
 
     // the plots: trajectory.csv's columns the page draws, every k-th row for plot_hz
     const CsvTable csv = readRunTable(run_dir, "trajectory");
-    if (csv.rows() == 0) throw InputError(csv.file + ": no rows");
+    if (csv.rows() == 0) throw InputError(csv.file, "no rows");
     if (csv.header.empty() || csv.header[0] != "time") throw InputError(csv.file + ":1: the first column is not 'time'");
     const std::vector<double>& t = csv.columns[0];
     const double dt = csv.rows() > 1 ? (t.back() - t.front()) / double(csv.rows() - 1) : 1.0;

@@ -31,16 +31,16 @@ std::map<long, fs::path> runFolders(const fs::path& sweep_dir) {
 
 nlohmann::json sweepPageData(const std::string& sweep_dir, std::vector<std::string>& replays) {
     const fs::path dir(sweep_dir), file = dir / "sweep.json";
-    if (!fs::exists(file)) throw InputError(sweep_dir + ": no sweep here (no sweep.json)");
+    if (!fs::exists(file)) throw InputError(sweep_dir, "no sweep here (no sweep.json)");
     const nlohmann::json sweep = readJsonFile(file.string());
     if (!sweep.is_object() || !sweep.contains("cells") || !sweep["cells"].is_array())
-        throw InputError(file.string() + ": no \"cells\" list");
+        throw InputError(file.string(), "no \"cells\" list");
     const auto runs = runFolders(dir);
     nlohmann::json cells = nlohmann::json::array();
     std::vector<std::string> keys;
     for (const nlohmann::json& c : sweep["cells"]) {
         if (!c.is_object() || !c.contains("index") || !c["index"].is_number_integer())
-            throw InputError(file.string() + ": a cell without an integer \"index\"");
+            throw InputError(file.string(), "a cell without an integer \"index\"");
         nlohmann::json cell = c;
         cell.erase("walking");  // the map shows the headline figures; the replay has the rest
         if (c.contains("set") && c["set"].is_object())

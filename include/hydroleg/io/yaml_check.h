@@ -16,9 +16,38 @@
 namespace hydroleg {
 
 /// Bad input (scenario, model, arguments): the CLI exits with code 2.
+/// Where bad input is: the file, and where known the line and column (1-based; 0: none) and the
+/// key's dotted path.
+struct InputWhere {
+    std::string file;
+    int line = 0, column = 0;
+    std::string key;
+};
+
+/// Bad input (exit 2): its text, "FILE[:LINE[:COLUMN]]: [KEY: ]message", and its parts as they
+/// were known where it was thrown (the Python module hands them over as they are).
 class InputError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    /// Where it is, is not known (or is in the text only).
+    explicit InputError(const std::string& text) : std::runtime_error(text), message_(text) {}
+    /// "FILE: message".
+    InputError(const std::string& file, const std::string& message)
+        : std::runtime_error(file + ": " + message), where_{file, 0, 0, ""}, message_(message) {}
+    /// "FILE:LINE:COLUMN: KEY: message", each part there when known.
+    InputError(InputWhere where, const std::string& message)
+        : std::runtime_error(text(where, message)), where_(std::move(where)), message_(message) {}
+    const InputWhere& where() const { return where_; }
+    const std::string& message() const { return message_; }
+
+private:
+    static std::string text(const InputWhere& w, const std::string& message) {
+        std::string t = w.file;
+        if (w.line > 0) t += ":" + std::to_string(w.line);
+        if (w.line > 0 && w.column > 0) t += ":" + std::to_string(w.column);
+        return t + ": " + (w.key.empty() ? "" : w.key + ": ") + message;
+    }
+    InputWhere where_;
+    std::string message_;
 };
 
 /// Loads a YAML file; throws InputError if it is missing or does not parse.

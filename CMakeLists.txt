@@ -113,6 +113,12 @@ if(HYDROLEG_FUZZ)
   return()
 endif()
 
+# `pip install .` (setup.py, scikit-build): the Python module only, installed into the package
+if(SKBUILD)
+  set(HYDROLEG_PYTHON ON)
+endif()
+
+if(NOT SKBUILD)
 # The command line: main.cpp dispatches to one file per subcommand (src/cli/commands.h).
 add_executable(hydroleg
   src/cli/bode.cpp src/cli/linearize.cpp src/cli/main.cpp src/cli/plot.cpp src/cli/push_recovery.cpp src/cli/report.cpp src/cli/run.cpp src/cli/sweep.cpp src/cli/tune.cpp src/cli/view.cpp src/cli/zmp_identify.cpp)
@@ -131,6 +137,7 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+endif()
 
 # make python: the Python module hydroleg (pybind11 and Debian's python3), built in its own folder
 # against a position-independent Simbody (PIC=1 scripts/build-simbody.sh), since a module is a
@@ -139,7 +146,11 @@ option(HYDROLEG_PYTHON "build the Python module (make python)" OFF)
 if(HYDROLEG_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
-  set(HYDROLEG_PYTHON_OUT "${CMAKE_SOURCE_DIR}/build/python" CACHE PATH "where the hydroleg package is written")
+  if(SKBUILD)  # pip's build folder, not make python's build/python
+    set(HYDROLEG_PYTHON_OUT "${CMAKE_BINARY_DIR}/package" CACHE PATH "where the hydroleg package is written")
+  else()
+    set(HYDROLEG_PYTHON_OUT "${CMAKE_SOURCE_DIR}/build/python" CACHE PATH "where the hydroleg package is written")
+  endif()
   # no semantic interposition: calls inside hydroleg_core stay direct and inlinable, as in the CLI
   target_compile_options(hydroleg_core PRIVATE -fno-semantic-interposition)
   target_compile_options(hydroleg_control PRIVATE -fno-semantic-interposition)
@@ -153,4 +164,8 @@ if(HYDROLEG_PYTHON)
   foreach(f __init__.py __init__.pyi py.typed controllers.py env.py)
     configure_file(python/hydroleg/${f} "${HYDROLEG_PYTHON_OUT}/hydroleg/${f}" COPYONLY)
   endforeach()
+  if(SKBUILD)  # scikit-build lays the module and the source tree's path beside python/hydroleg/'s files
+    install(TARGETS hydroleg_python LIBRARY DESTINATION hydroleg)
+    install(FILES "${HYDROLEG_PYTHON_OUT}/hydroleg/_paths.py" DESTINATION hydroleg)
+  endif()
 endif()

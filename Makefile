@@ -14,7 +14,7 @@ FUZZ_INPUTS ?= scenario model urdf
 
 BENCH_RUNS ?= 5
 
-.PHONY: deps simbody web build demo test test-view test-python python test-sanitize test-cluster fuzz bench gallery clean
+.PHONY: deps simbody web build demo test test-view test-python test-pip python test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -57,6 +57,12 @@ python: deps
 	cmake --build $(PYTHON_DIR) -j $(JOBS) --target hydroleg_python
 
 # The module's tests (pytest): its arrays against the CLI's files, threads, signals, LQR against SciPy.
+# pip install . into a fresh venv (Debian's site packages seen, no package index), the package
+# imported from elsewhere and run; then a wheel built and installed into a second venv (docs/python.md)
+test-pip: deps
+	bash scripts/install-deps.sh python
+	bash scripts/test-pip.sh $(PYTHON)
+
 test-python: python build
 	cd python/tests && PYTHONPATH=$(CURDIR)/$(BUILD_DIR)/python HYDROLEG=$(CURDIR)/$(BUILD_DIR)/hydroleg \
 	  HYDROLEG_SOURCE=$(CURDIR) $(PYTHON) -m pytest -q -p no:cacheprovider .

@@ -39,6 +39,7 @@ fi
 if [ "${1:-}" = "python" ]; then             # make python, make test-python: Debian's python3
   PACKAGES+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy python3-matplotlib python3-pandas)
   PACKAGES+=(python3-cvxopt)  # the reference QP solver of python/tests/test_qp.py
+  PACKAGES+=(python3-venv python3-skbuild python3-build)  # pip install . and the wheel (make test-pip)
 fi
 if [ "${1:-}" = "view" ]; then
   PACKAGES+=(chromium)                   # make test-view: the replay opened in a real browser

@@ -19,7 +19,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 VERSION=3.7
 TARBALL="simbody_${VERSION}+dfsg.orig.tar.xz"
-URL="http://deb.debian.org/debian/pool/main/s/simbody/${TARBALL}"
+PACKAGE_VERSION=3.7+dfsg-3  # Debian bookworm's simbody source package, which holds TARBALL
 SHA256=c2e2a3e7def05ba4fda4b216d04d41bdc6477c0cfcec20bfce98c1005532dfb6
 JOBS="${JOBS:-$(nproc)}"
 # Static libraries only: no dynamic symbol lookups at start-up and no PLT calls into Simbody
@@ -59,17 +59,41 @@ link_checkout() {
   fi
 }
 
-if [ -f "$PREFIX/.stamp" ] && [ "$(cat "$PREFIX/.stamp")" = "$STAMP_TEXT" ]; then
+if [ -z "${FETCH_ONLY:-}" ] && [ -f "$PREFIX/.stamp" ] && [ "$(cat "$PREFIX/.stamp")" = "$STAMP_TEXT" ]; then
   link_checkout
   exit 0
 fi
 
+# The source tarball through apt, from whatever archive this machine's apt is configured with: a
+# deb-src entry for each of its own entries, in a private apt state (nothing of the system's is
+# changed), then `apt-get source --download-only` of the pinned version. No host is named here.
+fetch_source() {
+  local apt="$WORK/apt" f
+  mkdir -p "$apt/parts" "$apt/lists/partial" "$apt/archives/partial" "$apt/src"
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] && sed -E 's/^Types:.*/Types: deb-src/' "$f" > "$apt/parts/$(basename "$f")"
+  done
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [ -f "$f" ] && sed -nE 's/^deb[[:space:]]+(.*)$/deb-src \1/p' "$f"
+  done > "$apt/parts/from-lists.list"
+  local opts=(-o Dir::Etc::SourceList=/dev/null -o Dir::Etc::SourceParts="$apt/parts" -o Dir::State::Lists="$apt/lists"
+              -o Dir::Cache::Archives="$apt/archives" -o Debug::NoLocking=1)
+  if [ "$(id -u)" -eq 0 ]; then opts+=(-o APT::Sandbox::User=root); fi  # the private folders are root's
+  apt-get "${opts[@]}" -qq update
+  (cd "$apt/src" && apt-get "${opts[@]}" -qq source --download-only "simbody=$PACKAGE_VERSION" > /dev/null)
+  mv "$apt/src/$TARBALL" "$WORK/$TARBALL"
+}
+
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
-echo "build-simbody: Simbody $VERSION from $URL into $PREFIX (about 8 minutes on 2 cores)" >&2
+echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 8 minutes on 2 cores)" >&2
 start=$(date +%s)
-curl -sSf -o "$WORK/$TARBALL" "$URL"
+fetch_source
 echo "$SHA256  $WORK/$TARBALL" | sha256sum -c --quiet -
+if [ -n "${FETCH_ONLY:-}" ]; then  # FETCH_ONLY=1: the download checked, nothing built
+  echo "build-simbody: $TARBALL fetched through apt, its checksum matches" >&2
+  exit 0
+fi
 tar -xf "$WORK/$TARBALL" -C "$WORK"
 SRC="$(find "$WORK" -mindepth 1 -maxdepth 1 -type d -name 'simbody-*')"
 rm -rf "$PREFIX"

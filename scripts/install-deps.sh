@@ -11,7 +11,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   liblapack-dev libblas-dev  # Simbody's linear algebra (Simbody itself: scripts/build-simbody.sh)
-  curl xz-utils         # build-simbody.sh fetches Debian's Simbody source tarball
+  xz-utils              # build-simbody.sh unpacks Debian's Simbody source tarball (fetched with apt-get source)
   libeigen3-dev         # linear algebra for the pure math (LQR, IK, scheduler)
   libyaml-cpp-dev       # scenario and model files
   liburdfdom-dev        # robot description (URDF)

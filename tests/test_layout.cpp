@@ -136,3 +136,28 @@ TEST_CASE("no function in sim/ or in the run's builder is longer than a screen (
     }
     CHECK(functions > 60);
 }
+
+TEST_CASE("the setup scripts name no package host: Simbody's source comes through apt-get source") {
+    // wherever apt works the build works (issue 36): no URL in what installs and builds
+    const std::regex host_re(R"re(https?://|ftp://|\bcurl\b|\bwget\b)re");
+    for (const std::string script : {"scripts/build-simbody.sh", "scripts/install-deps.sh", "scripts/test-pip.sh",
+                                     "setup.py", "Makefile", ".ci/run"}) {
+        CAPTURE(script);
+        std::istringstream in(hydroleg::test::slurp(std::filesystem::path(HYDROLEG_SOURCE_DIR) / script));
+        std::string line;
+        int n = 0, found = 0;
+        while (std::getline(in, line)) {
+            ++n;
+            const bool comment = line.find_first_not_of(" \t") != std::string::npos && line[line.find_first_not_of(" \t")] == '#';
+            if (!comment && std::regex_search(line, host_re)) {
+                INFO(script << ":" << n << ": " << line);
+                ++found;
+                CHECK(false);
+            }
+        }
+        CHECK(n > 5);  // the file was read
+        CHECK(found == 0);
+    }
+    CHECK(hydroleg::test::slurp(std::filesystem::path(HYDROLEG_SOURCE_DIR) / "scripts/build-simbody.sh")
+              .find("apt-get \"${opts[@]}\" -qq source --download-only") != std::string::npos);
+}

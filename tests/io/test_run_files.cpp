@@ -271,7 +271,7 @@ TEST_CASE("hydroleg plot and view read an HDF5 run as they read a CSV one") {
     fs::remove_all(c);
 }
 
-TEST_CASE("sweep --set output.format=hdf5 --keep-runs: each cell's run is a trajectory.h5, and view links their replays") {
+TEST_CASE("sweep --set output.format=hdf5 --keep-runs: each cell's run is a trajectory.h5, and the sweep's index links their replays") {
     const fs::path d = test::scratchDir("h5_sweep");
     const ToolResult r = runTool({HYDROLEG_BINARY, "sweep", kSource + "/scenarios/up_down.yaml", "--set", "output.format=hdf5",
                                   "--set", "motion.frequency_hz=0.3,0.5", "--duration", "2", "--keep-runs", "--out",
@@ -283,10 +283,12 @@ TEST_CASE("sweep --set output.format=hdf5 --keep-runs: each cell's run is a traj
         CHECK(readRunTable((d / "runs" / cell).string(), "trajectory").rows() == 2000);
         CHECK_FALSE(fs::exists(d / "runs" / cell / "trajectory.csv"));
     }
-    const ToolResult v = runTool({HYDROLEG_BINARY, "view", d.string()});
-    INFO(v.output);
-    REQUIRE(v.exit_code == 0);
-    CHECK(fs::exists(d / "runs" / "0001" / "replay.html"));
-    CHECK(test::slurp(d / "index.html").find("runs/0001/replay.html") != std::string::npos);
+    // the sweep's index (the page's data: the page itself needs `make web`'s bundle) links both
+    std::vector<std::string> replays;
+    const nlohmann::json index = sweepPageData(d.string(), replays);
+    CHECK(replays.size() == 2);
+    REQUIRE(index["cells"].size() == 2);
+    CHECK(index["cells"][1]["replay"] == "runs/0001/replay.html");
+    CHECK(runPageData((d / "runs" / "0001").string(), ViewOptions{})["poses"]["rows"] == 200);  // 2 s at 100 Hz
     fs::remove_all(d);
 }

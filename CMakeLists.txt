@@ -18,6 +18,18 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (NDEBUG follows Si
 option(HYDROLEG_SYSTEM_SIMBODY "use the system's Simbody (Debian's, built without NDEBUG)" OFF)
 set(HYDROLEG_SIMBODY_PREFIX "${CMAKE_SOURCE_DIR}/.deps/simbody" CACHE PATH "where build-simbody.sh installed Simbody")
 add_compile_definitions(EIGEN_NO_DEBUG)
+# One build for the CLI, the tests and the Python module (a shared object): everything is
+# position-independent, against the one position-independent Simbody that build-simbody.sh
+# builds, with no semantic interposition, so calls inside hydroleg_core and Simbody stay direct
+# and inlinable as in an executable (docs/performance.md measures the CLI no slower).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+# Unity builds: each target's files compiled in batches of 8, so the headers' templates (Eigen,
+# Simbody, yaml-cpp, nlohmann/json) are parsed and instantiated once per batch, not per file: a
+# whole build takes 0.58 of the time (docs/testing.md). -DCMAKE_UNITY_BUILD=OFF builds file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 
 # make test-sanitize: hydroleg_core, the CLI and the tests under AddressSanitizer and
 # UndefinedBehaviorSanitizer, in their own build folder (Simbody itself is not instrumented).
@@ -86,6 +98,11 @@ target_include_directories(hydroleg_control PUBLIC include)
 target_link_libraries(hydroleg_control PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM
   Threads::Threads)
 target_compile_options(hydroleg_control PRIVATE -Wall -Wextra)
+# Precompiled headers: parsing Eigen, yaml-cpp, nlohmann/json and Simbody was about half of a
+# build's compile time (docs/testing.md, "How long CI takes"). Each file still includes what it uses.
+set(HYDROLEG_PCH <algorithm> <functional> <map> <memory> <string> <vector>
+    <Eigen/Dense> <yaml-cpp/yaml.h> <nlohmann/json.hpp>)
+target_precompile_headers(hydroleg_control PRIVATE ${HYDROLEG_PCH})
 
 # hydroleg_core: the plant in Simbody (sim/) and all that runs, records, analyses and shows it.
 add_library(hydroleg_core STATIC
@@ -107,6 +124,7 @@ target_include_directories(hydroleg_core PRIVATE ${OSMESA_INCLUDE_DIRS} ${HDF5_I
 set_source_files_properties(src/io/hdf5_file.cpp PROPERTIES
   COMPILE_DEFINITIONS "HYDROLEG_HDF5_LIBRARY=\"${HYDROLEG_HDF5_SO_REAL}\"")
 target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
+target_precompile_headers(hydroleg_core PRIVATE ${HYDROLEG_PCH} <Simbody.h>)
 
 if(HYDROLEG_FUZZ)
   add_subdirectory(fuzz)
@@ -123,6 +141,7 @@ if(NOT SKBUILD)
 add_executable(hydroleg
   src/cli/bode.cpp src/cli/linearize.cpp src/cli/main.cpp src/cli/plot.cpp src/cli/push_recovery.cpp src/cli/report.cpp src/cli/run.cpp src/cli/sweep.cpp src/cli/tune.cpp src/cli/view.cpp src/cli/zmp_identify.cpp)
 target_link_libraries(hydroleg PRIVATE hydroleg_core)
+target_precompile_headers(hydroleg PRIVATE ${HYDROLEG_PCH} <Simbody.h> <CLI/CLI.hpp>)
 target_compile_definitions(hydroleg PRIVATE HYDROLEG_VERSION="${PROJECT_VERSION}")
 
 # make bench's MuJoCo peer (bench/mujoco_peer.cpp): the same robot from our model files in
@@ -151,9 +170,6 @@ if(HYDROLEG_PYTHON)
   else()
     set(HYDROLEG_PYTHON_OUT "${CMAKE_SOURCE_DIR}/build/python" CACHE PATH "where the hydroleg package is written")
   endif()
-  # no semantic interposition: calls inside hydroleg_core stay direct and inlinable, as in the CLI
-  target_compile_options(hydroleg_core PRIVATE -fno-semantic-interposition)
-  target_compile_options(hydroleg_control PRIVATE -fno-semantic-interposition)
   pybind11_add_module(hydroleg_python MODULE python/module.cpp)
   set_target_properties(hydroleg_python PROPERTIES OUTPUT_NAME _hydroleg
                         LIBRARY_OUTPUT_DIRECTORY "${HYDROLEG_PYTHON_OUT}/hydroleg")

@@ -6,20 +6,23 @@ JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/in_air_walking.yaml
 
 SANITIZE_DIR ?= build-sanitize
-PYTHON_DIR ?= build-python
 PYTHON ?= /usr/bin/python3
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_INPUTS ?= scenario model urdf
 
 BENCH_RUNS ?= 5
+# Ninja where it is installed (install-deps.sh installs it): it compiles across targets at once,
+# where make builds one target at a time. Only a new build folder takes it; an old one keeps its own.
+export CMAKE_GENERATOR ?= $(if $(shell command -v ninja),Ninja,Unix Makefiles)
 
 .PHONY: deps simbody web build demo test test-view test-python test-pip python test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
 
-# Simbody built from Debian's source with NDEBUG, static, into .deps/simbody (once; 5-8 min on 2 cores)
+# Simbody built from Debian's source with NDEBUG, static and position-independent, into a cache
+# linked from .deps/simbody (once per machine; 8 min on 2 cores)
 simbody: deps
 	bash scripts/build-simbody.sh
 
@@ -45,16 +48,14 @@ test-view: build
 	cd web && node --test test/
 	bash scripts/test-view.sh $(BUILD_DIR)
 
-# The Python module (docs/python.md): Debian's pybind11 for Debian's python3, built in
-# $(PYTHON_DIR) against a position-independent Simbody (a module is a shared object), the package
+# The Python module (docs/python.md): Debian's pybind11 for Debian's python3, built in $(BUILD_DIR)
+# beside the CLI from the same objects (all position-independent, as is our Simbody), the package
 # in $(BUILD_DIR)/python/hydroleg/: PYTHONPATH=$(BUILD_DIR)/python $(PYTHON) -c 'import hydroleg'.
-python: deps
+python: build
 	bash scripts/install-deps.sh python
-	PIC=1 bash scripts/build-simbody.sh
-	cmake -S . -B $(PYTHON_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_PYTHON=ON -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
-	  -DHYDROLEG_SIMBODY_PREFIX=$(CURDIR)/.deps/simbody-pic -DPython_EXECUTABLE=$(PYTHON) \
+	cmake -S . -B $(BUILD_DIR) -DHYDROLEG_PYTHON=ON -DPython_EXECUTABLE=$(PYTHON) \
 	  -DHYDROLEG_PYTHON_OUT=$(CURDIR)/$(BUILD_DIR)/python
-	cmake --build $(PYTHON_DIR) -j $(JOBS) --target hydroleg_python
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target hydroleg_python
 
 # The module's tests (pytest): its arrays against the CLI's files, threads, signals, LQR against SciPy.
 # pip install . into a fresh venv (Debian's site packages seen, no package index), the package
@@ -68,14 +69,18 @@ test-python: python build
 	  HYDROLEG_SOURCE=$(CURDIR) $(PYTHON) -m pytest -q -p no:cacheprovider .
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.supp
-# silences leaks inside the uninstrumented Simbody only), but the published studies: `make test`
-# runs them, and they run the same code as the push-recovery tests and the trials, 70 bisections over.
+# silences leaks inside the uninstrumented Simbody only), shortened where `make test` runs the
+# whole thing: not the published studies (they run the same code as the push-recovery tests and
+# the trials, 70 bisections over) nor the standing MIMO design's output-feedback descent (85 s
+# here; test_output_feedback.cpp's descents run), and the trials' integrator-convergence runs cover
+# their first 2 s (HYDROLEG_TEST_TRIAL_SECONDS, tests/test_trials.cpp).
 test-sanitize: simbody
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -E '^published study '
+	  HYDROLEG_TEST_TRIAL_SECONDS=2 \
+	  ctest --output-on-failure -j $(JOBS) -E '^(published study |MIMO designs, standing: output feedback)'
 
 # A one-node Slurm on localhost (as root): a sweep plan submitted with sbatch, collected, and
 # compared with the in-process sweep; the daemons it starts are stopped (scripts/test-cluster.sh).
@@ -101,4 +106,4 @@ gallery: build
 	bash scripts/gallery.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR) $(PYTHON_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

@@ -1,5 +1,5 @@
 """`pip install .` for the Python module (docs/python.md): Debian's scikit-build drives CMake, which
-builds hydroleg's core and the module against the position-independent Simbody that
+builds hydroleg's core and the module against the (position-independent) Simbody that
 scripts/build-simbody.sh builds once per machine (cached). With `--no-build-isolation`, in a
 `python3 -m venv --system-site-packages` environment: the package index cannot be reached."""
 import os
@@ -9,7 +9,7 @@ import sys
 from skbuild import setup
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
-subprocess.run(["bash", os.path.join(ROOT, "scripts", "build-simbody.sh")], env={**os.environ, "PIC": "1"}, check=True)
+subprocess.run(["bash", os.path.join(ROOT, "scripts", "build-simbody.sh")], check=True)
 
 setup(
     name="hydroleg",
@@ -23,8 +23,7 @@ setup(
     cmake_install_dir="python",
     cmake_args=[
         "-DCMAKE_BUILD_TYPE=Release",
-        "-DCMAKE_POSITION_INDEPENDENT_CODE=ON",
-        "-DHYDROLEG_SIMBODY_PREFIX=" + os.path.join(ROOT, ".deps", "simbody-pic"),
+        "-DHYDROLEG_SIMBODY_PREFIX=" + os.path.join(ROOT, ".deps", "simbody"),
         "-DPython_EXECUTABLE=" + sys.executable,
     ],
 )

@@ -12,8 +12,8 @@
 # (docs/performance.md).
 # Usage: build-simbody.sh [PREFIX]   (default: the cache above, linked from <checkout>/.deps/simbody;
 #                                      HYDROLEG_CACHE_DIR overrides the cache's folder)
-# PIC=1 build-simbody.sh: the same, position-independent (-fPIC -fno-semantic-interposition), for
-# the Python module, which is a shared object (make python); linked from .deps/simbody-pic.
+# Position-independent (-fPIC -fno-semantic-interposition): one Simbody for the CLI, the tests and
+# the Python module, which is a shared object (docs/performance.md measures the CLI no slower).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -28,13 +28,9 @@ JOBS="${JOBS:-$(nproc)}"
 # flags with FORCE, so the build type is None and the flags are ours): the in-air run 21 % fewer
 # instructions and 22 % less wall time, trajectories byte-identical (no -march, no fast-math:
 # the same IEEE operations in the same order; docs/performance.md).
-FLAGS="-O3 -DNDEBUG"
+# No interposition: calls inside the library stay direct and inlinable, as in an executable.
+FLAGS="-O3 -DNDEBUG -fPIC -fno-semantic-interposition"
 LINK_NAME=simbody
-if [ "${PIC:-0}" = 1 ]; then
-  # no interposition: calls inside the library stay direct and inlinable, as in the static build
-  FLAGS="$FLAGS -fPIC -fno-semantic-interposition"
-  LINK_NAME=simbody-pic
-fi
 CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$FLAGS" "-DCMAKE_C_FLAGS=$FLAGS"
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
             -DBUILD_VISUALIZER=OFF -DINSTALL_DOCS=OFF -DBUILD_STATIC_LIBRARIES=ON

@@ -10,6 +10,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config
+  ninja-build           # the build compiles across targets at once (Makefile)
   liblapack-dev libblas-dev  # Simbody's linear algebra (Simbody itself: scripts/build-simbody.sh)
   xz-utils              # build-simbody.sh unpacks Debian's Simbody source tarball (fetched with apt-get source)
   libeigen3-dev         # linear algebra for the pure math (LQR, IK, scheduler)

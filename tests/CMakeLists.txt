@@ -23,6 +23,8 @@ add_executable(hydroleg_tests
   test_fuzz_regressions.cpp ${PROJECT_SOURCE_DIR}/fuzz/loader_probe.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
+target_precompile_headers(hydroleg_tests PRIVATE ${HYDROLEG_PCH} <Simbody.h> <doctest/doctest.h>)
+set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)  # doctest's main: its config first
 target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(hydroleg_tests PRIVATE
   HYDROLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

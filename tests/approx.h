@@ -13,8 +13,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace hydroleg::test {
+
+/// The same double, bit for bit (a NaN equals itself; 0 and -0 differ).
+inline bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 inline void logResidual(const char* file, int line, double residual, double tol, bool relative) {
     static const char* path = std::getenv("HYDROLEG_TEST_RESIDUALS");

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kRoot = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kRoot;
 
 std::vector<fs::path> markdownPages() {
     std::vector<fs::path> pages = {kRoot / "README.md", kRoot / "models" / "README.md",

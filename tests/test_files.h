@@ -10,6 +10,10 @@
 
 namespace hydroleg::test {
 
+/// The source tree (models/, scenarios/, docs/), as the build names it.
+inline const std::string kSource = HYDROLEG_SOURCE_DIR;
+inline const std::filesystem::path kRoot = HYDROLEG_SOURCE_DIR;
+
 /// An empty folder of its own under the system's temp directory: hydroleg_<name>_<pid>.
 inline std::filesystem::path scratchDir(const std::string& name) {
     const std::filesystem::path d =

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 using hydroleg::fuzz::Input;
 
 namespace {
-const fs::path kRoot = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kRoot;
 
 std::vector<fs::path> filesIn(const fs::path& dir, const std::string& ext = "") {
     std::vector<fs::path> out;

@@ -26,7 +26,7 @@ int rank(const std::string& folder) {
     return it == kLayers.end() ? -1 : int(it - kLayers.begin());
 }
 
-const fs::path kRoot = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kRoot;
 
 /// Each source file under `base` with the subsystem folder it sits in ("" at the top).
 std::vector<std::pair<fs::path, std::string>> filesUnder(const fs::path& base) {

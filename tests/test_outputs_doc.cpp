@@ -23,7 +23,7 @@ using namespace hydroleg;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 std::vector<std::string> splitHeader(const std::string& line) {
     std::vector<std::string> out;

@@ -3,6 +3,7 @@
 // (`hydroleg COMMAND --out DIR` from the source folder), each figure of its output file
 // held to the file's tolerance. A bisection's threshold is exact for a build, and its own step is
 // 2 %: one 5 % off fails.
+#include "test_files.h"
 #include "published_figures.h"
 
 #include <doctest/doctest.h>
@@ -18,7 +19,7 @@
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 void checkStudy(const std::string& name) {
     namespace fs = std::filesystem;

@@ -3,6 +3,9 @@
 // crossings, the walks' touchdowns, distance, stance errors, ZMP share and slip, ZMP control's
 // steps) held to a few percent; and the integrator claim (README, docs/performance.md) as a test:
 // every trial's worst max and mean under our Heun at 1e-2 within 1 % of Runge–Kutta–Merson at 1e-6.
+// `make test-sanitize` sets HYDROLEG_TEST_TRIAL_SECONDS: its convergence runs then cover each
+// trial's first seconds only (the whole trials run in `make test`).
+#include "test_files.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/run/simulation.h"
@@ -16,6 +19,8 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -23,9 +28,9 @@ using namespace hydroleg;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
-RunSummary runTrial(const std::string& name, bool reference_integrator) {
+RunSummary runTrial(const std::string& name, bool reference_integrator, double max_seconds = 0) {
     Scenario sc = loadScenario(kSource + "/scenarios/" + name + ".yaml");
     sc.output.render.enabled = false;
     if (reference_integrator) {
@@ -34,7 +39,14 @@ RunSummary runTrial(const std::string& name, bool reference_integrator) {
     }
     RunOptions o;
     o.progress = false;
+    if (max_seconds > 0) o.duration_override = std::min(max_seconds, sc.duration_s);
     return runScenario(sc, loadRobotModel(sc.model_file), o);
+}
+
+/// HYDROLEG_TEST_TRIAL_SECONDS, or 0 (the whole trial).
+double convergenceSeconds() {
+    const char* s = std::getenv("HYDROLEG_TEST_TRIAL_SECONDS");
+    return s ? std::atof(s) : 0.0;
 }
 
 void checkPublished(const std::string& name) {
@@ -50,7 +62,8 @@ void checkPublished(const std::string& name) {
 /// Heun at 1e-2 (every scenario's) against Runge–Kutta–Merson at 1e-6: the worst joint's max and
 /// mean within 1 % (observed ≤ 0.6 %, docs/performance.md), and a fall at the same time.
 void checkConvergence(const std::string& name) {
-    const RunSummary shipped = runTrial(name, false), reference = runTrial(name, true);
+    const double seconds = convergenceSeconds();
+    const RunSummary shipped = runTrial(name, false, seconds), reference = runTrial(name, true, seconds);
     CHECK(shipped.integrator == "heun");
     CHECK(reference.steps > shipped.steps);
     CHECK_REL(shipped.worst().max_rad, reference.worst().max_rad, 0.01);

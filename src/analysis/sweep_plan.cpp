@@ -1,5 +1,6 @@
 #include "hydroleg/analysis/sweep_plan.h"
 #include "hydroleg/io/file_write.h"
+#include "hydroleg/io/read_file.h"
 
 #include "hydroleg/io/yaml_check.h"
 
@@ -26,13 +27,6 @@ std::string shellQuoted(const std::string& s) {
 
 std::string relativeToDir(const std::string& dir, const std::string& file) {
     return fs::relative(fs::absolute(file), dir).string();
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 std::string lastLine(const fs::path& p) {
@@ -118,7 +112,7 @@ CollectedSweep collectSweepPlan(const std::string& dir) {
         throw InputError(dir, "no plan.json (make one with hydroleg sweep ... --plan " + dir + ")");
     nlohmann::json plan;
     try {
-        plan = nlohmann::json::parse(readText(plan_file));
+        plan = nlohmann::json::parse(readWholeFile(plan_file));
     } catch (const nlohmann::json::exception& e) {
         throw InputError(plan_file.string(), e.what());
     }
@@ -138,7 +132,7 @@ CollectedSweep collectSweepPlan(const std::string& dir) {
         std::string why;
         if (fs::is_regular_file(summary)) {
             try {
-                const nlohmann::json j = nlohmann::json::parse(readText(summary));
+                const nlohmann::json j = nlohmann::json::parse(readWholeFile(summary));
                 SweepCell c = sweepCellFromSummary(cell, j);
                 if (!c.not_run) {
                     out.cells.push_back(std::move(c));
@@ -147,6 +141,8 @@ CollectedSweep collectSweepPlan(const std::string& dir) {
                 why = "interrupted at t = " + std::to_string(j.value("duration_s", 0.0)) + " s";
             } catch (const nlohmann::json::exception& e) {
                 why = "unreadable summary.json (" + std::string(e.what()) + ")";
+            } catch (const InputError&) {
+                why = "unreadable summary.json (cannot open)";
             }
         } else {
             const std::string last = fs::exists(run.string() + ".log") ? lastLine(run.string() + ".log") : "";

@@ -5,6 +5,7 @@
 
 #include "hydroleg/plot/gnuplot.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/util/strings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -21,10 +22,6 @@ namespace fs = std::filesystem;
 namespace hydroleg {
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 /// gnuplot's 1-based column number of a named CSV column.
 int gpColumn(const CsvTable& csv, const std::string& name) {

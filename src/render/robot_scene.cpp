@@ -1,12 +1,11 @@
 #include "hydroleg/render/robot_scene.h"
+#include "hydroleg/sim/eigen_simtk.h"
 
 #include <cmath>
 
 namespace hydroleg {
 
 namespace {
-
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
 Eigen::Isometry3d toIsometry(const SimTK::Transform& X) {
     Eigen::Isometry3d out = Eigen::Isometry3d::Identity();

@@ -2,6 +2,7 @@
 
 #include "hydroleg/contact/ground_contact.h"
 #include "hydroleg/contact/zmp.h"
+#include "hydroleg/sim/eigen_simtk.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,10 +14,6 @@ namespace hydroleg {
 
 using namespace SimTK;
 
-namespace {
-Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
-::Eigen::Vector3d toEigen(const Vec3& v) { return ::Eigen::Vector3d(v[0], v[1], v[2]); }
-}  // namespace
 
 JointControllerHandler::JointControllerHandler(const Humanoid& robot, const NominalHumanoid& nominal, const Motion& motion,
                                                std::unique_ptr<Controller> controller, double rate_hz,

@@ -1,6 +1,7 @@
 #include "hydroleg/sim/humanoid.h"
 
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/sim/eigen_simtk.h"
 
 #include <stdexcept>
 
@@ -9,8 +10,6 @@ namespace hydroleg {
 using namespace SimTK;
 
 namespace {
-
-Vec3 toVec3(const ::Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
 // Column by column: SimTK's Mat(i, j) goes through a strided row view that extends past the
 // matrix for the last rows, which clang's UBSan reports (the scenario fuzzer's first finding).

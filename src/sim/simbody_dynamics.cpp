@@ -1,13 +1,10 @@
 #include "hydroleg/sim/simbody_dynamics.h"
+#include "hydroleg/sim/eigen_simtk.h"
 
 namespace hydroleg {
 
 using namespace SimTK;
 
-namespace {
-Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-}  // namespace
 
 SimbodyNominalDynamics::SimbodyNominalDynamics(const NominalHumanoid& nominal) : nominal_(nominal.humanoid()) {
     nominal_.system().realizeTopology();

@@ -3,7 +3,9 @@
 #include "hydroleg/io/run_files.h"
 #include "hydroleg/io/csv_table.h"
 #include "hydroleg/io/file_write.h"
+#include "hydroleg/io/read_file.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/util/strings.h"
 
 #include <unistd.h>
 
@@ -20,21 +22,9 @@ namespace hydroleg {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError(p.string(), "cannot open");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-}  // namespace
-
 nlohmann::json readJsonFile(const std::string& path) {
     const fs::path p(path);
-    const std::string text = readText(p);
+    const std::string text = readWholeFile(p);
     try {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
@@ -57,10 +47,6 @@ std::vector<double> packColumns(const CsvTable& csv, const std::vector<std::stri
         for (std::size_t r : pick) out.push_back(col[r]);
     }
     return out;
-}
-
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 /// Inside <script>: "</" would end the element early; "<\/" means the same to JSON and JS strings.
@@ -224,8 +210,8 @@ nlohmann::json runPageData(const std::string& run_dir, const ViewOptions& opts) 
 }
 
 std::string replayHtml(const nlohmann::json& data, const std::string& title, const std::string& web_dir) {
-    const std::string js = readText(fs::path(web_dir) / "replay.js");
-    const std::string css = readText(fs::path(web_dir) / "replay.css");
+    const std::string js = readWholeFile(fs::path(web_dir) / "replay.js");
+    const std::string css = readWholeFile(fs::path(web_dir) / "replay.css");
     std::string html;
     html.reserve(js.size() + css.size() + 4096);
     html += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";

@@ -1,5 +1,6 @@
 // The frequency-response estimator against closed forms, and the paper's Fig. 2 experiment on
 // the left hip pitch against eq. (1).
+#include "test_files.h"
 #include "hydroleg/analysis/bode.h"
 #include "hydroleg/analysis/frequency_response.h"
 #include "hydroleg/model/robot_model.h"
@@ -13,7 +14,7 @@
 using namespace hydroleg;
 
 namespace {
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 Eigen::Matrix3d hipA() {
     Eigen::Matrix3d A;

@@ -21,7 +21,7 @@
 using namespace hydroleg;
 
 namespace {
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 namespace fs = std::filesystem;
 
 int shell(const std::string& cmd) {

@@ -18,7 +18,7 @@ using namespace hydroleg;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 fs::path scratch(const std::string& name) { return test::scratchDir("zmpc_" + name); }
 }  // namespace
 

@@ -19,7 +19,7 @@ using namespace hydroleg;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 /// The shipped scenario `name` copied into `dir` with `extra` appended, its model path absolute.
 fs::path withBlock(const fs::path& dir, const std::string& name, const std::string& extra) {

@@ -11,7 +11,7 @@
 using namespace hydroleg;
 
 namespace {
-MimoLqrConfig config() {
+MimoLqrConfig mimoConfig() {
     static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
     MimoLqrConfig c;
     for (int leg = 0; leg < 2; ++leg)
@@ -30,7 +30,7 @@ MimoLqrConfig config() {
 }  // namespace
 
 TEST_CASE("mimo_lqr controller: the holding valves on the reference, −K's column for an angle error") {
-    MimoLqrConfig c = config();
+    MimoLqrConfig c = mimoConfig();
     c.schedule.fixed_mode = GainMode::Low;  // the first mode's gains and inertia throughout
     const auto K = [&](int leg) { return c.modes[leg][0].K; };
     MimoLqrController ctl(c);
@@ -68,7 +68,7 @@ TEST_CASE("mimo_lqr controller: the holding valves on the reference, −K's colu
 }
 
 TEST_CASE("mimo_lqr controller: the gains and inertias of the modes blended from the ZMP as eq. (5)'s rows") {
-    MimoLqrConfig c = config();
+    MimoLqrConfig c = mimoConfig();
     c.schedule.switching = true;
     c.schedule.boundary_fraction = 0.8;
     MimoLqrController ctl(c);

@@ -1,6 +1,7 @@
 // controller.type pid: the law by hand against its closed form, the integral's freeze in
 // saturation, the design rule against closed-loop poles computed here from the paper's joint
 // models, and the model file's rows against that rule.
+#include "shipped_model.h"
 #include "hydroleg/control/pid_controller.h"
 
 #include "hydroleg/model/robot_model.h"
@@ -16,10 +17,7 @@ using namespace hydroleg;
 
 namespace {
 
-const RobotModel& model() {
-    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
-    return m;
-}
+using hydroleg::test::model;
 
 PidConfig oneGain(double kp, double ki, double kd, double limit = 32000) {
     PidConfig c;

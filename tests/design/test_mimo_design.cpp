@@ -2,6 +2,7 @@
 // removed from the leg's model it is eq. (6)'s design joint by joint (the discrete LQR on each
 // joint's own 3 × 3 block), and with the coupling its gains couple the joints by the little the
 // linearization says.
+#include "shipped_model.h"
 #include "hydroleg/design/mimo_design.h"
 #include "hydroleg/control/lqr.h"
 #include "hydroleg/control/zoh.h"
@@ -16,10 +17,7 @@
 using namespace hydroleg;
 
 namespace {
-const RobotModel& model() {
-    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
-    return m;
-}
+using hydroleg::test::model;
 }  // namespace
 
 TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR; with it, gains nearly diagonal") {

@@ -31,7 +31,7 @@ using namespace hydroleg;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 /// This process's file-size limit set to `bytes` while it lives, SIGXFSZ ignored (so a write past
 /// the limit fails with EFBIG instead of ending the process); both restored after.

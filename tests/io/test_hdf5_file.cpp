@@ -1,6 +1,7 @@
 // trajectory.h5's writer against HDF5's own reader: our shuffle and deflate of each chunk must be
 // what HDF5's filter pipeline undoes, bit for bit; the columns keep their order, units and
 // meanings; a writer that dies between flushes leaves a file that opens and holds whole chunks.
+#include "approx.h"
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/hdf5_file.h"
 #include "hydroleg/io/yaml_check.h"
@@ -23,7 +24,6 @@ using namespace hydroleg;
 
 namespace {
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 /// Row k of a three-column table whose values cover what a run writes: smooth signals, noise,
 /// zeros of both signs, NaN and infinities, subnormals and the extremes.
@@ -65,7 +65,7 @@ TEST_CASE("Hdf5File: a table read back by HDF5 is every value bit for bit, in or
     REQUIRE(back.rows() == 300);
     std::size_t differ = 0;
     for (std::size_t k = 0; k < rows.size(); ++k)
-        for (std::size_t c = 0; c < 3; ++c) differ += !sameBits(back.columns[c][k], rows[k][c]);
+        for (std::size_t c = 0; c < 3; ++c) differ += !test::sameBits(back.columns[c][k], rows[k][c]);
     CHECK(differ == 0);
     CHECK(readHdf5Text(path, "scenario_yaml") == std::optional<std::string>("name: x\nduration_s: 1\n"));
     CHECK_FALSE(readHdf5Text(path, "summary_json").has_value());
@@ -100,7 +100,7 @@ TEST_CASE("Hdf5File: a writer killed between flushes leaves a file that opens, w
     REQUIRE(back.rows() == 192);  // the three chunks flushed; the 8 rows held in memory died with it
     std::size_t differ = 0;
     for (std::size_t k = 0; k < back.rows(); ++k)
-        for (std::size_t c = 0; c < 3; ++c) differ += !sameBits(back.columns[c][k], rows[k][c]);
+        for (std::size_t c = 0; c < 3; ++c) differ += !test::sameBits(back.columns[c][k], rows[k][c]);
     CHECK(differ == 0);
     CHECK(readHdf5Table(path, "poses").rows() == 16);  // 20 rows taken, one chunk of 16 flushed
     // and it can be written over

@@ -2,6 +2,7 @@
 // and its in-memory table, its size, and every fault the CSV's tests put the CLI through (a
 // file-size limit, /dev/full, a folder it may not write, SIGINT / SIGTERM, SIGKILL and a rerun),
 // and the readers that take either format (plot, view, readRunTable).
+#include "approx.h"
 #include "hydroleg/io/run_files.h"
 
 #include "hydroleg/io/csv_table.h"
@@ -29,9 +30,8 @@ using namespace hydroleg;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 /// `scenario` run in process into `out` in `format`, its rows also kept in `table`.
 RunSummary runInto(const std::string& scenario, const std::string& format, const fs::path& out, TrajectoryTable* table,
@@ -105,7 +105,7 @@ TEST_CASE("output.format: hdf5 holds the CSV's columns and values (the CSV's dig
         REQUIRE(table.header == h5.header);
         std::size_t differ = 0;
         for (std::size_t col = 0; col < h5.columns.size(); ++col)
-            for (std::size_t r = 0; r < h5.rows(); ++r) differ += !sameBits(h5.columns[col][r], table.columns[col][r]);
+            for (std::size_t r = 0; r < h5.rows(); ++r) differ += !test::sameBits(h5.columns[col][r], table.columns[col][r]);
         CHECK(differ == 0);
         CHECK(sh.rows == static_cast<long>(h5.rows()));
         CHECK(sh.rows == sc.rows);

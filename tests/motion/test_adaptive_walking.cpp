@@ -19,7 +19,7 @@ using Eigen::Vector3d;
 namespace {
 constexpr double kG = 9.81, kTick = 1e-3;
 
-LegGeometry leg(double y) {
+LegGeometry adaptiveLeg(double y) {
     LegGeometry g;
     g.hip_in_pelvis = Vector3d(0, y, 0);
     return g;
@@ -40,7 +40,7 @@ GroundWalkingParams params(FootstepMode mode) {
 }
 
 AdaptiveWalkingMotion adaptive(const GroundWalkingParams& p = params(FootstepMode::Adaptive)) {
-    return AdaptiveWalkingMotion(p, leg(0.0889), leg(-0.0889), 0.05, kPelvis, kG, massCentre);
+    return AdaptiveWalkingMotion(p, adaptiveLeg(0.0889), adaptiveLeg(-0.0889), 0.05, kPelvis, kG, massCentre);
 }
 
 /// What the sensors would say of a robot on its plan: the plan's mass centre, each planned
@@ -65,7 +65,7 @@ void walk(const AdaptiveWalkingMotion& m, double until, const Edit& edit = nullp
 
 TEST_CASE("undisturbed, the adaptive walk plans the fixed walk's joint targets") {
     const AdaptiveWalkingMotion a = adaptive();
-    const GroundWalkingMotion fixed(params(FootstepMode::Fixed), leg(0.0889), leg(-0.0889), 0.05, kPelvis, kG, massCentre);
+    const GroundWalkingMotion fixed(params(FootstepMode::Fixed), adaptiveLeg(0.0889), adaptiveLeg(-0.0889), 0.05, kPelvis, kG, massCentre);
     double worst = 0;
     for (double t = -0.05; t <= a.plan().end_s; t += kTick) {
         MotionFeedback in;

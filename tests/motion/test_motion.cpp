@@ -16,7 +16,7 @@ WalkingGaitParams paperGait() {
     p.ramp_s = 1.0;
     return p;
 }
-LegGeometry leg(double y) {
+LegGeometry motionLeg(double y) {
     LegGeometry g;
     g.hip_in_pelvis = Eigen::Vector3d(0, y, 0);
     return g;
@@ -88,7 +88,7 @@ TEST_CASE("gait parameters are validated") {
 
 TEST_CASE("gait motion: IK targets reproduce the feet") {
     const WalkingGaitParams p = paperGait();
-    const LegGeometry L = leg(0.0889), R = leg(-0.0889);
+    const LegGeometry L = motionLeg(0.0889), R = motionLeg(-0.0889);
     const WalkingGaitMotion motion(p, L, R);
     const double t = 2.37;
     const JointTargets q = motion.targets(t);
@@ -108,7 +108,7 @@ TEST_CASE("pelvis motions: smooth start, amplitude, direction, and feet that sta
     p.peak_to_peak_m = 0.12;
     p.frequency_hz = 0.5;
     p.ramp_s = 2.0;
-    const LegGeometry L = leg(0.0889), R = leg(-0.0889);
+    const LegGeometry L = motionLeg(0.0889), R = motionLeg(-0.0889);
     const PelvisMotion m(p, L, R);
     const double h = 1e-6;
     CHECK(m.pelvisOffset(0).norm() == 0);
@@ -140,7 +140,7 @@ TEST_CASE("a pose out of reach is found before the run, with the time and the le
     p.frequency_hz = 0.5;
     p.leg_height_m = 0.72;
     p.ramp_s = 0;
-    const LegGeometry L = leg(0.0889), R = leg(-0.0889);
+    const LegGeometry L = motionLeg(0.0889), R = motionLeg(-0.0889);
     const double reach = L.thigh_m + L.shank_m;
     const double t_star = std::asin((reach - 0.72) / 0.05) / M_PI;  // 0.3495 s
     const double dt = 1e-3;

@@ -13,7 +13,7 @@ using namespace hydroleg;
 using Eigen::Vector3d;
 
 namespace {
-LegGeometry leg(double y) {
+LegGeometry planLeg(double y) {
     LegGeometry g;
     g.hip_in_pelvis = Vector3d(0.0, y, -0.05);
     return g;
@@ -27,7 +27,7 @@ LegAngles legOf(const JointTargets& q, bool left) {
 }  // namespace
 
 TEST_CASE("walkingLegAngles: a turned pelvis and turned feet, by the forward kinematics") {
-    const LegGeometry left = leg(0.0889), right = leg(-0.0889);
+    const LegGeometry left = planLeg(0.0889), right = planLeg(-0.0889);
     const Vector3d pelvis(0.3, 0.2, 0.8);
     const Vector3d lf(0.42, 0.33, 0.02), rf(0.25, 0.05, 0.0);  // plan x, y and height over the floor
     WalkHeadings yaw;

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 using test::slurp;
 
 namespace {
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 fs::path scratch(const std::string& name) { return test::scratchDir("render_" + name); }
 

@@ -22,7 +22,7 @@ using namespace hydroleg;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 /// The row of `t` whose time is `time` (to 1e-9), or -1.
 long rowAt(const CsvTable& t, double time) {

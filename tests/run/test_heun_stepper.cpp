@@ -19,7 +19,7 @@ using namespace hydroleg;
 
 namespace {
 
-constexpr double kMass = 2.0, kStiffness = 50.0;  // ω = 5 rad/s
+constexpr double kOscillatorMass = 2.0, kStiffness = 50.0;  // ω = 5 rad/s
 
 // A mass on a slider with a linear spring to the origin: x'' = −(k/m)·x.
 struct Oscillator {
@@ -29,7 +29,7 @@ struct Oscillator {
     MobilizedBody::Slider body;
 
     Oscillator() {
-        body = MobilizedBody::Slider(matter.Ground(), Transform(), Body::Rigid(MassProperties(kMass, Vec3(0), Inertia(1))),
+        body = MobilizedBody::Slider(matter.Ground(), Transform(), Body::Rigid(MassProperties(kOscillatorMass, Vec3(0), Inertia(1))),
                                      Transform());
         Force::MobilityLinearSpring(forces, body, SimTK::MobilizerQIndex(0), kStiffness, 0.0);
         system.realizeTopology();
@@ -59,7 +59,7 @@ struct Recorder : SimTK::PeriodicEventHandler {
 
 TEST_CASE("Heun on a mass on a spring: one step is the closed-form map, and the error falls as h squared") {
     Oscillator osc;
-    const double w2 = kStiffness / kMass, x0 = 0.1, v0 = 0.3;
+    const double w2 = kStiffness / kOscillatorMass, x0 = 0.1, v0 = 0.3;
     SUBCASE("one step") {
         State s = osc.start(x0, v0);
         HeunStepper heun(osc.system, s, 1.0);  // loose: the step is accepted whole
@@ -92,7 +92,7 @@ TEST_CASE("Heun on a mass on a spring: one step is the closed-form map, and the 
 
 TEST_CASE("Heun's error estimate is h/2·(f1 − f0) in Simbody's weighted norm: a step 3 % inside the accuracy passes, 3 % outside is halved") {
     Oscillator osc;
-    const double w2 = kStiffness / kMass, x0 = 0.1, v0 = 0.3, h = 0.01;
+    const double w2 = kStiffness / kOscillatorMass, x0 = 0.1, v0 = 0.3, h = 0.01;
     State probe = osc.start(x0, v0);
     osc.system.realize(probe, SimTK::Stage::Position);
     const double wu = probe.getUWeights()[0];
@@ -114,7 +114,7 @@ TEST_CASE("Heun's error estimate is h/2·(f1 − f0) in Simbody's weighted norm:
 
 TEST_CASE("Heun's error control halves the steps a tight accuracy needs and is more accurate for it") {
     Oscillator osc;
-    const double x0 = 0.1, v0 = 0.3, w = std::sqrt(kStiffness / kMass);
+    const double x0 = 0.1, v0 = 0.3, w = std::sqrt(kStiffness / kOscillatorMass);
     const double exact = x0 * std::cos(w) + v0 / w * std::sin(w);
     auto run = [&](double accuracy, long& rejected) {
         State s = osc.start(x0, v0);

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 struct Standing {
     Scenario sc = loadScenario(kSource + "/scenarios/up_down.yaml");

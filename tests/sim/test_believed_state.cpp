@@ -2,6 +2,7 @@
 // to a state of the plant, the feet from the legs' forward kinematics, the sole wrenches turned
 // into the world, the mass centre and the feed-forward's inverse dynamics must be the plant's
 // own, computed by Simbody on the plant's system.
+#include "shipped_model.h"
 #include "hydroleg/stack/believed_state.h"
 #include "hydroleg/sim/simbody_dynamics.h"
 #include "hydroleg/model/robot_model.h"
@@ -16,10 +17,7 @@ using namespace hydroleg;
 
 namespace {
 
-const RobotModel& model() {
-    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
-    return m;
-}
+using hydroleg::test::model;
 
 Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 

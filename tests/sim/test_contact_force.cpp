@@ -17,7 +17,7 @@ using namespace hydroleg;
 
 namespace {
 
-constexpr double kMass = 10.0, kG = 9.81;
+constexpr double kBlockMass = 10.0, kGravity = 9.81;
 
 struct Box {
     MultibodySystem system;
@@ -28,9 +28,9 @@ struct Box {
     ContactParams params;
 
     explicit Box(double push_N, const ContactParams* pads = nullptr) {
-        Force::Gravity(forces, matter, SimTK::UnitVec3(0, 0, -1), kG);
+        Force::Gravity(forces, matter, SimTK::UnitVec3(0, 0, -1), kGravity);
         body = MobilizedBody::Free(matter.Ground(), Transform(),
-                                   Body::Rigid(MassProperties(kMass, Vec3(0), Inertia::brick(0.15, 0.05, 0.025) * kMass)),
+                                   Body::Rigid(MassProperties(kBlockMass, Vec3(0), Inertia::brick(0.15, 0.05, 0.025) * kBlockMass)),
                                    Transform());
         GroundContactForce::Patch patch{body, {}};
         for (double x : {-0.15, -0.05, 0.05, 0.15})
@@ -80,10 +80,10 @@ void positivePeaks(const std::vector<double>& t, const std::vector<double>& x, s
 TEST_CASE("a box resting on the compliant ground carries its weight at the predicted depth") {
     Box box(0);
     const State s = box.run(1.0);
-    CHECK_REL(box.contact->normalForce(s, 0), kMass * kG, 1e-3);
+    CHECK_REL(box.contact->normalForce(s, 0), kBlockMass * kGravity, 1e-3);
     // Eight linear springs in parallel: depth = m·g / (8 k).
     const double depth = 0.025 - box.body.getBodyOriginLocation(s)[2];
-    CHECK_REL(depth, kMass * kG / (8 * box.params.stiffness_N_per_m), 1e-3);
+    CHECK_REL(depth, kBlockMass * kGravity / (8 * box.params.stiffness_N_per_m), 1e-3);
     // The sensor at the box centre sees no moment of the symmetric load.
     const FootWrench w = box.contact->sensorWrench(s, 0, Vec3(0));
     CHECK(std::abs(w.moment.x()) < 1e-3);
@@ -91,7 +91,7 @@ TEST_CASE("a box resting on the compliant ground carries its weight at the predi
 }
 
 TEST_CASE("a push below mu*m*g holds the box still; above it the box slides") {
-    Box held(0.4 * 0.5 * kMass * kG);  // 40% of the friction limit
+    Box held(0.4 * 0.5 * kBlockMass * kGravity);  // 40% of the friction limit
     // The landing lets it skid about 2 mm (the cone is small while the load builds); after that
     // it must not creep: the same run stopped at 0.5 s and at 1.0 s ends at the same place.
     const State a1 = held.run(0.5), a2 = held.run(1.0);
@@ -100,9 +100,9 @@ TEST_CASE("a push below mu*m*g holds the box still; above it the box slides") {
     CHECK(std::abs(x2 - x1) < 1e-6);
     CHECK(std::abs(held.body.getBodyOriginVelocity(a2)[0]) < 1e-5);
 
-    Box pushed(1.5 * 0.5 * kMass * kG);  // 150% of the limit: a = (1.5 − 1)·μ·g
+    Box pushed(1.5 * 0.5 * kBlockMass * kGravity);  // 150% of the limit: a = (1.5 − 1)·μ·g
     const State b = pushed.run(1.0);
-    CHECK_REL(pushed.body.getBodyOriginVelocity(b)[0], 0.5 * 0.5 * kG * 1.0, 1e-5);  // observed 1.4e-6
+    CHECK_REL(pushed.body.getBodyOriginVelocity(b)[0], 0.5 * 0.5 * kGravity * 1.0, 1e-5);  // observed 1.4e-6
 }
 
 TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce decays as the Zener solid predicts") {
@@ -126,7 +126,7 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
     integ.setMaximumStepSize(1e-4);
     TimeStepper ts(box.system, integ);
     ts.initialize(s);
-    const double rest = kMass * kG / (8 * p.relaxed_N_per_m);
+    const double rest = kBlockMass * kGravity / (8 * p.relaxed_N_per_m);
     std::vector<double> t, x;  // time, deflection from the rest depth
     for (int i = 1; i <= 800; ++i) {  // 80 ms in 0.1 ms samples
         ts.stepTo(i * 1e-4);
@@ -136,7 +136,7 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
     // the linear model of the box on 8 pads: [x, v, w − x_rest], its oscillatory eigenvalue
     Eigen::Matrix3d A;
     const double kr = 8 * p.relaxed_N_per_m, ka = 8 * p.arm_N_per_m, tau = p.relaxation_time_s;
-    A << 0, 1, 0, -(kr + ka) / kMass, 0, ka / kMass, 1 / tau, 0, -1 / tau;
+    A << 0, 1, 0, -(kr + ka) / kBlockMass, 0, ka / kBlockMass, 1 / tau, 0, -1 / tau;
     double sigma = 0, omega = 0;
     for (const auto& l : Eigen::EigenSolver<Eigen::Matrix3d>(A).eigenvalues())
         if (l.imag() > 0) sigma = -l.real(), omega = l.imag();
@@ -154,7 +154,7 @@ TEST_CASE("a box set down on rubber pads rests at m·g/(8·k_r) and its bounce d
     State end = integ.getState();
     box.system.realize(end, SimTK::Stage::Velocity);
     CHECK_REL(0.025 - box.body.getBodyOriginLocation(end)[2], rest, 1e-9);  // observed 1.6e-14
-    CHECK_REL(box.contact->normalForce(end, 0), kMass * kG, 1e-5);
+    CHECK_REL(box.contact->normalForce(end, 0), kBlockMass * kGravity, 1e-5);
 }
 
 TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a damped oscillator, the state unused") {
@@ -167,7 +167,7 @@ TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a
     CHECK_FALSE(box.contact->law().hasState());
     CHECK(box.contact->law().heldStiffness() == kv.stiffness_N_per_m);
     // set down at 1.5 times its rest depth (0.049 mm), at rest: it rings down about the depth
-    const double K = 8 * kv.stiffness_N_per_m, D = 8 * kv.damping_Ns_per_m, rest = kMass * kG / K;
+    const double K = 8 * kv.stiffness_N_per_m, D = 8 * kv.damping_Ns_per_m, rest = kBlockMass * kGravity / K;
     State s = box.system.getDefaultState();
     box.body.setQToFitTranslation(s, Vec3(0, 0, 0.025 - 1.5 * rest));
     box.system.realize(s, SimTK::Stage::Velocity);
@@ -185,7 +185,7 @@ TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a
     }
     // x'' + (D/m)·x' + (K/m)·x = 0 (half the rest depth never lifts it): decay σ = D / 2m,
     // frequency ω = √(K/m − σ²)
-    const double sigma = D / (2 * kMass), omega = std::sqrt(K / kMass - sigma * sigma);
+    const double sigma = D / (2 * kBlockMass), omega = std::sqrt(K / kBlockMass - sigma * sigma);
     std::vector<double> pt, px;
     positivePeaks(t, x, pt, px);
     REQUIRE(pt.size() >= 3);
@@ -197,7 +197,7 @@ TEST_CASE("contact.law kelvin_voigt: a box rests at m·g/(8·k) and bounces as a
     State end = integ.getState();
     box.system.realize(end, SimTK::Stage::Velocity);
     CHECK_REL(0.025 - box.body.getBodyOriginLocation(end)[2], rest, 1e-6);
-    CHECK_REL(box.contact->normalForce(end, 0), kMass * kG, 1e-6);
+    CHECK_REL(box.contact->normalForce(end, 0), kBlockMass * kGravity, 1e-6);
     CHECK(box.contact->padArm(end, 0) == 0);
 }
 
@@ -214,7 +214,7 @@ TEST_CASE("contact.law hunt_crossley: a box dropped flat rebounds as the 1-D law
     // gravity, integrated by RK4 at 0.1 µs until the box leaves the ground
     const double K = 8 * hc.stiffness_N_per_m, d = hc.dissipation_s_per_m;
     auto acc = [&](double z, double vz) {
-        return -kG + (z < 0 ? K * -z * std::max(0.0, 1 - d * vz) / kMass : 0.0);
+        return -kGravity + (z < 0 ? K * -z * std::max(0.0, 1 - d * vz) / kBlockMass : 0.0);
     };
     double z = drop, vz = -v, t_off = 0;
     for (int i = 0; i < 1000000; ++i) {
@@ -252,16 +252,16 @@ TEST_CASE("contact.law hunt_crossley: a box dropped flat rebounds as the 1-D law
         const double t = i * 1e-5;
         ts.stepTo(t);
         if (t <= t_off) continue;
-        after = box.body.getBodyOriginVelocity(integ.getState())[2] + kG * (t - t_off);
+        after = box.body.getBodyOriginVelocity(integ.getState())[2] + kGravity * (t - t_off);
         break;
     }
     // observed 1.9e-9; the reference finds its lift-off to within its 0.1 µs step, g·0.1 µs = 1e-6 m/s
     CHECK_ABS(after, v_out, 2e-6);
     // set down at its rest depth, at rest, it carries its weight
-    const double rest = kMass * kG / K;
+    const double rest = kBlockMass * kGravity / K;
     State r = box.system.getDefaultState();
     box.body.setQToFitTranslation(r, Vec3(0, 0, 0.025 - rest));
     box.system.realize(r, SimTK::Stage::Velocity);
     box.contact->resetAnchors(r);
-    CHECK_REL(box.contact->normalForce(r, 0), kMass * kG, 1e-9);
+    CHECK_REL(box.contact->normalForce(r, 0), kBlockMass * kGravity, 1e-9);
 }

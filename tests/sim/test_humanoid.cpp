@@ -1,5 +1,6 @@
 // The assembled robot: mass, the joint-model calibration against the paper, and static torques
 // from Simbody's inverse dynamics against closed forms from the URDF numbers.
+#include "shipped_model.h"
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/design/controller_factory.h"
@@ -15,11 +16,7 @@
 using namespace hydroleg;
 
 namespace {
-const RobotModel& model() {
-    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) +
-                                               "/models/hydroleg_humanoid.yaml");
-    return m;
-}
+using hydroleg::test::model;
 int jointIndex(const std::string& name) {
     for (int i = 0; i < kNumJoints; ++i)
         if (jointNames()[i] == name) return i;

@@ -1,6 +1,7 @@
 // The plant's linearization against what is known of it: the actuator rows are eq. (1)'s
 // coefficients exactly; the rigid rows are Simbody's mass matrix (M·∂u̇/∂τ = I) and its gravity
 // stiffness (the diagonal of M·∂u̇/∂q); the two step sizes agree.
+#include "shipped_model.h"
 #include "hydroleg/sim/linearize.h"
 #include "hydroleg/model/robot_model.h"
 
@@ -10,10 +11,7 @@
 using namespace hydroleg;
 
 namespace {
-const RobotModel& model() {
-    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
-    return m;
-}
+using hydroleg::test::model;
 std::array<double, kNumJoints> standard() {
     std::array<double, kNumJoints> q{};
     for (int i = 0; i < kNumJoints; ++i) q[i] = model().standardAngle(jointNames()[i]);

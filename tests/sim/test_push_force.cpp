@@ -16,7 +16,7 @@ using SimTK::Vec3;
 
 namespace {
 
-constexpr double kMass = 80.0;
+constexpr double kPushedMass = 80.0;
 
 struct FreeBody {
     MultibodySystem system;
@@ -28,7 +28,7 @@ struct FreeBody {
     explicit FreeBody(const std::vector<Push>& pushes) {
         // a stiff spin (principal inertias 40 kg·m²) so an off-centre push turns it slowly
         body = MobilizedBody::Free(matter.Ground(), SimTK::Transform(),
-                                   Body::Rigid(MassProperties(kMass, Vec3(0), Inertia(40))), SimTK::Transform());
+                                   Body::Rigid(MassProperties(kPushedMass, Vec3(0), Inertia(40))), SimTK::Transform());
         std::vector<PushForce::Applied> applied;
         for (const Push& p : pushes) applied.push_back({body, p});
         auto* element = new PushForce(applied);
@@ -45,7 +45,7 @@ struct FreeBody {
         heun.advanceTo(s, t_end);
         system.realize(s, SimTK::Stage::Velocity);
         const Vec3 w = body.getBodyAngularVelocity(s), v = body.getBodyOriginVelocity(s);
-        return SpatialVec(40.0 * w, kMass * v);
+        return SpatialVec(40.0 * w, kPushedMass * v);
     }
 };
 

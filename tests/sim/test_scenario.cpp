@@ -1,4 +1,5 @@
 // Strict loading: each kind of bad input is an error naming file, line, column and key.
+#include "test_files.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/io/yaml_check.h"
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 // A valid scenario, written into a scratch folder beside a copy of the models.
 std::string validScenarioText() {

@@ -2,6 +2,7 @@
 // motion and a controller that record what they were given, and a NominalDynamics double. Each
 // figure is checked against a closed form of the robot's geometry (Table I's hip spacing) or of
 // the statics of a body on two supports, not against the stack's own arithmetic.
+#include "shipped_model.h"
 #include "hydroleg/stack/control_stack.h"
 
 #include "hydroleg/model/robot_model.h"
@@ -17,10 +18,7 @@ using namespace hydroleg;
 
 namespace {
 
-const RobotModel& model() {
-    static const RobotModel m = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
-    return m;
-}
+using hydroleg::test::model;
 
 /// Targets that say the time they were asked at (each joint i: t + i/100), and the feedback seen.
 class ClockMotion final : public Motion {

@@ -21,7 +21,7 @@ using namespace hydroleg;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kSource = HYDROLEG_SOURCE_DIR;
+using hydroleg::test::kSource;
 
 std::vector<unsigned char> unbase64(const std::string& s) {
     std::vector<unsigned char> out;

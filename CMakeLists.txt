@@ -30,6 +30,10 @@ add_compile_options(-fno-semantic-interposition)
 if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
 endif()
+# ... but the files whose time is Eigen's code generation, not parsing (20-28 s each at -O2, three
+# minutes in one batch under the sanitizers): alone, they compile beside the batches.
+set_source_files_properties(src/control/lqr.cpp src/control/output_feedback.cpp src/control/zmp_pendulum.cpp
+  src/control/preview_control.cpp src/design/mimo_design.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # make test-sanitize: hydroleg_core, the CLI and the tests under AddressSanitizer and
 # UndefinedBehaviorSanitizer, in their own build folder (Simbody itself is not instrumented).

@@ -25,11 +25,14 @@ add_executable(hydroleg_tests
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_precompile_headers(hydroleg_tests PRIVATE ${HYDROLEG_PCH} <Simbody.h> <doctest/doctest.h>)
 set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)  # doctest's main: its config first
+set_source_files_properties(control/test_zmp_pendulum.cpp control/test_lqr.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # Eigen's code: alone
 target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(hydroleg_tests PRIVATE
   HYDROLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDROLEG_BINARY="$<TARGET_FILE:hydroleg>")
-add_dependencies(hydroleg_tests hydroleg)
+# The tests run the CLI: it is linked before them, but their files compile beside it (a target
+# dependency would hold every test file back until the CLI is linked).
+set_target_properties(hydroleg_tests PROPERTIES LINK_DEPENDS $<TARGET_FILE:hydroleg>)
 # Each doctest case becomes its own CTest test, so `ctest -j` spreads them over the cores.
 find_package(doctest REQUIRED)
 include(doctest)

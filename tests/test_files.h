@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace hydroleg::test {
 
@@ -35,6 +36,20 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline void writeText(const std::filesystem::path& p, const std::string& text) {
     std::ofstream out(p);
     out << text;
+}
+
+/// argv run with a file-size limit of `kib` KiB and SIGXFSZ ignored (bash's ulimit -f counts KiB;
+/// an ignored signal stays ignored through exec): writes past it fail with EFBIG.
+inline std::vector<std::string> withFileSizeLimit(int kib, std::vector<std::string> argv) {
+    argv.insert(argv.begin(), {"bash", "-c", "trap '' XFSZ; ulimit -f " + std::to_string(kib) + "; exec \"$0\" \"$@\""});
+    return argv;
+}
+
+/// argv run as a user that the folder's mode binds: as root (who passes any mode) dropped to
+/// nobody with setpriv.
+inline std::vector<std::string> unprivileged(std::vector<std::string> argv) {
+    if (::geteuid() == 0) argv.insert(argv.begin(), {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"});
+    return argv;
 }
 
 }  // namespace hydroleg::test

@@ -4,7 +4,7 @@
 // steps) held to a few percent; and the integrator claim (README, docs/performance.md) as a test:
 // every trial's worst max and mean under our Heun at 1e-2 within 1 % of Runge–Kutta–Merson at 1e-6.
 // `make test-sanitize` sets HYDROLEG_TEST_TRIAL_SECONDS: its convergence runs then cover each
-// trial's first seconds only (the whole trials run in `make test`).
+// trial's settle phase and that many seconds of its motion only (the whole trials run in `make test`).
 #include "test_files.h"
 #include "hydroleg/io/yaml_check.h"
 #include "hydroleg/model/robot_model.h"
@@ -39,11 +39,11 @@ RunSummary runTrial(const std::string& name, bool reference_integrator, double m
     }
     RunOptions o;
     o.progress = false;
-    if (max_seconds > 0) o.duration_override = std::min(max_seconds, sc.duration_s);
+    if (max_seconds > 0) o.duration_override = std::min(sc.settle_s + max_seconds, sc.duration_s);
     return runScenario(sc, loadRobotModel(sc.model_file), o);
 }
 
-/// HYDROLEG_TEST_TRIAL_SECONDS, or 0 (the whole trial).
+/// HYDROLEG_TEST_TRIAL_SECONDS of motion, or 0 (the whole trial).
 double convergenceSeconds() {
     const char* s = std::getenv("HYDROLEG_TEST_TRIAL_SECONDS");
     return s ? std::atof(s) : 0.0;
@@ -65,7 +65,7 @@ void checkConvergence(const std::string& name) {
     const double seconds = convergenceSeconds();
     const RunSummary shipped = runTrial(name, false, seconds), reference = runTrial(name, true, seconds);
     CHECK(shipped.integrator == "heun");
-    CHECK(reference.steps > shipped.steps);
+    if (seconds == 0) CHECK(reference.steps > shipped.steps);  // over a few seconds the two can be level
     CHECK_REL(shipped.worst().max_rad, reference.worst().max_rad, 0.01);
     CHECK_REL(shipped.worst().mean_rad, reference.worst().mean_rad, 0.01);
     CHECK(shipped.fell == reference.fell);

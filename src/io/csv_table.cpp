@@ -43,17 +43,17 @@ CsvTable readCsv(const std::string& path) {
             char* end = nullptr;
             const double v = std::strtod(p, &end);
             if (end == p || c >= t.header.size())
-                throw InputError(InputWhere{path, static_cast<int>(line_no)}, "not a row of " +
+                throw InputError(InputWhere{path, static_cast<int>(line_no), 0, {}}, "not a row of " +
                                  std::to_string(t.header.size()) + " numbers");
             t.columns[c++].push_back(v);
             if (*end == '\0') break;
             if (*end != ',')
-                throw InputError(InputWhere{path, static_cast<int>(line_no)}, "unexpected '" +
+                throw InputError(InputWhere{path, static_cast<int>(line_no), 0, {}}, "unexpected '" +
                                  std::string(1, *end) + "'");
             p = end + 1;
         }
         if (c != t.header.size())
-            throw InputError(InputWhere{path, static_cast<int>(line_no)}, std::to_string(c) +
+            throw InputError(InputWhere{path, static_cast<int>(line_no), 0, {}}, std::to_string(c) +
                              " values, the header has " + std::to_string(t.header.size()));
     }
     return t;

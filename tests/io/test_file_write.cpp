@@ -54,21 +54,6 @@ private:
     void (*old_handler_)(int) = SIG_DFL;
 };
 
-/// argv run with a file-size limit of `kib` KiB and SIGXFSZ ignored (bash's ulimit -f counts KiB;
-/// an ignored signal stays ignored through exec).
-std::vector<std::string> withFileSizeLimit(int kib, std::vector<std::string> argv) {
-    argv.insert(argv.begin(), {"bash", "-c", "trap '' XFSZ; ulimit -f " + std::to_string(kib) + "; exec \"$0\" \"$@\""});
-    return argv;
-}
-
-/// argv run as a user that the folder's mode binds: as root (who passes any mode) dropped to
-/// nobody with setpriv.
-std::vector<std::string> unprivileged(std::vector<std::string> argv) {
-    if (::geteuid() == 0)
-        argv.insert(argv.begin(), {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"});
-    return argv;
-}
-
 /// Every line of a CSV has the header's number of fields and the file ends on a newline.
 void checkWholeRows(const fs::path& csv, std::size_t* rows) {
     const std::string text = test::slurp(csv);
@@ -151,7 +136,7 @@ TEST_CASE("CsvWriter past a 64 KiB file-size limit (EFBIG) keeps only whole rows
 
 TEST_CASE("hydroleg run: a trajectory.csv that cannot grow past 1 MiB (EFBIG) is exit 1 naming it; its rows stay whole, summary.json says so") {
     const fs::path out = test::scratchDir("run_fsize");
-    const ToolResult r = runTool(withFileSizeLimit(1024, {HYDROLEG_BINARY, "run", kSource + "/scenarios/side_to_side_switching.yaml",
+    const ToolResult r = runTool(test::withFileSizeLimit(1024, {HYDROLEG_BINARY, "run", kSource + "/scenarios/side_to_side_switching.yaml",
                                                          "--no-render", "--quiet", "--out", out.string()}));
     INFO(r.output);
     CHECK(r.exit_code == 1);
@@ -194,7 +179,7 @@ TEST_CASE("hydroleg run into a folder it may not write is exit 2 naming it, befo
                            fs::perms::others_exec);
     fs::permissions(run, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
                              fs::perms::others_read | fs::perms::others_exec);  // 0555
-    const ToolResult r = runTool(unprivileged({HYDROLEG_BINARY, "run", kSource + "/scenarios/up_down.yaml", "--no-render",
+    const ToolResult r = runTool(test::unprivileged({HYDROLEG_BINARY, "run", kSource + "/scenarios/up_down.yaml", "--no-render",
                                                "--quiet", "--out", run.string()}));
     INFO(r.output);
     CHECK(r.exit_code == 2);

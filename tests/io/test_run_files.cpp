@@ -20,10 +20,12 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace hydroleg;
@@ -76,14 +78,22 @@ std::vector<std::string> argvRun(const std::string& scenario, const fs::path& ou
     return a;
 }
 
-/// Each table's columns all of one length (whole rows), that length.
+/// Each table's columns all of one length (whole rows), that length. The lengths are read by h5py
+/// (Debian's python3-h5py), not by readHdf5Table, which cuts every column to the shortest.
 std::size_t wholeRows(const fs::path& h5, const std::string& group) {
-    const CsvTable t = readHdf5Table(h5.string(), group);  // cuts to the shortest column ...
-    // ... so compare with the longest, read by h5dump-free means: every column read alone
-    std::size_t longest = 0;
-    for (const auto& c : t.columns) longest = std::max(longest, c.size());
-    CHECK(longest == t.rows());
-    return t.rows();
+    const ToolResult py = runTool({"/usr/bin/python3", "-c",
+                                   "import h5py, sys; g = h5py.File(sys.argv[1], 'r', swmr=True)[sys.argv[2]]; "
+                                   "print(' '.join(str(len(g[c])) for c in g))",
+                                   h5.string(), group});
+    REQUIRE_MESSAGE(py.exit_code == 0, py.output);
+    std::istringstream in(py.output);
+    std::vector<std::size_t> lengths;
+    for (std::size_t n; in >> n;) lengths.push_back(n);
+    REQUIRE(lengths.size() > 1);
+    const auto [shortest, longest] = std::minmax_element(lengths.begin(), lengths.end());
+    CHECK(*shortest == *longest);
+    CHECK(readHdf5Table(h5.string(), group).rows() == *shortest);
+    return *shortest;
 }
 
 }  // namespace
@@ -148,9 +158,7 @@ TEST_CASE("hydroleg run --set output.format=hdf5: summary.json is stored in the 
 
 TEST_CASE("hydroleg run, hdf5: a trajectory.h5 that cannot grow past 4 MiB (EFBIG) is exit 1 naming it; the file opens with the whole chunks written") {
     const fs::path d = test::scratchDir("h5_fsize");
-    std::vector<std::string> argv = argvRun("side_to_side_switching.yaml", d);
-    argv.insert(argv.begin(), {"bash", "-c", "trap '' XFSZ; ulimit -f 4096; exec \"$0\" \"$@\""});
-    const ToolResult r = runTool(argv);
+    const ToolResult r = runTool(test::withFileSizeLimit(4096, argvRun("side_to_side_switching.yaml", d)));
     INFO(r.output);
     CHECK(r.exit_code == 1);
     CHECK(r.output.find((d / "trajectory.h5").string() + ": cannot write (File too large)") != std::string::npos);
@@ -187,9 +195,7 @@ TEST_CASE("hydroleg run, hdf5, into a folder it may not write is exit 2 naming i
                              fs::perms::others_read | fs::perms::others_exec);  // 0555
     fs::permissions(d, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
                            fs::perms::others_exec);
-    std::vector<std::string> argv = argvRun("up_down.yaml", run);
-    if (::geteuid() == 0) argv.insert(argv.begin(), {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"});
-    const ToolResult r = runTool(argv);
+    const ToolResult r = runTool(test::unprivileged(argvRun("up_down.yaml", run)));
     INFO(r.output);
     CHECK(r.exit_code == 2);
     CHECK(r.output.find(run.string() + ": output directory is not writable") != std::string::npos);

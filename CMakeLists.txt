@@ -39,7 +39,9 @@ set_source_files_properties(src/control/lqr.cpp src/control/output_feedback.cpp 
 # UndefinedBehaviorSanitizer, in their own build folder (Simbody itself is not instrumented).
 option(HYDROLEG_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(HYDROLEG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1, as AddressSanitizer's own docs advise (after the Release -O2, so it wins): the build took
+  # 479 s instead of 652 s on 2 cores, its suite 263 s instead of about 250 (docs/testing.md)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -104,8 +104,9 @@ target_include_directories(hydroleg_control PUBLIC include)
 target_link_libraries(hydroleg_control PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM
   Threads::Threads)
 target_compile_options(hydroleg_control PRIVATE -Wall -Wextra)
-# Precompiled headers: parsing Eigen, yaml-cpp, nlohmann/json and Simbody was about half of a
-# build's compile time (docs/testing.md, "How long CI takes"). Each file still includes what it uses.
+# Precompiled headers: parsing Eigen, yaml-cpp, nlohmann/json and Simbody, done once per target
+# (summary.cpp alone 8.7 → 6.8 s; docs/testing.md, "How long CI takes"). Each file still
+# includes what it uses.
 set(HYDROLEG_PCH <algorithm> <functional> <map> <memory> <string> <vector>
     <Eigen/Dense> <yaml-cpp/yaml.h> <nlohmann/json.hpp>)
 target_precompile_headers(hydroleg_control PRIVATE ${HYDROLEG_PCH})

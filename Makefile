@@ -22,7 +22,7 @@ deps:
 	bash scripts/install-deps.sh
 
 # Simbody built from Debian's source with NDEBUG, static and position-independent, into a cache
-# linked from .deps/simbody (once per machine; 8 min on 2 cores)
+# linked from .deps/simbody (once per machine; 4.5 min on 2 cores with Ninja)
 simbody: deps
 	bash scripts/build-simbody.sh
 
@@ -73,7 +73,7 @@ test-python: python build
 # whole thing: not the published studies (they run the same code as the push-recovery tests and
 # the trials, 70 bisections over) nor the standing MIMO design's output-feedback descent (85 s
 # here; test_output_feedback.cpp's descents run), and the trials' integrator-convergence runs cover
-# their first 2 s (HYDROLEG_TEST_TRIAL_SECONDS, tests/test_trials.cpp).
+# their settle phase and 2 s of motion (HYDROLEG_TEST_TRIAL_SECONDS, tests/test_trials.cpp).
 test-sanitize: simbody
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)

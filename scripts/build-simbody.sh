@@ -8,8 +8,8 @@
 # side-to-side trajectory.csv is byte-identical with either library.
 #
 # Idempotent: a stamp file records the tarball's checksum, the flags and the compiler; when it
-# matches, the script only refreshes the link. One build takes about 8 minutes on two cores
-# (docs/performance.md).
+# matches, the script only refreshes the link. One build takes about 4.5 minutes on two cores
+# with Ninja, 8 with make (docs/testing.md).
 # Usage: build-simbody.sh [PREFIX]   (default: the cache above, linked from <checkout>/.deps/simbody;
 #                                      HYDROLEG_CACHE_DIR overrides the cache's folder)
 # Position-independent (-fPIC -fno-semantic-interposition): one Simbody for the CLI, the tests and
@@ -82,7 +82,7 @@ fetch_source() {
 
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
-echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 8 minutes on 2 cores)" >&2
+echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 4.5 minutes on 2 cores with Ninja)" >&2
 start=$(date +%s)
 fetch_source
 echo "$SHA256  $WORK/$TARBALL" | sha256sum -c --quiet -

@@ -2,6 +2,7 @@
 
 #include "hydroleg/contact/zmp.h"
 #include "hydroleg/io/file_write.h"
+#include "hydroleg/util/strings.h"
 
 #include <cmath>
 #include <limits>
@@ -56,9 +57,7 @@ std::vector<std::string> ReplayRecorder::header(const std::vector<BodyShapes>& b
 std::vector<ColumnInfo> ReplayRecorder::columns(const std::vector<BodyShapes>& bodies, std::size_t pushes) {
     std::vector<ColumnInfo> out;
     for (const std::string& name : header(bodies, pushes)) {
-        const auto ends = [&](const std::string& tail) {
-            return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-        };
+        const auto ends = [&](const std::string& tail) { return endsWith(name, tail); };
         ColumnInfo c{name, "m", ""};
         if (name == "time") c = {name, "s", "simulated time"};
         else if (ends("_qw") || ends("_qx") || ends("_qy") || ends("_qz")) c.unit = "1", c.meaning = "the body's orientation in the world, unit quaternion";

@@ -14,7 +14,6 @@ namespace hydroleg {
 
 using namespace SimTK;
 
-
 JointControllerHandler::JointControllerHandler(const Humanoid& robot, const NominalHumanoid& nominal, const Motion& motion,
                                                std::unique_ptr<Controller> controller, double rate_hz,
                                                double settle_s, TickObserver* observer, const SensorConfig& sensors)

@@ -5,7 +5,6 @@ namespace hydroleg {
 
 using namespace SimTK;
 
-
 SimbodyNominalDynamics::SimbodyNominalDynamics(const NominalHumanoid& nominal) : nominal_(nominal.humanoid()) {
     nominal_.system().realizeTopology();
     s_ = nominal_.system().getDefaultState();

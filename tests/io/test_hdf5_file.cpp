@@ -2,6 +2,7 @@
 // what HDF5's filter pipeline undoes, bit for bit; the columns keep their order, units and
 // meanings; a writer that dies between flushes leaves a file that opens and holds whole chunks.
 #include "approx.h"
+#include "hydroleg/io/external_tool.h"
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/hdf5_file.h"
 #include "hydroleg/io/yaml_check.h"
@@ -142,6 +143,28 @@ TEST_CASE("readHdf5Table: a missing file, group or a file that is not HDF5 is In
     }
     CHECK_THROWS_WITH_AS(readHdf5Table((d / "t.h5").string(), "poses"), doctest::Contains("no group 'poses'"),
                          InputError);
+    fs::remove_all(d);
+}
+
+TEST_CASE("readHdf5Table: columns of two lengths (a run killed during a flush) read as the rows all of them have") {
+    // the file is made by h5py (Debian's python3-h5py), not by hydroleg's writer: column a one
+    // chunk longer than b, as a kill between the two columns' writes of a flush leaves them
+    const fs::path d = test::scratchDir("h5_uneven");
+    const ToolResult py = runTool({"/usr/bin/python3", "-c",
+                                   "import h5py, numpy as np, sys\n"
+                                   "with h5py.File(sys.argv[1], 'w') as f:\n"
+                                   "    g = f.create_group('trajectory'); g.attrs['columns'] = ['a', 'b']\n"
+                                   "    g['a'] = np.arange(4096.0); g['b'] = -np.arange(2048.0)\n",
+                                   (d / "uneven.h5").string()});
+    REQUIRE_MESSAGE(py.exit_code == 0, py.output);
+    const CsvTable t = readHdf5Table((d / "uneven.h5").string(), "trajectory");
+    REQUIRE(t.header == std::vector<std::string>{"a", "b"});
+    CHECK(t.rows() == 2048);
+    REQUIRE(t.columns[0].size() == 2048);
+    REQUIRE(t.columns[1].size() == 2048);
+    std::size_t wrong = 0;
+    for (std::size_t k = 0; k < 2048; ++k) wrong += t.columns[0][k] != double(k) || t.columns[1][k] != -double(k);
+    CHECK(wrong == 0);
     fs::remove_all(d);
 }
 

@@ -78,9 +78,12 @@ std::vector<std::string> argvRun(const std::string& scenario, const fs::path& ou
     return a;
 }
 
-/// Each table's columns all of one length (whole rows), that length. The lengths are read by h5py
-/// (Debian's python3-h5py), not by readHdf5Table, which cuts every column to the shortest.
-std::size_t wholeRows(const fs::path& h5, const std::string& group) {
+/// The rows every column of `h5`'s table holds, as h5py (Debian's python3-h5py, not hydroleg)
+/// reads the datasets' lengths; readHdf5Table returns as many. A closed file, or one whose write
+/// failed (the last flush's file), has columns all of that length. A flush writes the columns one
+/// after another, so a run killed during one may leave some columns a chunk longer: pass the
+/// table's chunk as `killed_chunk` for a killed run's file, 0 otherwise.
+std::size_t wholeRows(const fs::path& h5, const std::string& group, std::size_t killed_chunk = 0) {
     const ToolResult py = runTool({"/usr/bin/python3", "-c",
                                    "import h5py, sys; g = h5py.File(sys.argv[1], 'r', swmr=True)[sys.argv[2]]; "
                                    "print(' '.join(str(len(g[c])) for c in g))",
@@ -90,10 +93,13 @@ std::size_t wholeRows(const fs::path& h5, const std::string& group) {
     std::vector<std::size_t> lengths;
     for (std::size_t n; in >> n;) lengths.push_back(n);
     REQUIRE(lengths.size() > 1);
-    const auto [shortest, longest] = std::minmax_element(lengths.begin(), lengths.end());
-    CHECK(*shortest == *longest);
-    CHECK(readHdf5Table(h5.string(), group).rows() == *shortest);
-    return *shortest;
+    const std::size_t shortest = *std::min_element(lengths.begin(), lengths.end());
+    for (std::size_t n : lengths) {
+        CAPTURE(n);
+        CHECK((n == shortest || n == shortest + killed_chunk));
+    }
+    CHECK(readHdf5Table(h5.string(), group).rows() == shortest);
+    return shortest;
 }
 
 }  // namespace
@@ -245,11 +251,12 @@ TEST_CASE("hydroleg run, hdf5: SIGKILL leaves a file that opens with the chunks 
     REQUIRE(WIFEXITED(status));
     REQUIRE(WEXITSTATUS(status) == 128 + SIGKILL);  // it was still running: killed mid-write
     CHECK_FALSE(fs::exists(d / "summary.json"));
-    const std::size_t rows = wholeRows(d / "trajectory.h5", "trajectory");
+    // killed at any instruction: during a flush, some columns may hold one chunk more
+    const std::size_t rows = wholeRows(d / "trajectory.h5", "trajectory", 2048);
     CHECK(rows > 0);
     CHECK(rows % 2048 == 0);  // whole chunks
     CHECK(rows < 600000);
-    CHECK(wholeRows(d / "trajectory.h5", "poses") % 256 == 0);
+    CHECK(wholeRows(d / "trajectory.h5", "poses", 256) % 256 == 0);
     // the folder's lock (a flock) went with the process: a rerun takes it, and writes anew
     const ToolResult again = runTool(argvRun("side_to_side_switching.yaml", d, {"--duration", "2"}));
     INFO(again.output);

@@ -73,14 +73,15 @@ test-python: python build
 # whole thing: not the published studies (they run the same code as the push-recovery tests and
 # the trials, 70 bisections over) nor the standing MIMO design's output-feedback descent (85 s
 # here; test_output_feedback.cpp's descents run), and the trials' integrator-convergence runs cover
-# their settle phase and 2 s of motion (HYDROLEG_TEST_TRIAL_SECONDS, tests/test_trials.cpp).
+# their settle phase and 2 s of motion (HYDROLEG_TEST_TRIAL_SECONDS, tests/test_trials.cpp); the
+# realistic trials' convergence runs are left to make test (RK-Merson at 1e-6 through noise: 13 s).
 test-sanitize: simbody
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  HYDROLEG_TEST_TRIAL_SECONDS=2 \
-	  ctest --output-on-failure -j $(JOBS) -E '^(published study |MIMO designs, standing: output feedback)'
+	  ctest --output-on-failure -j $(JOBS) -E '^(published study |realistic convergence: |MIMO designs, standing: output feedback)'
 
 # A one-node Slurm on localhost (as root): a sweep plan submitted with sbatch, collected, and
 # compared with the in-process sweep; the daemons it starts are stopped (scripts/test-cluster.sh).

@@ -12,7 +12,7 @@ realistic:
   actuator_force:
     noise_sd_Nm: 0.5             # about 0.1 % of a 500 N·m joint's range (assumed)
     bias_Nm: 1.0                 # a zero drift of 0.2 % of that range (assumed)
-    bandwidth_hz: 200            # the signal conditioning's low-pass (assumed)
+    bandwidth_hz: 1000           # bounded by the paper: Tables III and IV, measured on the robot with eq. (5) at 1 kHz, need >= 500 Hz with one tick of delay under our actuator model (docs/sensors.md's map); 1 kHz, the sampling rate
   sole:
     force_noise_sd_N: 0.5        # 6-axis strain-gauge sensor of the Omega85 class (docs/sensors.md)
     force_bias_N: 2.0

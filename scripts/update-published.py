@@ -77,6 +77,14 @@ STUDIES = [
     # docs/sensors.md's realistic columns (force sensors at 200 Hz and at 1 kHz) and the README's
     # "with 1 kHz force sensors Tables III and IV are met again"
     ("realistic_force_bandwidth", SWEEP, "sweep scenarios/realistic/*.yaml --set sensors.actuator_force.bandwidth_hz=200,1000"),
+    # docs/sensors.md's sub-controllers: Table I's 5 kHz local loops against none, over the force
+    # sensors' bandwidth and the delay, and what they close (eq. (5)'s state feedback or its
+    # torque term only, with a tick of delay on the rest)
+    ("local_loop_map", SWEEP, "sweep scenarios/realistic/in_air_walking.yaml scenarios/realistic/side_to_side_switching.yaml "
+                              "scenarios/realistic/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,1000 "
+                              "--set controller.local_rate_hz=1000,5000 --set sensors.delay_ticks=1,2"),
+    ("local_feedback", SWEEP, "sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml --set sensors.delay_ticks=0,1 "
+                              "--set controller.local_rate_hz=5000 --set controller.local_feedback=state,torque"),
 ]
 
 def study_figures(name, file, j):

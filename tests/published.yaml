@@ -1022,294 +1022,287 @@ trials:
     estimator.tilt_rms_rad: 0.02029
   realistic/in_air_walking:
     fell: false
-    worst_max_abs_error_rad: 0.0378346
-    worst_mean_abs_error_rad: 0.0230745
+    worst_max_abs_error_rad: 0.00933122
+    worst_mean_abs_error_rad: 0.00210407
   realistic/in_air_walking_paper_gains:
     fell: false
-    worst_max_abs_error_rad: 0.0377241
-    worst_mean_abs_error_rad: 0.0230901
+    worst_max_abs_error_rad: 0.0294797
+    worst_mean_abs_error_rad: 0.0149484
   realistic/side_to_side_double_support:
     fell: false
-    worst_max_abs_error_rad: 0.00186773
-    worst_mean_abs_error_rad: 0.000792001
-    zmp_y_range_m.0: -0.0411849
-    zmp_y_range_m.1: 0.0405772
+    worst_max_abs_error_rad: 0.00174581
+    worst_mean_abs_error_rad: 0.000791538
+    zmp_y_range_m.0: -0.0409552
+    zmp_y_range_m.1: 0.0401802
     blend_crossings.left: 0
     blend_crossings.right: 0
-    estimator.position_rms_m: 0.000330759
-    estimator.velocity_rms_mps: 0.000654546
-    estimator.tilt_rms_rad: 0.000350344
+    estimator.position_rms_m: 0.000333219
+    estimator.velocity_rms_mps: 0.00064346
+    estimator.tilt_rms_rad: 0.000350387
   realistic/side_to_side_fixed:
     fell: true
-    fall_time_s: 4.558
-    worst_max_abs_error_rad: 0.30516
-    worst_mean_abs_error_rad: 0.00844862
-    zmp_y_range_m.0: -0.130761
-    zmp_y_range_m.1: 0.156717
+    fall_time_s: 4.589
+    worst_max_abs_error_rad: 0.303345
+    worst_mean_abs_error_rad: 0.00669467
+    zmp_y_range_m.0: -0.128467
+    zmp_y_range_m.1: 0.157614
     blend_crossings.left: 0
     blend_crossings.right: 0
-    estimator.position_rms_m: 0.0081661
-    estimator.velocity_rms_mps: 0.0506852
-    estimator.tilt_rms_rad: 0.000564459
+    estimator.position_rms_m: 0.00716828
+    estimator.velocity_rms_mps: 0.0426807
+    estimator.tilt_rms_rad: 0.000567969
   realistic/side_to_side_fixed_soft_ground:
     fell: true
-    fall_time_s: 3.459
-    worst_max_abs_error_rad: 0.310659
-    worst_mean_abs_error_rad: 0.0138058
-    zmp_y_range_m.0: -0.176169
-    zmp_y_range_m.1: 0.146557
+    fall_time_s: 3.569
+    worst_max_abs_error_rad: 0.312133
+    worst_mean_abs_error_rad: 0.0139714
+    zmp_y_range_m.0: -0.166281
+    zmp_y_range_m.1: 0.0893474
     blend_crossings.left: 0
     blend_crossings.right: 0
-    estimator.position_rms_m: 0.0198861
-    estimator.velocity_rms_mps: 0.13572
-    estimator.tilt_rms_rad: 0.00114689
+    estimator.position_rms_m: 0.0233771
+    estimator.velocity_rms_mps: 0.162192
+    estimator.tilt_rms_rad: 0.000913227
   realistic/side_to_side_switching:
-    fell: true
-    fall_time_s: 5.609
-    worst_max_abs_error_rad: 0.30126
-    worst_mean_abs_error_rad: 0.0120304
-    zmp_y_range_m.0: -0.18635
-    zmp_y_range_m.1: 0.210829
-    blend_crossings.left: 364
-    blend_crossings.right: 364
-    estimator.position_rms_m: 0.0933844
-    estimator.velocity_rms_mps: 0.123541
-    estimator.tilt_rms_rad: 0.00822155
+    fell: false
+    worst_max_abs_error_rad: 0.00400253
+    worst_mean_abs_error_rad: 0.00105617
+    zmp_y_range_m.0: -0.118359
+    zmp_y_range_m.1: 0.118718
+    blend_crossings.left: 8
+    blend_crossings.right: 8
+    estimator.position_rms_m: 0.000866006
+    estimator.velocity_rms_mps: 0.00196991
+    estimator.tilt_rms_rad: 0.000598342
   realistic/side_to_side_switching_fast:
-    fell: true
-    fall_time_s: 4.045
-    worst_max_abs_error_rad: 0.301681
-    worst_mean_abs_error_rad: 0.0141434
-    zmp_y_range_m.0: -0.149621
-    zmp_y_range_m.1: 0.179884
-    blend_crossings.left: 155
-    blend_crossings.right: 155
-    estimator.position_rms_m: 0.0400238
-    estimator.velocity_rms_mps: 0.0930457
-    estimator.tilt_rms_rad: 0.00680851
+    fell: false
+    worst_max_abs_error_rad: 0.00451066
+    worst_mean_abs_error_rad: 0.00117117
+    zmp_y_range_m.0: -0.117905
+    zmp_y_range_m.1: 0.120951
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    estimator.position_rms_m: 0.000686936
+    estimator.velocity_rms_mps: 0.00260566
+    estimator.tilt_rms_rad: 0.000867454
   realistic/side_to_side_switching_lossless_soles:
-    fell: true
-    fall_time_s: 6.73
-    worst_max_abs_error_rad: 0.301045
-    worst_mean_abs_error_rad: 0.013736
-    zmp_y_range_m.0: -0.139957
-    zmp_y_range_m.1: 0.172901
-    blend_crossings.left: 430
-    blend_crossings.right: 430
-    estimator.position_rms_m: 0.0992641
-    estimator.velocity_rms_mps: 0.240056
-    estimator.tilt_rms_rad: 0.0142751
+    fell: false
+    worst_max_abs_error_rad: 0.00751251
+    worst_mean_abs_error_rad: 0.00119812
+    zmp_y_range_m.0: -0.131882
+    zmp_y_range_m.1: 0.136097
+    blend_crossings.left: 20
+    blend_crossings.right: 20
+    estimator.position_rms_m: 0.00132414
+    estimator.velocity_rms_mps: 0.00299385
+    estimator.tilt_rms_rad: 0.000821161
   realistic/side_to_side_switching_slow:
     fell: false
-    worst_max_abs_error_rad: 0.00642363
-    worst_mean_abs_error_rad: 0.000963156
-    zmp_y_range_m.0: -0.0654825
-    zmp_y_range_m.1: 0.0654114
+    worst_max_abs_error_rad: 0.00236781
+    worst_mean_abs_error_rad: 0.000891228
+    zmp_y_range_m.0: -0.0508552
+    zmp_y_range_m.1: 0.0485222
     blend_crossings.left: 4
     blend_crossings.right: 4
-    estimator.position_rms_m: 0.000662756
-    estimator.velocity_rms_mps: 0.00222256
-    estimator.tilt_rms_rad: 0.00081651
+    estimator.position_rms_m: 0.000371302
+    estimator.velocity_rms_mps: 0.00109084
+    estimator.tilt_rms_rad: 0.000518164
   realistic/side_to_side_switching_soft_ground:
     fell: false
-    worst_max_abs_error_rad: 0.034351
-    worst_mean_abs_error_rad: 0.0123578
-    zmp_y_range_m.0: -0.142214
-    zmp_y_range_m.1: 0.141954
-    blend_crossings.left: 396
-    blend_crossings.right: 396
-    estimator.position_rms_m: 0.0957272
-    estimator.velocity_rms_mps: 0.154657
-    estimator.tilt_rms_rad: 0.018664
+    worst_max_abs_error_rad: 0.0091874
+    worst_mean_abs_error_rad: 0.00187671
+    zmp_y_range_m.0: -0.129037
+    zmp_y_range_m.1: 0.120714
+    blend_crossings.left: 8
+    blend_crossings.right: 8
+    estimator.position_rms_m: 0.00125778
+    estimator.velocity_rms_mps: 0.00612715
+    estimator.tilt_rms_rad: 0.00156781
   realistic/up_down:
     fell: false
-    worst_max_abs_error_rad: 0.00396418
-    worst_mean_abs_error_rad: 0.00210501
-    zmp_y_range_m.0: -0.00786896
-    zmp_y_range_m.1: 0.00819436
+    worst_max_abs_error_rad: 0.00397911
+    worst_mean_abs_error_rad: 0.00210451
+    zmp_y_range_m.0: -0.00604964
+    zmp_y_range_m.1: 0.00532397
     blend_crossings.left: 0
     blend_crossings.right: 0
-    estimator.position_rms_m: 0.000327291
-    estimator.velocity_rms_mps: 0.000640452
-    estimator.tilt_rms_rad: 0.000342116
+    estimator.position_rms_m: 0.000329928
+    estimator.velocity_rms_mps: 0.000629123
+    estimator.tilt_rms_rad: 0.000343377
   realistic/walking_adaptive:
-    fell: true
-    fall_time_s: 5.55
-    worst_max_abs_error_rad: 0.307552
-    worst_mean_abs_error_rad: 0.0146672
-    zmp_y_range_m.0: -0.354331
-    zmp_y_range_m.1: 0.325278
-    blend_crossings.left: 3
-    blend_crossings.right: 3
-    walking.touchdowns: 3
-    walking.bounces: 258
-    walking.distance_m: 0.601899
-    walking.zmp_inside_share: 0.675367
-    walking.min_zmp_margin_m: -0.000989074
-    walking.max_foot_slip_m: 0.0309152
-    walking.peak_foot_fz_N: 6637.66
-    walking.stance_max_abs_error_rad: 0.0343976
-    walking.stance_worst_mean_abs_error_rad: 0.0141163
-    walking.swing_max_abs_error_rad: 0.0394367
-    estimator.position_rms_m: 0.0744191
-    estimator.velocity_rms_mps: 0.0720247
-    estimator.tilt_rms_rad: 0.0137453
+    fell: false
+    worst_max_abs_error_rad: 0.00560077
+    worst_mean_abs_error_rad: 0.0009418
+    zmp_y_range_m.0: -0.254277
+    zmp_y_range_m.1: 0.259804
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 6
+    walking.distance_m: 2.10636
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0108134
+    walking.max_foot_slip_m: 0.000732712
+    walking.peak_foot_fz_N: 884.343
+    walking.stance_max_abs_error_rad: 0.00560077
+    walking.stance_worst_mean_abs_error_rad: 0.00218312
+    walking.swing_max_abs_error_rad: 0.00435046
+    estimator.position_rms_m: 0.00404549
+    estimator.velocity_rms_mps: 0.00332091
+    estimator.tilt_rms_rad: 0.000866404
   realistic/walking_ground:
-    fell: true
-    fall_time_s: 5.085
-    worst_max_abs_error_rad: 0.305607
-    worst_mean_abs_error_rad: 0.0154289
-    zmp_y_range_m.0: -0.269133
-    zmp_y_range_m.1: 0.356526
-    blend_crossings.left: 2
-    blend_crossings.right: 2
-    walking.touchdowns: 3
-    walking.bounces: 198
-    walking.distance_m: 0.466883
-    walking.zmp_inside_share: 0.647111
-    walking.min_zmp_margin_m: -0.00478097
-    walking.max_foot_slip_m: 0.0435723
-    walking.peak_foot_fz_N: 15290.0
-    walking.stance_max_abs_error_rad: 0.0673666
-    walking.stance_worst_mean_abs_error_rad: 0.0144314
-    walking.swing_max_abs_error_rad: 0.0376972
-    estimator.position_rms_m: 0.0671641
-    estimator.velocity_rms_mps: 0.0885202
-    estimator.tilt_rms_rad: 0.00725057
+    fell: false
+    worst_max_abs_error_rad: 0.00592705
+    worst_mean_abs_error_rad: 0.000958587
+    zmp_y_range_m.0: -0.253722
+    zmp_y_range_m.1: 0.258519
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 7
+    walking.distance_m: 2.10552
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0115657
+    walking.max_foot_slip_m: 0.000642869
+    walking.peak_foot_fz_N: 890.075
+    walking.stance_max_abs_error_rad: 0.00543477
+    walking.stance_worst_mean_abs_error_rad: 0.00218341
+    walking.swing_max_abs_error_rad: 0.00433693
+    estimator.position_rms_m: 0.00398621
+    estimator.velocity_rms_mps: 0.00329256
+    estimator.tilt_rms_rad: 0.00084096
   realistic/walking_ground_eq5:
-    fell: true
-    fall_time_s: 3.575
-    worst_max_abs_error_rad: 0.305016
-    worst_mean_abs_error_rad: 0.010804
-    zmp_y_range_m.0: -0.274508
-    zmp_y_range_m.1: 0.201699
-    blend_crossings.left: 1
-    blend_crossings.right: 1
-    walking.touchdowns: 1
-    walking.bounces: 124
-    walking.distance_m: 0.0968917
-    walking.zmp_inside_share: 0.626437
-    walking.min_zmp_margin_m: -0.00225515
-    walking.max_foot_slip_m: 0.0149042
-    walking.peak_foot_fz_N: 7502.73
-    walking.stance_max_abs_error_rad: 0.0250133
-    walking.stance_worst_mean_abs_error_rad: 0.0148097
-    walking.swing_max_abs_error_rad: 0.0396287
-    estimator.position_rms_m: 0.0438526
-    estimator.velocity_rms_mps: 0.0800705
-    estimator.tilt_rms_rad: 0.00608371
+    fell: false
+    worst_max_abs_error_rad: 0.0145255
+    worst_mean_abs_error_rad: 0.00314517
+    zmp_y_range_m.0: -0.237127
+    zmp_y_range_m.1: 0.230303
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 5
+    walking.distance_m: 2.21057
+    walking.zmp_inside_share: 0.998719
+    walking.min_zmp_margin_m: -1.36388e-05
+    walking.max_foot_slip_m: 0.00373825
+    walking.peak_foot_fz_N: 972.101
+    walking.stance_max_abs_error_rad: 0.0129275
+    walking.stance_worst_mean_abs_error_rad: 0.00654311
+    walking.swing_max_abs_error_rad: 0.0145255
+    estimator.position_rms_m: 0.00735245
+    estimator.velocity_rms_mps: 0.00404334
+    estimator.tilt_rms_rad: 0.000796279
   realistic/walking_ground_eq5_fixed:
     fell: true
-    fall_time_s: 2.873
-    worst_max_abs_error_rad: 0.322964
-    worst_mean_abs_error_rad: 0.020933
-    zmp_y_range_m.0: -0.104715
-    zmp_y_range_m.1: 0.200062
+    fall_time_s: 2.865
+    worst_max_abs_error_rad: 0.302795
+    worst_mean_abs_error_rad: 0.0186795
+    zmp_y_range_m.0: -0.0906733
+    zmp_y_range_m.1: 0.195778
     blend_crossings.left: 0
     blend_crossings.right: 0
     walking.touchdowns: 0
-    walking.bounces: 16
-    walking.distance_m: 0.00567267
+    walking.bounces: 15
+    walking.distance_m: 0.017078
     walking.zmp_inside_share: 0.0
     walking.min_zmp_margin_m: 0.0
-    walking.max_foot_slip_m: 0.00115478
-    walking.peak_foot_fz_N: 8190.63
+    walking.max_foot_slip_m: 0.00189644
+    walking.peak_foot_fz_N: 9428.15
     walking.stance_max_abs_error_rad: 0.0
     walking.stance_worst_mean_abs_error_rad: 0.0
     walking.swing_max_abs_error_rad: 0.0
-    estimator.position_rms_m: 0.0187373
-    estimator.velocity_rms_mps: 0.134485
-    estimator.tilt_rms_rad: 0.000699352
+    estimator.position_rms_m: 0.0122931
+    estimator.velocity_rms_mps: 0.0908754
+    estimator.tilt_rms_rad: 0.000539292
   realistic/walking_ground_fixed:
     fell: true
-    fall_time_s: 2.814
-    worst_max_abs_error_rad: 0.310163
-    worst_mean_abs_error_rad: 0.0154853
-    zmp_y_range_m.0: -0.101392
-    zmp_y_range_m.1: 0.177592
+    fall_time_s: 2.833
+    worst_max_abs_error_rad: 0.317715
+    worst_mean_abs_error_rad: 0.0157072
+    zmp_y_range_m.0: -0.0929296
+    zmp_y_range_m.1: 0.156682
     blend_crossings.left: 0
     blend_crossings.right: 0
     walking.touchdowns: 0
-    walking.bounces: 18
-    walking.distance_m: 0.00442076
+    walking.bounces: 8
+    walking.distance_m: -0.000779478
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.039912
-    walking.max_foot_slip_m: 6.87818e-05
-    walking.peak_foot_fz_N: 7066.66
-    walking.stance_max_abs_error_rad: 0.00130656
-    walking.stance_worst_mean_abs_error_rad: 0.00095928
-    walking.swing_max_abs_error_rad: 0.0143951
-    estimator.position_rms_m: 0.0116866
-    estimator.velocity_rms_mps: 0.0867225
-    estimator.tilt_rms_rad: 0.000654967
+    walking.min_zmp_margin_m: 0.0353512
+    walking.max_foot_slip_m: 0.000357105
+    walking.peak_foot_fz_N: 7587.98
+    walking.stance_max_abs_error_rad: 0.0037218
+    walking.stance_worst_mean_abs_error_rad: 0.000937787
+    walking.swing_max_abs_error_rad: 0.0465354
+    estimator.position_rms_m: 0.0163182
+    estimator.velocity_rms_mps: 0.122221
+    estimator.tilt_rms_rad: 0.000758123
   realistic/zmp_control:
-    fell: true
-    fall_time_s: 9.598
-    worst_max_abs_error_rad: 0.31726
-    worst_mean_abs_error_rad: 0.00919155
-    zmp_y_range_m.0: -0.199076
-    zmp_y_range_m.1: 0.152847
-    blend_crossings.left: 477
-    blend_crossings.right: 477
-    estimator.position_rms_m: 0.0908149
-    estimator.velocity_rms_mps: 0.0815034
-    estimator.tilt_rms_rad: 0.0104992
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.00945302
-    zmp_steps.0.opposite_swing_m: 0.0167703
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.0627031
-    zmp_steps.1.opposite_swing_m: 0.0707852
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.0
-    zmp_steps.2.opposite_swing_m: 0.0
+    fell: false
+    worst_max_abs_error_rad: 0.00257235
+    worst_mean_abs_error_rad: 0.00077117
+    zmp_y_range_m.0: -0.0540679
+    zmp_y_range_m.1: 0.0909354
+    blend_crossings.left: 1
+    blend_crossings.right: 1
+    estimator.position_rms_m: 0.00151025
+    estimator.velocity_rms_mps: 0.00211876
+    estimator.tilt_rms_rad: 0.00183349
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.0286572
+    zmp_steps.0.opposite_swing_m: 0.022034
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.00223895
+    zmp_steps.1.opposite_swing_m: 0.0509354
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.00303352
+    zmp_steps.2.opposite_swing_m: 0.0140679
   realistic/zmp_control_fixed_gains:
     fell: false
-    worst_max_abs_error_rad: 0.00293626
-    worst_mean_abs_error_rad: 0.00115601
-    zmp_y_range_m.0: -0.0561533
-    zmp_y_range_m.1: 0.0690931
+    worst_max_abs_error_rad: 0.00294232
+    worst_mean_abs_error_rad: 0.00115592
+    zmp_y_range_m.0: -0.0558936
+    zmp_y_range_m.1: 0.0672977
     blend_crossings.left: 0
     blend_crossings.right: 0
-    estimator.position_rms_m: 0.000439358
-    estimator.velocity_rms_mps: 0.000779251
-    estimator.tilt_rms_rad: 0.000536176
-    zmp_steps.0.mean_abs_error_last_1s_m: 0.00157344
-    zmp_steps.0.opposite_swing_m: 0.0157348
-    zmp_steps.1.mean_abs_error_last_1s_m: 0.00158216
-    zmp_steps.1.opposite_swing_m: 0.0290931
-    zmp_steps.2.mean_abs_error_last_1s_m: 0.00165672
-    zmp_steps.2.opposite_swing_m: 0.0161533
+    estimator.position_rms_m: 0.000443486
+    estimator.velocity_rms_mps: 0.000768996
+    estimator.tilt_rms_rad: 0.000537765
+    zmp_steps.0.mean_abs_error_last_1s_m: 0.00133965
+    zmp_steps.0.opposite_swing_m: 0.0152217
+    zmp_steps.1.mean_abs_error_last_1s_m: 0.00126982
+    zmp_steps.1.opposite_swing_m: 0.0272977
+    zmp_steps.2.mean_abs_error_last_1s_m: 0.00125644
+    zmp_steps.2.opposite_swing_m: 0.0158936
   realistic/zmp_identify:
     fell: false
-    worst_max_abs_error_rad: 0.0352223
-    worst_mean_abs_error_rad: 0.0120135
-    zmp_y_range_m.0: -0.139174
-    zmp_y_range_m.1: 0.142124
-    blend_crossings.left: 285
-    blend_crossings.right: 285
-    estimator.position_rms_m: 0.043689
-    estimator.velocity_rms_mps: 0.0731552
-    estimator.tilt_rms_rad: 0.00591607
+    worst_max_abs_error_rad: 0.00257259
+    worst_mean_abs_error_rad: 0.000746364
+    zmp_y_range_m.0: -0.0569742
+    zmp_y_range_m.1: 0.0845634
+    blend_crossings.left: 3
+    blend_crossings.right: 3
+    estimator.position_rms_m: 0.000223199
+    estimator.velocity_rms_mps: 0.00177627
+    estimator.tilt_rms_rad: 0.000466535
   realistic/zmp_identify_fixed_gains:
     fell: false
-    worst_max_abs_error_rad: 0.00304365
-    worst_mean_abs_error_rad: 0.000755956
-    zmp_y_range_m.0: -0.057969
-    zmp_y_range_m.1: 0.0785044
+    worst_max_abs_error_rad: 0.00293831
+    worst_mean_abs_error_rad: 0.000756243
+    zmp_y_range_m.0: -0.0573917
+    zmp_y_range_m.1: 0.0762479
     blend_crossings.left: 0
     blend_crossings.right: 0
-    estimator.position_rms_m: 0.000151783
-    estimator.velocity_rms_mps: 0.00125538
-    estimator.tilt_rms_rad: 0.000208178
+    estimator.position_rms_m: 0.000154973
+    estimator.velocity_rms_mps: 0.00126107
+    estimator.tilt_rms_rad: 0.000206134
   realistic/zmp_identify_lossless_soles:
     fell: false
-    worst_max_abs_error_rad: 0.0276385
-    worst_mean_abs_error_rad: 0.00882452
-    zmp_y_range_m.0: -0.106304
-    zmp_y_range_m.1: 0.135194
-    blend_crossings.left: 258
-    blend_crossings.right: 258
-    estimator.position_rms_m: 0.0165954
-    estimator.velocity_rms_mps: 0.0385902
-    estimator.tilt_rms_rad: 0.00465988
+    worst_max_abs_error_rad: 0.00385955
+    worst_mean_abs_error_rad: 0.00109269
+    zmp_y_range_m.0: -0.0917062
+    zmp_y_range_m.1: 0.101947
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    estimator.position_rms_m: 0.000527416
+    estimator.velocity_rms_mps: 0.00331271
+    estimator.tilt_rms_rad: 0.000790254
 studies:
   standing_switching:
     command: push-recovery scenarios/robustness/standing_switching.yaml --directions 8 --at 4.0 --no-plot
@@ -1668,113 +1661,239 @@ studies:
     file: sweep.json
     figures:
       cells.0.fell: false
-      cells.0.worst_max_abs_error_rad: 0.0378346
-      cells.0.worst_mean_abs_error_rad: 0.0230745
+      cells.0.worst_max_abs_error_rad: 0.0379175
+      cells.0.worst_mean_abs_error_rad: 0.023072
       cells.1.fell: false
-      cells.1.worst_max_abs_error_rad: 0.00932295
-      cells.1.worst_mean_abs_error_rad: 0.00210177
+      cells.1.worst_max_abs_error_rad: 0.00933122
+      cells.1.worst_mean_abs_error_rad: 0.00210407
       cells.2.fell: false
-      cells.2.worst_max_abs_error_rad: 0.0377241
-      cells.2.worst_mean_abs_error_rad: 0.0230901
+      cells.2.worst_max_abs_error_rad: 0.0377192
+      cells.2.worst_mean_abs_error_rad: 0.0230832
       cells.3.fell: false
-      cells.3.worst_max_abs_error_rad: 0.0294926
-      cells.3.worst_mean_abs_error_rad: 0.0149483
+      cells.3.worst_max_abs_error_rad: 0.0294797
+      cells.3.worst_mean_abs_error_rad: 0.0149484
       cells.4.fell: false
-      cells.4.worst_max_abs_error_rad: 0.00186773
-      cells.4.worst_mean_abs_error_rad: 0.000792001
+      cells.4.worst_max_abs_error_rad: 0.00193623
+      cells.4.worst_mean_abs_error_rad: 0.000791691
       cells.5.fell: false
-      cells.5.worst_max_abs_error_rad: 0.00174836
-      cells.5.worst_mean_abs_error_rad: 0.000791741
+      cells.5.worst_max_abs_error_rad: 0.00174581
+      cells.5.worst_mean_abs_error_rad: 0.000791538
       cells.6.fell: true
-      cells.6.fall_time_s: 4.558
+      cells.6.fall_time_s: 4.525
       cells.7.fell: true
-      cells.7.fall_time_s: 5.568
+      cells.7.fall_time_s: 4.589
       cells.8.fell: true
-      cells.8.fall_time_s: 3.459
+      cells.8.fall_time_s: 3.453
       cells.9.fell: true
-      cells.9.fall_time_s: 3.589
+      cells.9.fall_time_s: 3.569
       cells.10.fell: true
-      cells.10.fall_time_s: 5.609
+      cells.10.fall_time_s: 4.412
       cells.11.fell: false
-      cells.11.worst_max_abs_error_rad: 0.00381888
-      cells.11.worst_mean_abs_error_rad: 0.00105541
+      cells.11.worst_max_abs_error_rad: 0.00400253
+      cells.11.worst_mean_abs_error_rad: 0.00105617
       cells.12.fell: true
-      cells.12.fall_time_s: 4.045
+      cells.12.fall_time_s: 5.406
       cells.13.fell: false
-      cells.13.worst_max_abs_error_rad: 0.00452347
-      cells.13.worst_mean_abs_error_rad: 0.00116476
+      cells.13.worst_max_abs_error_rad: 0.00451066
+      cells.13.worst_mean_abs_error_rad: 0.00117117
       cells.14.fell: true
-      cells.14.fall_time_s: 6.73
+      cells.14.fall_time_s: 7.763
       cells.15.fell: false
-      cells.15.worst_max_abs_error_rad: 0.00740281
-      cells.15.worst_mean_abs_error_rad: 0.00119488
+      cells.15.worst_max_abs_error_rad: 0.00751251
+      cells.15.worst_mean_abs_error_rad: 0.00119812
       cells.16.fell: false
-      cells.16.worst_max_abs_error_rad: 0.00642363
-      cells.16.worst_mean_abs_error_rad: 0.000963156
+      cells.16.worst_max_abs_error_rad: 0.00618492
+      cells.16.worst_mean_abs_error_rad: 0.000981735
       cells.17.fell: false
-      cells.17.worst_max_abs_error_rad: 0.00242098
-      cells.17.worst_mean_abs_error_rad: 0.000891403
+      cells.17.worst_max_abs_error_rad: 0.00236781
+      cells.17.worst_mean_abs_error_rad: 0.000891228
       cells.18.fell: false
-      cells.18.worst_max_abs_error_rad: 0.034351
-      cells.18.worst_mean_abs_error_rad: 0.0123578
+      cells.18.worst_max_abs_error_rad: 0.0396816
+      cells.18.worst_mean_abs_error_rad: 0.0124255
       cells.19.fell: false
-      cells.19.worst_max_abs_error_rad: 0.00896879
-      cells.19.worst_mean_abs_error_rad: 0.00183346
+      cells.19.worst_max_abs_error_rad: 0.0091874
+      cells.19.worst_mean_abs_error_rad: 0.00187671
       cells.20.fell: false
-      cells.20.worst_max_abs_error_rad: 0.00396418
-      cells.20.worst_mean_abs_error_rad: 0.00210501
+      cells.20.worst_max_abs_error_rad: 0.00397913
+      cells.20.worst_mean_abs_error_rad: 0.00210535
       cells.21.fell: false
-      cells.21.worst_max_abs_error_rad: 0.00398672
-      cells.21.worst_mean_abs_error_rad: 0.00210457
+      cells.21.worst_max_abs_error_rad: 0.00397911
+      cells.21.worst_mean_abs_error_rad: 0.00210451
       cells.22.fell: true
-      cells.22.fall_time_s: 5.55
+      cells.22.fall_time_s: 5.127
       cells.23.fell: false
-      cells.23.worst_max_abs_error_rad: 0.00569456
-      cells.23.worst_mean_abs_error_rad: 0.000948949
+      cells.23.worst_max_abs_error_rad: 0.00560077
+      cells.23.worst_mean_abs_error_rad: 0.0009418
       cells.24.fell: true
-      cells.24.fall_time_s: 5.085
+      cells.24.fall_time_s: 5.047
       cells.25.fell: false
-      cells.25.worst_max_abs_error_rad: 0.00560284
-      cells.25.worst_mean_abs_error_rad: 0.000954571
+      cells.25.worst_max_abs_error_rad: 0.00592705
+      cells.25.worst_mean_abs_error_rad: 0.000958587
       cells.26.fell: true
-      cells.26.fall_time_s: 3.575
+      cells.26.fall_time_s: 4.888
       cells.27.fell: false
-      cells.27.worst_max_abs_error_rad: 0.0145433
-      cells.27.worst_mean_abs_error_rad: 0.00324998
+      cells.27.worst_max_abs_error_rad: 0.0145255
+      cells.27.worst_mean_abs_error_rad: 0.00314517
       cells.28.fell: true
-      cells.28.fall_time_s: 2.873
+      cells.28.fall_time_s: 2.871
       cells.29.fell: true
-      cells.29.fall_time_s: 2.861
+      cells.29.fall_time_s: 2.865
       cells.30.fell: true
-      cells.30.fall_time_s: 2.814
+      cells.30.fall_time_s: 2.791
       cells.31.fell: true
-      cells.31.fall_time_s: 2.842
+      cells.31.fall_time_s: 2.833
       cells.32.fell: true
-      cells.32.fall_time_s: 9.598
+      cells.32.fall_time_s: 9.486
       cells.33.fell: false
-      cells.33.worst_max_abs_error_rad: 0.00257344
-      cells.33.worst_mean_abs_error_rad: 0.000772382
+      cells.33.worst_max_abs_error_rad: 0.00257235
+      cells.33.worst_mean_abs_error_rad: 0.00077117
       cells.34.fell: false
-      cells.34.worst_max_abs_error_rad: 0.00293626
-      cells.34.worst_mean_abs_error_rad: 0.00115601
+      cells.34.worst_max_abs_error_rad: 0.00294668
+      cells.34.worst_mean_abs_error_rad: 0.00115588
       cells.35.fell: false
-      cells.35.worst_max_abs_error_rad: 0.00294398
-      cells.35.worst_mean_abs_error_rad: 0.00115539
+      cells.35.worst_max_abs_error_rad: 0.00294232
+      cells.35.worst_mean_abs_error_rad: 0.00115592
       cells.36.fell: false
-      cells.36.worst_max_abs_error_rad: 0.0352223
-      cells.36.worst_mean_abs_error_rad: 0.0120135
+      cells.36.worst_max_abs_error_rad: 0.0338375
+      cells.36.worst_mean_abs_error_rad: 0.009745
       cells.37.fell: false
-      cells.37.worst_max_abs_error_rad: 0.00258304
-      cells.37.worst_mean_abs_error_rad: 0.000748062
+      cells.37.worst_max_abs_error_rad: 0.00257259
+      cells.37.worst_mean_abs_error_rad: 0.000746364
       cells.38.fell: false
-      cells.38.worst_max_abs_error_rad: 0.00304365
-      cells.38.worst_mean_abs_error_rad: 0.000755956
+      cells.38.worst_max_abs_error_rad: 0.00305629
+      cells.38.worst_mean_abs_error_rad: 0.000755074
       cells.39.fell: false
-      cells.39.worst_max_abs_error_rad: 0.002938
-      cells.39.worst_mean_abs_error_rad: 0.000756318
+      cells.39.worst_max_abs_error_rad: 0.00293831
+      cells.39.worst_mean_abs_error_rad: 0.000756243
       cells.40.fell: false
-      cells.40.worst_max_abs_error_rad: 0.0276385
-      cells.40.worst_mean_abs_error_rad: 0.00882452
+      cells.40.worst_max_abs_error_rad: 0.0273251
+      cells.40.worst_mean_abs_error_rad: 0.00900306
       cells.41.fell: false
-      cells.41.worst_max_abs_error_rad: 0.00406547
-      cells.41.worst_mean_abs_error_rad: 0.00109002
+      cells.41.worst_max_abs_error_rad: 0.00385955
+      cells.41.worst_mean_abs_error_rad: 0.00109269
+  local_loop_map:
+    command: sweep scenarios/realistic/in_air_walking.yaml scenarios/realistic/side_to_side_switching.yaml scenarios/realistic/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,1000 --set controller.local_rate_hz=1000,5000 --set sensors.delay_ticks=1,2
+    file: sweep.json
+    figures:
+      cells.0.fell: false
+      cells.0.worst_max_abs_error_rad: 0.155031
+      cells.0.worst_mean_abs_error_rad: 0.0808859
+      cells.1.fell: false
+      cells.1.worst_max_abs_error_rad: 0.20844
+      cells.1.worst_mean_abs_error_rad: 0.108781
+      cells.2.fell: false
+      cells.2.worst_max_abs_error_rad: 0.00926087
+      cells.2.worst_mean_abs_error_rad: 0.00252685
+      cells.3.fell: false
+      cells.3.worst_max_abs_error_rad: 0.00926087
+      cells.3.worst_mean_abs_error_rad: 0.00252685
+      cells.4.fell: false
+      cells.4.worst_max_abs_error_rad: 0.0379175
+      cells.4.worst_mean_abs_error_rad: 0.023072
+      cells.5.fell: false
+      cells.5.worst_max_abs_error_rad: 0.208224
+      cells.5.worst_mean_abs_error_rad: 0.109644
+      cells.6.fell: false
+      cells.6.worst_max_abs_error_rad: 0.00949807
+      cells.6.worst_mean_abs_error_rad: 0.00255482
+      cells.7.fell: false
+      cells.7.worst_max_abs_error_rad: 0.00949807
+      cells.7.worst_mean_abs_error_rad: 0.00255482
+      cells.8.fell: false
+      cells.8.worst_max_abs_error_rad: 0.00933122
+      cells.8.worst_mean_abs_error_rad: 0.00210407
+      cells.9.fell: false
+      cells.9.worst_max_abs_error_rad: 0.208174
+      cells.9.worst_mean_abs_error_rad: 0.113272
+      cells.10.fell: false
+      cells.10.worst_max_abs_error_rad: 0.00980573
+      cells.10.worst_mean_abs_error_rad: 0.00259594
+      cells.11.fell: false
+      cells.11.worst_max_abs_error_rad: 0.00980573
+      cells.11.worst_mean_abs_error_rad: 0.00259594
+      cells.12.fell: true
+      cells.12.fall_time_s: 0.64
+      cells.13.fell: true
+      cells.13.fall_time_s: 0.545
+      cells.14.fell: false
+      cells.14.worst_max_abs_error_rad: 0.00293225
+      cells.14.worst_mean_abs_error_rad: 0.00105177
+      cells.15.fell: false
+      cells.15.worst_max_abs_error_rad: 0.00293287
+      cells.15.worst_mean_abs_error_rad: 0.00105229
+      cells.16.fell: true
+      cells.16.fall_time_s: 4.412
+      cells.17.fell: true
+      cells.17.fall_time_s: 0.583
+      cells.18.fell: false
+      cells.18.worst_max_abs_error_rad: 0.00289768
+      cells.18.worst_mean_abs_error_rad: 0.00105653
+      cells.19.fell: false
+      cells.19.worst_max_abs_error_rad: 0.00289278
+      cells.19.worst_mean_abs_error_rad: 0.00106051
+      cells.20.fell: false
+      cells.20.worst_max_abs_error_rad: 0.00400253
+      cells.20.worst_mean_abs_error_rad: 0.00105617
+      cells.21.fell: true
+      cells.21.fall_time_s: 0.684
+      cells.22.fell: false
+      cells.22.worst_max_abs_error_rad: 0.00311109
+      cells.22.worst_mean_abs_error_rad: 0.0010722
+      cells.23.fell: false
+      cells.23.worst_max_abs_error_rad: 0.00422429
+      cells.23.worst_mean_abs_error_rad: 0.00107742
+      cells.24.fell: true
+      cells.24.fall_time_s: 0.699
+      cells.25.fell: true
+      cells.25.fall_time_s: 0.552
+      cells.26.fell: true
+      cells.26.fall_time_s: 9.34
+      cells.27.fell: true
+      cells.27.fall_time_s: 9.28
+      cells.28.fell: true
+      cells.28.fall_time_s: 4.525
+      cells.29.fell: true
+      cells.29.fall_time_s: 0.596
+      cells.30.fell: false
+      cells.30.worst_max_abs_error_rad: 0.0134741
+      cells.30.worst_mean_abs_error_rad: 0.00405588
+      cells.31.fell: false
+      cells.31.worst_max_abs_error_rad: 0.0134738
+      cells.31.worst_mean_abs_error_rad: 0.00406672
+      cells.32.fell: true
+      cells.32.fall_time_s: 4.589
+      cells.33.fell: true
+      cells.33.fall_time_s: 0.675
+      cells.34.fell: false
+      cells.34.worst_max_abs_error_rad: 0.0242979
+      cells.34.worst_mean_abs_error_rad: 0.00399191
+      cells.35.fell: false
+      cells.35.worst_max_abs_error_rad: 0.0230436
+      cells.35.worst_mean_abs_error_rad: 0.00398244
+  local_feedback:
+    command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml --set sensors.delay_ticks=0,1 --set controller.local_rate_hz=5000 --set controller.local_feedback=state,torque
+    file: sweep.json
+    figures:
+      cells.0.fell: false
+      cells.0.worst_max_abs_error_rad: 0.0100946
+      cells.0.worst_mean_abs_error_rad: 0.00254923
+      cells.1.fell: false
+      cells.1.worst_max_abs_error_rad: 0.0103606
+      cells.1.worst_mean_abs_error_rad: 0.0024594
+      cells.2.fell: false
+      cells.2.worst_max_abs_error_rad: 0.0100946
+      cells.2.worst_mean_abs_error_rad: 0.00254923
+      cells.3.fell: true
+      cells.3.fall_time_s: 1.0
+      cells.4.fell: false
+      cells.4.worst_max_abs_error_rad: 0.00274753
+      cells.4.worst_mean_abs_error_rad: 0.000972791
+      cells.5.fell: false
+      cells.5.worst_max_abs_error_rad: 0.00274755
+      cells.5.worst_mean_abs_error_rad: 0.000977667
+      cells.6.fell: false
+      cells.6.worst_max_abs_error_rad: 0.00274811
+      cells.6.worst_mean_abs_error_rad: 0.000989157
+      cells.7.fell: false
+      cells.7.worst_max_abs_error_rad: 0.00368658
+      cells.7.worst_mean_abs_error_rad: 0.00101804

@@ -184,6 +184,33 @@ HYDROLEG_REALISTIC_TRIAL("zmp_identify_fixed_gains")
 HYDROLEG_REALISTIC_TRIAL("zmp_identify_lossless_soles")
 
 namespace {
+/// A realistic trial (integrator.error_states: multibody, docs/sensors.md's Speed) against
+/// Runge–Kutta–Merson at 1e-6, whose step control measures every state. The means within 1 %
+/// (observed ≤ 0.22 %); the worst max within 2 % in the air (observed 0.21 %) and 5 % on the
+/// ground, where it is one noise-driven extreme: the reference itself moves 5.5 % from 1e-6 to
+/// 1e-7 side to side; observed 1.6 % side to side and 3.3 % walking, where Heun measuring every
+/// state is 6.1 % and 8.6 % away.
+void checkRealisticConvergence(const std::string& name, double max_tolerance) {
+    const RunSummary shipped = runTrial("realistic/" + name, false), reference = runTrial("realistic/" + name, true);
+    CHECK(shipped.error_states == "multibody");
+    CHECK(reference.steps > shipped.steps);
+    CHECK_REL(shipped.worst().max_rad, reference.worst().max_rad, max_tolerance);
+    CHECK_REL(shipped.worst().mean_rad, reference.worst().mean_rad, 0.01);
+    CHECK(shipped.fell == reference.fell);
+}
+}  // namespace
+
+TEST_CASE("realistic convergence: in_air_walking, error_states multibody against RK-Merson at 1e-6") {
+    checkRealisticConvergence("in_air_walking", 0.02);
+}
+TEST_CASE("realistic convergence: side_to_side_switching, error_states multibody against RK-Merson at 1e-6") {
+    checkRealisticConvergence("side_to_side_switching", 0.05);
+}
+TEST_CASE("realistic convergence: walking_ground, error_states multibody against RK-Merson at 1e-6") {
+    checkRealisticConvergence("walking_ground", 0.05);
+}
+
+namespace {
 /// How many scenario files `folder` (under scenarios/) holds, each checked to be a trial of
 /// published.yaml under `prefix` + its stem.
 int publishedIn(const YAML::Node& trials, const std::string& folder, const std::string& prefix) {

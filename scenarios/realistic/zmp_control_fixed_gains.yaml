@@ -34,6 +34,7 @@ controller:
 integrator:
   type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
   accuracy: 1.0e-2
+  error_states: multibody      # the step control measures the joints, not the actuator torques the rough commands jolt (docs/sensors.md, Speed)
 output:
   log_every: 1
   render:

@@ -21,6 +21,8 @@ void Eq5Controller::step(const ControlInput& in, ControlOutput& out) {
                 rateFeedforward(k, config_.actuators[i], in.angle[i], plan->rate[i]);
         out.valve[i] = u;
         out.k1[i] = k.k1;
+        out.k2[i] = k.k2;
+        out.k3[i] = k.k3;
     }
 }
 

@@ -22,8 +22,8 @@ double weightedRms(const E& e, const W& w, int n) {
 }
 }  // namespace
 
-HeunStepper::HeunStepper(const MultibodySystem& system, const State& s, double accuracy)
-    : system_(system), accuracy_(accuracy) {
+HeunStepper::HeunStepper(const MultibodySystem& system, const State& s, double accuracy, ErrorStates error_states)
+    : system_(system), accuracy_(accuracy), error_states_(error_states) {
     if (!(accuracy > 0)) throw std::invalid_argument("HeunStepper: accuracy must be > 0");
     const SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
     if (matter.getNumConstraints() > 0)
@@ -105,13 +105,14 @@ double HeunStepper::errorNorm(const State& s, double h) {
     const Vector& wu = s.getUWeights();
     const double q_norm = weightedRms([&](int i) { return du_[i]; }, [&](int i) { return wu[i]; }, nu);
     const double u_norm = weightedRms([&](int i) { return err(nq + i); }, [&](int i) { return u_scale_[i]; }, nu);
+    if (error_states_ == ErrorStates::Multibody) return std::max(q_norm, u_norm);
     const double z_norm = weightedRms([&](int i) { return err(nq + nu + i); }, [&](int i) { return z_scale_[i]; }, nz);
     return std::max({q_norm, u_norm, z_norm});
 }
 
 HeunIntegration::HeunIntegration(const MultibodySystem& system, std::vector<const PeriodicEventHandler*> handlers,
-                                 double max_step_s, double accuracy, const State& s)
-    : stepper_(system, s, accuracy), handlers_(std::move(handlers)), max_step_s_(max_step_s) {
+                                 double max_step_s, double accuracy, const State& s, ErrorStates error_states)
+    : stepper_(system, s, accuracy, error_states), handlers_(std::move(handlers)), max_step_s_(max_step_s) {
     if (!(max_step_s > 0)) throw std::invalid_argument("HeunIntegration: max_step_s must be > 0");
 }
 

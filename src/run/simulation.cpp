@@ -205,10 +205,12 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
         controller = makeController(plan, base_model, sc.controller.rate_hz);
     }
     p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion, std::move(controller),
-                                           sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors);
+                                           sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors,
+                                           sc.controller.local_rate_hz, sc.controller.local_feedback);
     p.handler->setValveFaults(sc.valve_faults);
     p.handler->setSensorFaults(sc.sensor_faults);
     p.robot->addPeriodicHandler(p.handler);  // the system owns the handler
+    if (SimTK::PeriodicEventHandler* local = p.handler->makeLocalLoopHandler()) p.robot->addPeriodicHandler(local);
     p.robot->system().realizeTopology();
     if (!opts.out_dir.empty()) FrameRecorder::removeOldFrames(opts.out_dir);
     if (sc.output.render.enabled && !opts.out_dir.empty()) {
@@ -246,7 +248,9 @@ void integrate(const Scenario& sc, const RunOptions& opts, double end, RunParts&
         if (sc.integrator.type == IntegratorType::Heun) {
             summary.integrator = "heun";
             heun = std::make_unique<HeunIntegration>(robot.system(), robot.periodicHandlers(),
-                                                     sc.integrator.max_step_s, sc.integrator.accuracy, state);
+                                                     sc.integrator.max_step_s, sc.integrator.accuracy, state,
+                                                     sc.integrator.error_multibody_only ? ErrorStates::Multibody
+                                                                                        : ErrorStates::All);
             stepping = true;
             bool go = heun->initialize(state);
             for (long k = 1; go && state.getTime() < end - 1e-12; ++k) {
@@ -327,6 +331,7 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     const auto q0 = parts.motion->targets(0).q;
     State state = sc.support == Support::Ground ? parts.robot->makeStandingState(q0) : parts.robot->makeState(q0);
     summary.accuracy = sc.integrator.accuracy;
+    summary.error_states = sc.integrator.error_multibody_only ? "multibody" : "all";
     const double end = std::min(duration, opts.stop_after_s.value_or(duration));  // where integration stops
     integrate(sc, opts, end, parts, state, summary);
     finishRun(sc, parts, summary);

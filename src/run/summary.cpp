@@ -48,7 +48,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     j["real_time_factor"] = s.real_time_factor;
     j["simulation_real_time_factor"] = s.simulationRealTimeFactor();  // without drawing frames
     j["render_wall_time_s"] = s.render_wall_s;
-    j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"steps", s.steps}};
+    j["integrator"] = {{"type", s.integrator}, {"accuracy", s.accuracy}, {"error_states", s.error_states}, {"steps", s.steps}};
     j["control_ticks"] = s.ticks;
     j["csv_rows"] = s.rows;  // the trajectory's rows, in either format
     j["output_format"] = s.output_format;

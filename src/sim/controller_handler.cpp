@@ -16,7 +16,8 @@ using namespace SimTK;
 
 JointControllerHandler::JointControllerHandler(const Humanoid& robot, const NominalHumanoid& nominal, const Motion& motion,
                                                std::unique_ptr<Controller> controller, double rate_hz,
-                                               double settle_s, TickObserver* observer, const SensorConfig& sensors)
+                                               double settle_s, TickObserver* observer, const SensorConfig& sensors,
+                                               double local_rate_hz, LocalFeedback local_feedback)
     : PeriodicEventHandler(1.0 / rate_hz),
       robot_(robot),
       dynamics_(nominal),
@@ -29,6 +30,33 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Nomi
              1.0 / rate_hz, settle_s) {
     if (nominal.support() != robot.support())
         throw std::invalid_argument("JointControllerHandler: the nominal model's support differs from the plant's");
+    if (local_rate_hz > rate_hz) {
+        local_tick_s_ = 1.0 / local_rate_hz;
+        local_.emplace(sensors, local_tick_s_, local_feedback);
+    }
+}
+
+namespace {
+/// The sub-controllers' ticks, between the control ticks (the handler runs them at its own).
+class LocalLoopHandler final : public PeriodicEventHandler {
+public:
+    LocalLoopHandler(const JointControllerHandler& main, double interval) : PeriodicEventHandler(interval), main_(main) {}
+    void handleEvent(State& s, Real, bool&) const override { main_.localTick(s); }
+
+private:
+    const JointControllerHandler& main_;
+};
+}  // namespace
+
+PeriodicEventHandler* JointControllerHandler::makeLocalLoopHandler() const {
+    return local_ ? new LocalLoopHandler(*this, local_tick_s_) : nullptr;
+}
+
+void JointControllerHandler::localTick(State& s) const {
+    if (!local_ || std::abs(s.getTime() - last_tick_) < 1e-12) return;  // a control tick ran them
+    std::array<double, kNumJoints> valve{};
+    local_->command(jointTruth(s), valve);
+    applyValves(s, valve);
 }
 
 bool JointControllerHandler::update(State& s) const {
@@ -53,6 +81,10 @@ bool JointControllerHandler::update(State& s) const {
     ValveCommands commands;
     StackRecord record;
     stack_.step(read, t, commands, record);
+    if (local_) {  // the sub-controllers take the command, and close its torque term at once
+        local_->hold(commands.local);
+        local_->command(JointTruth{sample.pos, sample.vel, sample.tau}, commands.valve);
+    }
     sample.sensed_zmp = record.zmp;
     sample.l_blend = record.l_blend;
     sample.r_blend = record.r_blend;
@@ -90,12 +122,25 @@ PlantTruth JointControllerHandler::plantTruth(const State& s, const TickSample& 
 }
 
 void JointControllerHandler::actuate(State& s, const ValveCommands& commands, TickSample& sample) const {
-    const double t = s.getTime();
+    applyValves(s, commands.valve);
+    for (int i = 0; i < kNumJoints; ++i) sample.u[i] = robot_.actuator(i).getValve(s);
+}
+
+JointTruth JointControllerHandler::jointTruth(const State& s) const {
+    JointTruth j;
     for (int i = 0; i < kNumJoints; ++i) {
         const ActuatedJoint& act = robot_.actuator(i);
-        act.setValve(s, faults_.empty() ? commands.valve[i] : faults_.apply(i, t, commands.valve[i]));
-        sample.u[i] = act.getValve(s);
+        j.angle[i] = act.getAngle(s);
+        j.rate[i] = act.getRate(s);
+        j.torque[i] = act.getTorque(s);
     }
+    return j;
+}
+
+void JointControllerHandler::applyValves(State& s, const std::array<double, kNumJoints>& valve) const {
+    const double t = s.getTime();
+    for (int i = 0; i < kNumJoints; ++i)
+        robot_.actuator(i).setValve(s, faults_.empty() ? valve[i] : faults_.apply(i, t, valve[i]));
 }
 
 void JointControllerHandler::sense(const State& s, TickSample& sample) const {

@@ -438,6 +438,20 @@ void readController(YamlMap& top, Scenario& s) {
     YamlMap c(top.required("controller"));
     if (auto t = c.optional("type")) s.controller.type = t->asChoice(controllerNames());
     s.controller.rate_hz = c.required("rate_hz").asDouble(10, 100000);
+    if (auto f = c.optional("local_rate_hz")) {
+        const double r = f->asDouble(s.controller.rate_hz, 1e6);
+        const double ratio = r / s.controller.rate_hz;
+        if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+            f->fail("must be a whole multiple of controller.rate_hz (the sub-controllers tick with the main computer)");
+        if (r > s.controller.rate_hz && s.controller.type != "eq5")
+            f->fail("the sub-controllers close eq. (5)'s feedback: it needs controller.type eq5");
+        s.controller.local_rate_hz = r;
+    }
+    if (auto f = c.optional("local_feedback")) {
+        if (!(s.controller.local_rate_hz > s.controller.rate_hz))
+            f->fail("a key of the sub-controllers: it needs controller.local_rate_hz above rate_hz");
+        s.controller.local_feedback = f->asChoice({"state", "torque"}) == "torque" ? LocalFeedback::Torque : LocalFeedback::State;
+    }
     const YamlField sw = c.required("gain_switching");
     s.controller.schedule.switching = sw.asBool();
     if (s.controller.schedule.switching && s.support != Support::Ground)
@@ -476,6 +490,11 @@ void readIntegrator(YamlMap& top, Scenario& s) {
                                                            : IntegratorType::Verlet;
         s.integrator.accuracy = m.required("accuracy").asDouble(1e-12, 1e-1);
         if (auto ms = m.optional("max_step_s")) s.integrator.max_step_s = ms->asDouble(1e-7, 1e-1);
+        if (auto es = m.optional("error_states")) {
+            s.integrator.error_multibody_only = es->asChoice({"all", "multibody"}) == "multibody";
+            if (s.integrator.error_multibody_only && s.integrator.type != IntegratorType::Heun)
+                es->fail("multibody needs type heun (Simbody's integrators measure every state)");
+        }
         m.finish();
     }
 }

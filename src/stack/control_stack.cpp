@@ -90,6 +90,13 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
     ControlOutput c;
     controller_->step(in, c);
     out.valve = c.valve;
+    out.local.valve = c.valve;
+    out.local.k1 = c.k1;
+    out.local.k2 = c.k2;
+    out.local.k3 = c.k3;
+    out.local.angle = in.angle;
+    out.local.rate = in.rate;
+    out.local.torque = in.torque;
     record.target = target.q;
     record.k1 = c.k1;
     record.tau_plan = ff.torque;

@@ -181,6 +181,36 @@ TEST_CASE("HeunIntegration calls periodic handlers at count times interval, in t
     CHECK(integ.steps() == 20);
 }
 
+TEST_CASE("Heun with error_states multibody: an auxiliary state's error does not set the step; with all it does") {
+    // the oscillator plus a z that integrates a 330 Hz sinusoid and drives nothing: with all
+    // states measured it halves the steps; measuring the q's and u's only, the steps and the
+    // oscillator's path are bit for bit those of the oscillator without the z
+    const double x0 = 0.1, v0 = 0.3;
+    auto run = [&](bool with_z, ErrorStates es, long& rejected) {
+        Oscillator osc;
+        if (with_z) {
+            SimTK::Measure::Integrate fast(osc.forces, SimTK::Measure::Sinusoid(osc.forces, 10.0, 2 * SimTK::Pi * 330, 0.5),
+                                           SimTK::Measure::Constant(osc.forces, 0.0));
+            osc.system.realizeTopology();
+        }
+        State s = osc.start(x0, v0);
+        REQUIRE(s.getNZ() == (with_z ? 1 : 0));
+        HeunStepper heun(osc.system, s, 1e-3, es);
+        for (int i = 1; i <= 20; ++i) heun.stepTo(s, 0.005 * i);
+        rejected = heun.rejected();
+        return osc.body.getOneQ(s, SimTK::MobilizerQIndex(0));
+    };
+    long plain = 0, all = 0, multibody = 0;
+    const double x_plain = run(false, ErrorStates::All, plain);
+    const double x_all = run(true, ErrorStates::All, all);
+    const double x_multibody = run(true, ErrorStates::Multibody, multibody);
+    CHECK(plain == 0);
+    CHECK(all > 20);  // the z's error halves every interval's step, some more than once
+    CHECK(multibody == 0);
+    CHECK(test::sameBits(x_multibody, x_plain));
+    CHECK(x_all != x_plain);  // its shorter steps moved the oscillator too
+}
+
 TEST_CASE("HeunStepper refuses a system with constraints") {
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);

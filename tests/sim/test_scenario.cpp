@@ -153,6 +153,40 @@ TEST_CASE("unknown choice") {
           p + ":5:10: support: unknown value 'floating' (expected one of: fixed_pelvis, ground)");
 }
 
+TEST_CASE("integrator.error_states: multibody for heun; refused, with file, line and key, for Simbody's integrators") {
+    Scratch sc;
+    const std::string heun = validScenarioText() + "integrator: {type: heun, accuracy: 1.0e-2, error_states: multibody}\n";
+    CHECK(loadScenario(sc.write("heun.yaml", heun)).integrator.error_multibody_only);
+    CHECK_FALSE(loadScenario(sc.write("all.yaml", validScenarioText() + "integrator: {type: heun, accuracy: 1.0e-2}\n"))
+                    .integrator.error_multibody_only);
+    const std::string p = sc.write("bad.yaml", validScenarioText() +
+                                                   "integrator: {type: runge_kutta_merson, accuracy: 1.0e-6, error_states: multibody}\n");
+    CHECK(errorOf(p) == p + ":9:72: integrator.error_states: multibody needs type heun (Simbody's integrators measure every state)");
+}
+
+TEST_CASE("controller.local_rate_hz and local_feedback load, and are refused with file, line and key") {
+    Scratch sc;
+    const auto with = [&](const std::string& name, const std::string& keys) {
+        return sc.write(name, replaceLine(validScenarioText(), "rate_hz: 1000,", "rate_hz: 1000, " + keys + ","));
+    };
+    const Scenario on = loadScenario(with("on.yaml", "local_rate_hz: 5000"));
+    CHECK(on.controller.local_rate_hz == 5000);
+    CHECK(on.controller.local_feedback == LocalFeedback::State);  // eq. (5)'s whole feedback by default
+    CHECK(loadScenario(with("t.yaml", "local_rate_hz: 5000, local_feedback: torque")).controller.local_feedback ==
+          LocalFeedback::Torque);
+    CHECK(loadScenario(sc.write("off.yaml", validScenarioText())).controller.local_rate_hz == 0);
+    std::string p = with("frac.yaml", "local_rate_hz: 2500");
+    CHECK(errorOf(p) == p + ":7:44: controller.local_rate_hz: must be a whole multiple of controller.rate_hz (the sub-controllers tick with the main computer)");
+    p = with("low.yaml", "local_rate_hz: 500");
+    CHECK(errorOf(p).find("controller.local_rate_hz: value 500 out of range [1000, 1e+06]") != std::string::npos);
+    p = with("pid.yaml", "type: pid, local_rate_hz: 5000");
+    CHECK(errorOf(p).find("controller.local_rate_hz: the sub-controllers close eq. (5)'s feedback: it needs controller.type eq5") !=
+          std::string::npos);
+    p = with("fb.yaml", "local_feedback: state");
+    CHECK(errorOf(p).find("controller.local_feedback: a key of the sub-controllers: it needs controller.local_rate_hz above rate_hz") !=
+          std::string::npos);
+}
+
 TEST_CASE("missing files") {
     Scratch sc;
     CHECK(errorOf((sc.dir / "nope.yaml").string()) == (sc.dir / "nope.yaml").string() + ": cannot open file");

@@ -43,6 +43,10 @@ struct ControlOutput {
     std::array<double, kNumJoints> valve{};  ///< commands before saturation [D/A units]
     double l_blend = 0, r_blend = 0;         ///< each leg's gain blend, −1 low … +1 high
     std::array<double, kNumJoints> k1{};     ///< the angle gain applied (the run's k4 fits read it)
+    /// The gains applied to the rate and torque readings, u ∋ −k2·θ̇ − k3·τ (eq. (5)'s; with k1
+    /// on the angle, 0 where a controller has no such term): the joints' sub-controllers close
+    /// them between ticks (control/local_joint_loop.h).
+    std::array<double, kNumJoints> k2{}, k3{};
 };
 
 /// Thrown by a controller's step() to end the run at this tick (its own failure: a Python

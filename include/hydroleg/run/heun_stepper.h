@@ -22,11 +22,17 @@ namespace hydroleg {
 /// measured as Simbody measures it: the larger of the weighted RMS norms of the u error
 /// (weights 1/max(|u|, 1/w_u) at the step's start), of the z error (likewise) and of the q
 /// error mapped to u space (N⁺·dq, weights w_u); a step is accepted when that is ≤ accuracy.
+/// With ErrorStates::Multibody the z error is left out: the auxiliary states (our actuators'
+/// torques, the soles' contact states) are stepped with the rest, and their error reaches the
+/// step control through the u's they drive, one step later.
+enum class ErrorStates { All, Multibody };
+
 class HeunStepper {
 public:
     /// `s` realized to Stage::Model at least: it tells which q's are quaternions.
     /// Throws std::invalid_argument if the system has constraints or accuracy is not > 0.
-    HeunStepper(const SimTK::MultibodySystem& system, const SimTK::State& s, double accuracy);
+    HeunStepper(const SimTK::MultibodySystem& system, const SimTK::State& s, double accuracy,
+                ErrorStates error_states = ErrorStates::All);
     /// Advances s from its time to exactly t1 > s.getTime(), halving steps that miss the
     /// accuracy; throws std::runtime_error when a step below 1e-9 s still misses it.
     /// Discrete variables stay as they are.
@@ -41,6 +47,7 @@ private:
 
     const SimTK::MultibodySystem& system_;
     double accuracy_;
+    ErrorStates error_states_;
     std::vector<int> quaternion_q_;  ///< first q index of each quaternion (4 q's each)
     double t0_ = 0;
     double h_next_ = std::numeric_limits<double>::infinity();  ///< size to try next (after halvings)
@@ -55,7 +62,8 @@ private:
 class HeunIntegration {
 public:
     HeunIntegration(const SimTK::MultibodySystem& system, std::vector<const SimTK::PeriodicEventHandler*> handlers,
-                         double max_step_s, double accuracy, const SimTK::State& s);
+                    double max_step_s, double accuracy, const SimTK::State& s,
+                    ErrorStates error_states = ErrorStates::All);
     /// Handles the events at the state's own time (TimeStepper::initialize then stepTo do).
     /// Returns false when a handler asked to terminate.
     bool initialize(SimTK::State& s);

@@ -95,6 +95,7 @@ struct RunSummary {
     bool wall_limited = false;     ///< RunOptions::wall_limit_s ended the run at a tick
     double wall_time_s = 0, real_time_factor = 0;
     std::string integrator;
+    std::string error_states = "all";  ///< what the step control measures (integrator.error_states)
     std::string output_format = "csv";  ///< output.format: "csv" or "hdf5"
     double accuracy = 0;
     long steps = 0, ticks = 0, rows = 0;

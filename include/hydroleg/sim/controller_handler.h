@@ -109,7 +109,8 @@ public:
     JointControllerHandler(const Humanoid& robot, const NominalHumanoid& nominal, const Motion& motion,
                            std::unique_ptr<Controller> controller,
                            double rate_hz, double settle_s, TickObserver* observer,
-                           const SensorConfig& sensors = SensorConfig());
+                           const SensorConfig& sensors = SensorConfig(), double local_rate_hz = 0,
+                           LocalFeedback local_feedback = LocalFeedback::State);
 
     /// Valve faults (disturbance/valve_fault.h) between the controller's commands and the valves.
     void setValveFaults(std::vector<ValveFault> faults) { faults_ = ValveFaults(std::move(faults)); }
@@ -121,6 +122,13 @@ public:
 
     void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
+    /// With a local rate above the control rate (controller.local_rate_hz): the joints'
+    /// sub-controllers as a handler of their own, to add to the system after this one (the
+    /// system owns it); nullptr without. At a control tick this handler has already run them.
+    SimTK::PeriodicEventHandler* makeLocalLoopHandler() const;
+    /// One sub-controller tick at the state's time: the valves from the local torque readings.
+    void localTick(SimTK::State& s) const;
+
 private:
     /// The plant's truth as the run records it: pelvis, lowest body, sole forces, the ZMP (in the
     /// ZMP frame of the true feet), the mass centre.
@@ -129,6 +137,10 @@ private:
     PlantTruth plantTruth(const SimTK::State& s, const TickSample& sample) const;
     /// The stack's commands through the valve faults onto the actuators, and into the sample.
     void actuate(SimTK::State& s, const ValveCommands& commands, TickSample& sample) const;
+    /// The joints' angles, rates and torques as they are.
+    JointTruth jointTruth(const SimTK::State& s) const;
+    /// Commands through the valve faults onto the actuators.
+    void applyValves(SimTK::State& s, const std::array<double, kNumJoints>& valve) const;
 
     const Humanoid& robot_;
     SimbodyNominalDynamics dynamics_;  ///< the nominal model's system, for the stack's belief
@@ -143,6 +155,8 @@ private:
     mutable SensorFaults sensor_faults_;      ///< the readings' faults, with their held values
     mutable Eigen::Vector3d last_pelvis_vel_ = Eigen::Vector3d::Zero();  ///< for the IMU's acceleration
     mutable ControlStack stack_;              ///< the robot's side: readings in, commands out
+    double local_tick_s_ = 0;                 ///< the sub-controllers' period (0: none)
+    mutable std::optional<LocalJointLoop> local_;  ///< the joints' sub-controllers, if any
 };
 
 }  // namespace hydroleg

@@ -13,6 +13,7 @@
 #include "hydroleg/control/mimo_design_kind.h"
 #include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/joint_controller.h"
+#include "hydroleg/control/local_joint_loop.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
 #include "hydroleg/motion/zmp_motion.h"
@@ -33,6 +34,9 @@ struct IntegratorConfig {
     IntegratorType type = IntegratorType::RungeKuttaMerson;
     double accuracy = 1e-4;     ///< relative local error target of the error-controlled methods
     double max_step_s = 1e-3;   ///< cap on the internal step [s]
+    /// heun only (`error_states: multibody`): the step control measures the positions' and
+    /// velocities' error, not the auxiliary states' (actuator torques, contact states)
+    bool error_multibody_only = false;
 };
 
 struct ControllerConfig {
@@ -43,6 +47,11 @@ struct ControllerConfig {
     /// (controller.mimo_designs: swing, the default; anchored; standing — design/mimo_design.h)
     MimoDesignKind mimo_designs = MimoDesignKind::Swing;
     double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
+    /// The joints' sub-controllers' rate (Table I: 5 kHz), closing eq. (5)'s torque term between
+    /// ticks (control/local_torque_loop.h); 0, or rate_hz: none [Hz]
+    double local_rate_hz = 0;
+    /// what they close (controller.local_feedback): eq. (5)'s whole state feedback, or its torque term
+    LocalFeedback local_feedback = LocalFeedback::State;
     /// gain_switching, fixed_mode and scheduler_filter_s (the boundaries stay at 0.8·D)
     ScheduleSettings schedule;
     bool paper_knee_gains = false;  ///< run Table II verbatim on both knees

@@ -12,6 +12,7 @@
 #include "hydroleg/contact/touchdown.h"
 #include "hydroleg/contact/zmp.h"
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/local_joint_loop.h"
 #include "hydroleg/estimation/base_estimator.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/motion/motion.h"
@@ -28,6 +29,10 @@ namespace hydroleg {
 /// The valve commands of one tick, before saturation [D/A units].
 struct ValveCommands {
     std::array<double, kNumJoints> valve{};
+    /// For the joints' sub-controllers (controller.local_rate_hz, control/local_joint_loop.h):
+    /// the command again with the gains it applied (eq. (5)'s k1, k2, k3; 0 for a controller
+    /// without such a term) and the readings it applied them to.
+    LocalHold local;
 };
 
 /// What the stack saw and chose at a tick, for the run's record.

@@ -83,6 +83,8 @@ STUDIES = [
     ("local_loop_map", SWEEP, "sweep scenarios/realistic/in_air_walking.yaml scenarios/realistic/side_to_side_switching.yaml "
                               "scenarios/realistic/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,1000 "
                               "--set controller.local_rate_hz=1000,5000 --set sensors.delay_ticks=1,2"),
+    ("local_loop_variants", SWEEP, "sweep scenarios/realistic/side_to_side_switching_soft_ground.yaml "
+                                   "scenarios/realistic/side_to_side_switching_lossless_soles.yaml --set controller.local_rate_hz=1000,5000"),
     ("local_feedback", SWEEP, "sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml --set sensors.delay_ticks=0,1 "
                               "--set controller.local_rate_hz=5000 --set controller.local_feedback=state,torque"),
 ]

@@ -1870,6 +1870,22 @@ studies:
       cells.35.fell: false
       cells.35.worst_max_abs_error_rad: 0.0230436
       cells.35.worst_mean_abs_error_rad: 0.00398244
+  local_loop_variants:
+    command: sweep scenarios/realistic/side_to_side_switching_soft_ground.yaml scenarios/realistic/side_to_side_switching_lossless_soles.yaml --set controller.local_rate_hz=1000,5000
+    file: sweep.json
+    figures:
+      cells.0.fell: false
+      cells.0.worst_max_abs_error_rad: 0.0091874
+      cells.0.worst_mean_abs_error_rad: 0.00187671
+      cells.1.fell: false
+      cells.1.worst_max_abs_error_rad: 0.00308133
+      cells.1.worst_mean_abs_error_rad: 0.00131175
+      cells.2.fell: false
+      cells.2.worst_max_abs_error_rad: 0.00751251
+      cells.2.worst_mean_abs_error_rad: 0.00119812
+      cells.3.fell: false
+      cells.3.worst_max_abs_error_rad: 0.0054636
+      cells.3.worst_mean_abs_error_rad: 0.00129847
   local_feedback:
     command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml --set sensors.delay_ticks=0,1 --set controller.local_rate_hz=5000 --set controller.local_feedback=state,torque
     file: sweep.json

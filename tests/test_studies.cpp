@@ -56,8 +56,9 @@ HYDROLEG_STUDY("walking_adaptive")
 HYDROLEG_STUDY("sensing_map")
 HYDROLEG_STUDY("realistic_force_bandwidth")
 HYDROLEG_STUDY("local_loop_map")
+HYDROLEG_STUDY("local_loop_variants")
 HYDROLEG_STUDY("local_feedback")
 
 TEST_CASE("every study in tests/published.yaml is a test here") {
-    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 12);  // the HYDROLEG_STUDY list above
+    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 13);  // the HYDROLEG_STUDY list above
 }

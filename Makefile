@@ -16,7 +16,7 @@ BENCH_RUNS ?= 5
 # where make builds one target at a time. Only a new build folder takes it; an old one keeps its own.
 export CMAKE_GENERATOR ?= $(if $(shell command -v ninja),Ninja,Unix Makefiles)
 
-.PHONY: deps simbody web build demo test test-view test-python test-pip python test-sanitize test-cluster fuzz bench gallery clean
+.PHONY: deps simbody web build demo test test-long test-view test-python test-pip python test-sanitize test-cluster fuzz bench gallery clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -39,7 +39,12 @@ demo: build
 	./$(BUILD_DIR)/hydroleg run $(DEMO_SCENARIO)
 
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -E '^long study '
+
+# The studies of minutes that make test leaves out (tests/published_long.yaml; the Monte Carlo of
+# docs/robustness.md and the README: 800 runs, about 5 min on 2 cores). Not run by CI.
+test-long: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -R '^long study '
 
 # The replay page: web/'s unit tests (node's test runner), then shipped runs' replays opened in
 # Debian's Chromium driven by playwright-core, offline (scripts/test-view.sh, docs/replay.md).
@@ -81,7 +86,7 @@ test-sanitize: simbody
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitize.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  HYDROLEG_TEST_TRIAL_SECONDS=2 \
-	  ctest --output-on-failure -j $(JOBS) -E '^(published study |realistic convergence: |MIMO designs, standing: output feedback)'
+	  ctest --output-on-failure -j $(JOBS) -E '^(published study |long study |realistic convergence: |MIMO designs, standing: output feedback)'
 
 # A one-node Slurm on localhost (as root): a sweep plan submitted with sbatch, collected, and
 # compared with the in-process sweep; the daemons it starts are stopped (scripts/test-cluster.sh).

@@ -4,7 +4,8 @@ as summary.json paths, from a fresh run of each scenario. tests/test_trials.cpp 
 full length and holds every figure to these values (relative tolerance, exact for counts and
 verdicts). Rerun this only when a result is meant to move, and say why in the commit.
 
-Usage: scripts/update-published.py BUILD_DIR   (runs BUILD_DIR/hydroleg run ... --no-render)
+Usage: scripts/update-published.py BUILD_DIR          (runs BUILD_DIR/hydroleg run ... --no-render)
+       scripts/update-published.py BUILD_DIR --long   (tests/published_long.yaml's studies only)
 """
 import json, os, subprocess, sys, tempfile
 
@@ -89,7 +90,40 @@ STUDIES = [
                               "--set controller.local_rate_hz=5000 --set controller.local_feedback=state,torque"),
 ]
 
+# The studies too long for `make test` (minutes on 2 cores), held by `make test-long` from
+# tests/published_long.yaml, which `scripts/update-published.py build --long` rewrites (and only it).
+# docs/robustness.md's Monte Carlo and the README's fall rates of 200 wrong plants: 800 runs, 5 min.
+LONG_STUDIES = [
+    ("monte_carlo_realistic", SWEEP, "sweep scenarios/realistic/side_to_side_switching.yaml scenarios/realistic/side_to_side_fixed.yaml "
+                                     "scenarios/realistic/walking_ground.yaml scenarios/realistic/walking_adaptive.yaml "
+                                     "--samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 "
+                                     "--vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 "
+                                     "--vary plant.actuator_c_scale=uniform:0.8:1.2"),
+]
+
+def monte_carlo_figures(mc):
+    """A Monte Carlo block's published figures: each trial's falls, fall rate and its Wilson
+    interval, the worst max's percentiles over the runs that stood, and the correlations beyond
+    ±0.2 that docs/robustness.md names."""
+    out = {}
+    for i, s in enumerate(mc["scenarios"]):
+        p = f"monte_carlo.scenarios.{i}."
+        out[p + "falls"] = s["falls"]
+        if s["falls"] > 0:
+            out[p + "fall_rate"] = s["fall_rate"]
+            out[p + "fall_rate_wilson95.0"] = s["fall_rate_wilson95"][0]
+        out[p + "fall_rate_wilson95.1"] = s["fall_rate_wilson95"][1]
+        if s["falls"] < s["samples"]:
+            for q in ("p5", "p50", "p95"):
+                out[p + "worst_max_abs_error_rad." + q] = s["worst_max_abs_error_rad"][q]
+        for k, f in enumerate(s["falls_follow"]):
+            if abs(f["correlation_with_falling"]) >= 0.2:
+                out[p + f"falls_follow.{k}.correlation_with_falling"] = f["correlation_with_falling"]
+    return out
+
 def study_figures(name, file, j):
+    if "monte_carlo" in j:
+        return monte_carlo_figures(j["monte_carlo"])
     out = {}
     if file == PUSH:
         for i, p in enumerate(j["points"]):
@@ -114,9 +148,36 @@ def number(v):
     s = f"{v:.6g}"
     return s if any(c in s for c in ".en") else s + ".0"
 
+def run_study(exe, tmp, name, file, args, lines):
+    out = os.path.join(tmp, "study_" + name)
+    # through the shell, as the test runs it (a glob in the command expands there)
+    subprocess.run(f"'{exe}' {args} --out '{out}'", shell=True, check=True, cwd=ROOT,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    j = json.load(open(os.path.join(out, file)))
+    lines += [f"  {name}:", f"    command: {args}", f"    file: {file}", "    figures:"]
+    for k, v in study_figures(name, file, j).items():
+        lines.append(f"      {k}: {number(v)}")
+
+def main_long(exe):
+    lines = [
+        "# The figures of the studies too long for `make test`, held by `make test-long`",
+        "# (tests/test_studies.cpp's long studies): `hydroleg COMMAND --out DIR` from the source folder,",
+        "# the figures read from DIR/FILE, within `tolerance`. Written by",
+        "# `scripts/update-published.py build --long`; rerun it only when a result is meant to move.",
+        "tolerance: 0.01",
+        "studies:",
+    ]
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, file, args in LONG_STUDIES:
+            run_study(exe, tmp, name, file, args, lines)
+    with open(os.path.join(ROOT, "tests", "published_long.yaml"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     exe = os.path.abspath(os.path.join(build, "hydroleg"))
+    if "--long" in sys.argv[2:]:
+        return main_long(exe)
     names = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios")) if f.endswith(".yaml"))
     for sub in ("mimo", "robustness", "robustness/adaptive", "pid", "realistic"):
         names += sorted(sub + "/" + f[:-5] for f in os.listdir(os.path.join(ROOT, "scenarios", sub)) if f.endswith(".yaml"))
@@ -142,14 +203,7 @@ def main():
                 lines.append(f"    {k}: {number(v)}")
         lines.append("studies:")
         for name, file, args in STUDIES:
-            out = os.path.join(tmp, "study_" + name)
-            # through the shell, as the test runs it (a glob in the command expands there)
-            subprocess.run(f"'{exe}' {args} --out '{out}'", shell=True, check=True, cwd=ROOT,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            j = json.load(open(os.path.join(out, file)))
-            lines += [f"  {name}:", f"    command: {args}", f"    file: {file}", "    figures:"]
-            for k, v in study_figures(name, file, j).items():
-                lines.append(f"      {k}: {number(v)}")
+            run_study(exe, tmp, name, file, args, lines)
     with open(os.path.join(ROOT, "tests", "published.yaml"), "w") as f:
         f.write("\n".join(lines) + "\n")
 

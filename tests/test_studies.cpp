@@ -21,12 +21,12 @@ namespace {
 
 using hydroleg::test::kSource;
 
-void checkStudy(const std::string& name) {
+void checkStudy(const std::string& name, const std::string& published = "published.yaml") {
     namespace fs = std::filesystem;
-    const YAML::Node file = YAML::LoadFile(kSource + "/tests/published.yaml");
+    const YAML::Node file = YAML::LoadFile(kSource + "/tests/" + published);
     const double tol = file["tolerance"].as<double>();
     const YAML::Node study = file["studies"][name];
-    REQUIRE_MESSAGE(study.IsMap(), name << " is not a study in tests/published.yaml (scripts/update-published.py)");
+    REQUIRE_MESSAGE(study.IsMap(), name << " is not a study in tests/" << published << " (scripts/update-published.py)");
     const fs::path out = fs::temp_directory_path() / ("hydroleg_study_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(out);
     const std::string cmd = "cd '" + kSource + "' && '" + std::string(HYDROLEG_BINARY) + "' " +
@@ -59,6 +59,13 @@ HYDROLEG_STUDY("local_loop_map")
 HYDROLEG_STUDY("local_loop_variants")
 HYDROLEG_STUDY("local_feedback")
 
+// Studies of minutes (tests/published_long.yaml): `make test` leaves them out by name, `make
+// test-long` runs them (docs/testing.md).
+#define HYDROLEG_LONG_STUDY(name) \
+    TEST_CASE("long study " name ": its figures") { checkStudy(name, "published_long.yaml"); }
+HYDROLEG_LONG_STUDY("monte_carlo_realistic")
+
 TEST_CASE("every study in tests/published.yaml is a test here") {
     CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 13);  // the HYDROLEG_STUDY list above
+    CHECK(YAML::LoadFile(kSource + "/tests/published_long.yaml")["studies"].size() == 1);  // HYDROLEG_LONG_STUDY's
 }

@@ -1,0 +1,41 @@
+# The figures of the studies too long for `make test`, held by `make test-long`
+# (tests/test_studies.cpp's long studies): `hydroleg COMMAND --out DIR` from the source folder,
+# the figures read from DIR/FILE, within `tolerance`. Written by
+# `scripts/update-published.py build --long`; rerun it only when a result is meant to move.
+tolerance: 0.01
+studies:
+  monte_carlo_realistic:
+    command: sweep scenarios/realistic/side_to_side_switching.yaml scenarios/realistic/side_to_side_fixed.yaml scenarios/realistic/walking_ground.yaml scenarios/realistic/walking_adaptive.yaml --samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 --vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 --vary plant.actuator_c_scale=uniform:0.8:1.2
+    file: sweep.json
+    figures:
+      monte_carlo.scenarios.0.falls: 0
+      monte_carlo.scenarios.0.fall_rate_wilson95.1: 0.0188453
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p5: 0.00327162
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p50: 0.00515811
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p95: 0.0164836
+      monte_carlo.scenarios.1.falls: 172
+      monte_carlo.scenarios.1.fall_rate: 0.86
+      monte_carlo.scenarios.1.fall_rate_wilson95.0: 0.805101
+      monte_carlo.scenarios.1.fall_rate_wilson95.1: 0.90133
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p5: 0.00821548
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p50: 0.00839641
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p95: 0.00865882
+      monte_carlo.scenarios.1.falls_follow.0.correlation_with_falling: -0.637335
+      monte_carlo.scenarios.2.falls: 66
+      monte_carlo.scenarios.2.fall_rate: 0.33
+      monte_carlo.scenarios.2.fall_rate_wilson95.0: 0.268574
+      monte_carlo.scenarios.2.fall_rate_wilson95.1: 0.397833
+      monte_carlo.scenarios.2.worst_max_abs_error_rad.p5: 0.00492462
+      monte_carlo.scenarios.2.worst_max_abs_error_rad.p50: 0.00543911
+      monte_carlo.scenarios.2.worst_max_abs_error_rad.p95: 0.0114173
+      monte_carlo.scenarios.2.falls_follow.1.correlation_with_falling: -0.628484
+      monte_carlo.scenarios.2.falls_follow.3.correlation_with_falling: 0.539979
+      monte_carlo.scenarios.3.falls: 66
+      monte_carlo.scenarios.3.fall_rate: 0.33
+      monte_carlo.scenarios.3.fall_rate_wilson95.0: 0.268574
+      monte_carlo.scenarios.3.fall_rate_wilson95.1: 0.397833
+      monte_carlo.scenarios.3.worst_max_abs_error_rad.p5: 0.0048935
+      monte_carlo.scenarios.3.worst_max_abs_error_rad.p50: 0.00545159
+      monte_carlo.scenarios.3.worst_max_abs_error_rad.p95: 0.0117618
+      monte_carlo.scenarios.3.falls_follow.1.correlation_with_falling: -0.628484
+      monte_carlo.scenarios.3.falls_follow.3.correlation_with_falling: 0.539979

@@ -99,6 +99,11 @@ LONG_STUDIES = [
                                      "--samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 "
                                      "--vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 "
                                      "--vary plant.actuator_c_scale=uniform:0.8:1.2"),
+    # docs/robustness.md: the same plants under the walks with Table I's 5 kHz sub-controllers (400 runs, 5 min)
+    ("monte_carlo_local_loops", SWEEP, "sweep scenarios/realistic/walking_ground.yaml scenarios/realistic/walking_adaptive.yaml "
+                                       "--samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 "
+                                       "--vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 "
+                                       "--vary plant.actuator_c_scale=uniform:0.8:1.2 --set controller.local_rate_hz=5000"),
 ]
 
 def monte_carlo_figures(mc):

@@ -64,8 +64,9 @@ HYDROLEG_STUDY("local_feedback")
 #define HYDROLEG_LONG_STUDY(name) \
     TEST_CASE("long study " name ": its figures") { checkStudy(name, "published_long.yaml"); }
 HYDROLEG_LONG_STUDY("monte_carlo_realistic")
+HYDROLEG_LONG_STUDY("monte_carlo_local_loops")
 
 TEST_CASE("every study in tests/published.yaml is a test here") {
     CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 13);  // the HYDROLEG_STUDY list above
-    CHECK(YAML::LoadFile(kSource + "/tests/published_long.yaml")["studies"].size() == 1);  // HYDROLEG_LONG_STUDY's
+    CHECK(YAML::LoadFile(kSource + "/tests/published_long.yaml")["studies"].size() == 2);  // HYDROLEG_LONG_STUDY's
 }

@@ -13,7 +13,8 @@
 // computer's (noise, bias, resolution, bandwidth), its lag stepped at the local rate, its own
 // noise stream, no transport delay; the local rate is the potentiometer differentiated over the
 // local period through the same rate filter. With a gain of 0 (a controller without that term)
-// the main command passes unchanged. Nothing here knows Simbody.
+// the main command passes unchanged. The plant side puts the valve faults after it; the sensor
+// faults act on the main computer's readings only. Nothing here knows Simbody.
 #pragma once
 
 #include "hydroleg/sensors/sensor_suite.h"

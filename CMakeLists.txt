@@ -91,7 +91,7 @@ add_library(hydroleg_control STATIC
   src/util/interrupt.cpp
   src/io/background_rows.cpp src/io/csv_table.cpp src/io/csv_writer.cpp src/io/external_tool.cpp src/io/file_write.cpp src/io/number_format.cpp src/io/output_lock.cpp src/io/yaml_check.cpp src/io/yaml_override.cpp
   src/actuation/hydraulic_actuator.cpp src/actuation/joint_stop.cpp
-  src/sensors/sensor_models.cpp src/sensors/sensor_suite.cpp
+  src/sensors/sensor_models.cpp src/sensors/sensor_settings.cpp src/sensors/sensor_suite.cpp
   src/contact/contact_laws.cpp src/contact/hunt_crossley.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/zmp.cpp
   src/disturbance/push.cpp src/disturbance/sensor_fault.cpp src/disturbance/valve_fault.cpp
   src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp

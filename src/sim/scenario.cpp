@@ -5,6 +5,7 @@
 #include "hydroleg/io/yaml_override.h"
 
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/disturbance/disturbance_settings.h"
 #include "hydroleg/sensors/sensor_settings.h"
 
 #include <algorithm>
@@ -177,101 +178,6 @@ void readZmpControl(YamlMap& m, ZmpControlParams& z) {
     }
     if (auto f = d.optional("observer_poles")) z.design.observer_poles = readPoles(*f, 2);
     d.finish();
-}
-
-Eigen::Vector3d readVector3(const YamlField& f) {
-    const std::vector<double> v = f.asDoubles(3);
-    return {v[0], v[1], v[2]};
-}
-
-/// The `disturbances:` list: pushes and valve faults, each checked as its own field.
-/// The index of the actuated joint a field names.
-int readJoint(const YamlField& joint) {
-    const std::string name = joint.asString();
-    const auto& names = jointNames();
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end()) joint.fail("not an actuated joint (e.g. l_knee_pitch)");
-    return static_cast<int>(it - names.begin());
-}
-
-Push readPush(YamlMap& m, const YamlField& item) {
-    Push p;
-    if (auto f = m.optional("body")) p.body = f->asString();
-    if (auto f = m.optional("point_m")) p.point = readVector3(*f);
-    const YamlField force = m.required("force_N");
-    p.force_N = readVector3(force);
-    if (p.force_N.norm() > 1e5) force.fail("a push above 1e5 N is not a push");
-    p.start_s = m.required("start_s").asDouble(0, 3600);
-    p.duration_s = m.required("duration_s").asDouble(1e-4, 3600);
-    if (auto f = m.optional("period_s")) p.period_s = f->asDouble(1e-4, 3600);
-    if (auto f = m.optional("count")) p.count = static_cast<int>(f->asInt(0, 1000000));
-    else if (p.period_s > 0) p.count = 0;
-    try {
-        validate(p);
-    } catch (const std::invalid_argument& e) {
-        item.fail(e.what());
-    }
-    return p;
-}
-
-ValveFault readValveFault(YamlMap& m) {
-    ValveFault v;
-    v.joint = readJoint(m.required("joint"));
-    const YamlField mode = m.required("mode");
-    v.mode = mode.asChoice({"stuck", "offset"}) == "stuck" ? ValveFaultMode::Stuck : ValveFaultMode::Offset;
-    v.start_s = m.required("start_s").asDouble(0, 3600);
-    if (auto f = m.optional("duration_s")) v.duration_s = f->asDouble(1e-4, 3600);
-    if (v.mode == ValveFaultMode::Stuck) {
-        if (auto f = m.optional("command")) v.command = f->asDouble(-1e6, 1e6);
-    } else {
-        v.offset = m.required("offset").asDouble(-1e6, 1e6);
-    }
-    return v;
-}
-
-SensorFault readSensorFault(YamlMap& m, const Scenario& s, const YamlField& item) {
-    SensorFault f;
-    const std::vector<std::string> channels = sensorChannelNames(), modes = sensorFaultModeNames();
-    const YamlField reading = m.required("reading");
-    const std::string c = reading.asChoice(channels);
-    f.channel = static_cast<SensorChannel>(std::find(channels.begin(), channels.end(), c) - channels.begin());
-    if (isJointReading(f.channel)) {
-        f.index = readJoint(m.required("joint"));
-    } else {
-        if (s.support != Support::Ground) reading.fail(c + " is read on the ground only: it needs support: ground");
-        if (isSoleReading(f.channel))
-            f.index = m.required("foot").asChoice({"left", "right"}) == "left" ? 0 : 1;
-        const std::string axis = m.required("axis").asChoice({"x", "y", "z"});
-        f.axis = axis[0] - 'x';
-    }
-    const std::string mode = m.required("mode").asChoice(modes);
-    f.mode = static_cast<SensorFaultMode>(std::find(modes.begin(), modes.end(), mode) - modes.begin());
-    f.start_s = m.required("start_s").asDouble(0, 3600);
-    if (auto d = m.optional("duration_s")) f.duration_s = d->asDouble(1e-4, 3600);
-    if (f.mode == SensorFaultMode::Spike) f.value = m.required("value").asDouble(-1e6, 1e6);
-    else if (f.mode == SensorFaultMode::Dropout) {
-        if (auto v = m.optional("value")) f.value = v->asDouble(-1e6, 1e6);
-    }
-    try {
-        validate(f);
-    } catch (const std::invalid_argument& e) {
-        item.fail(e.what());
-    }
-    return f;
-}
-
-void readDisturbances(const YamlField& list, Scenario& s) {
-    if (!list.isSequence())
-        list.fail("must be a list of disturbances, each with a type (push, valve_fault, sensor_fault)");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-        const YamlField item = list.at(i);
-        YamlMap m(item);
-        const std::string type = m.required("type").asChoice({"push", "valve_fault", "sensor_fault"});
-        if (type == "push") s.pushes.push_back(readPush(m, item));
-        else if (type == "valve_fault") s.valve_faults.push_back(readValveFault(m));
-        else s.sensor_faults.push_back(readSensorFault(m, s, item));
-        m.finish();
-    }
 }
 
 /// The `terrain:` list: floor steps, slopes and soft patches.
@@ -527,7 +433,9 @@ Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::
     readIntegrator(top, s);
     readOutput(top, s);
     if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
-    if (auto d = top.optional("disturbances")) readDisturbances(*d, s);
+    if (auto d = top.optional("disturbances"))
+        readDisturbanceSettings(*d, s.support == Support::Ground, jointNames(), s.pushes, s.valve_faults,
+                                s.sensor_faults);
     if (auto t = top.optional("terrain")) {
         if (s.support != Support::Ground) t->fail("terrain needs support: ground");
         readTerrain(*t, s.terrain);

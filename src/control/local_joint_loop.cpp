@@ -9,26 +9,17 @@ constexpr std::uint64_t kLocalForceStream = 400, kLocalPotStream = 500;
 }  // namespace
 
 LocalJointLoop::LocalJointLoop(const SensorConfig& sensors, double local_tick_s, LocalFeedback feedback)
-    : ideal_(sensors.ideal), feedback_(feedback) {
-    if (ideal_) return;
-    sensors.potentiometer.validate("sensors.potentiometer");
-    sensors.actuator_force.validate("sensors.actuator_force");
-    for (int i = 0; i < kNumJoints; ++i) {
-        forces_.emplace_back(sensors.actuator_force, local_tick_s, SensorNoise(sensors.seed, kLocalForceStream + i));
-        pots_.emplace_back(sensors.potentiometer, local_tick_s, SensorNoise(sensors.seed, kLocalPotStream + i));
-        rates_.emplace_back(sensors.rate_filter_hz, local_tick_s);
-    }
+    : feedback_(feedback) {
+    if (!sensors.ideal) sensors_.emplace(sensors, local_tick_s, kLocalPotStream, kLocalForceStream);
 }
 
 void LocalJointLoop::command(const JointTruth& truth, std::array<double, kNumJoints>& valve) {
     for (int i = 0; i < kNumJoints; ++i) {
-        const double tau = ideal_ ? truth.torque[i] : forces_[i].read(truth.torque[i]);
+        double angle = truth.angle[i], rate = truth.rate[i], tau = truth.torque[i];
+        if (sensors_) sensors_->read(i, truth.angle[i], truth.torque[i], angle, rate, tau);
         double u = main_.valve[i] + main_.k3[i] * (main_.torque[i] - tau);
-        if (feedback_ == LocalFeedback::State) {
-            const double angle = ideal_ ? truth.angle[i] : pots_[i].read(truth.angle[i]);
-            const double rate = ideal_ ? truth.rate[i] : rates_[i].read(angle);
+        if (feedback_ == LocalFeedback::State)
             u += main_.k1[i] * (main_.angle[i] - angle) + main_.k2[i] * (main_.rate[i] - rate);
-        }
         valve[i] = u;
     }
 }

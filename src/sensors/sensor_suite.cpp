@@ -19,15 +19,27 @@ SensorReadings exactReadings(const PlantTruth& truth) {
     return r;
 }
 
-SensorSuite::SensorSuite(const SensorConfig& config, double tick_s) : config_(config) {
-    if (config.ideal) return;
+JointSensors::JointSensors(const SensorConfig& config, double dt_s, std::uint64_t pot_stream,
+                           std::uint64_t force_stream) {
     config.potentiometer.validate("sensors.potentiometer");
     config.actuator_force.validate("sensors.actuator_force");
     for (int i = 0; i < kNumJoints; ++i) {
-        pots_.emplace_back(config.potentiometer, tick_s, SensorNoise(config.seed, kPotStream + i));
-        forces_.emplace_back(config.actuator_force, tick_s, SensorNoise(config.seed, kForceStream + i));
-        rates_.emplace_back(config.rate_filter_hz, tick_s);
+        pots_.emplace_back(config.potentiometer, dt_s, SensorNoise(config.seed, pot_stream + i));
+        forces_.emplace_back(config.actuator_force, dt_s, SensorNoise(config.seed, force_stream + i));
+        rates_.emplace_back(config.rate_filter_hz, dt_s);
     }
+}
+
+void JointSensors::read(int i, double angle, double torque, double& angle_read, double& rate_read,
+                        double& torque_read) {
+    angle_read = pots_[i].read(angle);
+    rate_read = rates_[i].read(angle_read);  // the robot differentiates its potentiometer
+    torque_read = forces_[i].read(torque);
+}
+
+SensorSuite::SensorSuite(const SensorConfig& config, double tick_s) : config_(config) {
+    if (config.ideal) return;
+    joints_.emplace(config, tick_s, kPotStream, kForceStream);
     for (int f = 0; f < 2; ++f) soles_.emplace_back(config.sole, tick_s, config.seed, kSoleStream + f);
     imu_.emplace(config.imu, tick_s, config.seed, kImuStream);
     delay_.emplace(config.delay_ticks);
@@ -39,11 +51,8 @@ void SensorSuite::read(const PlantTruth& truth, SensorReadings& out) {
         return;
     }
     SensorReadings now;
-    for (int i = 0; i < kNumJoints; ++i) {
-        now.angle[i] = pots_[i].read(truth.angle[i]);
-        now.rate[i] = rates_[i].read(now.angle[i]);  // the robot differentiates its potentiometer
-        now.torque[i] = forces_[i].read(truth.torque[i]);
-    }
+    for (int i = 0; i < kNumJoints; ++i)
+        joints_->read(i, truth.angle[i], truth.torque[i], now.angle[i], now.rate[i], now.torque[i]);
     for (int f = 0; f < 2; ++f) soles_[f].read(truth.sole_force[f], truth.sole_torque[f], now.sole_force[f], now.sole_torque[f]);
     imu_->read(truth.gyro, truth.specific_force, now.gyro, now.specific_force);
     out = delay_->push(now);

@@ -144,12 +144,10 @@ void JointControllerHandler::applyValves(State& s, const std::array<double, kNum
 }
 
 void JointControllerHandler::sense(const State& s, TickSample& sample) const {
-    for (int i = 0; i < kNumJoints; ++i) {
-        const ActuatedJoint& act = robot_.actuator(i);
-        sample.pos[i] = act.getAngle(s);
-        sample.vel[i] = act.getRate(s);
-        sample.tau[i] = act.getTorque(s);
-    }
+    const JointTruth joints = jointTruth(s);
+    sample.pos = joints.angle;
+    sample.vel = joints.rate;
+    sample.tau = joints.torque;
     sample.pelvis = robot_.pelvis().getBodyOriginLocation(s);
     for (int f = 0; f < 2; ++f) {
         // by columns (the foot's axes in ground), not SimTK's strided rows (humanoid.cpp)

@@ -21,7 +21,7 @@
 #include "hydroleg/util/joints.h"
 
 #include <array>
-#include <vector>
+#include <optional>
 
 namespace hydroleg {
 
@@ -51,10 +51,8 @@ public:
     void command(const JointTruth& truth, std::array<double, kNumJoints>& valve);
 
 private:
-    bool ideal_;
     LocalFeedback feedback_;
-    std::vector<ScalarSensor> pots_, forces_;
-    std::vector<DifferentiatedRate> rates_;
+    std::optional<JointSensors> sensors_;  ///< none with ideal sensors: the readings are the truth
     LocalHold main_;
 };
 

@@ -11,7 +11,6 @@
 
 #include <array>
 #include <string>
-
 #include <vector>
 
 namespace hydroleg {

@@ -51,6 +51,22 @@ using SensorReadings = SensedQuantities<ReadingKind>;
 /// Ideal sensors: readings equal to the truth, field by field.
 SensorReadings exactReadings(const PlantTruth& truth);
 
+/// Each joint's potentiometer, its rate (the potentiometer differentiated and filtered) and its
+/// actuator force sensor, read together at one period: the main computer's suite samples them,
+/// and so do the joints' sub-controllers (control/local_joint_loop.h), each with its own streams.
+class JointSensors {
+public:
+    /// Joint i draws its potentiometer's noise from stream `pot_stream` + i of `config.seed`, its
+    /// force sensor's from `force_stream` + i. Throws std::invalid_argument on a bad figure.
+    JointSensors(const SensorConfig& config, double dt_s, std::uint64_t pot_stream, std::uint64_t force_stream);
+    /// Joint i's readings of its true angle and torque: angle, rate and torque.
+    void read(int i, double angle, double torque, double& angle_read, double& rate_read, double& torque_read);
+
+private:
+    std::vector<ScalarSensor> pots_, forces_;
+    std::vector<DifferentiatedRate> rates_;
+};
+
 class SensorSuite {
 public:
     SensorSuite(const SensorConfig& config, double tick_s);
@@ -60,8 +76,7 @@ public:
 
 private:
     SensorConfig config_;
-    std::vector<ScalarSensor> pots_, forces_;
-    std::vector<DifferentiatedRate> rates_;
+    std::optional<JointSensors> joints_;
     std::vector<WrenchSensor> soles_;
     std::optional<Imu> imu_;
     std::optional<TickDelay<SensorReadings>> delay_;

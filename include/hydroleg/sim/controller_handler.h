@@ -126,7 +126,7 @@ public:
     /// sub-controllers as a handler of their own, to add to the system after this one (the
     /// system owns it); nullptr without. At a control tick this handler has already run them.
     SimTK::PeriodicEventHandler* makeLocalLoopHandler() const;
-    /// One sub-controller tick at the state's time: the valves from the local torque readings.
+    /// One sub-controller tick at the state's time: the valves from the sub-controllers' readings.
     void localTick(SimTK::State& s) const;
 
 private:

@@ -47,8 +47,8 @@ struct ControllerConfig {
     /// (controller.mimo_designs: swing, the default; anchored; standing — design/mimo_design.h)
     MimoDesignKind mimo_designs = MimoDesignKind::Swing;
     double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
-    /// The joints' sub-controllers' rate (Table I: 5 kHz), closing eq. (5)'s torque term between
-    /// ticks (control/local_torque_loop.h); 0, or rate_hz: none [Hz]
+    /// The joints' sub-controllers' rate (Table I: 5 kHz), closing eq. (5)'s feedback between
+    /// ticks (control/local_joint_loop.h); 0, or rate_hz: none [Hz]
     double local_rate_hz = 0;
     /// what they close (controller.local_feedback): eq. (5)'s whole state feedback, or its torque term
     LocalFeedback local_feedback = LocalFeedback::State;

@@ -766,27 +766,26 @@ trials:
     estimator.velocity_rms_mps: 0.012339
     estimator.tilt_rms_rad: 0.000914384
   robustness/adaptive/walk_push_forward:
-    fell: true
-    fall_time_s: 8.971
-    worst_max_abs_error_rad: 0.271719
-    worst_mean_abs_error_rad: 0.00631938
-    zmp_y_range_m.0: -0.281707
-    zmp_y_range_m.1: 0.288497
-    blend_crossings.left: 13
-    blend_crossings.right: 13
-    walking.touchdowns: 8
-    walking.bounces: 19
-    walking.distance_m: 1.6467
-    walking.zmp_inside_share: 0.952021
+    fell: false
+    worst_max_abs_error_rad: 0.066739
+    worst_mean_abs_error_rad: 0.00189438
+    zmp_y_range_m.0: -0.273704
+    zmp_y_range_m.1: 0.326279
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    walking.touchdowns: 10
+    walking.bounces: 26
+    walking.distance_m: 2.13835
+    walking.zmp_inside_share: 0.999868
     walking.min_zmp_margin_m: -0.00337567
-    walking.max_foot_slip_m: 0.0652063
-    walking.peak_foot_fz_N: 3777.73
-    walking.stance_max_abs_error_rad: 0.0699379
-    walking.stance_worst_mean_abs_error_rad: 0.00549113
-    walking.swing_max_abs_error_rad: 0.271719
-    estimator.position_rms_m: 0.0328223
-    estimator.velocity_rms_mps: 0.0962746
-    estimator.tilt_rms_rad: 0.00400816
+    walking.max_foot_slip_m: 0.00534921
+    walking.peak_foot_fz_N: 3105.49
+    walking.stance_max_abs_error_rad: 0.0195018
+    walking.stance_worst_mean_abs_error_rad: 0.00262654
+    walking.swing_max_abs_error_rad: 0.0126596
+    estimator.position_rms_m: 0.010388
+    estimator.velocity_rms_mps: 0.00742749
+    estimator.tilt_rms_rad: 0.00367942
   robustness/adaptive/walk_push_lateral:
     fell: false
     worst_max_abs_error_rad: 0.071273
@@ -810,26 +809,26 @@ trials:
     estimator.tilt_rms_rad: 0.00191745
   robustness/adaptive/walk_push_stance:
     fell: true
-    fall_time_s: 9.139
-    worst_max_abs_error_rad: 0.226655
-    worst_mean_abs_error_rad: 0.00653304
-    zmp_y_range_m.0: -0.256675
-    zmp_y_range_m.1: 0.317788
-    blend_crossings.left: 11
-    blend_crossings.right: 11
-    walking.touchdowns: 9
-    walking.bounces: 15
-    walking.distance_m: 1.61851
-    walking.zmp_inside_share: 0.928117
-    walking.min_zmp_margin_m: -0.00870597
-    walking.max_foot_slip_m: 0.0203827
-    walking.peak_foot_fz_N: 4796.51
-    walking.stance_max_abs_error_rad: 0.139992
-    walking.stance_worst_mean_abs_error_rad: 0.00495886
-    walking.swing_max_abs_error_rad: 0.188322
-    estimator.position_rms_m: 0.0268409
-    estimator.velocity_rms_mps: 0.066746
-    estimator.tilt_rms_rad: 0.00371139
+    fall_time_s: 9.544
+    worst_max_abs_error_rad: 0.300886
+    worst_mean_abs_error_rad: 0.00248857
+    zmp_y_range_m.0: -0.262684
+    zmp_y_range_m.1: 0.346365
+    blend_crossings.left: 7
+    blend_crossings.right: 7
+    walking.touchdowns: 7
+    walking.bounces: 13
+    walking.distance_m: 1.46777
+    walking.zmp_inside_share: 0.955333
+    walking.min_zmp_margin_m: -0.00160414
+    walking.max_foot_slip_m: 0.0083784
+    walking.peak_foot_fz_N: 2041.53
+    walking.stance_max_abs_error_rad: 0.034256
+    walking.stance_worst_mean_abs_error_rad: 0.00328798
+    walking.swing_max_abs_error_rad: 0.0344611
+    estimator.position_rms_m: 0.00757347
+    estimator.velocity_rms_mps: 0.0141242
+    estimator.tilt_rms_rad: 0.00278954
   robustness/adaptive/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.0264013
@@ -853,92 +852,92 @@ trials:
     estimator.tilt_rms_rad: 0.00071394
   robustness/adaptive/walk_slope_5_down:
     fell: true
-    fall_time_s: 6.226
-    worst_max_abs_error_rad: 0.163691
-    worst_mean_abs_error_rad: 0.00621189
-    zmp_y_range_m.0: -0.309896
-    zmp_y_range_m.1: 0.276765
+    fall_time_s: 6.372
+    worst_max_abs_error_rad: 0.0796326
+    worst_mean_abs_error_rad: 0.00621813
+    zmp_y_range_m.0: -0.304552
+    zmp_y_range_m.1: 0.213372
     blend_crossings.left: 6
     blend_crossings.right: 6
-    walking.touchdowns: 6
-    walking.bounces: 5
-    walking.distance_m: 1.75077
-    walking.zmp_inside_share: 0.899917
-    walking.min_zmp_margin_m: -0.0222706
-    walking.max_foot_slip_m: 0.0278158
-    walking.peak_foot_fz_N: 3069.75
-    walking.stance_max_abs_error_rad: 0.0252448
-    walking.stance_worst_mean_abs_error_rad: 0.00598216
-    walking.swing_max_abs_error_rad: 0.0251903
-    estimator.position_rms_m: 0.0259598
-    estimator.velocity_rms_mps: 0.0655206
-    estimator.tilt_rms_rad: 0.00354575
+    walking.touchdowns: 4
+    walking.bounces: 7
+    walking.distance_m: 1.47253
+    walking.zmp_inside_share: 0.885206
+    walking.min_zmp_margin_m: -0.0404463
+    walking.max_foot_slip_m: 0.0211113
+    walking.peak_foot_fz_N: 2719.63
+    walking.stance_max_abs_error_rad: 0.0433564
+    walking.stance_worst_mean_abs_error_rad: 0.00470496
+    walking.swing_max_abs_error_rad: 0.0796326
+    estimator.position_rms_m: 0.0234754
+    estimator.velocity_rms_mps: 0.0502971
+    estimator.tilt_rms_rad: 0.00249666
   robustness/adaptive/walk_slope_5_up:
     fell: true
-    fall_time_s: 7.808
-    worst_max_abs_error_rad: 0.126953
-    worst_mean_abs_error_rad: 0.00435013
-    zmp_y_range_m.0: -0.303929
-    zmp_y_range_m.1: 0.294136
+    fall_time_s: 7.691
+    worst_max_abs_error_rad: 0.195479
+    worst_mean_abs_error_rad: 0.00423121
+    zmp_y_range_m.0: -0.300824
+    zmp_y_range_m.1: 0.293522
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 5
-    walking.bounces: 16
-    walking.distance_m: 0.887565
-    walking.zmp_inside_share: 0.88566
-    walking.min_zmp_margin_m: -0.047799
-    walking.max_foot_slip_m: 0.0974416
-    walking.peak_foot_fz_N: 2203.72
-    walking.stance_max_abs_error_rad: 0.109295
-    walking.stance_worst_mean_abs_error_rad: 0.00558163
-    walking.swing_max_abs_error_rad: 0.126953
-    estimator.position_rms_m: 0.0158966
-    estimator.velocity_rms_mps: 0.0505297
-    estimator.tilt_rms_rad: 0.00169716
+    walking.bounces: 22
+    walking.distance_m: 0.848056
+    walking.zmp_inside_share: 0.921818
+    walking.min_zmp_margin_m: -0.0397775
+    walking.max_foot_slip_m: 0.030274
+    walking.peak_foot_fz_N: 1900.11
+    walking.stance_max_abs_error_rad: 0.0359166
+    walking.stance_worst_mean_abs_error_rad: 0.00498285
+    walking.swing_max_abs_error_rad: 0.0633939
+    estimator.position_rms_m: 0.0139086
+    estimator.velocity_rms_mps: 0.0340912
+    estimator.tilt_rms_rad: 0.00190294
   robustness/adaptive/walk_step_down:
     fell: true
-    fall_time_s: 11.322
-    worst_max_abs_error_rad: 0.25028
-    worst_mean_abs_error_rad: 0.00449764
+    fall_time_s: 11.098
+    worst_max_abs_error_rad: 0.105732
+    worst_mean_abs_error_rad: 0.00299718
     zmp_y_range_m.0: -0.309142
-    zmp_y_range_m.1: 0.318534
+    zmp_y_range_m.1: 0.31745
     blend_crossings.left: 9
     blend_crossings.right: 9
-    walking.touchdowns: 9
-    walking.bounces: 10
-    walking.distance_m: 1.98634
-    walking.zmp_inside_share: 0.862469
-    walking.min_zmp_margin_m: -0.0098162
-    walking.max_foot_slip_m: 0.02021
-    walking.peak_foot_fz_N: 3065.94
-    walking.stance_max_abs_error_rad: 0.059722
-    walking.stance_worst_mean_abs_error_rad: 0.00396181
-    walking.swing_max_abs_error_rad: 0.25028
-    estimator.position_rms_m: 0.0154131
-    estimator.velocity_rms_mps: 0.0370429
-    estimator.tilt_rms_rad: 0.00189669
+    walking.touchdowns: 8
+    walking.bounces: 9
+    walking.distance_m: 2.11994
+    walking.zmp_inside_share: 0.894069
+    walking.min_zmp_margin_m: -0.0118863
+    walking.max_foot_slip_m: 0.0238046
+    walking.peak_foot_fz_N: 1674.93
+    walking.stance_max_abs_error_rad: 0.0522355
+    walking.stance_worst_mean_abs_error_rad: 0.0040201
+    walking.swing_max_abs_error_rad: 0.101242
+    estimator.position_rms_m: 0.0133316
+    estimator.velocity_rms_mps: 0.0468277
+    estimator.tilt_rms_rad: 0.00208006
   robustness/adaptive/walk_step_down_3cm:
     fell: true
-    fall_time_s: 8.754
-    worst_max_abs_error_rad: 0.150104
-    worst_mean_abs_error_rad: 0.00401973
+    fall_time_s: 8.618
+    worst_max_abs_error_rad: 0.0611119
+    worst_mean_abs_error_rad: 0.00309985
     zmp_y_range_m.0: -0.299063
-    zmp_y_range_m.1: 0.250247
+    zmp_y_range_m.1: 0.260488
     blend_crossings.left: 6
     blend_crossings.right: 6
-    walking.touchdowns: 8
-    walking.bounces: 8
-    walking.distance_m: 1.74845
-    walking.zmp_inside_share: 0.992497
-    walking.min_zmp_margin_m: -0.00743902
-    walking.max_foot_slip_m: 0.0180277
-    walking.peak_foot_fz_N: 2851.77
-    walking.stance_max_abs_error_rad: 0.0159265
-    walking.stance_worst_mean_abs_error_rad: 0.00265263
-    walking.swing_max_abs_error_rad: 0.00849078
-    estimator.position_rms_m: 0.00807835
-    estimator.velocity_rms_mps: 0.0345945
-    estimator.tilt_rms_rad: 0.00245615
+    walking.touchdowns: 7
+    walking.bounces: 3
+    walking.distance_m: 1.70029
+    walking.zmp_inside_share: 0.926555
+    walking.min_zmp_margin_m: -0.0217153
+    walking.max_foot_slip_m: 0.043533
+    walking.peak_foot_fz_N: 1674.93
+    walking.stance_max_abs_error_rad: 0.0336029
+    walking.stance_worst_mean_abs_error_rad: 0.00323565
+    walking.swing_max_abs_error_rad: 0.057828
+    estimator.position_rms_m: 0.00963268
+    estimator.velocity_rms_mps: 0.0382856
+    estimator.tilt_rms_rad: 0.00116654
   robustness/adaptive/walk_step_up:
     fell: false
     worst_max_abs_error_rad: 0.0570727
@@ -962,48 +961,48 @@ trials:
     estimator.tilt_rms_rad: 0.002044
   robustness/adaptive/walk_step_up_3cm:
     fell: true
-    fall_time_s: 9.024
-    worst_max_abs_error_rad: 0.108599
-    worst_mean_abs_error_rad: 0.0036254
+    fall_time_s: 9.402
+    worst_max_abs_error_rad: 0.0594009
+    worst_mean_abs_error_rad: 0.00368571
     zmp_y_range_m.0: -0.251346
     zmp_y_range_m.1: 0.250457
-    blend_crossings.left: 10
-    blend_crossings.right: 10
-    walking.touchdowns: 7
-    walking.bounces: 16
-    walking.distance_m: 0.448045
-    walking.zmp_inside_share: 0.90295
-    walking.min_zmp_margin_m: -0.0172477
-    walking.max_foot_slip_m: 0.0371058
-    walking.peak_foot_fz_N: 3573.32
-    walking.stance_max_abs_error_rad: 0.0384393
-    walking.stance_worst_mean_abs_error_rad: 0.00529606
-    walking.swing_max_abs_error_rad: 0.0319693
-    estimator.position_rms_m: 0.0291864
-    estimator.velocity_rms_mps: 0.0558781
-    estimator.tilt_rms_rad: 0.00418945
+    blend_crossings.left: 8
+    blend_crossings.right: 8
+    walking.touchdowns: 6
+    walking.bounces: 9
+    walking.distance_m: 0.657323
+    walking.zmp_inside_share: 0.962365
+    walking.min_zmp_margin_m: -0.0225771
+    walking.max_foot_slip_m: 0.0719089
+    walking.peak_foot_fz_N: 1971.02
+    walking.stance_max_abs_error_rad: 0.0543897
+    walking.stance_worst_mean_abs_error_rad: 0.00597019
+    walking.swing_max_abs_error_rad: 0.0594009
+    estimator.position_rms_m: 0.0145042
+    estimator.velocity_rms_mps: 0.0469389
+    estimator.tilt_rms_rad: 0.00217164
   robustness/adaptive/walk_uneven:
     fell: true
-    fall_time_s: 7.871
-    worst_max_abs_error_rad: 0.158675
-    worst_mean_abs_error_rad: 0.00538388
+    fall_time_s: 7.755
+    worst_max_abs_error_rad: 0.0596727
+    worst_mean_abs_error_rad: 0.00373637
     zmp_y_range_m.0: -0.278879
     zmp_y_range_m.1: 0.232047
     blend_crossings.left: 7
     blend_crossings.right: 7
-    walking.touchdowns: 7
-    walking.bounces: 14
-    walking.distance_m: 1.33853
-    walking.zmp_inside_share: 0.787307
-    walking.min_zmp_margin_m: -0.00545093
-    walking.max_foot_slip_m: 0.0251907
-    walking.peak_foot_fz_N: 3544.66
-    walking.stance_max_abs_error_rad: 0.0456596
-    walking.stance_worst_mean_abs_error_rad: 0.00584793
-    walking.swing_max_abs_error_rad: 0.0343044
-    estimator.position_rms_m: 0.0256602
-    estimator.velocity_rms_mps: 0.0644066
-    estimator.tilt_rms_rad: 0.00218871
+    walking.touchdowns: 6
+    walking.bounces: 10
+    walking.distance_m: 1.36547
+    walking.zmp_inside_share: 0.766467
+    walking.min_zmp_margin_m: -0.00320912
+    walking.max_foot_slip_m: 0.0239773
+    walking.peak_foot_fz_N: 1582.94
+    walking.stance_max_abs_error_rad: 0.0552716
+    walking.stance_worst_mean_abs_error_rad: 0.00541643
+    walking.swing_max_abs_error_rad: 0.0569543
+    estimator.position_rms_m: 0.0121417
+    estimator.velocity_rms_mps: 0.0378302
+    estimator.tilt_rms_rad: 0.00176256
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242
@@ -1494,16 +1493,16 @@ studies:
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.94
-      points.0.largest_survived_Ns: 45.0
+      points.0.largest_survived_Ns: 58.125
       points.1.heading_deg: 90.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 38.125
+      points.1.largest_survived_Ns: 38.75
       points.2.heading_deg: 180.0
       points.2.at_s: 5.94
       points.2.largest_survived_Ns: 34.375
       points.3.heading_deg: 270.0
       points.3.at_s: 5.94
-      points.3.largest_survived_Ns: 20.0
+      points.3.largest_survived_Ns: 20.3125
   sensing_map:
     command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2
     file: sweep.json
@@ -1720,7 +1719,7 @@ studies:
       cells.21.worst_max_abs_error_rad: 0.00397911
       cells.21.worst_mean_abs_error_rad: 0.00210451
       cells.22.fell: true
-      cells.22.fall_time_s: 5.127
+      cells.22.fall_time_s: 5.34
       cells.23.fell: false
       cells.23.worst_max_abs_error_rad: 0.00560077
       cells.23.worst_mean_abs_error_rad: 0.0009418

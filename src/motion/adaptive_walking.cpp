@@ -12,7 +12,6 @@ namespace hydroleg {
 namespace {
 
 constexpr double kTouchdownMarginS = 0.03;  ///< a sensed touchdown this close to the plan's is on time
-constexpr double kSettleS = 0.05;           ///< a landed foot's height settles onto the found floor [s]
 
 /// x with the band [−w, w] taken out, per axis.
 Eigen::Vector2d deadBand(const Eigen::Vector2d& x, const Eigen::Vector2d& w) {
@@ -281,7 +280,9 @@ Eigen::Vector3d AdaptiveWalkingMotion::footAt(bool left, double t) const {
     }
     const StepState& st = steps_[i];
     if (st.landed && t >= st.land_t) {
-        const double z = st.land_z + (st.ground - st.land_z) * smoothstep5((t - st.land_t) / kSettleS);
+        // pressed onto the floor found (or kept) no faster than settle_mps, in settle_s at least
+        const double settle = std::max(p_.adaptive.settle_s, std::abs(st.ground - st.land_z) / p_.adaptive.settle_mps);
+        const double z = st.land_z + (st.ground - st.land_z) * smoothstep5((t - st.land_t) / settle);
         return {st.land_xy.x(), st.land_xy.y(), z};
     }
     const double td = st.path.touchdown();

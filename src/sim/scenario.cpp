@@ -87,6 +87,8 @@ void readAdaptiveSteps(const YamlField& f, AdaptiveStepSettings& a) {
     if (auto x = m.optional("follow_floor")) a.follow_floor = x->asBool();
     read("reach_down_mps", a.reach_down_mps, 0.01, 2);
     read("reach_down_m", a.reach_down_m, 0, 0.15);
+    read("settle_s", a.settle_s, 1e-3, 2);
+    read("settle_mps", a.settle_mps, 1e-3, 10);
     read("step_weight", a.weights.step, 1e-6, 1e6);
     read("timing_weight", a.weights.timing, 1e-6, 1e6);
     read("offset_weight", a.weights.offset, 1e-6, 1e6);

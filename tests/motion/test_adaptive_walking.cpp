@@ -133,6 +133,23 @@ TEST_CASE("touchdown from the sole sensors: early, a bounce, and late") {
         CHECK_ABS((foot.head<2>() - m.plan().steps[1].to).norm(), 0.0, 1e-12);
         CHECK(foot.x() < planned.to.x() - 0.005);  // short of the planned landing
     }
+    SUBCASE("an early foot is pressed onto its floor no faster than settle_mps") {
+        const AdaptiveWalkingMotion m = adaptive();
+        walk(m, 2.8, [&](double t, MotionFeedback& in) {
+            if (t >= 2.6) in.contact[0] = true, in.sole_load_N[0] = 300;
+        });
+        const double landed = m.plan().steps[1].touchdown_s;
+        const double dz = m.footAt(true, landed).z();  // where it touched, above the floor it left
+        REQUIRE(dz > 0.01);
+        const double settle = std::max(a.settle_s, dz / a.settle_mps);
+        REQUIRE(settle > 1.5 * a.settle_s);  // this one is rate-limited
+        double peak = 0;
+        for (double t = landed; t < landed + settle + 0.01; t += 1e-4)
+            peak = std::max(peak, (m.footAt(true, t).z() - m.footAt(true, t + 1e-4).z()) / 1e-4);
+        CHECK_REL(peak, 15.0 / 8.0 * a.settle_mps, 1e-3);  // the quintic smoothstep's steepest slope
+        CHECK_ABS(m.footAt(true, landed + 0.5 * settle).z(), 0.5 * dz, 1e-9);
+        CHECK_ABS(m.footAt(true, landed + settle).z(), 0.0, 1e-12);
+    }
     SUBCASE("a contact shorter than early_confirm_s is a bounce: the swing goes on") {
         const AdaptiveWalkingMotion m = adaptive();
         const Footstep planned = m.plan().steps[1];

@@ -10,11 +10,10 @@
 #include "hydroleg/io/run_files.h"
 #include "hydroleg/model/plant_scaling.h"
 #include "hydroleg/sensors/sensor_suite.h"
-#include "hydroleg/control/mimo_design_kind.h"
-#include "hydroleg/control/gain_scheduler.h"
+#include "hydroleg/control/controller_settings.h"
 #include "hydroleg/control/joint_controller.h"
-#include "hydroleg/control/local_joint_loop.h"
 #include "hydroleg/motion/motion.h"
+#include "hydroleg/motion/motion_settings.h"
 #include "hydroleg/motion/walking_pattern.h"
 #include "hydroleg/motion/zmp_motion.h"
 
@@ -26,8 +25,6 @@ namespace hydroleg {
 
 enum class Support { FixedPelvis, Ground };
 
-enum class MotionKind { WalkingGait, PelvisMotion, PelvisStep, ZmpControl, GroundWalking };
-
 enum class IntegratorType { Heun, RungeKuttaMerson, RungeKutta3, RungeKutta2, SemiExplicitEuler2, Verlet };
 
 struct IntegratorConfig {
@@ -37,25 +34,6 @@ struct IntegratorConfig {
     /// heun only (`error_states: multibody`): the step control measures the positions' and
     /// velocities' error, not the auxiliary states' (actuator torques, contact states)
     bool error_multibody_only = false;
-};
-
-struct ControllerConfig {
-    /// eq5: the paper's eq. (5) and its ZMP scheduler; mimo_lqr: each leg's multi-joint LQR
-    /// (control/mimo_lqr_controller.h)
-    std::string type = "eq5";
-    /// mimo_lqr on the ground: how its double-support and stance modes are designed
-    /// (controller.mimo_designs: swing, the default; anchored; standing — design/mimo_design.h)
-    MimoDesignKind mimo_designs = MimoDesignKind::Swing;
-    double rate_hz = 1000;        ///< eq. (5) update rate, zero-order hold between ticks [Hz]
-    /// The joints' sub-controllers' rate (Table I: 5 kHz), closing eq. (5)'s feedback between
-    /// ticks (control/local_joint_loop.h); 0, or rate_hz: none [Hz]
-    double local_rate_hz = 0;
-    /// what they close (controller.local_feedback): eq. (5)'s whole state feedback, or its torque term
-    LocalFeedback local_feedback = LocalFeedback::State;
-    /// gain_switching, fixed_mode and scheduler_filter_s (the boundaries stay at 0.8·D)
-    ScheduleSettings schedule;
-    bool paper_knee_gains = false;  ///< run Table II verbatim on both knees
-    bool feedforward = false;  ///< eq. (5) plus the plan's load and rate feed-forward (walking)
 };
 
 /// A camera that follows the robot: placed relative to the pelvis (scenario

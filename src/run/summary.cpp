@@ -35,6 +35,109 @@ struct EndError {
 EndError endError(const WalkingStats& w, const WalkEnd& e) {
     return {(w.end_feet_midpoint_m - e.feet_midpoint_m).norm(), std::remainder(w.end_heading_deg - e.heading_deg, 360.0)};
 }
+
+nlohmann::json footstepsJson(const FootstepStats& f) {
+    return {{"qp_solves", f.qp_solves}, {"qp_failures", f.qp_failures}, {"adjustments", f.adjustments},
+            {"rejected", f.rejected}, {"early_touchdowns", f.early_touchdowns},
+            {"late_touchdowns", f.late_touchdowns}, {"reach_limits", f.reach_limits},
+            {"max_step_shift_m", f.max_step_shift_m}, {"max_timing_shift_s", f.max_timing_shift_s}};
+}
+
+nlohmann::json walkingJson(const WalkingStats& w, const std::optional<WalkEnd>& end) {
+    const auto [stance_max, stance_mean, swing_max] = w.worst();
+    nlohmann::json out = {{"touchdowns", w.touchdowns},
+                          {"bounces", w.bounces},
+                          {"distance_m", w.distance_m},
+                          {"end_feet_midpoint_m", {w.end_feet_midpoint_m.x(), w.end_feet_midpoint_m.y()}},
+                          {"end_heading_deg", w.end_heading_deg},
+                          {"min_zmp_margin_m", w.min_zmp_margin_m},
+                          {"zmp_inside_share", w.zmp_inside_share},
+                          {"single_support_ticks", w.single_support_ticks},
+                          {"max_foot_slip_m", w.max_foot_slip_m},
+                          {"peak_foot_fz_N", w.peak_foot_fz_N},
+                          {"stance_max_abs_error_rad", stance_max},
+                          {"stance_worst_mean_abs_error_rad", stance_mean},
+                          {"swing_max_abs_error_rad", swing_max},
+                          {"sole_length_m", w.sole_length_m},
+                    {"sole_width_m", w.sole_width_m}};
+    if (end) {  // where the footsteps were commanded to end, and how far from it the walk did
+        const WalkEnd& e = *end;
+        const EndError off = endError(w, e);
+        out["commanded_end"] = {{"feet_midpoint_m", {e.feet_midpoint_m.x(), e.feet_midpoint_m.y()}},
+                                {"heading_deg", e.heading_deg},
+                                {"position_error_m", off.position_m},
+                                {"heading_error_deg", off.heading_deg}};
+    }
+    return out;
+}
+
+nlohmann::json jointsJson(const RunSummary& s) {
+    nlohmann::json joints = nlohmann::json::object();
+    for (int i = 0; i < kNumJoints; ++i) {
+        const JointStats& st = s.joints[i];
+        joints[jointNames()[i]] = {{"max_abs_error_rad", st.max_abs_error},
+                                   {"mean_abs_error_rad", st.meanAbsError()},
+                                   {"desired_range_rad", {st.des_min, st.des_max}},
+                                   {"valve_roughness", st.valveRoughness()}};
+    }
+    return joints;
+}
+
+nlohmann::json disturbancesJson(const RunSummary& s) {
+    nlohmann::json d = nlohmann::json::array();
+    for (const Push& p : s.pushes) {
+        const Eigen::Vector3d imp = pushImpulse(p);
+        d.push_back({{"type", "push"}, {"body", p.body}, {"point_m", {p.point.x(), p.point.y(), p.point.z()}},
+                     {"force_N", {p.force_N.x(), p.force_N.y(), p.force_N.z()}},
+                     {"impulse_Ns", {imp.x(), imp.y(), imp.z()}}, {"start_s", p.start_s},
+                     {"duration_s", p.duration_s}, {"period_s", p.period_s}, {"count", p.count}});
+    }
+    for (const ValveFault& f : s.valve_faults) {
+        nlohmann::json v = {{"type", "valve_fault"}, {"joint", jointNames()[f.joint]},
+                            {"mode", f.mode == ValveFaultMode::Stuck ? "stuck" : "offset"},
+                            {"start_s", f.start_s},
+                            {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
+                                                                       : nlohmann::json(nullptr)}};
+        if (f.mode == ValveFaultMode::Offset) v["offset"] = f.offset;
+        else v["command"] = f.command ? nlohmann::json(*f.command) : nlohmann::json("held");
+        d.push_back(v);
+    }
+    for (const SensorFault& f : s.sensor_faults) {
+        nlohmann::json v = {{"type", "sensor_fault"}, {"reading", sensorChannelName(f.channel)},
+                            {"mode", sensorFaultModeName(f.mode)}, {"start_s", f.start_s},
+                            {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
+                                                                       : nlohmann::json(nullptr)}};
+        if (isJointReading(f.channel))
+            v["joint"] = jointNames()[f.index];
+        else
+            v["axis"] = std::string(1, char('x' + f.axis));
+        if (isSoleReading(f.channel))
+            v["foot"] = f.index == 0 ? "left" : "right";
+        if (f.mode != SensorFaultMode::Stuck) v["value"] = f.value;
+        d.push_back(v);
+    }
+    return d;
+}
+
+nlohmann::json terrainJson(const Terrain& terrain) {
+    nlohmann::json t = nlohmann::json::array();
+    constexpr double deg = 180 / 3.14159265358979323846;
+    for (const FloorStep& st : terrain.steps) t.push_back({{"type", "step"}, {"x_m", st.x_m}, {"height_m", st.height_m}});
+    for (const FloorSlope& sl : terrain.slopes)
+        t.push_back({{"type", "slope"}, {"grade_x_deg", sl.grade_x_rad * deg}, {"grade_y_deg", sl.grade_y_rad * deg},
+                     {"start_x_m", sl.start_x_m}});
+    for (const SoftPatch& sp : terrain.patches)
+        t.push_back({{"type", "soft_patch"}, {"x_m", {sp.x_min_m, sp.x_max_m}}, {"y_m", {sp.y_min_m, sp.y_max_m}},
+                     {"stiffness_scale", sp.stiffness_scale}});
+    return t;
+}
+
+nlohmann::json paperJson(const PaperTable& paper) {
+    nlohmann::json pj = nlohmann::json::object();
+    for (const auto& [name, mm] : paper.joints)
+        pj[name] = {{"max_abs_error_rad", mm.first}, {"mean_abs_error_rad", mm.second}};
+    return {{"title", paper.title}, {"joints", pj}};
+}
 }  // namespace
 
 nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>& paper) {
@@ -58,41 +161,8 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                            {"y", {s.pelvis_min[1], s.pelvis_max[1]}},
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
-    if (s.footsteps) {
-        const FootstepStats& f = *s.footsteps;
-        j["footsteps"] = {{"qp_solves", f.qp_solves}, {"qp_failures", f.qp_failures}, {"adjustments", f.adjustments},
-                          {"rejected", f.rejected},
-                          {"early_touchdowns", f.early_touchdowns}, {"late_touchdowns", f.late_touchdowns},
-                          {"reach_limits", f.reach_limits}, {"max_step_shift_m", f.max_step_shift_m},
-                          {"max_timing_shift_s", f.max_timing_shift_s}};
-    }
-    if (s.walking) {
-        const WalkingStats& w = *s.walking;
-        const auto [stance_max, stance_mean, swing_max] = w.worst();
-        j["walking"] = {{"touchdowns", w.touchdowns},
-                        {"bounces", w.bounces},
-                        {"distance_m", w.distance_m},
-                        {"end_feet_midpoint_m", {w.end_feet_midpoint_m.x(), w.end_feet_midpoint_m.y()}},
-                        {"end_heading_deg", w.end_heading_deg},
-                        {"min_zmp_margin_m", w.min_zmp_margin_m},
-                        {"zmp_inside_share", w.zmp_inside_share},
-                        {"single_support_ticks", w.single_support_ticks},
-                        {"max_foot_slip_m", w.max_foot_slip_m},
-                        {"peak_foot_fz_N", w.peak_foot_fz_N},
-                        {"stance_max_abs_error_rad", stance_max},
-                        {"stance_worst_mean_abs_error_rad", stance_mean},
-                        {"swing_max_abs_error_rad", swing_max},
-                        {"sole_length_m", w.sole_length_m},
-                        {"sole_width_m", w.sole_width_m}};
-        if (s.commanded_end) {  // where the footsteps were commanded to end, and how far from it the walk did
-            const WalkEnd& e = *s.commanded_end;
-            const EndError off = endError(w, e);
-            j["walking"]["commanded_end"] = {{"feet_midpoint_m", {e.feet_midpoint_m.x(), e.feet_midpoint_m.y()}},
-                                             {"heading_deg", e.heading_deg},
-                                             {"position_error_m", off.position_m},
-                                             {"heading_error_deg", off.heading_deg}};
-        }
-    }
+    if (s.footsteps) j["footsteps"] = footstepsJson(*s.footsteps);
+    if (s.walking) j["walking"] = walkingJson(*s.walking, s.commanded_end);
     if (s.estimator)
         j["estimator"] = {{"position_rms_m", s.estimator->positionRms()},
                           {"velocity_rms_mps", s.estimator->velocityRms()},
@@ -104,15 +174,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
     j["wall_limited"] = s.wall_limited;
     j["output_error"] = s.output_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.output_error);
     j["blend_crossings"] = {{"left", s.blend_crossings[0].count()}, {"right", s.blend_crossings[1].count()}};
-    nlohmann::json joints = nlohmann::json::object();
-    for (int i = 0; i < kNumJoints; ++i) {
-        const JointStats& st = s.joints[i];
-        joints[jointNames()[i]] = {{"max_abs_error_rad", st.max_abs_error},
-                                   {"mean_abs_error_rad", st.meanAbsError()},
-                                   {"desired_range_rad", {st.des_min, st.des_max}},
-                                   {"valve_roughness", st.valveRoughness()}};
-    }
-    j["joints"] = joints;
+    j["joints"] = jointsJson(s);
     const WorstJoints w = s.worst();
     j["worst_max_abs_error_rad"] = w.max_rad;
     j["worst_mean_abs_error_rad"] = w.mean_rad;
@@ -129,65 +191,15 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                              {"opposite_swing_m", z.opposite_swing_m}});
         j["zmp_steps"] = steps;
     }
-    if (!s.pushes.empty() || !s.valve_faults.empty() || !s.sensor_faults.empty()) {
-        nlohmann::json d = nlohmann::json::array();
-        for (const Push& p : s.pushes) {
-            const Eigen::Vector3d imp = pushImpulse(p);
-            d.push_back({{"type", "push"}, {"body", p.body}, {"point_m", {p.point.x(), p.point.y(), p.point.z()}},
-                         {"force_N", {p.force_N.x(), p.force_N.y(), p.force_N.z()}},
-                         {"impulse_Ns", {imp.x(), imp.y(), imp.z()}}, {"start_s", p.start_s},
-                         {"duration_s", p.duration_s}, {"period_s", p.period_s}, {"count", p.count}});
-        }
-        for (const ValveFault& f : s.valve_faults) {
-            nlohmann::json v = {{"type", "valve_fault"}, {"joint", jointNames()[f.joint]},
-                                {"mode", f.mode == ValveFaultMode::Stuck ? "stuck" : "offset"},
-                                {"start_s", f.start_s},
-                                {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
-                                                                           : nlohmann::json(nullptr)}};
-            if (f.mode == ValveFaultMode::Offset) v["offset"] = f.offset;
-            else v["command"] = f.command ? nlohmann::json(*f.command) : nlohmann::json("held");
-            d.push_back(v);
-        }
-        for (const SensorFault& f : s.sensor_faults) {
-            nlohmann::json v = {{"type", "sensor_fault"}, {"reading", sensorChannelName(f.channel)},
-                                {"mode", sensorFaultModeName(f.mode)}, {"start_s", f.start_s},
-                                {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
-                                                                           : nlohmann::json(nullptr)}};
-            if (isJointReading(f.channel))
-                v["joint"] = jointNames()[f.index];
-            else
-                v["axis"] = std::string(1, char('x' + f.axis));
-            if (isSoleReading(f.channel))
-                v["foot"] = f.index == 0 ? "left" : "right";
-            if (f.mode != SensorFaultMode::Stuck) v["value"] = f.value;
-            d.push_back(v);
-        }
-        j["disturbances"] = d;
-    }
-    if (!s.terrain.flat()) {
-        nlohmann::json t = nlohmann::json::array();
-        constexpr double deg = 180 / 3.14159265358979323846;
-        for (const FloorStep& st : s.terrain.steps) t.push_back({{"type", "step"}, {"x_m", st.x_m}, {"height_m", st.height_m}});
-        for (const FloorSlope& sl : s.terrain.slopes)
-            t.push_back({{"type", "slope"}, {"grade_x_deg", sl.grade_x_rad * deg}, {"grade_y_deg", sl.grade_y_rad * deg},
-                         {"start_x_m", sl.start_x_m}});
-        for (const SoftPatch& sp : s.terrain.patches)
-            t.push_back({{"type", "soft_patch"}, {"x_m", {sp.x_min_m, sp.x_max_m}}, {"y_m", {sp.y_min_m, sp.y_max_m}},
-                         {"stiffness_scale", sp.stiffness_scale}});
-        j["terrain"] = t;
-    }
+    if (!s.pushes.empty() || !s.valve_faults.empty() || !s.sensor_faults.empty()) j["disturbances"] = disturbancesJson(s);
+    if (!s.terrain.flat()) j["terrain"] = terrainJson(s.terrain);
     if (s.plant.any()) {
         const PlantScaling& k = s.plant;
         j["plant"] = {{"mass_scale", k.mass}, {"link_mass_scale", k.link_mass}, {"actuator_a_scale", k.actuator_a},
                       {"actuator_b_scale", k.actuator_b}, {"actuator_c_scale", k.actuator_c},
                       {"pad_stiffness_scale", k.pad_stiffness}, {"pad_loss_scale", k.pad_loss}};
     }
-    if (paper) {
-        nlohmann::json pj = nlohmann::json::object();
-        for (const auto& [name, mm] : paper->joints)
-            pj[name] = {{"max_abs_error_rad", mm.first}, {"mean_abs_error_rad", mm.second}};
-        j["paper"] = {{"title", paper->title}, {"joints", pj}};
-    }
+    if (paper) j["paper"] = paperJson(*paper);
     return j;
 }
 

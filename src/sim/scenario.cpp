@@ -1,15 +1,12 @@
 #include "hydroleg/sim/scenario.h"
 
-#include "hydroleg/io/yaml_override.h"
-
-#include "hydroleg/io/yaml_check.h"
-#include "hydroleg/motion/motion_settings.h"
 #include "hydroleg/contact/terrain_settings.h"
 #include "hydroleg/disturbance/disturbance_settings.h"
+#include "hydroleg/io/yaml_check.h"
+#include "hydroleg/io/yaml_override.h"
+#include "hydroleg/motion/motion_settings.h"
 #include "hydroleg/sensors/sensor_settings.h"
 
-#include <algorithm>
-#include <complex>
 #include <filesystem>
 
 namespace hydroleg {

@@ -280,9 +280,7 @@ Eigen::Vector3d AdaptiveWalkingMotion::footAt(bool left, double t) const {
     }
     const StepState& st = steps_[i];
     if (st.landed && t >= st.land_t) {
-        // pressed onto the floor found (or kept) no faster than settle_mps, in settle_s at least
-        const double settle = std::max(p_.adaptive.settle_s, std::abs(st.ground - st.land_z) / p_.adaptive.settle_mps);
-        const double z = st.land_z + (st.ground - st.land_z) * smoothstep5((t - st.land_t) / settle);
+        const double z = st.land_z + (st.ground - st.land_z) * smoothstep5((t - st.land_t) / st.settle_s);
         return {st.land_xy.x(), st.land_xy.y(), z};
     }
     const double td = st.path.touchdown();
@@ -426,6 +424,8 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
                 (ankle_rest_z_[foot] - ankle_rest_z_[other]);
     if (!p_.adaptive.follow_floor || std::abs(st.ground - st.ground_from) < p_.adaptive.floor_band_m)
         st.ground = st.ground_from;  // the same floor
+    // pressed onto the floor found (or kept) no faster than settle_mps, in settle_s at least
+    st.settle_s = std::max(p_.adaptive.settle_s, std::abs(st.ground - st.land_z) / p_.adaptive.settle_mps);
     const double early = s.touchdown_s - t;  // > 0 early; late only past late_after_s
     const Eigen::Vector2d moved = st.land_xy - s.to;
     if (early <= kTouchdownMarginS && moved.norm() < p_.adaptive.step_threshold_m &&

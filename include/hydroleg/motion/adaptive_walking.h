@@ -65,6 +65,7 @@ private:
         double ground_from = 0;  ///< the floor height it lifts from [m]
         bool landed = false;     ///< a sensed touchdown
         double land_t = 0, land_z = 0, ground = 0;
+        double settle_s = 0;  ///< how long it takes from land_z onto ground [s]
         Eigen::Vector2d land_xy = Eigen::Vector2d::Zero();
         bool reaching = false, reach_limit = false;  ///< lowered on since reach_t; all the way
         double reach_t = 0, waited_t = 0;

@@ -31,11 +31,16 @@ JOBS="${JOBS:-$(nproc)}"
 # No interposition: calls inside the library stay direct and inlinable, as in an executable.
 FLAGS="-O3 -DNDEBUG -fPIC -fno-semantic-interposition"
 LINK_NAME=simbody
+# SimTK::lapackInverse() (the floating base's 6x6 articulated inertia, twice a step) goes through
+# hydroleg's copy of reference LAPACK's unblocked DGETRF + DGETRI (the same operations in the same
+# order, so the same bits, without the library's calls: include/hydroleg/util/small_lu_inverse.h,
+# held to the library bit for bit by tests/util/test_small_lu_inverse.cpp). Its text is in the key.
+LU_HEADER="$ROOT/include/hydroleg/util/small_lu_inverse.h"
 CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$FLAGS" "-DCMAKE_C_FLAGS=$FLAGS"
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
             -DBUILD_VISUALIZER=OFF -DINSTALL_DOCS=OFF -DBUILD_STATIC_LIBRARIES=ON
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DCMAKE_INSTALL_LIBDIR=lib)
-STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]} $(c++ --version | head -1) $(cc --version | head -1)"
+STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]} $(c++ --version | head -1) $(cc --version | head -1) lu:$(sha256sum < "$LU_HEADER" | cut -c1-16)"
 KEY="$(printf '%s' "$STAMP_TEXT" | sha256sum | cut -c1-16)"
 LINK="$ROOT/.deps/$LINK_NAME"
 if [ $# -ge 1 ]; then
@@ -92,6 +97,14 @@ if [ -n "${FETCH_ONLY:-}" ]; then  # FETCH_ONLY=1: the download checked, nothing
 fi
 tar -xf "$WORK/$TARBALL" -C "$WORK"
 SRC="$(find "$WORK" -mindepth 1 -maxdepth 1 -type d -name 'simbody-*')"
+# the lapackInverse hook (see LU_HEADER above): the header beside Simbody's own, one call before
+# LAPACK's, which still answers for a singular matrix (its error unchanged) and other sizes
+internal="$SRC/SimTKcommon/SmallMatrix/include/SimTKcommon/internal"
+cp "$LU_HEADER" "$internal/hydroleg_small_lu_inverse.h"
+sed -i -e '2a #include "SimTKcommon/internal/hydroleg_small_lu_inverse.h"' \
+       -e 's|^    int ipiv\[M\], info;$|&\n    if (hydroleg_small_lu::tryInvertLikeLapack<M>(rawData)) return inv;|' "$internal/SmallMatrixMixed.h"
+[ "$(grep -c hydroleg_small_lu "$internal/SmallMatrixMixed.h")" -eq 2 ] \
+  || { echo "build-simbody: SmallMatrixMixed.h is not as expected; the lapackInverse hook did not apply" >&2; exit 1; }
 rm -rf "$PREFIX"
 mkdir -p "$(dirname "$PREFIX")"
 cmake -S "$SRC" -B "$WORK/build" -DCMAKE_INSTALL_PREFIX="$PREFIX" "${CMAKE_ARGS[@]}" > "$WORK/cmake.log" 2>&1 \

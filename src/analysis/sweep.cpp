@@ -192,7 +192,7 @@ std::vector<SweepPlanCell> planSweepCells(const std::vector<std::string>& scenar
 }
 
 void checkSweepable(const Scenario& sc) {
-    if (sc.motion != MotionKind::PelvisMotion)
+    if (sc.motion.kind != MotionKind::PelvisMotion)
         throw InputError(sc.file, "--peak-to-peak / --frequencies need an up_down or side_to_side motion "
                                    "(sweep other keys with --set KEY=V1,V2,...)");
 }
@@ -204,9 +204,9 @@ SweepCell notRunCell(const SweepPlanCell& cell) {
     c.set = cell.set;
     c.sample = cell.sample;
     c.seed = cell.seed;
-    if (cell.scenario.motion == MotionKind::PelvisMotion) {
-        c.peak_to_peak_m = cell.scenario.pelvis.peak_to_peak_m;
-        c.frequency_hz = cell.scenario.pelvis.frequency_hz;
+    if (cell.scenario.motion.kind == MotionKind::PelvisMotion) {
+        c.peak_to_peak_m = cell.scenario.motion.pelvis.peak_to_peak_m;
+        c.frequency_hz = cell.scenario.motion.pelvis.frequency_hz;
     }
     c.not_run = true;
     return c;
@@ -235,8 +235,8 @@ SweepCell sweepCellFromSummary(const SweepPlanCell& cell, const nlohmann::json& 
         c.zmp_y_min_m = j.at("zmp_y_range_m")[0].get<double>();
         c.zmp_y_max_m = j.at("zmp_y_range_m")[1].get<double>();
     }
-    if (cell.scenario.motion == MotionKind::PelvisMotion) {
-        const char* axis = cell.scenario.pelvis.type == PelvisMotionType::UpDown ? "z" : "y";
+    if (cell.scenario.motion.kind == MotionKind::PelvisMotion) {
+        const char* axis = cell.scenario.motion.pelvis.type == PelvisMotionType::UpDown ? "z" : "y";
         const nlohmann::json& r = j.at("pelvis_range_m").at(axis);
         c.pelvis_peak_to_peak_m = r[1].get<double>() - r[0].get<double>();
     }

@@ -17,7 +17,7 @@ namespace hydroleg {
 
 ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& model,
                                       const std::string& out_dir) {
-    if (sc.motion != MotionKind::PelvisStep)
+    if (sc.motion.kind != MotionKind::PelvisStep)
         throw InputError(sc.file, "zmp-identify needs a scenario with motion type pelvis_step");
     if (sc.plant.any())
         refuseScenarioKey(sc, "plant", "zmp-identify fits the nominal model's pendulum, and --write keeps it in the model "
@@ -37,7 +37,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     {
         Humanoid robot(model, Support::Ground, 0);
         robot.system().realizeTopology();
-        const PelvisStepMotion motion(run.pelvis_step, model.legGeometry(true), model.legGeometry(false));
+        const PelvisStepMotion motion(run.motion.pelvis_step, model.legGeometry(true), model.legGeometry(false));
         SimTK::State s = robot.makeStandingState(motion.targets(0).q);
         robot.system().realize(s, SimTK::Stage::Position);
         known.com_height_m = robot.matter().calcSystemMassCenterLocationInGround(s)[2];
@@ -58,7 +58,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     // Measure from the settled stance: subtract the ZMP's offset before the step.
     double p0 = 0;
     int n0 = 0;
-    for (size_t k = 0; k < ts.size() && ts[k] < sc.settle_s + sc.pelvis_step.start_s; ++k, ++n0) p0 += ps[k];
+    for (size_t k = 0; k < ts.size() && ts[k] < sc.settle_s + sc.motion.pelvis_step.start_s; ++k, ++n0) p0 += ps[k];
     if (n0 > 0) p0 /= n0;
     for (double& v : ps) v -= p0;
 
@@ -72,7 +72,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     id.samples = static_cast<int>(ts.size());
     id.out_dir = out_dir;
     // the measured ringing itself, after the step has ended (independent of the fit)
-    id.ringing = measureRingDown(ts, ps, sc.settle_s + sc.pelvis_step.start_s + sc.pelvis_step.transition_s);
+    id.ringing = measureRingDown(ts, ps, sc.settle_s + sc.motion.pelvis_step.start_s + sc.motion.pelvis_step.transition_s);
     return id;
 }
 

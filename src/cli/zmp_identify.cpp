@@ -45,7 +45,7 @@ int zmpIdentifyCommand(const IdentifyArgs& a) {
         std::cout << j.dump(2) << "\n";
     } else {
         std::printf("Pendulum of the ZMP controller, fitted to the ZMP's response to a %.3f m pelvis step\n",
-                    sc.pelvis_step.step_y_m);
+                    sc.motion.pelvis_step.step_y_m);
         std::printf("  mass %.3f kg, mass-centre height %.4f m (Simbody, standing)\n", p.mass_kg, p.com_height_m);
         std::printf("  spring K = %.6g N·m/rad (m·g·h = %.1f), damper c = %.4g N·m·s/rad, pelvis share α = %.4f\n",
                     p.stiffness_Nm_per_rad, p.mass_kg * p.gravity_mps2 * p.com_height_m, p.damping_Nms_per_rad,

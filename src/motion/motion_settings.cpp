@@ -1,5 +1,7 @@
 #include "hydroleg/motion/motion_settings.h"
 
+#include "hydroleg/motion/motion_registry.h"
+
 #include <complex>
 #include <string>
 #include <vector>
@@ -174,37 +176,42 @@ void readZmpControl(YamlMap& m, ZmpControlParams& z) {
 
 }  // namespace
 
+void readWalkingGaitKeys(YamlMap& block, MotionSettings& s) { readGait(block, s.gait); }
+
+void readUpDownKeys(YamlMap& block, MotionSettings& s) {
+    s.pelvis.type = PelvisMotionType::UpDown;
+    readPelvisMotion(block, s.pelvis);
+}
+
+void readSideToSideKeys(YamlMap& block, MotionSettings& s) {
+    s.pelvis.type = PelvisMotionType::SideToSide;
+    readPelvisMotion(block, s.pelvis);
+}
+
+void readPelvisStepKeys(YamlMap& block, MotionSettings& s) {
+    PelvisStepParams& p = s.pelvis_step;
+    p.step_y_m = block.required("step_y_m").asDouble(-0.1, 0.1);
+    if (auto f = block.optional("start_s")) p.start_s = f->asDouble(0, 3600);
+    if (auto f = block.optional("transition_s")) p.transition_s = f->asDouble(1e-3, 10);
+    if (auto f = block.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
+}
+
+void readZmpControlKeys(YamlMap& block, MotionSettings& s) { readZmpControl(block, s.zmp); }
+
+void readGroundWalkingKeys(YamlMap& block, MotionSettings& s) { readGroundWalking(block, s.walking); }
+
 MotionSettings readMotionSettings(YamlMap& top, bool on_ground) {
     MotionSettings s;
     YamlMap motion(top.required("motion"));
     const YamlField type = motion.required("type");
-    const std::string t =
-        type.asChoice({"walking_gait", "up_down", "side_to_side", "pelvis_step", "zmp_control", "ground_walking"});
-    if (t != "walking_gait" && !on_ground)
-        type.fail(t + " moves the pelvis over the feet: it needs support: ground");
-    if (t == "ground_walking") {
-        s.kind = MotionKind::GroundWalking;
-        readGroundWalking(motion, s.walking);
-    } else if (t == "pelvis_step") {
-        s.kind = MotionKind::PelvisStep;
-        PelvisStepParams& p = s.pelvis_step;
-        p.step_y_m = motion.required("step_y_m").asDouble(-0.1, 0.1);
-        if (auto f = motion.optional("start_s")) p.start_s = f->asDouble(0, 3600);
-        if (auto f = motion.optional("transition_s")) p.transition_s = f->asDouble(1e-3, 10);
-        if (auto f = motion.optional("leg_height_m")) p.leg_height_m = f->asDouble(0.45, 0.75);
-    } else if (t == "zmp_control") {
-        s.kind = MotionKind::ZmpControl;
-        readZmpControl(motion, s.zmp);
-    } else if (t == "walking_gait") {
-        if (on_ground)
-            type.fail("walking_gait is an in-air trial: it needs support: fixed_pelvis");
-        s.kind = MotionKind::WalkingGait;
-        readGait(motion, s.gait);
-    } else {
-        s.kind = MotionKind::PelvisMotion;
-        s.pelvis.type = t == "up_down" ? PelvisMotionType::UpDown : PelvisMotionType::SideToSide;
-        readPelvisMotion(motion, s.pelvis);
-    }
+    const MotionEntry& entry = motionEntry(type.asChoice(motionNames()));
+    if (entry.in_air && on_ground)
+        type.fail(entry.name + " is an in-air trial: it needs support: fixed_pelvis");
+    if (!entry.in_air && !on_ground)
+        type.fail(entry.name + " moves the pelvis over the feet: it needs support: ground");
+    s.type = entry.name;
+    s.kind = entry.kind;
+    entry.read(motion, s);
     motion.finish();
     return s;
 }

@@ -194,7 +194,7 @@ RunRecorder::RunRecorder(const Scenario& sc, RowSink* csv, TrajectoryTable* tabl
     if (csv || table)
         csv_.emplace(csv, table, activeColumns(annotated, ground, sc.controller.feedforward), sc.output.log_every,
                      summary);
-    if (sc.motion == MotionKind::GroundWalking) walking_.emplace(model, sc.settle_s, summary);
+    if (sc.motion.kind == MotionKind::GroundWalking) walking_.emplace(model, sc.settle_s, summary);
     if (annotated) zmp_.emplace(sc.settle_s);
 }
 

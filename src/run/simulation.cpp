@@ -293,8 +293,8 @@ void integrate(const Scenario& sc, const RunOptions& opts, double end, RunParts&
 void finishRun(const Scenario& sc, RunParts& p, RunSummary& summary) {
     summary.footsteps = p.motion->footstepStats();
     summary.commanded_end = p.motion->commandedEnd();
-    if (sc.motion == MotionKind::ZmpControl)
-        summary.zmp_steps = zmpStepReport(sc.zmp, p.recorder->zmpTrace()->t, p.recorder->zmpTrace()->zmp_y,
+    if (sc.motion.kind == MotionKind::ZmpControl)
+        summary.zmp_steps = zmpStepReport(sc.motion.zmp, p.recorder->zmpTrace()->t, p.recorder->zmpTrace()->zmp_y,
                                           summary.duration_s - sc.settle_s);
     if (p.frames) {
         summary.frames = p.frames->frames();

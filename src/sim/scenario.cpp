@@ -154,16 +154,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::
     if (auto h = top.optional("pelvis_height_m")) s.pelvis_height_m = h->asDouble(0.2, 5);
     readGround(top, s);
 
-    {
-        MotionSettings m = readMotionSettings(top, s.support == Support::Ground);
-        s.motion = m.kind;
-        s.gait = m.gait;
-        s.pelvis = m.pelvis;
-        s.pelvis_step = m.pelvis_step;
-        s.walking = std::move(m.walking);
-        s.zmp = std::move(m.zmp);
-    }
-    s.controller = readControllerSettings(top, s.support == Support::Ground, s.motion == MotionKind::GroundWalking);
+    s.motion = readMotionSettings(top, s.support == Support::Ground);
+    s.controller = readControllerSettings(top, s.support == Support::Ground, s.motion.kind == MotionKind::GroundWalking);
     readIntegrator(top, s);
     readOutput(top, s);
     if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});

@@ -54,7 +54,7 @@ TEST_CASE("sweep axes: lists, START:STOP:N, and bad arguments named") {
     REQUIRE(cells.size() == 4);  // 2 lengths x 2 linked pairs, not 2 x 2 x 2
     CHECK(cells[1].set == KeyValues{{"motion.step_length_m", "0.2"}, {"motion.step_period_s", "1.2"}, {"duration_s", "17.5"}});
     CHECK(cells[1].scenario.duration_s == 17.5);
-    CHECK(cells[1].scenario.walking.step_period_s == 1.2);
+    CHECK(cells[1].scenario.motion.walking.step_period_s == 1.2);
     CHECK_THROWS_AS(planSweepCells({kSource + "/scenarios/walking_ground.yaml"},
                                    {l, parseSweepAxis("duration_s=10,12")}, test::scratchDir("sweep_twice").string()),
                     InputError);
@@ -77,8 +77,8 @@ TEST_CASE("sweep cells: one resolved file per combination, loaded strictly, the 
     CHECK(cells[2].set == KeyValues{{"motion.frequency_hz", "0.6"}, {"ground.loss_factor", "0"}});
     CHECK(cells[5].scenario.name == "side_to_side_fixed");
     CHECK(fs::path(cells[5].file).filename() == "0005_side_to_side_fixed.yaml");
-    CHECK(cells[2].scenario.pelvis.frequency_hz == 0.6);
-    CHECK(cells[2].scenario.pelvis.peak_to_peak_m == 0.08);  // the rest as the file says
+    CHECK(cells[2].scenario.motion.pelvis.frequency_hz == 0.6);
+    CHECK(cells[2].scenario.motion.pelvis.peak_to_peak_m == 0.08);  // the rest as the file says
     REQUIRE(cells[1].scenario.ground.loss_factor.has_value());
     CHECK(*cells[1].scenario.ground.loss_factor == 0.3);      // a block the file does not have
     CHECK(fs::equivalent(cells[0].scenario.model_file, kSource + "/models/hydroleg_humanoid.yaml"));

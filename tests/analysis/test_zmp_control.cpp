@@ -66,7 +66,7 @@ TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away 
         CAPTURE(file);
         Scenario sc = loadScenario(kSource + "/scenarios/" + file);
         sc.output.render.enabled = false;
-        sc.zmp.reference.resize(1);  // the first step only: +4 cm at motion time 0.5 s
+        sc.motion.zmp.reference.resize(1);  // the first step only: +4 cm at motion time 0.5 s
         const RobotModel model = loadRobotModel(sc.model_file);
         REQUIRE(model.zmp_pendulum.has_value());
         RunOptions o;

@@ -62,7 +62,7 @@ TEST_CASE("a stuck valve holds the command it had over its window; the controlle
     f.start_s = 1.0;
     f.duration_s = 0.5;
     st.sc.valve_faults = {f};
-    st.sc.pelvis.peak_to_peak_m = 0.1;  // moving, so the commands change
+    st.sc.motion.pelvis.peak_to_peak_m = 0.1;  // moving, so the commands change
     st.sc.settle_s = 0.5;
     const fs::path d = test::scratchDir("rb_valve");
     const auto [summary, csv] = st.run(d, 2.0);

@@ -197,7 +197,7 @@ TEST_CASE("in-air walking meets the paper's Table III on every joint (the headli
     // ... on a real gait: hip pitch spans ≥ 0.25 rad, knee ≥ 0.3 rad, at least four steps.
     CHECK(s.joints[2].des_max - s.joints[2].des_min >= 0.25);
     CHECK(s.joints[3].des_max - s.joints[3].des_min >= 0.3);
-    CHECK(s.duration_s - l.sc.settle_s >= 4 * l.sc.gait.step_period_s);
+    CHECK(s.duration_s - l.sc.settle_s >= 4 * l.sc.motion.gait.step_period_s);
 }
 
 TEST_CASE("summary.json has the keys of docs/outputs.md") {
@@ -505,9 +505,9 @@ TEST_CASE("side to side with switching: the blends cross about once per half cyc
 
 TEST_CASE("walking on the ground: two steps, the load moving from leg to leg, and standing at the end") {
     Loaded w = onGround("walking_ground.yaml");
-    w.sc.walking.steps = 2;  // half a step with the right foot, then the left alongside
-    const double duration = w.sc.settle_s + w.sc.walking.start_s + 2 * w.sc.walking.step_period_s +
-                            w.sc.walking.end_s + 0.5;
+    w.sc.motion.walking.steps = 2;  // half a step with the right foot, then the left alongside
+    const double duration = w.sc.settle_s + w.sc.motion.walking.start_s + 2 * w.sc.motion.walking.step_period_s +
+                            w.sc.motion.walking.end_s + 0.5;
     const fs::path d = test::scratchDir("walk2");
     const RunSummary s = runQuiet(w, duration, d);
     CHECK_FALSE(s.fell);
@@ -536,7 +536,7 @@ TEST_CASE("walking on the ground: two steps, the load moving from leg to leg, an
     CHECK(s.walking->worst()[0] <= 0.01);
     CHECK(s.walking->worst()[1] <= 0.003);
     Loaded eq5 = onGround("walking_ground_eq5.yaml");
-    eq5.sc.walking.steps = 2;
+    eq5.sc.motion.walking.steps = 2;
     const RunSummary e = runQuiet(eq5, duration);
     CHECK_FALSE(e.fell);
     REQUIRE(e.walking.has_value());
@@ -644,7 +644,7 @@ TEST_CASE("two runs into one --out folder: the second refuses with exit 2 and na
 
 TEST_CASE("a pose out of reach is bad input before the run starts, naming the file, the time and the legs") {
     Loaded l = onGround("up_down.yaml");
-    l.sc.pelvis.peak_to_peak_m = 0.2;  // ±0.1 m over 0.70 m legs that reach 0.7625 m
+    l.sc.motion.pelvis.peak_to_peak_m = 0.2;  // ±0.1 m over 0.70 m legs that reach 0.7625 m
     const fs::path d = fs::temp_directory_path() / "hydroleg_out_of_reach";
     fs::remove_all(d);
     fs::create_directories(d);

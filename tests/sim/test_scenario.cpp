@@ -90,7 +90,7 @@ TEST_CASE("the shipped scenario and model load") {
     const Scenario s = loadScenario(kSource + "/scenarios/in_air_walking.yaml");
     CHECK(s.name == "in_air_walking");
     CHECK(s.controller.rate_hz == 1000);
-    CHECK(s.gait.step_length_m == 0.25);
+    CHECK(s.motion.gait.step_length_m == 0.25);
     const RobotModel m = loadRobotModel(s.model_file);
     CHECK(m.groups.size() == 7);
     CHECK(m.paper_knee_gains.high.k1 == doctest::Approx(1622522.69));
@@ -236,10 +236,10 @@ TEST_CASE("zmp_control, pelvis_step and ground blocks load strictly") {
         "{type: zmp_control, reference: [{time_s: 0.5, zmp_y_m: 0.03}, {time_s: 2.0, zmp_y_m: 0}],"
         " design: {method: pole_placement, poles: [[-4, 3], [-4, -3], [-6, 0], [-7, 0]]}}";
     const Scenario s = loadScenario(sc.write("z.yaml", groundScenario(ok, "ground: {stiffness_N_per_m: 9.0e4}\n")));
-    CHECK(s.motion == MotionKind::ZmpControl);
-    CHECK(s.zmp.reference.size() == 2);
-    CHECK(s.zmp.design.method == ZmpControllerDesign::Method::PolePlacement);
-    CHECK(s.zmp.design.poles[1] == std::complex<double>(-4, -3));
+    CHECK(s.motion.kind == MotionKind::ZmpControl);
+    CHECK(s.motion.zmp.reference.size() == 2);
+    CHECK(s.motion.zmp.design.method == ZmpControllerDesign::Method::PolePlacement);
+    CHECK(s.motion.zmp.design.poles[1] == std::complex<double>(-4, -3));
     REQUIRE(s.ground.stiffness_N_per_m.has_value());
     CHECK(*s.ground.stiffness_N_per_m == 9.0e4);
     // An unstable pole, steps out of order, a misspelt design key, a ground block in the air.
@@ -253,7 +253,7 @@ TEST_CASE("zmp_control, pelvis_step and ground blocks load strictly") {
                                                  "support: fixed_pelvis\nground: {stiffness_N_per_m: 1e5}\n")))
               .find("support: ground") != std::string::npos);
     const Scenario p = loadScenario(sc.write("p.yaml", groundScenario("{type: pelvis_step, step_y_m: 0.01}")));
-    CHECK(p.motion == MotionKind::PelvisStep);
+    CHECK(p.motion.kind == MotionKind::PelvisStep);
     CHECK(errorOf(sc.write("q.yaml", groundScenario("{type: pelvis_step}"))).find("step_y_m") != std::string::npos);
 }
 
@@ -456,16 +456,16 @@ TEST_CASE("overrides: a key set by dotted path, checked as strictly as the file,
 TEST_CASE("ground_walking's footsteps, adaptive block and commands load, and are refused with file, line and key") {
     Scratch sc;
     const Scenario a = loadScenario(kSource + "/scenarios/walking_adaptive.yaml");
-    CHECK(a.walking.footsteps == FootstepMode::Adaptive);
-    CHECK(loadScenario(kSource + "/scenarios/walking_ground.yaml").walking.footsteps == FootstepMode::Fixed);
+    CHECK(a.motion.walking.footsteps == FootstepMode::Adaptive);
+    CHECK(loadScenario(kSource + "/scenarios/walking_ground.yaml").motion.walking.footsteps == FootstepMode::Fixed);
     const Scenario side = loadScenario(kSource + "/scenarios/walking_sidestep.yaml");
-    REQUIRE(side.walking.commands.size() == 2);
-    CHECK(side.walking.commands[0].steps == 10);
-    CHECK(side.walking.steps == 12);  // 10 + 1 commanded, and the last alongside
+    REQUIRE(side.motion.walking.commands.size() == 2);
+    CHECK(side.motion.walking.commands[0].steps == 10);
+    CHECK(side.motion.walking.steps == 12);  // 10 + 1 commanded, and the last alongside
     const Scenario turn = loadScenario(kSource + "/scenarios/walking_turn.yaml");
-    REQUIRE(turn.walking.commands.size() == 2);
-    CHECK(turn.walking.commands[0].turn_deg == 10.0);
-    CHECK(turn.walking.commands[1].turn_deg == 5.0);
+    REQUIRE(turn.motion.walking.commands.size() == 2);
+    CHECK(turn.motion.walking.commands[0].turn_deg == 10.0);
+    CHECK(turn.motion.walking.commands[1].turn_deg == 5.0);
     std::ifstream in(kSource + "/scenarios/walking_ground.yaml");
     const std::string walk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     auto fix = [&](std::string text) {  // the copy's model path from its new folder

@@ -1,6 +1,6 @@
-// The motion a scenario names (motion.type), built with its leg geometry, and for a walk the
-// robot's mass centre at a planned posture. A new motion is its class in motion/, its keys in
-// sim/scenario.cpp and a case here.
+// The motion a scenario names (motion.type), built by its entry of motion/motion_registry.h with
+// the plant's side's answer to where the standing robot's pelvis is. A new motion takes nothing
+// here: it is its class, its keys' reader and its line in motion/motion_registry.cpp.
 #pragma once
 
 #include "hydroleg/model/robot_model.h"

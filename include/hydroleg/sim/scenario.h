@@ -80,12 +80,7 @@ struct Scenario {
     Support support = Support::FixedPelvis;
     GroundOverride ground;   ///< support: ground only
     double pelvis_height_m = 1.0;  ///< height of the fixed pelvis origin (hip line) [m]
-    MotionKind motion = MotionKind::WalkingGait;
-    WalkingGaitParams gait;      ///< motion: walking_gait
-    PelvisMotionParams pelvis;   ///< motion: up_down | side_to_side
-    PelvisStepParams pelvis_step;  ///< motion: pelvis_step
-    GroundWalkingParams walking;   ///< motion: ground_walking
-    ZmpControlParams zmp;        ///< motion: zmp_control
+    MotionSettings motion;   ///< motion: its kind and that kind's keys (motion/motion_settings.h)
     ControllerConfig controller;
     IntegratorConfig integrator;
     OutputConfig output;

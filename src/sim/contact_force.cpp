@@ -7,6 +7,23 @@ namespace hydroleg {
 
 using namespace SimTK;
 
+namespace {
+
+// A Simbody vector's elements as one array: each element read through Vector's operator[] is two
+// calls into its helper (3 % of side to side). The state's z, its derivative and the anchors
+// are contiguous; anything else is a bug here.
+const double* elements(const Vector& v) {
+    if (v.size() > 0 && !v.hasContiguousData()) throw std::logic_error("ground contact: a vector is not contiguous");
+    return v.getContiguousScalarData();
+}
+
+double* elements(Vector& v) {
+    if (v.size() > 0 && !v.hasContiguousData()) throw std::logic_error("ground contact: a vector is not contiguous");
+    return v.updContiguousScalarData();
+}
+
+}  // namespace
+
 GroundContactForce::GroundContactForce(std::vector<Patch> patches, const ContactParams& params,
                                        const Terrain& terrain)
     : patches_(std::move(patches)), params_(params), terrain_(terrain) {
@@ -33,12 +50,12 @@ void GroundContactForce::realizeTopology(State& s) const {
 }
 
 double GroundContactForce::padArm(const State& s, int point) const {
-    return matter_->getZ(s)[arms_ix_ + point];
+    return elements(matter_->getZ(s))[arms_ix_ + point];
 }
 
 void GroundContactForce::realizeAcceleration(const State& s) const {
-    const Vector& z = matter_->getZ(s);
-    Vector& zdot = matter_->updZDot(s);
+    const double* z = elements(matter_->getZ(s));
+    double* zdot = elements(matter_->updZDot(s));
     if (!law_->hasState()) {  // e.g. a plain spring: the states stay 0
         for (int j = 0; j < num_points_; ++j) zdot[arms_ix_ + j] = 0;
         return;
@@ -83,7 +100,7 @@ const ContactLaw& GroundContactForce::lawAt(const ::Eigen::Vector3d& p, GroundPl
 }
 
 ::Eigen::Vector3d GroundContactForce::pointForce(const ::Eigen::Vector3d& p, const ::Eigen::Vector3d& v,
-                                                 const Vector& a, int j, double state) const {
+                                                 const double* a, int j, double state) const {
     const ::Eigen::Vector2d anchor(a[2 * j], a[2 * j + 1]);
     GroundPlane g;
     const ContactLaw& law = lawAt(p, g);
@@ -129,7 +146,7 @@ void GroundContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForc
 void GroundContactForce::updateAnchors(State& s) const {
     std::vector<std::vector<::Eigen::Vector3d>> ps(patches_.size()), vs(patches_.size());
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) pointKinematics(s, i, ps[i], vs[i]);
-    Vector& a = updAnchors(s);
+    double* a = elements(updAnchors(s));
     const bool flat = terrain_.flat();
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i)
         for (std::size_t k = 0; k < ps[i].size(); ++k) {
@@ -150,7 +167,7 @@ void GroundContactForce::updateAnchors(State& s) const {
 
 void GroundContactForce::resetAnchors(State& s) const {
     std::vector<::Eigen::Vector3d> p, v;
-    Vector& a = updAnchors(s);
+    double* a = elements(updAnchors(s));
     for (int i = 0; i < static_cast<int>(patches_.size()); ++i) {
         pointKinematics(s, i, p, v);
         for (std::size_t k = 0; k < p.size(); ++k) {
@@ -162,8 +179,8 @@ void GroundContactForce::resetAnchors(State& s) const {
 }
 
 FootWrench GroundContactForce::sensorWrench(const State& s, int patch, const Vec3& sensor_station) const {
-    const Vector& a = anchors(s);
-    const Vector& z = matter_->getZ(s);
+    const double* a = elements(anchors(s));
+    const double* z = elements(matter_->getZ(s));
     std::vector<::Eigen::Vector3d>& p = scratch_p_;
     std::vector<::Eigen::Vector3d>& v = scratch_v_;
     pointKinematics(s, patch, p, v);

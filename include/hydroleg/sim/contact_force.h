@@ -65,7 +65,7 @@ private:
     /// The floor's plane under a point and the law it presses with there (a soft patch's own).
     const ContactLaw& lawAt(const Eigen::Vector3d& p, GroundPlane& g) const;
     /// Point j's force (at p moving with v), its law state `state`, on a terrain that is not flat.
-    Eigen::Vector3d pointForce(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const SimTK::Vector& anchors,
+    Eigen::Vector3d pointForce(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const double* anchors,
                                int j, double state) const;
     const SimTK::Vector& anchors(const SimTK::State& s) const;
     SimTK::Vector& updAnchors(SimTK::State& s) const;

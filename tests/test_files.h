@@ -1,8 +1,10 @@
 // Scratch folders and file reading for the tests that write whole runs.
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,6 +24,12 @@ inline std::filesystem::path scratchDir(const std::string& name) {
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     return d;
+}
+
+/// The exit status of `bash -c 'cmd'` (-1 if it did not exit).
+inline int shell(const std::string& cmd) {
+    const int status = std::system(("bash -c '" + cmd + "'").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 /// The whole file as a string.

@@ -50,7 +50,7 @@ namespace {
 bool stands(const Scenario& base, const RobotModel& model, const std::optional<Push>& push, double end_s) {
     Scenario sc = base;
     sc.output.render.enabled = false;
-    if (push) sc.pushes.push_back(*push);
+    if (push) sc.disturbances.pushes.push_back(*push);
     RunOptions ro;
     ro.progress = false;
     ro.duration_override = end_s;

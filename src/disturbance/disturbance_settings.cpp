@@ -86,23 +86,55 @@ SensorFault readSensorFault(YamlMap& m, bool on_ground, const JointNames& names,
     return f;
 }
 
+void appendPush(YamlMap& m, const YamlField& item, const DisturbanceReadContext&, Disturbances& d) {
+    d.pushes.push_back(readPush(m, item));
+}
+
+void appendValveFault(YamlMap& m, const YamlField&, const DisturbanceReadContext& c, Disturbances& d) {
+    d.valve_faults.push_back(readValveFault(m, c.joint_names));
+}
+
+void appendSensorFault(YamlMap& m, const YamlField& item, const DisturbanceReadContext& c, Disturbances& d) {
+    d.sensor_faults.push_back(readSensorFault(m, c.on_ground, c.joint_names, item));
+}
+
 }  // namespace
 
-// The readers by type; a new disturbance adds its reader and its name here.
-void readDisturbanceSettings(const YamlField& list, bool on_ground, const JointNames& joint_names,
-                             std::vector<Push>& pushes, std::vector<ValveFault>& valve_faults,
-                             std::vector<SensorFault>& sensor_faults) {
-    if (!list.isSequence())
-        list.fail("must be a list of disturbances, each with a type (push, valve_fault, sensor_fault)");
+bool Disturbances::empty() const { return pushes.empty() && valve_faults.empty() && sensor_faults.empty(); }
+
+const std::vector<DisturbanceEntry>& disturbanceEntries() {
+    static const std::vector<DisturbanceEntry> entries = {
+        {"push", appendPush},
+        {"valve_fault", appendValveFault},
+        {"sensor_fault", appendSensorFault},
+    };
+    return entries;
+}
+
+std::vector<std::string> disturbanceNames() {
+    std::vector<std::string> out;
+    for (const DisturbanceEntry& e : disturbanceEntries()) out.push_back(e.name);
+    return out;
+}
+
+Disturbances readDisturbanceSettings(const YamlField& list, bool on_ground, const JointNames& joint_names) {
+    const std::vector<std::string> names = disturbanceNames();
+    if (!list.isSequence()) {
+        std::string choices;
+        for (const std::string& n : names) choices += (choices.empty() ? "" : ", ") + n;
+        list.fail("must be a list of disturbances, each with a type (" + choices + ")");
+    }
+    const DisturbanceReadContext context{on_ground, joint_names};
+    Disturbances out;
     for (std::size_t i = 0; i < list.size(); ++i) {
         const YamlField item = list.at(i);
         YamlMap m(item);
-        const std::string type = m.required("type").asChoice({"push", "valve_fault", "sensor_fault"});
-        if (type == "push") pushes.push_back(readPush(m, item));
-        else if (type == "valve_fault") valve_faults.push_back(readValveFault(m, joint_names));
-        else sensor_faults.push_back(readSensorFault(m, on_ground, joint_names, item));
+        const std::string type = m.required("type").asChoice(names);
+        for (const DisturbanceEntry& e : disturbanceEntries())
+            if (e.name == type) e.read(m, item, context, out);
         m.finish();
     }
+    return out;
 }
 
 }  // namespace hydroleg

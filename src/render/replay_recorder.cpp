@@ -106,7 +106,7 @@ nlohmann::json ReplayRecorder::sceneJson(const Humanoid& robot, const Scenario& 
             terrain.push_back(boxJson(b));
     j["terrain_slabs"] = terrain;
     nlohmann::json pushes = nlohmann::json::array();
-    for (const Push& p : sc.pushes) pushes.push_back({{"body", p.body}, {"impulse_Ns", vec(pushImpulse(p))}});
+    for (const Push& p : sc.disturbances.pushes) pushes.push_back({{"body", p.body}, {"impulse_Ns", vec(pushImpulse(p))}});
     j["pushes"] = pushes;
     const CameraConfig& c = sc.output.render.camera;
     j["camera"] = {{"azimuth_deg", c.azimuth_deg}, {"elevation_deg", c.elevation_deg}, {"distance_m", c.distance_m},

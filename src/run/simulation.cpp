@@ -145,7 +145,7 @@ void buildPlant(const Scenario& sc, const RobotModel& base_model, double duratio
     if (sc.ground.any() || sc.plant.any()) p.plant_model = plantModel(base_model, sc);
     p.nominal = std::make_unique<NominalHumanoid>(base_model, sc.support, sc.pelvis_height_m);
     try {
-        p.robot = std::make_unique<Humanoid>(p.plant(base_model), sc.support, sc.pelvis_height_m, sc.terrain, sc.pushes);
+        p.robot = std::make_unique<Humanoid>(p.plant(base_model), sc.support, sc.pelvis_height_m, sc.terrain, sc.disturbances.pushes);
     } catch (const std::invalid_argument& e) {
         throw InputError(sc.file, e.what());
     }
@@ -207,8 +207,8 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
     p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion, std::move(controller),
                                            sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors,
                                            sc.controller.local_rate_hz, sc.controller.local_feedback);
-    p.handler->setValveFaults(sc.valve_faults);
-    p.handler->setSensorFaults(sc.sensor_faults);
+    p.handler->setValveFaults(sc.disturbances.valve_faults);
+    p.handler->setSensorFaults(sc.disturbances.sensor_faults);
     p.robot->addPeriodicHandler(p.handler);  // the system owns the handler
     if (SimTK::PeriodicEventHandler* local = p.handler->makeLocalLoopHandler()) p.robot->addPeriodicHandler(local);
     p.robot->system().realizeTopology();
@@ -314,9 +314,7 @@ void finishRun(const Scenario& sc, RunParts& p, RunSummary& summary) {
 RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
     RunSummary summary;
     summary.scenario = sc.name;
-    summary.pushes = sc.pushes;
-    summary.valve_faults = sc.valve_faults;
-    summary.sensor_faults = sc.sensor_faults;
+    summary.disturbances = sc.disturbances;
     summary.terrain = sc.terrain;
     summary.plant = sc.plant;
     const double duration = opts.duration_override.value_or(sc.duration_s);

@@ -85,14 +85,14 @@ nlohmann::json jointsJson(const RunSummary& s) {
 
 nlohmann::json disturbancesJson(const RunSummary& s) {
     nlohmann::json d = nlohmann::json::array();
-    for (const Push& p : s.pushes) {
+    for (const Push& p : s.disturbances.pushes) {
         const Eigen::Vector3d imp = pushImpulse(p);
         d.push_back({{"type", "push"}, {"body", p.body}, {"point_m", {p.point.x(), p.point.y(), p.point.z()}},
                      {"force_N", {p.force_N.x(), p.force_N.y(), p.force_N.z()}},
                      {"impulse_Ns", {imp.x(), imp.y(), imp.z()}}, {"start_s", p.start_s},
                      {"duration_s", p.duration_s}, {"period_s", p.period_s}, {"count", p.count}});
     }
-    for (const ValveFault& f : s.valve_faults) {
+    for (const ValveFault& f : s.disturbances.valve_faults) {
         nlohmann::json v = {{"type", "valve_fault"}, {"joint", jointNames()[f.joint]},
                             {"mode", f.mode == ValveFaultMode::Stuck ? "stuck" : "offset"},
                             {"start_s", f.start_s},
@@ -102,7 +102,7 @@ nlohmann::json disturbancesJson(const RunSummary& s) {
         else v["command"] = f.command ? nlohmann::json(*f.command) : nlohmann::json("held");
         d.push_back(v);
     }
-    for (const SensorFault& f : s.sensor_faults) {
+    for (const SensorFault& f : s.disturbances.sensor_faults) {
         nlohmann::json v = {{"type", "sensor_fault"}, {"reading", sensorChannelName(f.channel)},
                             {"mode", sensorFaultModeName(f.mode)}, {"start_s", f.start_s},
                             {"duration_s", std::isfinite(f.duration_s) ? nlohmann::json(f.duration_s)
@@ -191,7 +191,7 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                              {"opposite_swing_m", z.opposite_swing_m}});
         j["zmp_steps"] = steps;
     }
-    if (!s.pushes.empty() || !s.valve_faults.empty() || !s.sensor_faults.empty()) j["disturbances"] = disturbancesJson(s);
+    if (!s.disturbances.empty()) j["disturbances"] = disturbancesJson(s);
     if (!s.terrain.flat()) j["terrain"] = terrainJson(s.terrain);
     if (s.plant.any()) {
         const PlantScaling& k = s.plant;

@@ -160,8 +160,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::pair<std::
     readOutput(top, s);
     if (auto c = top.optional("compare_with")) s.compare_with = c->asChoice({"table_iii", "table_iv", "up_down"});
     if (auto d = top.optional("disturbances"))
-        readDisturbanceSettings(*d, s.support == Support::Ground, jointNames(), s.pushes, s.valve_faults,
-                                s.sensor_faults);
+        s.disturbances = readDisturbanceSettings(*d, s.support == Support::Ground, jointNames());
     if (auto t = top.optional("terrain")) {
         if (s.support != Support::Ground) t->fail("terrain needs support: ground");
         s.terrain = readTerrainSettings(*t);

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 
 using namespace hydroleg;
+using hydroleg::test::shell;
 
 namespace {
 
@@ -34,11 +35,6 @@ Moments moments(const Distribution& d, int n) {
     for (double v : x) m2 += (v - m) * (v - m), m4 += std::pow(v - m, 4);
     m2 /= n - 1, m4 /= n;
     return {m, m2, std::sqrt(m2 / n), std::sqrt((m4 - m2 * m2) / n)};
-}
-
-int shell(const std::string& cmd) {
-    const int status = std::system(("bash -c '" + cmd + "'").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace

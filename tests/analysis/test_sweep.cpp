@@ -19,15 +19,11 @@
 #include <string>
 
 using namespace hydroleg;
+using hydroleg::test::shell;
 
 namespace {
 using hydroleg::test::kSource;
 namespace fs = std::filesystem;
-
-int shell(const std::string& cmd) {
-    const int status = std::system(("bash -c '" + cmd + "'").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 /// A sweep.json's cells without their wall-clock speed, which no two runs share.
 nlohmann::json withoutSpeed(nlohmann::json j) {

@@ -61,7 +61,7 @@ TEST_CASE("a stuck valve holds the command it had over its window; the controlle
     f.joint = 3;  // l_knee_pitch
     f.start_s = 1.0;
     f.duration_s = 0.5;
-    st.sc.valve_faults = {f};
+    st.sc.disturbances.valve_faults = {f};
     st.sc.motion.pelvis.peak_to_peak_m = 0.1;  // moving, so the commands change
     st.sc.settle_s = 0.5;
     const fs::path d = test::scratchDir("rb_valve");
@@ -84,7 +84,7 @@ TEST_CASE("a lateral push on the standing robot: listed with its impulse, the pe
     p.force_N = Eigen::Vector3d(0, 200, 0);
     p.start_s = 1.0;
     p.duration_s = 0.1;
-    st.sc.pushes = {p};
+    st.sc.disturbances.pushes = {p};
     const fs::path d = test::scratchDir("rb_push");
     const auto [summary, csv] = st.run(d, 2.0);
     CHECK_FALSE(summary["fell"].get<bool>());
@@ -140,7 +140,7 @@ TEST_CASE("a dead left sole sensor: the scheduler reads the right foot's centre 
             f.mode = SensorFaultMode::Dropout;
             f.start_s = 2.0;
             f.duration_s = 0.2;
-            sc.sensor_faults.push_back(f);
+            sc.disturbances.sensor_faults.push_back(f);
         }
     o.out_dir = fault_dir.string();
     const nlohmann::json summary = summaryJson(runScenario(sc, model, o));

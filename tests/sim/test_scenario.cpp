@@ -400,13 +400,13 @@ TEST_CASE("disturbances, terrain and plant blocks load") {
                        "  - {type: slope, grade_x_deg: 2, start_x_m: 0.4}\n"
                        "  - {type: soft_patch, x_m: [0.5, 1.0], y_m: [-0.3, 0.3], stiffness_scale: 0.3}\n"
                        "plant: {mass_scale: 1.1, actuator_c_scale: 0.8, link_mass_scale: {pelvis: 1.2}}\n"));
-    REQUIRE(s.pushes.size() == 2);
-    CHECK(s.pushes[0].body == "pelvis");
-    CHECK(s.pushes[0].force_N.y() == 300);
-    CHECK(s.pushes[1].count == 0);  // a period without a count: until the run ends
-    REQUIRE(s.valve_faults.size() == 1);
-    CHECK(jointNames()[s.valve_faults[0].joint] == "r_knee_pitch");
-    CHECK(s.valve_faults[0].mode == ValveFaultMode::Offset);
+    REQUIRE(s.disturbances.pushes.size() == 2);
+    CHECK(s.disturbances.pushes[0].body == "pelvis");
+    CHECK(s.disturbances.pushes[0].force_N.y() == 300);
+    CHECK(s.disturbances.pushes[1].count == 0);  // a period without a count: until the run ends
+    REQUIRE(s.disturbances.valve_faults.size() == 1);
+    CHECK(jointNames()[s.disturbances.valve_faults[0].joint] == "r_knee_pitch");
+    CHECK(s.disturbances.valve_faults[0].mode == ValveFaultMode::Offset);
     CHECK(s.terrain.steps.size() == 1);
     CHECK_REL(s.terrain.slopes[0].grade_x_rad, 2 * M_PI / 180, 1e-15);
     CHECK(s.terrain.patches[0].stiffness_scale == 0.3);

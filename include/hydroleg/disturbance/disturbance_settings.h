@@ -18,10 +18,33 @@ namespace hydroleg {
 /// The actuated joints' names in angle order (the model's jointNames()): a fault names its joint.
 using JointNames = std::array<std::string, kNumJoints>;
 
-/// Each item of `list` appended to the vector of its type. `on_ground`: the robot stands on the
-/// ground (a sole or IMU reading's fault needs it). Bad input is InputError.
-void readDisturbanceSettings(const YamlField& list, bool on_ground, const JointNames& joint_names,
-                             std::vector<Push>& pushes, std::vector<ValveFault>& valve_faults,
-                             std::vector<SensorFault>& sensor_faults);
+/// A run's disturbances, by type (the scenario's `disturbances:` list, docs/robustness.md).
+struct Disturbances {
+    std::vector<Push> pushes;                ///< type push
+    std::vector<ValveFault> valve_faults;    ///< type valve_fault
+    std::vector<SensorFault> sensor_faults;  ///< type sensor_fault
+    bool empty() const;
+};
+
+/// What a disturbance's reader checks its item against.
+struct DisturbanceReadContext {
+    bool on_ground;  ///< the robot stands on the ground (a sole or IMU reading's fault needs it)
+    const JointNames& joint_names;
+};
+
+/// One type of the list: its value of `type`, and its reader, which appends the item (its other
+/// keys in `m`, the whole item for its position) to its kind's list. A new disturbance is its own
+/// file in disturbance/ and its line in the table of disturbance_settings.cpp.
+struct DisturbanceEntry {
+    std::string name;
+    void (*read)(YamlMap& m, const YamlField& item, const DisturbanceReadContext& c, Disturbances& out);
+};
+
+/// Every disturbance type, in the order `type` lists its choices.
+const std::vector<DisturbanceEntry>& disturbanceEntries();
+std::vector<std::string> disturbanceNames();
+
+/// Each item of `list`, read by its type's entry. Bad input is InputError.
+Disturbances readDisturbanceSettings(const YamlField& list, bool on_ground, const JointNames& joint_names);
 
 }  // namespace hydroleg

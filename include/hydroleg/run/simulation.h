@@ -125,9 +125,7 @@ struct RunSummary {
     std::array<Eigen::Vector2d, 2> foot_start{};
     /// What the scenario did to the robot that its controller does not know (summary.json's
     /// disturbances, terrain and plant blocks).
-    std::vector<Push> pushes;
-    std::vector<ValveFault> valve_faults;
-    std::vector<SensorFault> sensor_faults;
+    Disturbances disturbances;
     Terrain terrain;
     PlantScaling plant;
     WorstJoints worst() const;  ///< the largest max and mean error over the joints

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hydroleg/contact/terrain.h"
+#include "hydroleg/disturbance/disturbance_settings.h"
 #include "hydroleg/disturbance/push.h"
 #include "hydroleg/disturbance/sensor_fault.h"
 #include "hydroleg/disturbance/valve_fault.h"
@@ -89,9 +90,7 @@ struct Scenario {
     SensorConfig sensors;
     std::string compare_with;  ///< paper table for the report ("table_iii", "table_iv") or ""
     // Robustness (docs/robustness.md): what the controller's model does not know.
-    std::vector<Push> pushes;              ///< disturbances: type push
-    std::vector<ValveFault> valve_faults;  ///< disturbances: type valve_fault
-    std::vector<SensorFault> sensor_faults;  ///< disturbances: type sensor_fault
+    Disturbances disturbances;             ///< disturbances: by type (disturbance/disturbance_settings.h)
     Terrain terrain;                       ///< terrain: the floor (support: ground only)
     PlantScaling plant;                    ///< plant: the simulated robot against the model file
 };

@@ -5,8 +5,9 @@
 // floating-point operations, in exactly the order, of reference LAPACK 3.11's DGETRF + DGETRI
 // (Debian's liblapack3 and libblas3) for N < 64, where both take their unblocked paths: DGETRF2's
 // recursive split, DLASWP, DTRSM, DGEMM; then DTRTI2, DTRMV, DSCAL, DGEMV and DSWAP. Same
-// operations, same order, no fused multiply-add: the same bits, at a tenth of the instructions of
-// the library calls (docs/performance.md), which are dominated by their argument checks and calls.
+// operations, same order, no fused multiply-add: the same bits, at a fifth of the instructions of
+// the library calls (2.1k against 11.6k for a 6x6, docs/performance.md), which go to argument
+// checks and calls.
 //
 // Simbody inverts the floating base's 6x6 articulated inertia with LAPACK every time it
 // realizes accelerations; scripts/build-simbody.sh copies this header into Simbody and

@@ -14,6 +14,7 @@
 // the end (it stands: within a few mm of the start).
 #include "hydroleg/actuation/hydraulic_actuator.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/motion/motion.h"
 
@@ -100,7 +101,8 @@ int main(int argc, char** argv) try {
         std::fprintf(stderr, "usage: %s MODEL.yaml [SECONDS=5] [rk4|euler|implicit] [DT=1e-3]\n", argv[0]);
         return 2;
     }
-    const RobotModel model = loadRobotModel(argv[1]);
+    const ModelFile file = loadModelFile(argv[1]);
+    const RobotModel& model = file.robot;
     const double seconds = argc > 2 ? std::atof(argv[2]) : 5.0;
     const std::string integrator = argc > 3 ? argv[3] : "rk4";
     const double dt = argc > 4 ? std::atof(argv[4]) : 1e-3;
@@ -147,7 +149,7 @@ int main(int argc, char** argv) try {
     const long ticks = std::lround(seconds / 1e-3);
     for (long k = 0; k < ticks; ++k) {
         for (int i = 0; i < kNumJoints; ++i) {
-            const GainRow& g = model.group(jointNames()[i]).gains.row(GainMode::Middle);
+            const GainRow& g = file.control.gains(jointNames()[i]).table.row(GainMode::Middle);
             const double th = d->qpos[qadr[i]], w = d->qvel[dofadr[i]], tau = d->act[i];
             d->ctrl[i] = saturateValve(g_actuators[i], g.k1 * (q0.q[i] - th) - g.k2 * w - g.k3 * tau + g.k4 * q0.q[i]);
         }

@@ -31,7 +31,8 @@ std::string readFile(const fs::path& p) {
 }
 
 /// What `hydroleg run` derives from a model right after loading it (cheap, pure parts only).
-void useModel(const RobotModel& m) {
+void useModel(const ModelFile& file) {
+    const RobotModel& m = file.robot;
     (void)m.legGeometry(true);
     (void)m.legGeometry(false);
     (void)m.solePoints();
@@ -39,6 +40,7 @@ void useModel(const RobotModel& m) {
     for (const std::string& name : jointNames()) {
         (void)m.actuator(name);
         (void)m.group(name);
+        (void)file.control.gains(name);
         (void)m.standardAngle(name);
     }
 }
@@ -89,9 +91,9 @@ bool Sandbox::probe(Input which, const std::uint8_t* data, std::size_t size) {
                 const fs::path models = fs::weakly_canonical(root_ / "models");
                 if (model.parent_path() == models && model.extension() == ".yaml" &&
                     model.filename() != "paper_results.yaml") {
-                    const RobotModel m = loadRobotModel(sc.model_file);
-                    if (sc.ground.any()) (void)withGround(m, sc);
-                    if (!sc.compare_with.empty()) (void)loadPaperTable(m.paper_results_file, sc.compare_with);
+                    const ModelFile m = loadModelFile(sc.model_file);
+                    if (sc.ground.any()) (void)withGround(m.robot, sc);
+                    if (!sc.compare_with.empty()) (void)loadPaperTable(m.robot.paper_results_file, sc.compare_with);
                     // on into the run: system, motion, pre-run checks, the first ticks (no files)
                     sc.output.render.enabled = false;
                     RunOptions o;
@@ -106,12 +108,12 @@ bool Sandbox::probe(Input which, const std::uint8_t* data, std::size_t size) {
             case Input::Model: {
                 const fs::path p = root_ / "models" / "input.yaml";
                 writeFile(p, data, size);
-                useModel(loadRobotModel(p.string()));
+                useModel(loadModelFile(p.string()));
                 return true;
             }
             case Input::Urdf: {
                 writeFile(root_ / "models" / "input.urdf", data, size);
-                useModel(loadRobotModel((root_ / "models" / "with_input_urdf.yaml").string()));
+                useModel(loadModelFile((root_ / "models" / "with_input_urdf.yaml").string()));
                 return true;
             }
         }

@@ -18,6 +18,7 @@
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/output_lock.h"
 #include "hydroleg/io/yaml_check.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/run/summary.h"
@@ -213,9 +214,9 @@ py::tuple runScenarioPy(const Scenario& given, std::optional<double> duration, b
     if (duration && *duration <= sc.settle_s)
         throw InputError("duration " + std::to_string(*duration) + " must exceed settle_s = " +
                          std::to_string(sc.settle_s));
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     std::optional<PaperTable> paper;
-    if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
+    if (!sc.compare_with.empty()) paper = loadPaperTable(model.robot.paper_results_file, sc.compare_with);
     std::optional<OutputLock> lock;
     if (out) {
         std::error_code ec;
@@ -337,7 +338,8 @@ py::dict gainRowDict(const GainRow& r) {
 }
 
 py::dict modelDict(const std::string& path) {
-    const RobotModel m = loadRobotModel(path);
+    const ModelFile file = loadModelFile(path);
+    const RobotModel& m = file.robot;
     py::dict d;
     d["file"] = m.file;
     d["urdf_file"] = m.urdf_file;
@@ -355,18 +357,18 @@ py::dict modelDict(const std::string& path) {
     d["links"] = links;
     py::dict joints;
     for (const std::string& j : jointNames()) {
-        const JointGroupConfig& g = m.group(j);
+        const GroupGains& g = file.control.gains(j);
         py::dict e;
-        e["actuator_class"] = g.actuator_class;
+        e["actuator_class"] = m.group(j).actuator_class;
         e["actuator"] = actuatorDict(m.actuator(j));
-        e["gains"] = py::dict(py::arg("low") = gainRowDict(g.gains.low), py::arg("middle") = gainRowDict(g.gains.middle),
-                              py::arg("high") = gainRowDict(g.gains.high));
-        e["gains_source"] = py::make_tuple(g.gains_source[0], g.gains_source[1], g.gains_source[2]);
+        e["gains"] = py::dict(py::arg("low") = gainRowDict(g.table.low), py::arg("middle") = gainRowDict(g.table.middle),
+                              py::arg("high") = gainRowDict(g.table.high));
+        e["gains_source"] = py::make_tuple(g.source[0], g.source[1], g.source[2]);
         e["standard_angle_rad"] = m.standardAngle(j);
         joints[py::str(j)] = e;
     }
     d["joints"] = joints;
-    d["lqr"] = py::dict(py::arg("Q") = Eigen::MatrixXd(m.lqr_Q), py::arg("R") = m.lqr_R);
+    d["lqr"] = py::dict(py::arg("Q") = Eigen::MatrixXd(file.control.lqr.Q), py::arg("R") = file.control.lqr.R);
     py::dict feet;
     feet["sole_length_m"] = m.feet.sole_length_m;
     feet["sole_width_m"] = m.feet.sole_width_m;

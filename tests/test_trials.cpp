@@ -40,7 +40,7 @@ RunSummary runTrial(const std::string& name, bool reference_integrator, double m
     RunOptions o;
     o.progress = false;
     if (max_seconds > 0) o.duration_override = std::min(sc.settle_s + max_seconds, sc.duration_s);
-    return runScenario(sc, loadRobotModel(sc.model_file), o);
+    return runScenario(sc, loadModelFile(sc.model_file), o);
 }
 
 /// HYDROLEG_TEST_TRIAL_SECONDS of motion, or 0 (the whole trial).

@@ -92,8 +92,9 @@ struct OnePoint {
     double excursion = 0;
 };
 
-OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, double f,
+OnePoint measureOne(const ModelFile& file, const BodeOptions& o, int joint, double f,
                     const JointModel& own) {
+    const RobotModel& model = file.robot;
     const double period = 1.0 / f;
     // Settle at least 1 s and two periods, then measure a whole number of periods (≥ 1 s).
     const double t_measure = std::max(1.0, 2 * period);
@@ -103,7 +104,7 @@ OnePoint measureOne(const RobotModel& model, const BodeOptions& o, int joint, do
     Humanoid robot(model, Support::FixedPelvis, 1.0);
     std::array<double, kNumJoints> q0{};
     for (int i = 0; i < kNumJoints; ++i) q0[i] = model.standardAngle(jointNames()[i]);
-    const ControlPlan plan = makeControlPlan(model, GainMode::Low, false);
+    const ControlPlan plan = makeControlPlan(file.control, GainMode::Low, false);
     std::array<GainRow, kNumJoints> hold{};
     for (int i = 0; i < kNumJoints; ++i) hold[i] = plan.gains[i].row(GainMode::Low);
 
@@ -146,7 +147,8 @@ nlohmann::json bodeBlock(const std::vector<std::complex<double>>& h) {
 
 }  // namespace
 
-BodeResult runBode(const RobotModel& model, const BodeOptions& o) {
+BodeResult runBode(const ModelFile& file, const BodeOptions& o) {
+    const RobotModel& model = file.robot;
     const int joint = jointIndexOf(o.joint);
     if (!(o.amplitude > 0) || !(o.rate_hz >= 100)) throw InputError("bode: amplitude must be > 0 and rate >= 100 Hz");
     BodeResult r;
@@ -167,7 +169,7 @@ BodeResult runBode(const RobotModel& model, const BodeOptions& o) {
     while (next < r.frequency_hz.size() || !pending.empty()) {
         while (next < r.frequency_hz.size() && static_cast<int>(pending.size()) < std::max(1, o.threads)) {
             const double f = r.frequency_hz[next++];
-            pending.push_back(std::async(std::launch::async, measureOne, std::cref(model), std::cref(o), joint, f, std::cref(own)));
+            pending.push_back(std::async(std::launch::async, measureOne, std::cref(file), std::cref(o), joint, f, std::cref(own)));
         }
         points[next - pending.size()] = pending.front().get();
         pending.erase(pending.begin());

@@ -55,9 +55,9 @@ double minDampingRatio(const Eigen::VectorXcd& poles) {
     return zeta;
 }
 
-LqrResult designLqr(const RobotModel& model, const std::string& paper_model) {
-    const JointModel& jm = model.paper_models.at(paper_model);
-    return solveLqr(jm.A, jm.B, model.lqr_Q, Eigen::MatrixXd::Constant(1, 1, model.lqr_R));
+LqrResult designLqr(const ModelFile& model, const std::string& paper_model) {
+    const JointModel& jm = model.robot.paper_models.at(paper_model);
+    return solveLqr(jm.A, jm.B, model.control.lqr.Q, Eigen::MatrixXd::Constant(1, 1, model.control.lqr.R));
 }
 
 nlohmann::json jointsJson(const std::array<JointCalibration, kNumJoints>& joints) {
@@ -79,9 +79,9 @@ nlohmann::json jointsJson(const std::array<JointCalibration, kNumJoints>& joints
     return out;
 }
 
-nlohmann::json lqrJson(const RobotModel& model) {
+nlohmann::json lqrJson(const ModelFile& model) {
     nlohmann::json out = nlohmann::json::object();
-    for (const auto& [name, jm] : model.paper_models) {
+    for (const auto& [name, jm] : model.robot.paper_models) {
         const LqrResult r = designLqr(model, name);
         nlohmann::json poles = nlohmann::json::array();
         for (Eigen::Index i = 0; i < r.poles.size(); ++i)
@@ -93,7 +93,8 @@ nlohmann::json lqrJson(const RobotModel& model) {
     return out;
 }
 
-nlohmann::json gainsJson(const RobotModel& model, double rate_hz) {
+nlohmann::json gainsJson(const ModelFile& file, double rate_hz) {
+    const RobotModel& model = file.robot;
     if (!model.zmp_pendulum)
         throw InputError(model.file, "no zmp_pendulum block; the stance analysis needs the "
                                       "body's mass and mass-centre height");
@@ -116,17 +117,17 @@ nlohmann::json gainsJson(const RobotModel& model, double rate_hz) {
                               {"stance_sway_hz", std::abs(p(slow).imag()) / (2 * M_PI)}};
     };
     nlohmann::json out = nlohmann::json::object();
-    for (const auto& [group, cfg] : model.groups) {
+    for (const auto& [group, cfg] : file.control.groups) {
         const std::string joint = "l_" + group;
         JointModel own;
         for (const auto& c : calibration)
             if (c.name == joint) own = ownJointModel(c, model.joint_damping, model.actuator(joint));
         for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High})
-            out[group][gainModeName(m)] = rowJson(cfg.gains.row(m), own, model.actuator(joint));
+            out[group][gainModeName(m)] = rowJson(cfg.table.row(m), own, model.actuator(joint));
         if (group == "knee_pitch")
             for (GainMode m : {GainMode::Low, GainMode::Middle, GainMode::High})
                 out["paper_table_ii_knee"][gainModeName(m)] =
-                    rowJson(model.paper_knee_gains.row(m), own, model.actuator(joint));
+                    rowJson(file.control.paper_knee_gains.row(m), own, model.actuator(joint));
     }
     return out;
 }

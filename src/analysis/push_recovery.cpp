@@ -47,7 +47,7 @@ Bisection bisectSurvival(const std::function<bool(double)>& survives, double fir
 namespace {
 
 /// Whether the scenario, with `push` added, stands to `end_s`.
-bool stands(const Scenario& base, const RobotModel& model, const std::optional<Push>& push, double end_s) {
+bool stands(const Scenario& base, const ModelFile& model, const std::optional<Push>& push, double end_s) {
     Scenario sc = base;
     sc.output.render.enabled = false;
     if (push) sc.disturbances.pushes.push_back(*push);
@@ -60,7 +60,7 @@ bool stands(const Scenario& base, const RobotModel& model, const std::optional<P
 
 }  // namespace
 
-std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel& model, const PushRecoveryOptions& o) {
+std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const ModelFile& model, const PushRecoveryOptions& o) {
     if (sc.support != Support::Ground) throw InputError(sc.file, "push-recovery needs support: ground");
     std::vector<double> at = o.at_s;
     if (at.empty()) at.push_back(0.5 * (sc.settle_s + sc.duration_s));

@@ -247,10 +247,10 @@ SweepCell sweepCellFromSummary(const SweepPlanCell& cell, const nlohmann::json& 
 }
 
 std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const SweepRunOptions& opts) {
-    std::map<std::string, std::unique_ptr<RobotModel>> models;  // one per model file
+    std::map<std::string, std::unique_ptr<ModelFile>> models;  // one per model file
     for (const SweepPlanCell& p : plan)
         if (!models.count(p.scenario.model_file))
-            models[p.scenario.model_file] = std::make_unique<RobotModel>(loadRobotModel(p.scenario.model_file));
+            models[p.scenario.model_file] = std::make_unique<ModelFile>(loadModelFile(p.scenario.model_file));
     std::vector<SweepCell> cells(plan.size());
     auto run = [&](std::size_t i) {
         if (interruptSignal()) {  // stopped: the cells not started are not run
@@ -275,7 +275,7 @@ std::vector<SweepCell> runSweep(const std::vector<SweepPlanCell>& plan, const Sw
             if (!ro.out_dir.empty()) {  // a kept run is a whole run folder, as `hydroleg run` leaves it
                 std::optional<PaperTable> paper;
                 if (!sc.compare_with.empty())
-                    paper = loadPaperTable(models.at(sc.model_file)->paper_results_file, sc.compare_with);
+                    paper = loadPaperTable(models.at(sc.model_file)->robot.paper_results_file, sc.compare_with);
                 writeSummaryJson((fs::path(ro.out_dir) / "summary.json").string(), s, paper);
             }
             cells[i] = sweepCellFromSummary(plan[i], summaryJson(s));  // the same reading as --collect

@@ -35,7 +35,7 @@ GainRow scaled(const GainRow& base, double s1, double s2, double s3) {
 
 /// Runs every trial on every scenario. Returns false if a signal stopped it (SIGINT/SIGTERM):
 /// the runs not started are skipped and the trials are not a result.
-bool runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, GainMode mode,
+bool runTrials(const std::vector<Scenario>& scenarios, const ModelFile& model, GainMode mode,
                double duration, int threads, std::vector<Trial>& trials, bool progress) {
     const std::size_t per = scenarios.size(), jobs = trials.size() * per;
     for (auto& t : trials) {
@@ -47,8 +47,8 @@ bool runTrials(const std::vector<Scenario>& scenarios, const RobotModel& model, 
         if (interruptSignal()) return;  // stopped: the runs not started are not run
         Trial& t = trials[job / per];
         const Scenario& sc = scenarios[job % per];
-        RobotModel m = model;
-        for (const auto& [g, row] : t.rows) m.groups[g].gains.row(mode) = row;
+        ModelFile m = model;
+        for (const auto& [g, row] : t.rows) m.control.groups[g].table.row(mode) = row;
         RunOptions opts;
         opts.progress = false;
         if (duration > 0) opts.duration_override = duration;
@@ -156,8 +156,9 @@ double k4Correction(const std::vector<RunSummary>& runs, const std::string& grou
     return xx > 0 ? ex / xx : 0.0;
 }
 
-TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
+TuneResult tuneGains(const std::vector<Scenario>& scenarios, const ModelFile& file,
                      const TuneOptions& opts) {
+    const RobotModel& model = file.robot;
     if (scenarios.empty()) throw std::invalid_argument("tune: no scenario");
     TuneResult result;
     result.mode = opts.mode.value_or(scenarios.front().controller.schedule.fixed_mode);
@@ -165,18 +166,18 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     std::map<std::string, JointModel> own;  // each group's linear model, from its left joint
     const auto calibration = calibrateJoints(model);
     for (const auto& g : opts.only_groups)
-        if (!model.groups.count(g)) throw InputError("tune: no joint group '" + g + "' in " + model.file);
+        if (!file.control.groups.count(g)) throw InputError("tune: no joint group '" + g + "' in " + model.file);
     for (const auto& n : opts.k4_from)
         if (std::none_of(scenarios.begin(), scenarios.end(), [&](const Scenario& s) { return s.name == n; }))
             throw InputError("tune: --k4-from " + n + " is none of the tuned scenarios");
-    for (const auto& [name, cfg] : model.groups) {
+    for (const auto& [name, cfg] : file.control.groups) {
         if (!opts.only_groups.empty() &&
             std::find(opts.only_groups.begin(), opts.only_groups.end(), name) == opts.only_groups.end())
             continue;
-        const LqrResult lqr = designLqr(model, cfg.paper_model);
+        const LqrResult lqr = designLqr(file, model.groups.at(name).paper_model);
         result.groups[name].lqr = {lqr.K(0, 0), lqr.K(0, 1), lqr.K(0, 2), 0.0};
-        result.groups[name].chosen = cfg.gains.row(result.mode);
-        result.groups[name].base = opts.around_current ? cfg.gains.row(result.mode)
+        result.groups[name].chosen = cfg.table.row(result.mode);
+        result.groups[name].base = opts.around_current ? cfg.table.row(result.mode)
                                                        : result.groups[name].lqr;
         groups.push_back(name);
         for (const auto& c : calibration)
@@ -198,7 +199,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     // The rows the tuner starts from, run once: the smoothness a candidate must keep.
     std::vector<Trial> start(1);
     for (const auto& g : groups) start[0].rows[g] = result.groups[g].chosen;
-    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, start, false))
+    if (!runTrials(scenarios, file, result.mode, opts.duration_s, opts.threads, start, false))
         return interrupted(result);
     result.runs += static_cast<int>(scenarios.size());
     // --max-zmp-growth: did a trial widen the measured ZMP swing beyond the starting rows'?
@@ -248,7 +249,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
                 points.push_back({s1, s2, s3});
             }
     result.runs += static_cast<int>(grid.size() * scenarios.size());
-    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, grid, opts.progress))
+    if (!runTrials(scenarios, file, result.mode, opts.duration_s, opts.threads, grid, opts.progress))
         return interrupted(result);
 
     // A point counts for a group if its nominal run stands and is smooth and damped, and the
@@ -304,7 +305,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
             cands.push_back(ranked[g][c].second);
         }
         result.runs += static_cast<int>(trials.size() * scenarios.size());
-        if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, trials, false))
+        if (!runTrials(scenarios, file, result.mode, opts.duration_s, opts.threads, trials, false))
             return interrupted(result);
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t c = 0; c < cands.size(); ++c) {
@@ -324,7 +325,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
     // Pass 3: the combination, then k4 from its steady-state error.
     std::vector<Trial> check(1);
     for (const auto& g : groups) check[0].rows[g] = result.groups[g].chosen;
-    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, check, false))
+    if (!runTrials(scenarios, file, result.mode, opts.duration_s, opts.threads, check, false))
         return interrupted(result);
     if (!check[0].ok) throw std::runtime_error("tune: the combined gains fell; refine the grid");
     std::vector<Trial> with_k4(1);
@@ -338,7 +339,7 @@ TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& m
         with_k4[0].rows[g].k4 += k4Correction(fit, g, result.mode);
     }
     result.runs += static_cast<int>(2 * scenarios.size());
-    if (!runTrials(scenarios, model, result.mode, opts.duration_s, opts.threads, with_k4, false))
+    if (!runTrials(scenarios, file, result.mode, opts.duration_s, opts.threads, with_k4, false))
         return interrupted(result);
     for (const auto& g : groups) {
         auto& r = result.groups[g];

@@ -15,8 +15,9 @@
 
 namespace hydroleg {
 
-ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& model,
+ZmpIdentification identifyZmpPendulum(const Scenario& sc, const ModelFile& file,
                                       const std::string& out_dir) {
+    const RobotModel& model = file.robot;
     if (sc.motion.kind != MotionKind::PelvisStep)
         throw InputError(sc.file, "zmp-identify needs a scenario with motion type pelvis_step");
     if (sc.plant.any())
@@ -27,7 +28,7 @@ ZmpIdentification identifyZmpPendulum(const Scenario& sc, const RobotModel& mode
     RunOptions opts;
     opts.out_dir = out_dir;
     opts.progress = false;
-    const RunSummary summary = runScenario(run, model, opts);
+    const RunSummary summary = runScenario(run, file, opts);
     if (summary.fell) throw std::runtime_error("zmp-identify: the robot fell during the pelvis step");
 
     // The robot's mass centre height in the stance the step starts from.

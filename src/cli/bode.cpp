@@ -3,7 +3,7 @@
 
 #include "hydroleg/analysis/bode.h"
 #include "hydroleg/analysis/frequency_response.h"
-#include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/control_config.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +25,7 @@ struct BodeArgs {
 };
 
 int bodeCommand(const BodeArgs& a) {
-    const RobotModel model = loadRobotModel(a.model_path);
+    const ModelFile model = loadModelFile(a.model_path);
     const BodeResult r = runBode(model, a.opts);
     std::string out_dir = a.out_dir;
     if (out_dir.empty()) out_dir = (fs::path("renders") / ("bode_" + a.opts.joint)).string();

@@ -7,7 +7,7 @@
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/output_lock.h"
 #include "hydroleg/io/yaml_check.h"
-#include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/plot/sweep_plot.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/util/interrupt.h"
@@ -88,7 +88,7 @@ int pushRecoveryCommand(const PushRecoveryArgs& a) {
     if (a.scenario_path.empty()) throw InputError("push-recovery: give a scenario (or --collect DIR)");
     if (!a.plan.empty()) return planCommand(a);
     const Scenario sc = loadScenario(a.scenario_path);
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     const std::string out = a.out.empty() ? (fs::path("renders") / ("push_recovery_" + sc.name)).string() : a.out;
     std::error_code ec;
     fs::create_directories(out, ec);

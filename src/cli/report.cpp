@@ -8,6 +8,7 @@
 #include "hydroleg/design/mimo_design.h"
 #include "hydroleg/sim/motion_factory.h"
 #include "hydroleg/sim/scenario.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 
 #include <nlohmann/json.hpp>
@@ -59,13 +60,13 @@ int jointsCommand(const ModelArgs& a) {
 }
 
 int gainsCommand(const ModelArgs& a) {
-    const RobotModel model = loadRobotModel(a.model_path);
+    const ModelFile model = loadModelFile(a.model_path);
     const nlohmann::json j = gainsJson(model, a.rate_hz);
     if (a.json) {
         std::cout << j.dump(2) << "\n";
         return 0;
     }
-    const PendulumParams& body = *model.zmp_pendulum;
+    const PendulumParams& body = *model.robot.zmp_pendulum;
     std::printf("Gain rows against their physics (eq. 5 through the actuator; servo_analysis.h)\n"
                 "  K = c·k1/(b + c·k3) holds a load with error τ/K; lag = (a/c + k2)/k1 is the error per rad/s;\n"
                 "  bias = −k4/k1 the error per rad of θd; D the servo's low-frequency damping. zeta own: the\n"
@@ -92,19 +93,20 @@ int gainsCommand(const ModelArgs& a) {
 int mimoCommand(const ModelArgs& a) {
     std::optional<Scenario> sc;
     if (!a.scenario.empty()) sc = loadScenario(a.scenario);
-    const RobotModel model = loadRobotModel(sc ? sc->model_file : a.model_path);
+    const ModelFile file = loadModelFile(sc ? sc->model_file : a.model_path);
+    const RobotModel& model = file.robot;
     std::array<double, kNumJoints> q{};
     for (int i = 0; i < kNumJoints; ++i) q[i] = model.standardAngle(jointNames()[i]);
     if (sc) {  // the posture the scenario starts standing at, as a run designs there
         const Humanoid nominal(model, Support::Ground, sc->pelvis_height_m);
         q = makeMotion(*sc, model, nominal)->targets(0).q;
     }
-    const Eigen::Vector3d w(model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2));
+    const Eigen::Vector3d w = file.control.lqr.diagonal();
     nlohmann::json out = nlohmann::json::object();
     const MimoDesignKind kind = a.designs == "standing" ? MimoDesignKind::Standing
                                 : a.designs == "swing"  ? MimoDesignKind::Swing
                                                         : MimoDesignKind::Anchored;
-    const ModeDesigns m = modeDesigns(model, 1e-3, kind, 0.8, &q);
+    const ModeDesigns m = modeDesigns(model, file.control.lqr, 1e-3, kind, 0.8, &q);
     for (const auto& [mode, designs] : {std::make_pair("swing", &m.swing),
                                         std::make_pair("double_support", &m.double_support),
                                         std::make_pair("stance", &m.stance)})
@@ -132,7 +134,7 @@ int mimoCommand(const ModelArgs& a) {
                                     : std::string(kind == MimoDesignKind::Swing ? "the swing design"
                                                                                 : "the leg anchored on a rigid sole");
             std::printf("%s leg, %s (%s), discrete at %g ms, Q = diag(%g, %g, %g)·dt, R = %g·dt\n", name.c_str(), mode,
-                        how.c_str(), 1e3 * d.dt_s, w[0], w[1], w[2], model.lqr_R);
+                        how.c_str(), 1e3 * d.dt_s, w[0], w[1], w[2], file.control.lqr.R);
             if (d.C.size() > 0)
                 std::printf("  cost tr(P·X0) %.4g from the swing gains, %.4g designed", d.cost_start, d.cost);
             else
@@ -182,14 +184,14 @@ int mimoCommand(const ModelArgs& a) {
 
 int lqrCommand(const ModelArgs& a) {
     if (a.mimo) return mimoCommand(a);
-    const RobotModel model = loadRobotModel(a.model_path);
+    const ModelFile model = loadModelFile(a.model_path);
     const nlohmann::json j = lqrJson(model);
     if (a.json) {
         std::cout << j.dump(2) << "\n";
         return 0;
     }
     std::printf("LQR on the paper's joint models, Q = diag(%g, %g, %g), R = %g\n",
-                model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2), model.lqr_R);
+                model.control.lqr.Q(0, 0), model.control.lqr.Q(1, 1), model.control.lqr.Q(2, 2), model.control.lqr.R);
     for (const auto& [name, r] : j.items()) {
         std::printf("  %-17s K = [%12.3f %10.3f %8.4f]  residual %.1e  poles:", name.c_str(),
                     r["K"][0].get<double>(), r["K"][1].get<double>(), r["K"][2].get<double>(),

@@ -5,7 +5,7 @@
 #include "hydroleg/io/file_write.h"
 #include "hydroleg/io/output_lock.h"
 #include "hydroleg/io/yaml_check.h"
-#include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/run/simulation.h"
 #include "hydroleg/run/summary.h"
 #include "hydroleg/sim/scenario.h"
@@ -61,9 +61,9 @@ int runCommand(const RunArgs& a) {
         if (sc.output.replay_hz <= 0) throw InputError("--html needs the replay's poses: output.replay_hz is 0");
         web_dir = replayBundleDir();
     }
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     std::optional<PaperTable> paper;
-    if (!sc.compare_with.empty()) paper = loadPaperTable(model.paper_results_file, sc.compare_with);
+    if (!sc.compare_with.empty()) paper = loadPaperTable(model.robot.paper_results_file, sc.compare_with);
 
     std::string out_dir = a.out_dir;
     if (out_dir.empty()) out_dir = (fs::path("renders") / sc.name).string();

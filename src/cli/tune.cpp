@@ -4,7 +4,7 @@
 
 #include "hydroleg/analysis/tune.h"
 #include "hydroleg/io/yaml_check.h"
-#include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/util/interrupt.h"
 
@@ -105,7 +105,7 @@ int tuneCommand(const TuneArgs& a) {
             refuseScenarioKey(sc, "plant", "tune --write keeps its gains in the model file; tuned on a plant: block they "
                                            "would be the mismatched plant's: tune without --write, or remove it");
     }
-    const RobotModel model = loadRobotModel(scenarios.front().model_file);
+    const ModelFile model = loadModelFile(scenarios.front().model_file);
     const TuneOptions opts = tuneOptions(a);
     const std::string cmd = commandLine(a, opts);
     std::string names;
@@ -137,7 +137,7 @@ int tuneCommand(const TuneArgs& a) {
     if (r.interrupted) {
         std::fflush(stdout);
         std::fprintf(stderr, "hydroleg: tune interrupted by signal %d; %s left as it was\n", r.interrupt_signal,
-                     model.file.c_str());
+                     model.robot.file.c_str());
         return 128 + r.interrupt_signal;
     }
     if (a.write) {
@@ -157,11 +157,11 @@ int tuneCommand(const TuneArgs& a) {
                               "simulation, k4 fitted (tune.h)",
                               a.around ? "previous row" : "LQR (eq. 6)", gr.base.k1, gr.base.k2,
                               gr.base.k3, gr.k1_scale, gr.k2_scale, gr.k3_scale);
-            writeGainRows(model.file, r.mode, {{g, gr.chosen}}, cmd + scales);
+            writeGainRows(model.robot.file, r.mode, {{g, gr.chosen}}, cmd + scales);
             ++written;
         }
         std::printf("  wrote %d '%s' rows into %s\n", written, gainModeName(r.mode),
-                    model.file.c_str());
+                    model.robot.file.c_str());
     }
     return 0;
 }

@@ -2,7 +2,7 @@
 #include "commands.h"
 
 #include "hydroleg/analysis/zmp_identify.h"
-#include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/sim/scenario.h"
 
 #include <nlohmann/json.hpp>
@@ -25,7 +25,7 @@ struct IdentifyArgs {
 
 int zmpIdentifyCommand(const IdentifyArgs& a) {
     const Scenario sc = loadScenario(a.scenario_path);
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     const std::string out = (fs::path("renders") / sc.name).string();
     fs::create_directories(out);
     const ZmpIdentification id = identifyZmpPendulum(sc, model, out);
@@ -60,8 +60,8 @@ int zmpIdentifyCommand(const IdentifyArgs& a) {
         char src[256];
         std::snprintf(src, sizeof src, "hydroleg zmp-identify %s --write: fit rms %.3g m, lean mode %.3f Hz, damping ratio %.3f",
                       a.scenario_path.c_str(), id.fit.rms_error_m, id.natural_frequency_hz, id.damping_ratio);
-        writeZmpPendulum(model.file, p, src);
-        std::fprintf(a.json ? stderr : stdout, "  wrote zmp_pendulum into %s\n", model.file.c_str());
+        writeZmpPendulum(model.robot.file, p, src);
+        std::fprintf(a.json ? stderr : stdout, "  wrote zmp_pendulum into %s\n", model.robot.file.c_str());
     }
     return 0;
 }

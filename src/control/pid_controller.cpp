@@ -105,8 +105,8 @@ ControllerEntry pidControllerEntry() {
     ControllerEntry e;
     e.name = "pid";
     e.make = [](const ControlPlan& plan) -> std::unique_ptr<Controller> {
-        const auto it = plan.nominal->controller_settings.find("pid");
-        if (it == plan.nominal->controller_settings.end())
+        const auto it = plan.control->controller_blocks.find("pid");
+        if (it == plan.control->controller_blocks.end())
             throw InputError(plan.nominal->file + ": controllers.pid: missing (controller.type pid reads its gains there)");
         PidConfig c;
         c.gains = readPidGains(it->second);

@@ -6,7 +6,7 @@
 
 namespace hydroleg {
 
-ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
+ControlPlan makeControlPlan(const ControlConfig& control, GainMode fixed_mode, bool paper_knee_gains,
                             bool gain_switching) {
     ControlPlan plan;
     plan.schedule.fixed_mode = fixed_mode;
@@ -14,8 +14,8 @@ ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool p
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& name = jointNames()[i];
         plan.gains[i] = (paper_knee_gains && jointGroup(name) == "knee_pitch")
-                            ? model.paper_knee_gains
-                            : model.group(name).gains;
+                            ? control.paper_knee_gains
+                            : control.gains(name).table;
     }
     return plan;
 }
@@ -28,7 +28,7 @@ MimoModes NominalLegDesigner::mimoModes(const ControlPlan& plan) const {
         modes[leg][static_cast<int>(mode)] = {d.K, d.mass_matrix};
     };
     if (plan.ground) {
-        const ModeDesigns m = modeDesigns(*plan.nominal, plan.tick_s, plan.mimo_designs, plan.schedule.boundary_fraction,
+        const ModeDesigns m = modeDesigns(*plan.nominal, plan.control->lqr, plan.tick_s, plan.mimo_designs, plan.schedule.boundary_fraction,
                                            &plan.ground_posture);
         for (int leg = 0; leg < 2; ++leg) {
             set(leg, GainMode::Low, m.swing[leg]);
@@ -36,16 +36,17 @@ MimoModes NominalLegDesigner::mimoModes(const ControlPlan& plan) const {
             set(leg, GainMode::High, m.stance[leg]);
         }
     } else {
-        const std::array<LegLqrDesign, 2> swing = swingDesigns(*plan.nominal, plan.tick_s);
+        const std::array<LegLqrDesign, 2> swing = swingDesigns(*plan.nominal, plan.control->lqr, plan.tick_s);
         for (int leg = 0; leg < 2; ++leg)
             for (GainMode mode : {GainMode::Low, GainMode::Middle, GainMode::High}) set(leg, mode, swing[leg]);
     }
     return modes;
 }
 
-std::unique_ptr<Controller> makeController(ControlPlan plan, const RobotModel& nominal, double rate_hz) {
+std::unique_ptr<Controller> makeController(ControlPlan plan, const ModelFile& nominal, double rate_hz) {
     static const NominalLegDesigner designer;
-    plan.nominal = &nominal;
+    plan.nominal = &nominal.robot;
+    plan.control = &nominal.control;
     plan.tick_s = 1.0 / rate_hz;
     plan.designer = &designer;
     return makeController(static_cast<const ControlPlan&>(plan));

@@ -69,8 +69,6 @@ std::array<double, kNumJoints> standardAngles(const RobotModel& model) {
     return q;
 }
 
-Eigen::Vector3d eq6Weights(const RobotModel& model) { return {model.lqr_Q(0, 0), model.lqr_Q(1, 1), model.lqr_Q(2, 2)}; }
-
 }  // namespace
 
 LegLqrDesign designLegLqr(const Linearization& L, const SimTK::State& s, const Humanoid& robot, int leg,
@@ -214,13 +212,13 @@ LegLqrDesign designAnchoredLegLqr(const AnchoredLeg& mech, double share, double 
     return d;
 }
 
-std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, double dt_s) {
+std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, const LqrWeights& weights, double dt_s) {
     Humanoid robot(model, Support::FixedPelvis, 1.0);
     robot.system().realizeTopology();
     const SimTK::State s = holdingState(robot, standardAngles(model));
     const Linearization L = linearize(robot, s);
-    return {designLegLqr(L, s, robot, 0, "swing", dt_s, eq6Weights(model), model.lqr_R),
-            designLegLqr(L, s, robot, 1, "swing", dt_s, eq6Weights(model), model.lqr_R)};
+    return {designLegLqr(L, s, robot, 0, "swing", dt_s, weights.diagonal(), weights.R),
+            designLegLqr(L, s, robot, 1, "swing", dt_s, weights.diagonal(), weights.R)};
 }
 
 StandingLoop closeOnStandingPlant(const Humanoid& robot, const SimTK::State& s, const std::array<LegLqrDesign, 2>& d,
@@ -311,15 +309,15 @@ double standingLegHeight(const RobotModel& model, const std::array<double, kNumJ
 }
 
 
-ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction,
-                        const std::array<double, kNumJoints>* ground_posture) {
+ModeDesigns modeDesigns(const RobotModel& model, const LqrWeights& weights, double dt_s, MimoDesignKind kind,
+                        double boundary_fraction, const std::array<double, kNumJoints>* ground_posture) {
     ModeDesigns m;
     Humanoid air(model, Support::FixedPelvis, 1.0);
     air.system().realizeTopology();
     const SimTK::State sa = holdingState(air, standardAngles(model));
     const Linearization La = linearize(air, sa);  // the swing design, and the anchored ones' actuator rows
     for (int leg = 0; leg < 2; ++leg)
-        m.swing[leg] = designLegLqr(La, sa, air, leg, "swing", dt_s, eq6Weights(model), model.lqr_R);
+        m.swing[leg] = designLegLqr(La, sa, air, leg, "swing", dt_s, weights.diagonal(), weights.R);
     Humanoid ground(model, Support::Ground, 1.0);
     ground.system().realizeTopology();
     const std::array<double, kNumJoints> q0 = ground_posture ? *ground_posture : standardAngles(model);
@@ -338,13 +336,13 @@ ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kin
             continue;
         }
         m.double_support[leg] = designAnchoredLegLqr(mech, 0.5, model.joint_damping, La, sd, ground, leg,
-                                                     "double_support", dt_s, eq6Weights(model), model.lqr_R);
+                                                     "double_support", dt_s, weights.diagonal(), weights.R);
         m.stance[leg] = designAnchoredLegLqr(mech, 1.0, model.joint_damping, La, sd, ground, leg, "stance", dt_s,
-                                             eq6Weights(model), model.lqr_R);
+                                             weights.diagonal(), weights.R);
     }
     if (kind != MimoDesignKind::Standing) return m;
     // double support: standing on both soles at q0, both legs designed together
-    const StandingDesign ds = designStandingLegs(ground, sd, m.swing, {true, true}, dt_s, eq6Weights(model), model.lqr_R);
+    const StandingDesign ds = designStandingLegs(ground, sd, m.swing, {true, true}, dt_s, weights.diagonal(), weights.R);
     // stance: q0's leg height, the pelvis over the left sole at the scheduler's outer boundary
     const LegGeometry gl = model.legGeometry(true), gr = model.legGeometry(false);
     const double leg_height = standingLegHeight(model, q0);
@@ -352,7 +350,7 @@ ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kin
     const JointTargets over_left =
         pelvisOffsetAngles(gl, gr, leg_height, Eigen::Vector3d(0, boundary_fraction * D, 0));
     const SimTK::State ss = holdingState(ground, over_left.q);
-    const StandingDesign st = designStandingLegs(ground, ss, m.swing, {true, false}, dt_s, eq6Weights(model), model.lqr_R);
+    const StandingDesign st = designStandingLegs(ground, ss, m.swing, {true, false}, dt_s, weights.diagonal(), weights.R);
     for (int leg = 0; leg < 2; ++leg) {
         takeStanding(m.double_support[leg], ds.K[leg], ds);
         // the right leg's stance is the left's mirrored (the robot is symmetric)

@@ -1,5 +1,7 @@
 #include "hydroleg/model/robot_model.h"
 
+#include "hydroleg/model/control_config.h"
+
 #include "hydroleg/contact/contact_laws.h"
 
 #include "hydroleg/io/yaml_check.h"
@@ -215,8 +217,10 @@ void checkLegChain(const RobotModel& m) {
 
 }  // namespace
 
-RobotModel loadRobotModel(const std::string& path) {
-    RobotModel m;
+ModelFile loadModelFile(const std::string& path) {
+    ModelFile out;
+    RobotModel& m = out.robot;
+    ControlConfig& control = out.control;
     m.file = path;
     YamlMap top(YamlField(loadYamlFile(path), path, ""));
     const fs::path dir = fs::path(path).parent_path();
@@ -297,8 +301,8 @@ RobotModel loadRobotModel(const std::string& path) {
         const auto q = lqr.required("Q_diag").asDoubles(3);
         for (int i = 0; i < 3; ++i)
             if (q[i] < 0) lqr.field().fail("Q_diag entries must be >= 0");
-        m.lqr_Q = Eigen::Vector3d(q[0], q[1], q[2]).asDiagonal();
-        m.lqr_R = lqr.required("R").asDouble(1e-12, 1e12);
+        control.lqr.Q = Eigen::Vector3d(q[0], q[1], q[2]).asDiagonal();
+        control.lqr.R = lqr.required("R").asDouble(1e-12, 1e12);
         lqr.finish();
     }
     {
@@ -372,17 +376,19 @@ RobotModel loadRobotModel(const std::string& path) {
             if (!m.paper_models.count(cfg.paper_model))
                 pm.fail("unknown paper joint model '" + cfg.paper_model + "'");
             YamlMap gains(g.required("gains"));
-            cfg.gains = readGainTable(gains);
+            GroupGains gg;
+            gg.table = readGainTable(gains);
             {
                 YamlMap src(gains.required("source"));
-                cfg.gains_source[0] = src.required("low").asString();
-                cfg.gains_source[1] = src.required("middle").asString();
-                cfg.gains_source[2] = src.required("high").asString();
+                gg.source[0] = src.required("low").asString();
+                gg.source[1] = src.required("middle").asString();
+                gg.source[2] = src.required("high").asString();
                 src.finish();
             }
             gains.finish();
             g.finish();
             m.groups[name] = cfg;
+            control.groups[name] = gg;
         }
         for (const auto& j : jointNames())
             if (!m.groups.count(jointGroup(j)))
@@ -390,16 +396,18 @@ RobotModel loadRobotModel(const std::string& path) {
     }
     {
         YamlMap ref(top.required("paper_table_ii_knee_gains"));
-        m.paper_knee_gains = readGainTable(ref);
+        control.paper_knee_gains = readGainTable(ref);
         ref.finish();
     }
     if (auto c = top.optional("controllers")) {
         YamlMap blocks(*c);
-        for (const std::string& name : blocks.keys()) m.controller_settings.emplace(name, blocks.required(name));
+        for (const std::string& name : blocks.keys()) control.controller_blocks.emplace(name, blocks.required(name));
     }
     top.finish();
     checkLegChain(m);
-    return m;
+    return out;
 }
+
+RobotModel loadRobotModel(const std::string& path) { return loadModelFile(path).robot; }
 
 }  // namespace hydroleg

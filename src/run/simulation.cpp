@@ -161,9 +161,9 @@ void buildPlant(const Scenario& sc, const RobotModel& base_model, double duratio
     }
 }
 
-/// The controller's plan from the scenario's controller block and the nominal model's gains.
-ControlPlan controlPlan(const Scenario& sc, const RobotModel& base_model, const Motion& motion) {
-    ControlPlan plan = makeControlPlan(base_model, sc.controller.schedule.fixed_mode, sc.controller.paper_knee_gains,
+/// The controller's plan from the scenario's controller block and the model file's gains.
+ControlPlan controlPlan(const Scenario& sc, const ControlConfig& control, const Motion& motion) {
+    ControlPlan plan = makeControlPlan(control, sc.controller.schedule.fixed_mode, sc.controller.paper_knee_gains,
                                        sc.controller.schedule.switching);
     plan.schedule = sc.controller.schedule;
     plan.feedforward = sc.controller.feedforward;
@@ -176,7 +176,7 @@ ControlPlan controlPlan(const Scenario& sc, const RobotModel& base_model, const 
 }
 
 /// The CSV, the recorder, the tick handler with its controller, and the frames and the replay.
-void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts, RunSummary& summary,
+void attachTick(const Scenario& sc, const ModelFile& file, const RunOptions& opts, RunSummary& summary,
                 RunParts& p) {
     const bool ground = sc.support == Support::Ground;
     if (!opts.out_dir.empty()) {
@@ -191,18 +191,19 @@ void attachTick(const Scenario& sc, const RobotModel& base_model, const RunOptio
     }
     summary.output_format = sc.output.format == OutputFormat::Hdf5 ? "hdf5" : "csv";
     summary.settle_s = sc.settle_s;
-    ControlPlan plan = controlPlan(sc, base_model, *p.motion);
+    ControlPlan plan = controlPlan(sc, file.control, *p.motion);
     p.recorder = std::make_unique<RunRecorder>(sc, p.trajectory, opts.table, summary, ground, plan.schedule.boundary_fraction,
-                                               p.motion->annotates(), p.plant(base_model), opts.wall_limit_s);
+                                               p.motion->annotates(), p.plant(file.robot), opts.wall_limit_s);
     p.observers.add(p.recorder.get());
     std::unique_ptr<Controller> controller;
     if (opts.controller) {  // the caller's own, on the same plan
         ControlPlan own = plan;
-        own.nominal = &base_model;
+        own.nominal = &file.robot;
+        own.control = &file.control;
         own.tick_s = 1.0 / sc.controller.rate_hz;
         controller = opts.controller(own);
     } else {
-        controller = makeController(plan, base_model, sc.controller.rate_hz);
+        controller = makeController(plan, file, sc.controller.rate_hz);
     }
     p.handler = new JointControllerHandler(*p.robot, *p.nominal, *p.motion, std::move(controller),
                                            sc.controller.rate_hz, sc.settle_s, &p.observers, sc.sensors,
@@ -311,7 +312,7 @@ void finishRun(const Scenario& sc, RunParts& p, RunSummary& summary) {
 
 }  // namespace
 
-RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const RunOptions& opts) {
+RunSummary runScenario(const Scenario& sc, const ModelFile& file, const RunOptions& opts) {
     RunSummary summary;
     summary.scenario = sc.name;
     summary.disturbances = sc.disturbances;
@@ -319,9 +320,9 @@ RunSummary runScenario(const Scenario& sc, const RobotModel& base_model, const R
     summary.plant = sc.plant;
     const double duration = opts.duration_override.value_or(sc.duration_s);
     RunParts parts;
-    buildPlant(sc, base_model, duration, parts);
+    buildPlant(sc, file.robot, duration, parts);
     try {
-        attachTick(sc, base_model, opts, summary, parts);
+        attachTick(sc, file, opts, summary, parts);
     } catch (const WriteError& e) {  // a file that cannot even be begun: no run, and the summary says why
         summary.output_error = e.what();
         return summary;

@@ -94,7 +94,7 @@ TEST_CASE("Bode arithmetic: unwrapped phase, wrapped differences, log spacing") 
 }
 
 TEST_CASE("Fig. 2: l_hip_pitch torque response within 3 dB and 25 deg of eq. (1) from 1 to 50 Hz") {
-    const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+    const ModelFile model = loadModelFile(kSource + "/models/hydroleg_humanoid.yaml");
     BodeOptions o;
     o.joint = "l_hip_pitch";
     o.frequencies_hz = {1.0, 2.0, 5.0, 12.0, 25.0, 50.0};

@@ -78,24 +78,24 @@ TEST_CASE("sampled poles: no gains give the plant's own eigenvalues, a fast cloc
 }
 
 TEST_CASE("hydroleg gains: every row of the model, the sway where the closed form puts it") {
-    const RobotModel model = loadRobotModel(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
+    const ModelFile model = loadModelFile(std::string(HYDROLEG_SOURCE_DIR) + "/models/hydroleg_humanoid.yaml");
     const nlohmann::json j = gainsJson(model, 1000);
     REQUIRE(j.contains("paper_table_ii_knee"));
-    const PendulumParams& body = *model.zmp_pendulum;
+    const PendulumParams& body = *model.robot.zmp_pendulum;
     const double J = body.mass_kg * body.com_height_m * body.com_height_m;
     const double mgh = body.mass_kg * body.gravity_mps2 * body.com_height_m;
-    for (const auto& [group, cfg] : model.groups)
+    for (const auto& [group, cfg] : model.control.groups)
         for (const char* mode : {"low", "middle", "high"}) {
             CAPTURE(group);
             CAPTURE(mode);
             const auto& r = j.at(group).at(mode);
-            CHECK(r["k"][0].get<double>() == cfg.gains.row(parseGainMode(mode)).k1);
+            CHECK(r["k"][0].get<double>() == cfg.table.row(parseGainMode(mode)).k1);
             // A heavy, slow load: ω² = (K − m·g·h)/J, to the percent (the ζ's are small).
             const double K = r["stiffness_Nm_per_rad"].get<double>();
             CHECK_REL(r["stance_sway_hz"].get<double>(), std::sqrt((K - mgh) / J) / (2 * M_PI), 5e-3);  // observed 0.10 %
         }
-    RobotModel bare = model;
-    bare.zmp_pendulum.reset();
+    ModelFile bare = model;
+    bare.robot.zmp_pendulum.reset();
     CHECK_THROWS_AS(gainsJson(bare, 1000), InputError);
 }
 

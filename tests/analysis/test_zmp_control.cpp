@@ -19,16 +19,15 @@ namespace fs = std::filesystem;
 
 namespace {
 using hydroleg::test::kSource;
-fs::path scratch(const std::string& name) { return test::scratchDir("zmpc_" + name); }
 }  // namespace
 
 TEST_CASE("zmp-identify: a 1 cm pelvis step gives a pendulum with a stiff spring and a lean mode") {
     const Scenario sc = loadScenario(kSource + "/scenarios/zmp_identify.yaml");
-    const RobotModel model = loadRobotModel(sc.model_file);
-    const fs::path d = scratch("ident");
+    const ModelFile model = loadModelFile(sc.model_file);
+    const fs::path d = test::scratchDir("zmpc_ident");
     const ZmpIdentification id = identifyZmpPendulum(sc, model, d.string());
     const PendulumParams& p = id.fit.params;
-    CHECK(p.mass_kg == doctest::Approx(model.tree.totalMass()));
+    CHECK(p.mass_kg == doctest::Approx(model.robot.tree.totalMass()));
     CHECK(p.com_height_m > 0.6);
     CHECK(p.com_height_m < 0.95);
     CHECK(p.stiffness_Nm_per_rad > 3 * p.mass_kg * p.gravity_mps2 * p.com_height_m);
@@ -49,8 +48,8 @@ TEST_CASE("rubber soles: the standing sway after a 1 cm pelvis step rings down, 
     for (const char* file : {"zmp_identify.yaml", "zmp_identify_fixed_gains.yaml"}) {
         CAPTURE(file);
         const Scenario sc = loadScenario(kSource + "/scenarios/" + file);
-        const RobotModel model = loadRobotModel(sc.model_file);
-        const fs::path d = scratch("ring");
+        const ModelFile model = loadModelFile(sc.model_file);
+        const fs::path d = test::scratchDir("zmpc_ring");
         const ZmpIdentification id = identifyZmpPendulum(sc, model, d.string());
         CHECK(id.ringing.damping_ratio >= 0.05);
         CHECK(id.ringing.frequency_hz > 1.5);
@@ -67,12 +66,12 @@ TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away 
         Scenario sc = loadScenario(kSource + "/scenarios/" + file);
         sc.output.render.enabled = false;
         sc.motion.zmp.reference.resize(1);  // the first step only: +4 cm at motion time 0.5 s
-        const RobotModel model = loadRobotModel(sc.model_file);
-        REQUIRE(model.zmp_pendulum.has_value());
+        const ModelFile model = loadModelFile(sc.model_file);
+        REQUIRE(model.robot.zmp_pendulum.has_value());
         RunOptions o;
         o.progress = false;
         o.duration_override = sc.settle_s + 4.0;
-        const fs::path d = scratch("ctl");
+        const fs::path d = test::scratchDir("zmpc_ctl");
         o.out_dir = d.string();
         const RunSummary s = runScenario(sc, model, o);
         CHECK_FALSE(s.fell);
@@ -91,7 +90,7 @@ TEST_CASE("ZMP control: the ZMP follows a 4 cm step within 10 mm, swinging away 
 }
 
 TEST_CASE("hydroleg zmp-identify --json prints the fit and the ringing under the documented keys") {
-    const fs::path d = scratch("json");
+    const fs::path d = test::scratchDir("zmpc_json");
     const std::string cmd = "cd " + d.string() + " && " + HYDROLEG_BINARY + " zmp-identify " + kSource +
                             "/scenarios/zmp_identify.yaml --json > out.json";
     REQUIRE(std::system(cmd.c_str()) == 0);

@@ -17,6 +17,7 @@ using namespace hydroleg;
 
 namespace {
 
+using hydroleg::test::control;
 using hydroleg::test::model;
 
 PidConfig oneGain(double kp, double ki, double kd, double limit = 32000) {
@@ -102,7 +103,7 @@ TEST_CASE("designPid: the rule's gains keep every paper joint model at least 0.1
 }
 
 TEST_CASE("the model file's pid rows are the design rule's on each group's paper joint model") {
-    const auto gains = readPidGains(model().controller_settings.at("pid"));
+    const auto gains = readPidGains(control().controller_blocks.at("pid"));
     for (int i = 0; i < kNumJoints; ++i) {
         const std::string& joint = jointNames()[i];
         CAPTURE(joint);
@@ -118,6 +119,7 @@ TEST_CASE("controllers by name: the three, and pid's block checked where it is r
     CHECK(controllerNames() == std::vector<std::string>{"eq5", "mimo_lqr", "pid"});
     ControlPlan plan;
     plan.nominal = &model();
+    plan.control = &control();
     plan.type = "pid";
     CHECK(makeController(plan) != nullptr);
     plan.type = "pi";
@@ -131,9 +133,9 @@ TEST_CASE("controllers by name: the three, and pid's block checked where it is r
     const YamlField one(YAML::Load("pid:\n  source: x\n  groups:\n    hip_yaw: {kp: 1, ki: 0, kd: 1}\n")["pid"], "m.yaml",
                         "controllers.pid");
     CHECK_THROWS_WITH_AS(readPidGains(one), doctest::Contains("missing joint group 'hip_roll'"), InputError);
-    RobotModel without = model();
-    without.controller_settings.clear();
-    plan.nominal = &without;
+    ControlConfig without = control();
+    without.controller_blocks.clear();
+    plan.control = &without;
     plan.type = "pid";
     CHECK_THROWS_WITH_AS(makeController(plan), doctest::Contains("controllers.pid: missing"), InputError);
 }

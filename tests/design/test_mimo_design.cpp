@@ -17,6 +17,7 @@
 using namespace hydroleg;
 
 namespace {
+using hydroleg::test::control;
 using hydroleg::test::model;
 }  // namespace
 
@@ -27,10 +28,10 @@ TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR
     for (int i = 0; i < kNumJoints; ++i) q[i] = model().standardAngle(jointNames()[i]);
     const SimTK::State s = holdingState(robot, q);
     const Linearization L = linearize(robot, s);
-    const Eigen::Vector3d w(model().lqr_Q(0, 0), model().lqr_Q(1, 1), model().lqr_Q(2, 2));
+    const Eigen::Vector3d w = control().lqr.diagonal();
     const double dt = 1e-3;
     for (int leg = 0; leg < 2; ++leg) {
-        const LegLqrDesign decoupled = designLegLqr(L, s, robot, leg, "swing", dt, w, model().lqr_R, true);
+        const LegLqrDesign decoupled = designLegLqr(L, s, robot, leg, "swing", dt, w, control().lqr.R, true);
         CHECK(decoupled.coupling == 0);
         Eigen::MatrixXd Ac, Bc;
         legModel(L, leg, true, Ac, Bc);
@@ -40,11 +41,11 @@ TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR
             discretizeZoh(Eigen::MatrixXd(Ac.block(3 * j, 3 * j, 3, 3)), Eigen::MatrixXd(Bc.block(3 * j, j, 3, 1)), dt,
                           Phi, Gamma);
             const DlqrResult own = solveDlqr(Phi, Gamma, Eigen::Matrix3d(w.asDiagonal()) * dt,
-                                             Eigen::MatrixXd::Constant(1, 1, model().lqr_R * dt));
+                                             Eigen::MatrixXd::Constant(1, 1, control().lqr.R * dt));
             const Eigen::RowVectorXd k = decoupled.K.block(j, 3 * j, 1, 3);
             CHECK((k - own.K).norm() <= 1e-9 * own.K.norm());
         }
-        const LegLqrDesign coupled = designLegLqr(L, s, robot, leg, "swing", dt, w, model().lqr_R);
+        const LegLqrDesign coupled = designLegLqr(L, s, robot, leg, "swing", dt, w, control().lqr.R);
         MESSAGE("leg " << leg << ": gain coupling " << coupled.coupling << ", residual " << coupled.relative_residual);
         CHECK(coupled.relative_residual < 1e-12);
         CHECK(coupled.poles.cwiseAbs().maxCoeff() < 1);
@@ -142,7 +143,7 @@ TEST_CASE("An anchored leg: its rate map keeps the foot still, its inertia is th
 }
 
 TEST_CASE("MIMO designs in three modes, anchored: half the share half the plant; on the pads they ring at the tick rate") {
-    const ModeDesigns d = modeDesigns(model(), 1e-3, MimoDesignKind::Anchored);
+    const ModeDesigns d = modeDesigns(model(), control().lqr, 1e-3, MimoDesignKind::Anchored);
     for (int leg = 0; leg < 2; ++leg) {
         CAPTURE(leg);
         for (const LegLqrDesign* x : {&d.swing[leg], &d.double_support[leg], &d.stance[leg]}) {
@@ -181,7 +182,7 @@ TEST_CASE("MIMO designs in three modes, anchored: half the share half the plant;
 }
 
 TEST_CASE("MIMO designs, standing: output feedback on the whole plant, stable, cheaper than the swing gains there") {
-    const ModeDesigns d = modeDesigns(model(), 1e-3, MimoDesignKind::Standing);
+    const ModeDesigns d = modeDesigns(model(), control().lqr, 1e-3, MimoDesignKind::Standing);
     for (const LegLqrDesign* x : {&d.double_support[0], &d.stance[0]}) {
         MESSAGE(x->mode << ": cost " << x->cost_start << " -> " << x->cost << ", radius "
                         << x->poles.cwiseAbs().maxCoeff() << ", coupling " << x->coupling);

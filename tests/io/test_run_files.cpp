@@ -39,7 +39,7 @@ using hydroleg::test::kSource;
 RunSummary runInto(const std::string& scenario, const std::string& format, const fs::path& out, TrajectoryTable* table,
                    std::optional<double> duration = std::nullopt) {
     const Scenario sc = loadScenario(kSource + "/scenarios/" + scenario, {{"output.format", format}});
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     RunOptions o;
     o.progress = false;
     o.out_dir = out.string();

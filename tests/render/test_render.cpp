@@ -29,7 +29,6 @@ using test::slurp;
 namespace {
 using hydroleg::test::kSource;
 
-fs::path scratch(const std::string& name) { return test::scratchDir("render_" + name); }
 
 bool isColor(const std::uint8_t* p, const Rgb& c, int tol) {
     return std::abs(p[0] - c.r * 255) <= tol && std::abs(p[1] - c.g * 255) <= tol &&
@@ -94,7 +93,7 @@ TEST_CASE("PNG writer and reader round-trip every byte") {
             p[1] = static_cast<std::uint8_t>(13 * y);
             p[2] = static_cast<std::uint8_t>(x * y);
         }
-    const fs::path d = scratch("png");
+    const fs::path d = test::scratchDir("render_png");
     writePng((d / "a.png").string(), img);
     const RgbImage back = readPng((d / "a.png").string());
     CHECK(back.width == 37);
@@ -146,12 +145,13 @@ TEST_CASE("renderer: a box is drawn where the camera projection puts it, the res
 namespace {
 
 /// The scene of `robot` standing still, the high gains fixed, at its first tick; and that tick's state.
-std::pair<Scene, SimTK::State> standingScene(const RobotModel& model, Humanoid& robot) {
+std::pair<Scene, SimTK::State> standingScene(const ModelFile& file, Humanoid& robot) {
+    const RobotModel& model = file.robot;
     const NominalHumanoid nominal(model, Support::Ground, 0);
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
     const PelvisMotion motion(still, model.legGeometry(true), model.legGeometry(false));
-    const ControlPlan plan = makeControlPlan(model, GainMode::High, false);
+    const ControlPlan plan = makeControlPlan(file.control, GainMode::High, false);
     struct Capture : TickObserver {
         const RobotSceneBuilder* builder = nullptr;
         Scene scene;
@@ -160,7 +160,7 @@ std::pair<Scene, SimTK::State> standingScene(const RobotModel& model, Humanoid& 
             return true;
         }
     } capture;
-    auto* handler = new JointControllerHandler(robot, nominal, motion, makeController(plan, model, 1000), 1000, 0, &capture);
+    auto* handler = new JointControllerHandler(robot, nominal, motion, makeController(plan, file, 1000), 1000, 0, &capture);
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
     const RobotSceneBuilder builder(robot, CameraConfig{});
@@ -173,9 +173,10 @@ std::pair<Scene, SimTK::State> standingScene(const RobotModel& model, Humanoid& 
 }  // namespace
 
 TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mode, the overlays") {
-    const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+    const ModelFile file = loadModelFile(kSource + "/models/hydroleg_humanoid.yaml");
+    const RobotModel& model = file.robot;
     Humanoid robot(model, Support::Ground, 0);
-    const Scene sc = standingScene(model, robot).first;
+    const Scene sc = standingScene(file, robot).first;
 
     int boxes = 0;
     for (const UrdfLink& l : model.tree.links) boxes += l.has_box;
@@ -206,7 +207,8 @@ TEST_CASE("the robot's scene at a standing tick: its links, legs coloured by mod
 }
 
 TEST_CASE("the scene draws the terrain and an active push: a floor 1 cm up under the robot, a red arrow onto the pelvis") {
-    const RobotModel model = loadRobotModel(kSource + "/models/hydroleg_humanoid.yaml");
+    const ModelFile file = loadModelFile(kSource + "/models/hydroleg_humanoid.yaml");
+    const RobotModel& model = file.robot;
     Terrain floor;
     floor.steps.push_back({-10.0, 0.01});
     Push push;
@@ -214,7 +216,7 @@ TEST_CASE("the scene draws the terrain and an active push: a floor 1 cm up under
     push.start_s = 0;
     push.duration_s = 0.1;
     Humanoid robot(model, Support::Ground, 0, floor, {push});
-    const auto [sc, s] = standingScene(model, robot);
+    const auto [sc, s] = standingScene(file, robot);
     int boxes = 0;
     for (const UrdfLink& l : model.tree.links) boxes += l.has_box;
     REQUIRE(sc.world.boxes.size() == static_cast<size_t>(boxes) + 1);  // the raised floor's slab
@@ -233,11 +235,11 @@ TEST_CASE("the scene draws the terrain and an active push: a floor 1 cm up under
 
 TEST_CASE("frames: drawn at the scenario's rate, and the CSV is byte-identical with them off") {
     Scenario sc = loadScenario(kSource + "/scenarios/side_to_side_switching.yaml");
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     RunOptions o;
     o.progress = false;
     o.duration_override = 0.3;
-    const fs::path on = scratch("on"), off = scratch("off");
+    const fs::path on = test::scratchDir("render_on"), off = test::scratchDir("render_off");
     sc.output.render.enabled = true;
     sc.output.render.fps = 20;
     sc.output.render.width = 80;

@@ -35,7 +35,7 @@ long rowAt(const CsvTable& t, double time) {
 
 TEST_CASE("replay record: poses at replay_hz, where trajectory.csv has the pelvis and soles; the CSV unchanged") {
     Scenario sc = loadScenario(kSource + "/scenarios/side_to_side_switching.yaml");
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     RunOptions o;
     o.progress = false;
     o.duration_override = 0.3;
@@ -55,14 +55,14 @@ TEST_CASE("replay record: poses at replay_hz, where trajectory.csv has the pelvi
 
     const nlohmann::json scene = nlohmann::json::parse(test::slurp(on / "scene.json"));
     std::size_t visuals = 0;
-    for (const UrdfLink& l : model.tree.links) visuals += l.has_box;
+    for (const UrdfLink& l : model.robot.tree.links) visuals += l.has_box;
     std::size_t boxes = 0;
     for (const auto& b : scene["bodies"]) boxes += b["boxes"].size();
     CHECK(boxes == visuals);
     CHECK(poses.header.size() == 1 + 7 * scene["bodies"].size() + 14 + 7);  // no pushes here
 
     // at each pose row, the CSV's truth of the same tick: pelvis origin and orientation, soles
-    const Eigen::Vector3d centre = model.soleCentre();
+    const Eigen::Vector3d centre = model.robot.soleCentre();
     double worst = 0;
     for (std::size_t r = 0; r < poses.rows(); r += 7) {
         const long k = rowAt(traj, poses.columns[0][r]);
@@ -82,12 +82,12 @@ TEST_CASE("replay record: poses at replay_hz, where trajectory.csv has the pelvi
             CHECK_ABS(poses.at(std::string(side) + "_force_z")[r], traj.at(foot + "_fz")[k], 1e-4);
         }
         // standing: every sole point presses on the floor, and the soles carry the robot
-        CHECK(poses.at("l_touch")[r] == double((1 << model.solePoints().size()) - 1));
-        CHECK(poses.at("r_touch")[r] == double((1 << model.solePoints().size()) - 1));
+        CHECK(poses.at("l_touch")[r] == double((1 << model.robot.solePoints().size()) - 1));
+        CHECK(poses.at("r_touch")[r] == double((1 << model.robot.solePoints().size()) - 1));
     }
     CHECK(worst < 5e-10);  // nine significant digits on both sides (observed 5.0e-11)
     const long last = long(poses.rows()) - 1;
-    CHECK_REL(poses.at("l_force_z")[last] + poses.at("r_force_z")[last], model.tree.totalMass() * model.gravity_mps2, 0.01);
+    CHECK_REL(poses.at("l_force_z")[last] + poses.at("r_force_z")[last], model.robot.tree.totalMass() * model.robot.gravity_mps2, 0.01);
     CHECK(std::isfinite(poses.at("zmp_x")[last]));
     CHECK_ABS(poses.at("zmp_frame_yaw")[last], 0.0, 1e-3);  // the feet side by side along y
     fs::remove_all(on);

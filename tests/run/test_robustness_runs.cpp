@@ -24,7 +24,7 @@ using hydroleg::test::kSource;
 
 struct Standing {
     Scenario sc = loadScenario(kSource + "/scenarios/up_down.yaml");
-    RobotModel model = loadRobotModel(sc.model_file);
+    ModelFile model = loadModelFile(sc.model_file);
     Standing() {
         sc.output.render.enabled = false;
         sc.settle_s = 2.9;  // stand still throughout
@@ -48,7 +48,7 @@ TEST_CASE("a plant 10 % heavier stands on soles carrying 1.1 m·g; summary.json 
     const fs::path d = test::scratchDir("rb_heavy");
     const auto [summary, csv] = st.run(d);
     CHECK_FALSE(summary["fell"].get<bool>());
-    const double weight = 1.1 * st.model.tree.totalMass() * st.model.gravity_mps2;
+    const double weight = 1.1 * st.model.robot.tree.totalMass() * st.model.robot.gravity_mps2;
     const double fz = csv.at("l_foot_fz").back() + csv.at("r_foot_fz").back();
     CHECK_REL(fz, weight, 0.01);  // the plant's weight, not the model's (10 % less)
     CHECK(summary["plant"]["mass_scale"] == 1.1);
@@ -112,9 +112,9 @@ TEST_CASE("a raised floor lifts the standing start by its height; a soft patch s
     const fs::path d2 = test::scratchDir("rb_soft");
     const double z_soft = soft.run(d2).second.at("pelvis_z").back();
     // 16 points carry W; each sinks W/(16 k) on the pads, twice that at half the stiffness
-    const Humanoid robot(st.model, Support::Ground, 1.0);
+    const Humanoid robot(st.model.robot, Support::Ground, 1.0);
     const double k = robot.contact()->law().heldStiffness();
-    const double W = st.model.tree.totalMass() * st.model.gravity_mps2;
+    const double W = st.model.robot.tree.totalMass() * st.model.robot.gravity_mps2;
     const double extra = W / (16 * k);
     MESSAGE("soft patch: sank " << 1e3 * (z_flat - z_soft) << " mm more, pads' closed form " << 1e3 * extra << " mm");
     CHECK_REL(z_flat - z_soft, extra, 0.05);
@@ -124,7 +124,7 @@ TEST_CASE("a raised floor lifts the standing start by its height; a soft patch s
 TEST_CASE("a dead left sole sensor: the scheduler reads the right foot's centre of pressure and blends left low, right high; the truth is unchanged") {
     Scenario sc = loadScenario(kSource + "/scenarios/robustness/standing_switching.yaml");
     sc.output.render.enabled = false;
-    const RobotModel model = loadRobotModel(sc.model_file);
+    const ModelFile model = loadModelFile(sc.model_file);
     RunOptions o;
     o.progress = false;
     o.duration_override = 2.5;
@@ -156,7 +156,7 @@ TEST_CASE("a dead left sole sensor: the scheduler reads the right foot's centre 
     // in it the scheduler's ZMP is the right foot's own centre of pressure, inside that sole: y at
     // most −(D − w/2) = −(0.0889 − 0.05) m, past −0.547 of the 0.8·D boundary. Standing, it starts
     // under the right ankle (y = −D, beyond the boundary: left low and right high exactly)
-    const double D = 0.17780 / 2, bound = -(D - model.feet.sole_width_m / 2) / (0.8 * D);
+    const double D = 0.17780 / 2, bound = -(D - model.robot.feet.sole_width_m / 2) / (0.8 * D);
     for (std::size_t k = k0; k < k0 + 200; ++k) {
         CHECK(fault.at("l_blend")[k] <= bound + 0.01);
         CHECK(fault.at("r_blend")[k] == -fault.at("l_blend")[k]);

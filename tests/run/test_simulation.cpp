@@ -35,16 +35,15 @@ using test::slurp;
 namespace {
 using hydroleg::test::kSource;
 
-fs::path scratch(const std::string& name) { return test::scratchDir("sim_" + name); }
 
 struct Loaded {
     Scenario sc;
-    RobotModel model;
+    ModelFile model;
 };
 Loaded inAir() {
     Loaded l{loadScenario(kSource + "/scenarios/in_air_walking.yaml"), {}};
     l.sc.output.render.enabled = false;  // frames have their own tests (test_render.cpp)
-    l.model = loadRobotModel(l.sc.model_file);
+    l.model = loadModelFile(l.sc.model_file);
     return l;
 }
 
@@ -60,7 +59,7 @@ RunSummary runQuiet(const Loaded& l, double duration, const fs::path& out = {}) 
 
 TEST_CASE("the same short run twice gives a byte-identical trajectory.csv") {
     const Loaded l = inAir();
-    const fs::path a = scratch("a"), b = scratch("b");
+    const fs::path a = test::scratchDir("sim_a"), b = test::scratchDir("sim_b");
     runQuiet(l, 1.3, a);
     runQuiet(l, 1.3, b);
     const std::string ca = slurp(a / "trajectory.csv");
@@ -72,7 +71,7 @@ TEST_CASE("the same short run twice gives a byte-identical trajectory.csv") {
 
 TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
     const Loaded l = inAir();
-    const fs::path d = scratch("csv");
+    const fs::path d = test::scratchDir("sim_csv");
     const RunSummary s = runQuiet(l, 0.2, d);
     std::ifstream in(d / "trajectory.csv");
     std::string header;
@@ -94,7 +93,7 @@ TEST_CASE("trajectory.csv: header, one row per tick, monotonic time") {
 
 TEST_CASE("the trajectory in memory: the CSV's header and rows at full precision, the CSV their nine digits") {
     const Loaded l = inAir();
-    const fs::path d = scratch("table");
+    const fs::path d = test::scratchDir("sim_table");
     TrajectoryTable table;
     RunOptions o;
     o.progress = false;
@@ -141,7 +140,7 @@ TEST_CASE("holding a posture: each joint settles at eq. (5)'s static error under
     // resonance at ζ ≈ 0.03), so e and τ are averaged over the last second of a 5 s hold.
     Loaded l = inAir();
     l.sc.settle_s = 4.99;  // the whole run is the settle phase
-    const fs::path d = scratch("hold");
+    const fs::path d = test::scratchDir("sim_hold");
     const RunSummary s = runQuiet(l, 5.0, d);
     CHECK_FALSE(s.fell);
     std::ifstream in(d / "trajectory.csv");
@@ -164,8 +163,8 @@ TEST_CASE("holding a posture: each joint settles at eq. (5)'s static error under
     REQUIRE(n > 900);
     for (int i = 0; i < kNumJoints; ++i) {
         CAPTURE(jointNames()[i]);
-        const ActuatorParams& a = l.model.actuator(jointNames()[i]);
-        const GainRow& k = l.model.group(jointNames()[i]).gains.low;
+        const ActuatorParams& a = l.model.robot.actuator(jointNames()[i]);
+        const GainRow& k = l.model.control.gains(jointNames()[i]).table.low;
         const double predicted = ((a.b / a.c + k.k3) * tau[i] / n - k.k4 * des[i]) / k.k1;
         CHECK(e[i] / n == doctest::Approx(predicted).epsilon(0.03).scale(1e-5));
     }
@@ -174,7 +173,7 @@ TEST_CASE("holding a posture: each joint settles at eq. (5)'s static error under
 
 TEST_CASE("zero gains cannot hold the legs: the fall rule ends the trial with a verdict") {
     Loaded l = inAir();
-    for (auto& [name, g] : l.model.groups) g.gains.low = GainRow{0, 0, 0, 0};
+    for (auto& [name, g] : l.model.control.groups) g.table.low = GainRow{0, 0, 0, 0};
     l.sc.settle_s = 0.0;
     const RunSummary s = runQuiet(l, 3.0);
     CHECK(s.fell);
@@ -218,7 +217,7 @@ TEST_CASE("summary.json has the keys of docs/outputs.md") {
 }
 
 TEST_CASE("CSV writer formats nine significant digits and checks row width") {
-    const fs::path d = scratch("w");
+    const fs::path d = test::scratchDir("sim_w");
     {
         CsvWriter w((d / "t.csv").string(), {"a", "b"});
         w.writeRow({0.1, 1.0 / 3.0});
@@ -236,21 +235,21 @@ TEST_CASE("the k4 fit cancels the steady error it was fitted to, and only in the
     Loaded l = inAir();  // fixed low gains: the middle and high rows never act
     const RunSummary before = runQuiet(l, 3.0);
     int corrected = 0;
-    for (const auto& [g, cfg] : l.model.groups) {
+    for (const auto& [g, cfg] : l.model.control.groups) {
         CAPTURE(g);
         CHECK(k4Correction({before}, g, GainMode::Middle) == 0.0);
         CHECK(k4Correction({before}, g, GainMode::High) == 0.0);
         const double d = k4Correction({before}, g, GainMode::Low);
-        if (std::abs(d) < 1e-4 * cfg.gains.low.k1) continue;  // nothing worth fixing
-        l.model.groups[g].gains.low.k4 += d;
+        if (std::abs(d) < 1e-4 * cfg.table.low.k1) continue;  // nothing worth fixing
+        l.model.control.groups[g].table.low.k4 += d;
         ++corrected;
     }
     REQUIRE(corrected >= 2);
     const RunSummary after = runQuiet(l, 3.0);
-    for (const auto& [g, cfg] : l.model.groups) {
+    for (const auto& [g, cfg] : l.model.control.groups) {
         CAPTURE(g);
         const double d0 = k4Correction({before}, g, GainMode::Low);
-        if (std::abs(d0) < 1e-4 * cfg.gains.low.k1) continue;
+        if (std::abs(d0) < 1e-4 * cfg.table.low.k1) continue;
         CHECK(std::abs(k4Correction({after}, g, GainMode::Low)) < 0.05 * std::abs(d0));
     }
 }
@@ -295,7 +294,7 @@ TEST_CASE("vibration measures: a command or a joint alternating tick to tick cha
 }
 
 TEST_CASE("tune --write rewrites only the mode's rows and sources, keeping comments") {
-    const fs::path d = scratch("tune");
+    const fs::path d = test::scratchDir("sim_tune");
     const fs::path model = d / "m.yaml";
     fs::copy_file(kSource + "/models/hydroleg_humanoid.yaml", model);
     const std::string before = slurp(model);
@@ -374,7 +373,7 @@ bool endsWith(const std::string& s, const std::string& tail) {
 Loaded onGround(const std::string& file) {
     Loaded l{loadScenario(kSource + "/scenarios/" + file), {}};
     l.sc.output.render.enabled = false;
-    l.model = loadRobotModel(l.sc.model_file);
+    l.model = loadModelFile(l.sc.model_file);
     return l;
 }
 }  // namespace
@@ -382,7 +381,7 @@ Loaded onGround(const std::string& file) {
 TEST_CASE("standing on the ground: the soles carry the weight evenly, the ZMP sits between them") {
     Loaded l = onGround("up_down.yaml");
     l.sc.settle_s = 2.9;  // stand still for the whole run
-    const fs::path d = scratch("stand");
+    const fs::path d = test::scratchDir("sim_stand");
     const RunSummary s = runQuiet(l, 3.0, d);
     CHECK_FALSE(s.fell);
     std::ifstream in(d / "trajectory.csv");
@@ -403,7 +402,7 @@ TEST_CASE("standing on the ground: the soles carry the weight evenly, the ZMP si
         FAIL("no column " << n);
         return 0.0;
     };
-    const double weight = l.model.tree.totalMass() * l.model.gravity_mps2;
+    const double weight = l.model.robot.tree.totalMass() * l.model.robot.gravity_mps2;
     CHECK_REL(col("l_foot_fz") + col("r_foot_fz"), weight, 0.01);  // observed 0.11 % (still swaying)
     CHECK_REL(col("l_foot_fz"), col("r_foot_fz"), 1e-9);  // symmetric stance (observed equal)
     CHECK(std::abs(col("zmp_y")) < 1e-3);
@@ -415,7 +414,7 @@ TEST_CASE("the feet stay put under sideways load, and a slippery floor shows as 
     // μ = 0.01 (4 N) cannot.
     Loaded l = onGround("side_to_side_double_support.yaml");
     l.sc.settle_s = 0.5;
-    const fs::path d = scratch("slip");
+    const fs::path d = test::scratchDir("sim_slip");
     const RunSummary held = runQuiet(l, 4.5, d);
     CHECK(held.foot_slip_m[0] < 5e-4);
     CHECK(held.foot_slip_m[1] < 5e-4);
@@ -436,7 +435,7 @@ TEST_CASE("the feet stay put under sideways load, and a slippery floor shows as 
         CHECK(peak < 5e-3);
     }
     fs::remove_all(d);
-    l.model.contact.friction_coefficient = 0.01;
+    l.model.robot.contact.friction_coefficient = 0.01;
     const RunSummary slid = runQuiet(l, 4.5);
     CHECK(slid.foot_slip_m[0] > 1e-2);  // 25 mm when written
     CHECK(slid.foot_slip_m[1] > 1e-2);
@@ -444,7 +443,7 @@ TEST_CASE("the feet stay put under sideways load, and a slippery floor shows as 
 
 TEST_CASE("a robot with no gains on the ground falls, and the verdict says how") {
     Loaded l = onGround("up_down.yaml");
-    for (auto& [name, g] : l.model.groups) g.gains.middle = GainRow{0, 0, 0, 0};
+    for (auto& [name, g] : l.model.control.groups) g.table.middle = GainRow{0, 0, 0, 0};
     l.sc.settle_s = 0.5;
     const RunSummary s = runQuiet(l, 4.0);
     CHECK(s.fell);
@@ -599,7 +598,7 @@ TEST_CASE("a failed step ends the run with diverged, its time and reason, and th
     Loaded l = inAir();
     // a model built to fail: an infinite joint damping makes the joint forces ∞·0 = NaN, and
     // Simbody cannot take the first step
-    l.model.joint_damping = std::numeric_limits<double>::infinity();
+    l.model.robot.joint_damping = std::numeric_limits<double>::infinity();
     const fs::path d = test::scratchDir("diverge");
     const RunSummary s = runQuiet(l, 3.0, d);
     CHECK(s.diverged);
@@ -723,7 +722,7 @@ TEST_CASE("sensed_zmp_*: the ZMP the stack read, beside the true one; ideal sens
     for (const char* file : {"side_to_side_switching.yaml", "realistic/side_to_side_switching.yaml"}) {
         CAPTURE(file);
         const Loaded l = onGround(file);
-        const fs::path d = scratch(std::string("sensed_zmp_") + std::to_string(k));
+        const fs::path d = test::scratchDir(std::string("sim_sensed_zmp_") + std::to_string(k));
         runQuiet(l, 3.0, d);
         const CsvTable csv = readCsv((d / "trajectory.csv").string());
         const auto &t = csv.at("time"), &truth = csv.at("zmp_y"), &sensed = csv.at("sensed_zmp_y");

@@ -16,7 +16,9 @@
 using namespace hydroleg;
 
 namespace {
+using hydroleg::test::control;
 using hydroleg::test::model;
+using hydroleg::test::modelFile;
 int jointIndex(const std::string& name) {
     for (int i = 0; i < kNumJoints; ++i)
         if (jointNames()[i] == name) return i;
@@ -128,8 +130,8 @@ TEST_CASE("standing at rest on the ground: actuator torques equal Simbody's inve
     PelvisMotionParams still;
     still.peak_to_peak_m = 0;
     const PelvisMotion motion(still, model().legGeometry(true), model().legGeometry(false));
-    const ControlPlan plan = makeControlPlan(model(), GainMode::Middle, false);
-    auto* handler = new JointControllerHandler(robot, nominal, motion, makeController(plan, model(), 1000), 1000, 0, nullptr);
+    const ControlPlan plan = makeControlPlan(control(), GainMode::Middle, false);
+    auto* handler = new JointControllerHandler(robot, nominal, motion, makeController(plan, modelFile(), 1000), 1000, 0, nullptr);
     robot.system().addEventHandler(handler);
     robot.system().realizeTopology();
     SimTK::State s = robot.makeStandingState(motion.targets(0).q);

@@ -91,9 +91,10 @@ TEST_CASE("the shipped scenario and model load") {
     CHECK(s.name == "in_air_walking");
     CHECK(s.controller.rate_hz == 1000);
     CHECK(s.motion.gait.step_length_m == 0.25);
-    const RobotModel m = loadRobotModel(s.model_file);
-    CHECK(m.groups.size() == 7);
-    CHECK(m.paper_knee_gains.high.k1 == doctest::Approx(1622522.69));
+    const ModelFile m = loadModelFile(s.model_file);
+    CHECK(m.robot.groups.size() == 7);
+    CHECK(m.control.groups.size() == 7);
+    CHECK(m.control.paper_knee_gains.high.k1 == doctest::Approx(1622522.69));
 }
 
 TEST_CASE("a valid minimal scenario loads with defaults") {

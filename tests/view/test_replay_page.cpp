@@ -59,7 +59,7 @@ std::vector<double> floatsOf(const std::string& b64, bool f64) {
 const fs::path& shortRun() {
     static const fs::path dir = [] {
         Scenario sc = loadScenario(kSource + "/scenarios/side_to_side_switching.yaml");
-        const RobotModel model = loadRobotModel(sc.model_file);
+        const ModelFile model = loadModelFile(sc.model_file);
         RunOptions o;
         o.progress = false;
         o.duration_override = 0.3;

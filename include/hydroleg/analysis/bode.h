@@ -11,6 +11,7 @@
 // the torque's component at f is fitted by least squares (frequency_response.h).
 #pragma once
 
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 
 #include <nlohmann/json.hpp>
@@ -40,7 +41,7 @@ struct BodeResult {
     std::vector<std::complex<double>> fine_paper, fine_own;
 };
 
-BodeResult runBode(const RobotModel& model, const BodeOptions& options);
+BodeResult runBode(const ModelFile& model, const BodeOptions& options);
 
 /// {"joint", "frequency_hz", "magnitude_db", "phase_deg", "model": {...paper}, "own_model": {...}}
 nlohmann::json bodeJson(const BodeResult& result);

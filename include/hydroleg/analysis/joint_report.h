@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hydroleg/control/lqr.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 
 #include <nlohmann/json.hpp>
@@ -33,17 +34,17 @@ Eigen::VectorXcd closedLoopPoles(const JointModel& m, const GainRow& k);
 /// Smallest damping ratio −Re(p)/|p| over the poles (1 for real poles, < 0 if unstable).
 double minDampingRatio(const Eigen::VectorXcd& poles);
 
-/// LQR (model.lqr_Q, model.lqr_R) on one of the paper's joint models.
-LqrResult designLqr(const RobotModel& model, const std::string& paper_model);
+/// LQR with the model file's weights (its lqr block) on one of the paper's joint models.
+LqrResult designLqr(const ModelFile& model, const std::string& paper_model);
 
 nlohmann::json jointsJson(const std::array<JointCalibration, kNumJoints>& joints);
-nlohmann::json lqrJson(const RobotModel& model);
+nlohmann::json lqrJson(const ModelFile& model);
 
 /// Every gain row against the physics it has to meet (`hydroleg gains`): per group and mode the
 /// row, its quasi-static budget (servo_analysis.h), the least damping ratio on the joint's own
 /// model and, sampled at `rate_hz`, the damping and frequency of the robot swaying on that joint
 /// (stanceJointModel with the model's zmp_pendulum mass and height). The paper's Table II knee
 /// rows are reported alike under "paper_table_ii_knee". Throws InputError without zmp_pendulum.
-nlohmann::json gainsJson(const RobotModel& model, double rate_hz);
+nlohmann::json gainsJson(const ModelFile& model, double rate_hz);
 
 }  // namespace hydroleg

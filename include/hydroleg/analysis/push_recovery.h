@@ -8,6 +8,7 @@
 #pragma once
 
 #include "hydroleg/analysis/sweep.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 
@@ -52,7 +53,7 @@ struct PushRecoveryPoint {
 
 /// Every (direction, time) point's bisection. InputError if the scenario is not on the ground, or
 /// already falls without a push.
-std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const RobotModel& model, const PushRecoveryOptions& o);
+std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const ModelFile& model, const PushRecoveryOptions& o);
 
 /// push_recovery.json: the options and each point (heading, time, largest survived and smallest
 /// fallen impulse, the probes).

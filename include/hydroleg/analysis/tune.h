@@ -15,6 +15,7 @@
 // than the starting rows, a 30 % k1 margin, and optionally no wider ZMP swing.
 #pragma once
 
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/run/simulation.h"
@@ -86,7 +87,7 @@ struct TuneResult {
 
 /// Refines one row (opts.mode) of every joint group that the scenarios exercise; a group's score
 /// is its worst error over all the scenarios, and a point must stand in every one of them.
-TuneResult tuneGains(const std::vector<Scenario>& scenarios, const RobotModel& model,
+TuneResult tuneGains(const std::vector<Scenario>& scenarios, const ModelFile& model,
                      const TuneOptions& opts);
 
 /// Least-squares change of `mode`'s k4 for `group` (both legs) that cancels the runs' remaining

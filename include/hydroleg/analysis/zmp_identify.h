@@ -7,6 +7,7 @@
 #pragma once
 
 #include "hydroleg/analysis/ringdown.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/control/zmp_pendulum.h"
@@ -26,7 +27,7 @@ struct ZmpIdentification {
 /// Runs the pelvis_step scenario (writing its CSV into out_dir) and fits the pendulum. A
 /// scenario with a plant: block is refused (InputError naming its line): the fit is the nominal
 /// model's.
-ZmpIdentification identifyZmpPendulum(const Scenario& scenario, const RobotModel& model,
+ZmpIdentification identifyZmpPendulum(const Scenario& scenario, const ModelFile& model,
                                       const std::string& out_dir);
 
 /// Writes (or replaces) the model YAML's top-level zmp_pendulum block, keeping the rest of the

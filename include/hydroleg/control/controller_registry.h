@@ -8,6 +8,7 @@
 #include "hydroleg/control/controller.h"
 #include "hydroleg/control/gain_scheduler.h"
 #include "hydroleg/control/mimo_design_kind.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/gain_table.h"
 #include "hydroleg/model/robot_model.h"
 
@@ -21,7 +22,8 @@ namespace hydroleg {
 class LegDesigner;
 
 /// Everything a controller's factory may read: the scenario's controller block, each joint's
-/// gains, the nominal model (the model file's, never the plant's) and the tick.
+/// gains, the nominal model (the model file's, never the plant's), the model file's control
+/// settings and the tick.
 struct ControlPlan {
     std::string type = "eq5";  ///< controller.type: an entry of controllerEntries()
     std::array<GainTable, kNumJoints> gains;
@@ -40,6 +42,7 @@ struct ControlPlan {
     /// acceleration forward.
     bool open_loop_motion = true;
     const RobotModel* nominal = nullptr;    ///< the controller's model of the robot
+    const ControlConfig* control = nullptr; ///< the model file's control settings (weights, blocks)
     double tick_s = 1e-3;                   ///< the control period [s]
     const LegDesigner* designer = nullptr;  ///< designs on the nominal model (mimo_lqr)
 };

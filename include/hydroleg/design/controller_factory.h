@@ -23,12 +23,13 @@ public:
     MimoModes mimoModes(const ControlPlan& plan) const override;
 };
 
-/// Builds the plan from the model's gain table (Table II on the knees if asked).
-ControlPlan makeControlPlan(const RobotModel& model, GainMode fixed_mode, bool paper_knee_gains,
+/// Builds the plan from the model file's gain tables (Table II on the knees if asked).
+ControlPlan makeControlPlan(const ControlConfig& control, GainMode fixed_mode, bool paper_knee_gains,
                             bool gain_switching = false);
 
 /// The controller the plan's type names (control/controller_registry.h), on the nominal model
-/// (`nominal`: the model file's, never the plant's) at `rate_hz`, its designs by NominalLegDesigner.
-std::unique_ptr<Controller> makeController(ControlPlan plan, const RobotModel& nominal, double rate_hz);
+/// (`nominal.robot`: the model file's body, never the plant's) with the file's control settings
+/// at `rate_hz`, its designs by NominalLegDesigner.
+std::unique_ptr<Controller> makeController(ControlPlan plan, const ModelFile& nominal, double rate_hz);
 
 }  // namespace hydroleg

@@ -15,6 +15,7 @@
 #include "hydroleg/control/output_feedback.h"
 #include "hydroleg/sim/linearize.h"
 #include "hydroleg/control/mimo_design_kind.h"
+#include "hydroleg/model/control_config.h"
 
 #include <Eigen/Dense>
 
@@ -85,8 +86,8 @@ LegLqrDesign designAnchoredLegLqr(const AnchoredLeg& mech, double share, double 
                                   double dt_s, const Eigen::Vector3d& q_weights, double r);
 
 /// Both legs' swing designs on a model: its plant held still in the air at its standard
-/// posture, eq. (6)'s weights from its lqr block, at the period dt_s.
-std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, double dt_s);
+/// posture, with eq. (6)'s weights (the model file's lqr block), at the period dt_s.
+std::array<LegLqrDesign, 2> swingDesigns(const RobotModel& model, const LqrWeights& weights, double dt_s);
 /// Both legs' gains closed on the whole plant standing at `s` (sim/linearize.h, zero-order hold
 /// at dt_s): the closed loop's largest |z| and that pole's frequency [Hz].
 struct StandingLoop {
@@ -134,7 +135,7 @@ struct ModeDesigns {
 /// it was made for and not always at another: 1.0008 at a leg height of 0.70 m for the design at
 /// the standard 0.76 m). The inertias for θ̈d on the ground are the anchored leg's carrying half
 /// and all of the body, whichever the gains.
-ModeDesigns modeDesigns(const RobotModel& model, double dt_s, MimoDesignKind kind, double boundary_fraction = 0.8,
-                        const std::array<double, kNumJoints>* ground_posture = nullptr);
+ModeDesigns modeDesigns(const RobotModel& model, const LqrWeights& weights, double dt_s, MimoDesignKind kind,
+                        double boundary_fraction = 0.8, const std::array<double, kNumJoints>* ground_posture = nullptr);
 
 }  // namespace hydroleg

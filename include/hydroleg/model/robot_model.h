@@ -1,14 +1,14 @@
-// The robot as data: the kinematic tree and inertias from URDF (read with urdfdom), and
-// everything else — actuators, joint models, LQR weights, gain tables, feet — from the model
-// YAML that names the URDF. Nothing here depends on Simbody; humanoid.h turns it into a system.
+// The robot's body as data: the kinematic tree and inertias from URDF (read with urdfdom), and
+// the rest of the physics — actuators, the paper's joint models, feet, contact — from the model
+// YAML that names the URDF. The same file's control settings (LQR weights, gain tables, each
+// controller's block) are read into a ControlConfig beside it (control_config.h), never into
+// this. Nothing here depends on Simbody; humanoid.h turns it into a system.
 #pragma once
 
 #include "hydroleg/contact/ground_contact.h"
 #include "hydroleg/actuation/hydraulic_actuator.h"
-#include "hydroleg/model/gain_table.h"
 #include "hydroleg/model/leg_geometry.h"
 #include "hydroleg/model/pendulum_params.h"
-#include "hydroleg/io/yaml_check.h"
 #include "hydroleg/util/joints.h"
 
 #include <Eigen/Dense>
@@ -66,12 +66,11 @@ struct JointModel {
     Eigen::Vector3d B = Eigen::Vector3d::Zero();
 };
 
-/// Everything the model YAML says about one joint group (mirrored over both legs).
+/// What the model YAML says about one joint group's body (mirrored over both legs); its gains
+/// are the ControlConfig's (control_config.h).
 struct JointGroupConfig {
     std::string actuator_class;  ///< key of RobotModel::actuator_classes
     std::string paper_model;     ///< key of RobotModel::paper_models
-    GainTable gains;
-    std::array<std::string, 3> gains_source;  ///< provenance of the low, middle, high rows
 };
 
 struct FeetConfig {
@@ -93,12 +92,11 @@ struct RobotModel {
     double limit_dissipation = 1.0; ///< Hunt–Crossley-style stop dissipation [s/rad]
     std::map<std::string, ActuatorParams> actuator_classes;
     std::map<std::string, JointModel> paper_models;
-    Eigen::Matrix3d lqr_Q = Eigen::Matrix3d::Zero();
-    double lqr_R = 0.1;
     std::map<std::string, JointGroupConfig> groups;
-    GainTable paper_knee_gains;  ///< Table II, the paper's result for its robot
     FeetConfig feet;
     ContactParams contact;
+    /// How a sole's load is read (the model file's contact block): the same definitions for the
+    /// controller's sensed contact and ZMP and for the logged truth, so the two compare.
     double contact_on_N = 60, contact_off_N = 20;  ///< a sole lands above on_N, lifts below off_N
     double contact_debounce_s = 0.05;  ///< a lift shorter than this is a bounce, not a step [s]
     double min_zmp_load_N = 20;  ///< below this total load the ZMP is undefined [N]
@@ -107,9 +105,6 @@ struct RobotModel {
     /// (`hydroleg zmp-identify --write`), with where its numbers came from.
     std::optional<PendulumParams> zmp_pendulum;
     std::string zmp_pendulum_source;
-    /// Each controller's own block of the model file (`controllers: {NAME: ...}`), as written:
-    /// the controller of that name reads and checks it when it is built (control/controller_registry.h).
-    std::map<std::string, YamlField> controller_settings;
 
     const JointGroupConfig& group(const std::string& joint_name) const;
     const ActuatorParams& actuator(const std::string& joint_name) const;
@@ -123,7 +118,8 @@ struct RobotModel {
     Eigen::Vector3d soleSensor() const;
 };
 
-/// Loads and validates a model YAML and the URDF it names (relative to the YAML's folder).
+/// Loads and validates a model YAML and the URDF it names (relative to the YAML's folder), and
+/// keeps the body: loadModelFile(path).robot (control_config.h).
 RobotModel loadRobotModel(const std::string& path);
 
 }  // namespace hydroleg

@@ -4,6 +4,7 @@
 
 #include "hydroleg/control/controller_registry.h"
 #include "hydroleg/control/gain_scheduler.h"
+#include "hydroleg/model/control_config.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/motion/zmp_motion.h"
@@ -165,8 +166,10 @@ RobotModel withGround(const RobotModel& model, const Scenario& scenario);
 /// scaling (model/plant_scaling.h) applied. The controller keeps the model file's.
 RobotModel plantModel(const RobotModel& model, const Scenario& scenario);
 
-/// Runs the scenario. Throws InputError for bad input (output folders, a pose out of reach); a
-/// failed step (a Simbody error, a non-finite state) ends the run with summary.diverged set.
-RunSummary runScenario(const Scenario& scenario, const RobotModel& model, const RunOptions& opts);
+/// Runs the scenario on the model file's body (the plant, after the scenario's changes, and the
+/// controller's nominal model, unchanged) with its control settings. Throws InputError for bad
+/// input (output folders, a pose out of reach); a failed step (a Simbody error, a non-finite
+/// state) ends the run with summary.diverged set.
+RunSummary runScenario(const Scenario& scenario, const ModelFile& model, const RunOptions& opts);
 
 }  // namespace hydroleg

@@ -184,18 +184,16 @@ void ZmpTrace::onTick(const TickSample& s) {
     zmp_y.push_back(s.zmp_valid ? s.zmp_y : std::numeric_limits<double>::quiet_NaN());
 }
 
-RunRecorder::RunRecorder(const Scenario& sc, RowSink* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
-                         double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s)
+RunRecorder::RunRecorder(const Scenario& sc, const RobotModel& plant, const RecorderSetup& setup, RunSummary& summary)
     : summary_(summary),
-      stop_(wall_limit_s, summary),
-      fall_(ground, sc.settle_s, summary),
-      tracking_(sc.settle_s, boundary_fraction, summary),
+      stop_(setup.wall_limit_s, summary),
+      fall_(setup.shape.ground, sc.settle_s, summary),
+      tracking_(sc.settle_s, setup.boundary_fraction, summary),
       estimator_(sc.settle_s, summary) {
-    if (csv || table)
-        csv_.emplace(csv, table, activeColumns(annotated, ground, sc.controller.feedforward), sc.output.log_every,
-                     summary);
-    if (sc.motion.kind == MotionKind::GroundWalking) walking_.emplace(model, sc.settle_s, summary);
-    if (annotated) zmp_.emplace(sc.settle_s);
+    if (setup.csv || setup.table)
+        csv_.emplace(setup.csv, setup.table, activeColumns(setup.shape), sc.output.log_every, summary);
+    if (sc.motion.kind == MotionKind::GroundWalking) walking_.emplace(plant, sc.settle_s, summary);
+    if (setup.shape.annotated) zmp_.emplace(sc.settle_s);
 }
 
 bool RunRecorder::onTick(const TickSample& s) {

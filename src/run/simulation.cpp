@@ -92,6 +92,14 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, const Mult
 
 }  // namespace
 
+RunShape runShape(const Scenario& sc, const Motion& motion) {
+    RunShape r;
+    r.annotated = motion.annotates();
+    r.ground = sc.support == Support::Ground;
+    r.feedforward = sc.controller.feedforward;
+    return r;
+}
+
 RobotModel withGround(const RobotModel& model, const Scenario& sc) {
     RobotModel m = model;
     if (m.contact.law != "zener_pad" && (sc.ground.dissipation_s_per_m || sc.ground.loss_factor))
@@ -178,7 +186,7 @@ ControlPlan controlPlan(const Scenario& sc, const ControlConfig& control, const 
 /// The CSV, the recorder, the tick handler with its controller, and the frames and the replay.
 void attachTick(const Scenario& sc, const ModelFile& file, const RunOptions& opts, RunSummary& summary,
                 RunParts& p) {
-    const bool ground = sc.support == Support::Ground;
+    const RunShape shape = runShape(sc, *p.motion);
     if (!opts.out_dir.empty()) {
         p.files = std::make_unique<RunFiles>(opts.out_dir, sc.output.format,
                                              std::vector<std::pair<std::string, std::string>>{
@@ -186,14 +194,18 @@ void attachTick(const Scenario& sc, const ModelFile& file, const RunOptions& opt
                                              opts.background_writes && usableCores() > 1);
         // HDF5 chunks of 2048 rows: at most 2 s of a 1 kHz trajectory lost to a SIGKILL (smaller
         // chunks leave an in-air run over half its CSV: docs/outputs.md)
-        p.trajectory = &p.files->table(
-            "trajectory", trajectoryColumnInfo(p.motion->annotates(), ground, sc.controller.feedforward), 2048);
+        p.trajectory = &p.files->table("trajectory", trajectoryColumnInfo(shape), 2048);
     }
     summary.output_format = sc.output.format == OutputFormat::Hdf5 ? "hdf5" : "csv";
     summary.settle_s = sc.settle_s;
     ControlPlan plan = controlPlan(sc, file.control, *p.motion);
-    p.recorder = std::make_unique<RunRecorder>(sc, p.trajectory, opts.table, summary, ground, plan.schedule.boundary_fraction,
-                                               p.motion->annotates(), p.plant(file.robot), opts.wall_limit_s);
+    RecorderSetup rec;
+    rec.csv = p.trajectory;
+    rec.table = opts.table;
+    rec.shape = shape;
+    rec.boundary_fraction = plan.schedule.boundary_fraction;
+    rec.wall_limit_s = opts.wall_limit_s;
+    p.recorder = std::make_unique<RunRecorder>(sc, p.plant(file.robot), rec, summary);
     p.observers.add(p.recorder.get());
     std::unique_ptr<Controller> controller;
     if (opts.controller) {  // the caller's own, on the same plan

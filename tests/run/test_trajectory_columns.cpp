@@ -43,8 +43,9 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
     for (int bits = 0; bits < 8; ++bits) {
         const bool annotated = bits & 1, ground = bits & 2, ff = bits & 4;
         CAPTURE(bits);
-        const auto cols = activeColumns(annotated, ground, ff);
-        const auto header = trajectoryHeader(annotated, ground, ff);
+        const RunShape run{annotated, ground, ff};
+        const auto cols = activeColumns(run);
+        const auto header = trajectoryHeader(run);
         REQUIRE(cols.size() == header.size());
         std::set<std::string> names(header.begin(), header.end());
         CHECK(names.size() == header.size());
@@ -81,4 +82,29 @@ TEST_CASE("trajectory columns: header and row from one table under every conditi
         CHECK(names.count("l_knee_pitch_tau_ff") == ff);
         if (ff) CHECK(valueOf(cols, "l_knee_pitch_tau_ff", s) == 9.0);
     }
+}
+
+TEST_CASE("trajectory column groups: each says whose columns it holds, and each condition turns on its own") {
+    const auto& groups = trajectoryColumnGroups();
+    REQUIRE(groups.size() == 5);
+    for (const ColumnGroup& g : groups) {
+        CAPTURE(g.what);
+        CHECK(g.what.size() > 20);
+        CHECK_FALSE(g.columns.empty());
+    }
+    auto on = [&](const RunShape& r) {
+        std::vector<int> out;
+        for (int i = 0; i < int(groups.size()); ++i)
+            if (groups[i].present(r)) out.push_back(i);
+        return out;
+    };
+    CHECK(on({}) == std::vector<int>{0});
+    CHECK(on({true, false, false}) == std::vector<int>{0, 1});
+    CHECK(on({false, true, false}) == std::vector<int>{0, 2, 4});
+    CHECK(on({false, false, true}) == std::vector<int>{0, 3});
+    CHECK(activeColumns({true, true, true}).size() == [&] {
+        std::size_t n = 0;
+        for (const ColumnGroup& g : groups) n += g.columns.size();
+        return n;
+    }());
 }

@@ -125,13 +125,22 @@ private:
     double settle_s_;
 };
 
+/// Where a run's recorder writes and what it watches for, beside the scenario.
+struct RecorderSetup {
+    RowSink* csv = nullptr;           ///< the trajectory's file (none without a run folder)
+    TrajectoryTable* table = nullptr;  ///< the trajectory in memory (RunOptions::table), or none
+    RunShape shape;                   ///< which column groups the rows have, and a ground run's rules
+    double boundary_fraction = 0.8;   ///< the scheduler's (TrackingStats' crossings)
+    double wall_limit_s = 0;          ///< RunOptions::wall_limit_s
+};
+
 /// A run's observers in their order: the divergence check (the rows so far flushed, then
 /// SimulationDiverged), the CSV row, the stop rules, then the tick counts and the verdict and
-/// statistics. The run goes on while this returns true.
+/// statistics. The run goes on while this returns true. `plant` is the simulated robot's model
+/// (the walk's figures take its soles).
 class RunRecorder final : public TickObserver {
 public:
-    RunRecorder(const Scenario& sc, RowSink* csv, TrajectoryTable* table, RunSummary& summary, bool ground,
-                double boundary_fraction, bool annotated, const RobotModel& model, double wall_limit_s);
+    RunRecorder(const Scenario& sc, const RobotModel& plant, const RecorderSetup& setup, RunSummary& summary);
     bool onTick(const TickSample& s) override;
     /// The end of the run: the walk's figures to the summary.
     void finish();

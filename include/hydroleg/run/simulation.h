@@ -159,6 +159,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The column groups and rules a run of the scenario with this motion has.
+RunShape runShape(const Scenario& scenario, const Motion& motion);
+
 /// The model with the scenario's ground block applied (a copy only when there is one).
 RobotModel withGround(const RobotModel& model, const Scenario& scenario);
 

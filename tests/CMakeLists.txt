@@ -1,7 +1,7 @@
 # One doctest binary; tests/<folder>/test_<name>.cpp covers src/<folder>/<name>.cpp.
 add_executable(hydroleg_tests
   test_main.cpp test_layout.cpp test_docs.cpp test_trials.cpp test_studies.cpp test_outputs_doc.cpp
-  util/test_parallel.cpp util/test_small_lu_inverse.cpp
+  util/test_parallel.cpp util/test_registry.cpp util/test_small_lu_inverse.cpp
   io/test_background_rows.cpp io/test_file_write.cpp io/test_hdf5_file.cpp io/test_number_format.cpp io/test_run_files.cpp io/test_yaml_override.cpp
   actuation/test_hydraulic_actuator.cpp
   sensors/test_sensor_models.cpp sensors/test_sensor_suite.cpp

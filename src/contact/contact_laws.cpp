@@ -4,6 +4,8 @@
 #include "hydroleg/contact/hunt_crossley.h"
 #include "hydroleg/contact/kelvin_voigt.h"
 
+#include "hydroleg/util/registry.h"
+
 #include <stdexcept>
 
 namespace hydroleg {
@@ -17,15 +19,10 @@ const std::vector<ContactLawEntry>& contactLaws() {
     return laws;
 }
 
-std::vector<std::string> contactLawNames() {
-    std::vector<std::string> names;
-    for (const ContactLawEntry& e : contactLaws()) names.push_back(e.name);
-    return names;
-}
+std::vector<std::string> contactLawNames() { return entryNames(contactLaws()); }
 
 const ContactLawEntry& contactLaw(const std::string& name) {
-    for (const ContactLawEntry& e : contactLaws())
-        if (e.name == name) return e;
+    if (const ContactLawEntry* e = findEntry(contactLaws(), name)) return *e;
     throw std::invalid_argument("contact: unknown law '" + name + "'");
 }
 

@@ -4,6 +4,8 @@
 #include "hydroleg/control/mimo_lqr_controller.h"
 #include "hydroleg/control/pid_controller.h"
 
+#include "hydroleg/util/registry.h"
+
 #include <stdexcept>
 
 namespace hydroleg {
@@ -17,16 +19,11 @@ const std::vector<ControllerEntry>& controllerEntries() {
     return entries;
 }
 
-std::vector<std::string> controllerNames() {
-    std::vector<std::string> names;
-    for (const ControllerEntry& e : controllerEntries()) names.push_back(e.name);
-    return names;
-}
+std::vector<std::string> controllerNames() { return entryNames(controllerEntries()); }
 
 std::unique_ptr<Controller> makeController(const ControlPlan& plan) {
     if (!plan.nominal) throw std::invalid_argument("makeController: the plan has no nominal model");
-    for (const ControllerEntry& e : controllerEntries())
-        if (e.name == plan.type) return e.make(plan);
+    if (const ControllerEntry* e = findEntry(controllerEntries(), plan.type)) return e->make(plan);
     throw std::invalid_argument("controller.type: unknown controller '" + plan.type + "'");
 }
 

@@ -1,5 +1,7 @@
 #include "hydroleg/disturbance/disturbance_settings.h"
 
+#include "hydroleg/util/registry.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -111,11 +113,7 @@ const std::vector<DisturbanceEntry>& disturbanceEntries() {
     return entries;
 }
 
-std::vector<std::string> disturbanceNames() {
-    std::vector<std::string> out;
-    for (const DisturbanceEntry& e : disturbanceEntries()) out.push_back(e.name);
-    return out;
-}
+std::vector<std::string> disturbanceNames() { return entryNames(disturbanceEntries()); }
 
 Disturbances readDisturbanceSettings(const YamlField& list, bool on_ground, const JointNames& joint_names) {
     const std::vector<std::string> names = disturbanceNames();
@@ -130,8 +128,7 @@ Disturbances readDisturbanceSettings(const YamlField& list, bool on_ground, cons
         const YamlField item = list.at(i);
         YamlMap m(item);
         const std::string type = m.required("type").asChoice(names);
-        for (const DisturbanceEntry& e : disturbanceEntries())
-            if (e.name == type) e.read(m, item, context, out);
+        findEntry(disturbanceEntries(), type)->read(m, item, context, out);  // asChoice took only its names
         m.finish();
     }
     return out;

@@ -6,6 +6,7 @@
 #include "hydroleg/motion/ground_walking.h"
 #include "hydroleg/motion/leg_ik.h"
 #include "hydroleg/motion/zmp_motion.h"
+#include "hydroleg/util/registry.h"
 
 #include <stdexcept>
 
@@ -70,15 +71,10 @@ const std::vector<MotionEntry>& motionEntries() {
     return entries;
 }
 
-std::vector<std::string> motionNames() {
-    std::vector<std::string> out;
-    for (const MotionEntry& e : motionEntries()) out.push_back(e.name);
-    return out;
-}
+std::vector<std::string> motionNames() { return entryNames(motionEntries()); }
 
 const MotionEntry& motionEntry(const std::string& name) {
-    for (const MotionEntry& e : motionEntries())
-        if (e.name == name) return e;
+    if (const MotionEntry* e = findEntry(motionEntries(), name)) return *e;
     throw std::invalid_argument("no motion named " + name);
 }
 

@@ -115,25 +115,25 @@ trials:
     estimator.tilt_rms_rad: 4.77798e-06
   walking_adaptive:
     fell: false
-    worst_max_abs_error_rad: 0.00496166
-    worst_mean_abs_error_rad: 0.00108688
-    zmp_y_range_m.0: -0.251346
-    zmp_y_range_m.1: 0.250457
+    worst_max_abs_error_rad: 0.00496135
+    worst_mean_abs_error_rad: 0.00108726
+    zmp_y_range_m.0: -0.251361
+    zmp_y_range_m.1: 0.250485
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 8
-    walking.distance_m: 2.11366
+    walking.distance_m: 2.11364
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0300963
-    walking.max_foot_slip_m: 0.000304663
-    walking.peak_foot_fz_N: 833.068
-    walking.stance_max_abs_error_rad: 0.00496166
-    walking.stance_worst_mean_abs_error_rad: 0.00235459
-    walking.swing_max_abs_error_rad: 0.00352033
-    estimator.position_rms_m: 0.00211411
-    estimator.velocity_rms_mps: 0.00214608
-    estimator.tilt_rms_rad: 0.000591825
+    walking.min_zmp_margin_m: 0.0301024
+    walking.max_foot_slip_m: 0.000304696
+    walking.peak_foot_fz_N: 832.732
+    walking.stance_max_abs_error_rad: 0.00496135
+    walking.stance_worst_mean_abs_error_rad: 0.00235503
+    walking.swing_max_abs_error_rad: 0.00352288
+    estimator.position_rms_m: 0.00211395
+    estimator.velocity_rms_mps: 0.0021465
+    estimator.tilt_rms_rad: 0.000591866
   walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.00496166
@@ -572,15 +572,15 @@ trials:
     fell: false
     worst_max_abs_error_rad: 0.00990156
     worst_mean_abs_error_rad: 0.00130439
-    zmp_y_range_m.0: -0.260528
-    zmp_y_range_m.1: 0.290279
+    zmp_y_range_m.0: -0.258829
+    zmp_y_range_m.1: 0.290048
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 3
     walking.distance_m: 2.05232
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0138447
+    walking.min_zmp_margin_m: 0.0145776
     walking.max_foot_slip_m: 0.00119844
     walking.peak_foot_fz_N: 890.768
     walking.stance_max_abs_error_rad: 0.00520992
@@ -594,15 +594,15 @@ trials:
     fall_time_s: 6.447
     worst_max_abs_error_rad: 0.108321
     worst_mean_abs_error_rad: 0.0103108
-    zmp_y_range_m.0: -0.282401
-    zmp_y_range_m.1: 0.233982
+    zmp_y_range_m.0: -0.281178
+    zmp_y_range_m.1: 0.225785
     blend_crossings.left: 4
     blend_crossings.right: 4
     walking.touchdowns: 3
     walking.bounces: 3
     walking.distance_m: 1.13333
-    walking.zmp_inside_share: 0.846382
-    walking.min_zmp_margin_m: -0.0310378
+    walking.zmp_inside_share: 0.880519
+    walking.min_zmp_margin_m: -0.0200066
     walking.max_foot_slip_m: 0.146437
     walking.peak_foot_fz_N: 1302.26
     walking.stance_max_abs_error_rad: 0.053113
@@ -616,15 +616,15 @@ trials:
     fall_time_s: 7.709
     worst_max_abs_error_rad: 0.0893716
     worst_mean_abs_error_rad: 0.00580985
-    zmp_y_range_m.0: -0.271804
-    zmp_y_range_m.1: 0.306308
+    zmp_y_range_m.0: -0.268849
+    zmp_y_range_m.1: 0.30611
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 4
     walking.bounces: 2
     walking.distance_m: 0.17661
-    walking.zmp_inside_share: 0.783861
-    walking.min_zmp_margin_m: -0.00716461
+    walking.zmp_inside_share: 0.898358
+    walking.min_zmp_margin_m: -0.00266389
     walking.max_foot_slip_m: 0.120487
     walking.peak_foot_fz_N: 1752.07
     walking.stance_max_abs_error_rad: 0.0262826
@@ -638,15 +638,15 @@ trials:
     fall_time_s: 10.192
     worst_max_abs_error_rad: 0.0518985
     worst_mean_abs_error_rad: 0.00244956
-    zmp_y_range_m.0: -0.307836
-    zmp_y_range_m.1: 0.282517
+    zmp_y_range_m.0: -0.308579
+    zmp_y_range_m.1: 0.283426
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 7
     walking.bounces: 8
     walking.distance_m: 1.31018
-    walking.zmp_inside_share: 0.882293
-    walking.min_zmp_margin_m: -0.0113001
+    walking.zmp_inside_share: 0.934871
+    walking.min_zmp_margin_m: -0.00837704
     walking.max_foot_slip_m: 0.0306686
     walking.peak_foot_fz_N: 1784.68
     walking.stance_max_abs_error_rad: 0.0518985
@@ -660,15 +660,15 @@ trials:
     fall_time_s: 8.591
     worst_max_abs_error_rad: 0.0698232
     worst_mean_abs_error_rad: 0.00435461
-    zmp_y_range_m.0: -0.294823
-    zmp_y_range_m.1: 0.327062
+    zmp_y_range_m.0: -0.295209
+    zmp_y_range_m.1: 0.310727
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 7
     walking.bounces: 3
     walking.distance_m: 1.71108
-    walking.zmp_inside_share: 0.923061
-    walking.min_zmp_margin_m: -0.0204741
+    walking.zmp_inside_share: 0.981909
+    walking.min_zmp_margin_m: -0.0055867
     walking.max_foot_slip_m: 0.056769
     walking.peak_foot_fz_N: 1674.93
     walking.stance_max_abs_error_rad: 0.047273
@@ -682,15 +682,15 @@ trials:
     fall_time_s: 10.528
     worst_max_abs_error_rad: 0.0771791
     worst_mean_abs_error_rad: 0.0049858
-    zmp_y_range_m.0: -0.276171
-    zmp_y_range_m.1: 0.282003
+    zmp_y_range_m.0: -0.27518
+    zmp_y_range_m.1: 0.281251
     blend_crossings.left: 10
     blend_crossings.right: 10
     walking.touchdowns: 7
     walking.bounces: 5
     walking.distance_m: 1.9946
-    walking.zmp_inside_share: 0.939923
-    walking.min_zmp_margin_m: -0.00663801
+    walking.zmp_inside_share: 0.995521
+    walking.min_zmp_margin_m: -0.00819679
     walking.max_foot_slip_m: 0.0514013
     walking.peak_foot_fz_N: 1427.76
     walking.stance_max_abs_error_rad: 0.0466101
@@ -726,15 +726,15 @@ trials:
     fall_time_s: 7.382
     worst_max_abs_error_rad: 0.106969
     worst_mean_abs_error_rad: 0.00899004
-    zmp_y_range_m.0: -0.287137
+    zmp_y_range_m.0: -0.284932
     zmp_y_range_m.1: 0.245898
     blend_crossings.left: 5
     blend_crossings.right: 5
     walking.touchdowns: 4
     walking.bounces: 3
     walking.distance_m: 1.47173
-    walking.zmp_inside_share: 0.86249
-    walking.min_zmp_margin_m: -0.0100519
+    walking.zmp_inside_share: 0.972392
+    walking.min_zmp_margin_m: -0.011888
     walking.max_foot_slip_m: 0.0810187
     walking.peak_foot_fz_N: 1389.75
     walking.stance_max_abs_error_rad: 0.028432
@@ -745,264 +745,264 @@ trials:
     estimator.tilt_rms_rad: 0.00157788
   robustness/adaptive/walk_push_backward:
     fell: true
-    fall_time_s: 8.584
-    worst_max_abs_error_rad: 0.303084
-    worst_mean_abs_error_rad: 0.00244478
-    zmp_y_range_m.0: -0.294238
-    zmp_y_range_m.1: 0.249101
+    fall_time_s: 8.579
+    worst_max_abs_error_rad: 0.302414
+    worst_mean_abs_error_rad: 0.00240574
+    zmp_y_range_m.0: -0.294931
+    zmp_y_range_m.1: 0.24911
     blend_crossings.left: 5
     blend_crossings.right: 5
     walking.touchdowns: 6
     walking.bounces: 4
-    walking.distance_m: 1.21916
-    walking.zmp_inside_share: 0.990297
-    walking.min_zmp_margin_m: -0.00124304
-    walking.max_foot_slip_m: 0.00953393
-    walking.peak_foot_fz_N: 1789.24
-    walking.stance_max_abs_error_rad: 0.0303384
-    walking.stance_worst_mean_abs_error_rad: 0.00479738
-    walking.swing_max_abs_error_rad: 0.0237192
-    estimator.position_rms_m: 0.00469918
-    estimator.velocity_rms_mps: 0.012339
-    estimator.tilt_rms_rad: 0.000914384
+    walking.distance_m: 1.22027
+    walking.zmp_inside_share: 0.990896
+    walking.min_zmp_margin_m: -0.00124294
+    walking.max_foot_slip_m: 0.00988162
+    walking.peak_foot_fz_N: 1789.35
+    walking.stance_max_abs_error_rad: 0.0303639
+    walking.stance_worst_mean_abs_error_rad: 0.00478028
+    walking.swing_max_abs_error_rad: 0.0237205
+    estimator.position_rms_m: 0.00469912
+    estimator.velocity_rms_mps: 0.0125603
+    estimator.tilt_rms_rad: 0.000969807
   robustness/adaptive/walk_push_forward:
     fell: false
-    worst_max_abs_error_rad: 0.066739
-    worst_mean_abs_error_rad: 0.00189438
-    zmp_y_range_m.0: -0.273704
-    zmp_y_range_m.1: 0.326279
+    worst_max_abs_error_rad: 0.0667159
+    worst_mean_abs_error_rad: 0.00185506
+    zmp_y_range_m.0: -0.27386
+    zmp_y_range_m.1: 0.326807
     blend_crossings.left: 11
     blend_crossings.right: 11
     walking.touchdowns: 10
     walking.bounces: 26
-    walking.distance_m: 2.13835
+    walking.distance_m: 2.13868
     walking.zmp_inside_share: 0.999868
-    walking.min_zmp_margin_m: -0.00337567
-    walking.max_foot_slip_m: 0.00534921
-    walking.peak_foot_fz_N: 3105.49
-    walking.stance_max_abs_error_rad: 0.0195018
-    walking.stance_worst_mean_abs_error_rad: 0.00262654
-    walking.swing_max_abs_error_rad: 0.0126596
-    estimator.position_rms_m: 0.010388
-    estimator.velocity_rms_mps: 0.00742749
-    estimator.tilt_rms_rad: 0.00367942
+    walking.min_zmp_margin_m: -0.00402835
+    walking.max_foot_slip_m: 0.00536663
+    walking.peak_foot_fz_N: 3109.34
+    walking.stance_max_abs_error_rad: 0.0194954
+    walking.stance_worst_mean_abs_error_rad: 0.00264304
+    walking.swing_max_abs_error_rad: 0.0126588
+    estimator.position_rms_m: 0.010534
+    estimator.velocity_rms_mps: 0.00741427
+    estimator.tilt_rms_rad: 0.00365412
   robustness/adaptive/walk_push_lateral:
     fell: false
-    worst_max_abs_error_rad: 0.071273
-    worst_mean_abs_error_rad: 0.00200338
-    zmp_y_range_m.0: -0.289756
-    zmp_y_range_m.1: 0.291862
-    blend_crossings.left: 11
-    blend_crossings.right: 11
+    worst_max_abs_error_rad: 0.0712645
+    worst_mean_abs_error_rad: 0.00201568
+    zmp_y_range_m.0: -0.289053
+    zmp_y_range_m.1: 0.291965
+    blend_crossings.left: 9
+    blend_crossings.right: 9
     walking.touchdowns: 11
-    walking.bounces: 20
-    walking.distance_m: 2.01355
-    walking.zmp_inside_share: 0.977081
-    walking.min_zmp_margin_m: -0.000294848
-    walking.max_foot_slip_m: 0.0117296
-    walking.peak_foot_fz_N: 2095.02
-    walking.stance_max_abs_error_rad: 0.0284355
-    walking.stance_worst_mean_abs_error_rad: 0.00239248
-    walking.swing_max_abs_error_rad: 0.0379338
-    estimator.position_rms_m: 0.00459649
-    estimator.velocity_rms_mps: 0.0116623
-    estimator.tilt_rms_rad: 0.00191745
+    walking.bounces: 21
+    walking.distance_m: 2.01615
+    walking.zmp_inside_share: 0.977982
+    walking.min_zmp_margin_m: -0.000292273
+    walking.max_foot_slip_m: 0.0121671
+    walking.peak_foot_fz_N: 2028.67
+    walking.stance_max_abs_error_rad: 0.0200161
+    walking.stance_worst_mean_abs_error_rad: 0.00238021
+    walking.swing_max_abs_error_rad: 0.0238851
+    estimator.position_rms_m: 0.00451159
+    estimator.velocity_rms_mps: 0.0115964
+    estimator.tilt_rms_rad: 0.00186115
   robustness/adaptive/walk_push_stance:
     fell: true
-    fall_time_s: 9.544
-    worst_max_abs_error_rad: 0.300886
-    worst_mean_abs_error_rad: 0.00248857
-    zmp_y_range_m.0: -0.262684
-    zmp_y_range_m.1: 0.346365
+    fall_time_s: 9.545
+    worst_max_abs_error_rad: 0.303632
+    worst_mean_abs_error_rad: 0.00249072
+    zmp_y_range_m.0: -0.263334
+    zmp_y_range_m.1: 0.346389
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 7
-    walking.bounces: 13
-    walking.distance_m: 1.46777
-    walking.zmp_inside_share: 0.955333
-    walking.min_zmp_margin_m: -0.00160414
-    walking.max_foot_slip_m: 0.0083784
-    walking.peak_foot_fz_N: 2041.53
-    walking.stance_max_abs_error_rad: 0.034256
-    walking.stance_worst_mean_abs_error_rad: 0.00328798
-    walking.swing_max_abs_error_rad: 0.0344611
-    estimator.position_rms_m: 0.00757347
-    estimator.velocity_rms_mps: 0.0141242
-    estimator.tilt_rms_rad: 0.00278954
+    walking.bounces: 12
+    walking.distance_m: 1.46622
+    walking.zmp_inside_share: 0.954151
+    walking.min_zmp_margin_m: -0.00160497
+    walking.max_foot_slip_m: 0.00977982
+    walking.peak_foot_fz_N: 2038.08
+    walking.stance_max_abs_error_rad: 0.0342593
+    walking.stance_worst_mean_abs_error_rad: 0.00330014
+    walking.swing_max_abs_error_rad: 0.0344769
+    estimator.position_rms_m: 0.00871185
+    estimator.velocity_rms_mps: 0.0147112
+    estimator.tilt_rms_rad: 0.00268609
   robustness/adaptive/walk_slope:
     fell: false
-    worst_max_abs_error_rad: 0.0264013
-    worst_mean_abs_error_rad: 0.00125354
-    zmp_y_range_m.0: -0.297067
-    zmp_y_range_m.1: 0.290279
+    worst_max_abs_error_rad: 0.0253729
+    worst_mean_abs_error_rad: 0.00119668
+    zmp_y_range_m.0: -0.263359
+    zmp_y_range_m.1: 0.290213
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 12
-    walking.distance_m: 2.05968
+    walking.bounces: 2
+    walking.distance_m: 2.06102
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0110141
-    walking.max_foot_slip_m: 0.00247516
-    walking.peak_foot_fz_N: 1568.11
-    walking.stance_max_abs_error_rad: 0.00520992
-    walking.stance_worst_mean_abs_error_rad: 0.00205957
-    walking.swing_max_abs_error_rad: 0.00662571
-    estimator.position_rms_m: 0.00647292
-    estimator.velocity_rms_mps: 0.00328446
-    estimator.tilt_rms_rad: 0.00071394
+    walking.min_zmp_margin_m: 0.011891
+    walking.max_foot_slip_m: 0.00250509
+    walking.peak_foot_fz_N: 1551.37
+    walking.stance_max_abs_error_rad: 0.00520971
+    walking.stance_worst_mean_abs_error_rad: 0.00198156
+    walking.swing_max_abs_error_rad: 0.00659204
+    estimator.position_rms_m: 0.00727379
+    estimator.velocity_rms_mps: 0.00368994
+    estimator.tilt_rms_rad: 0.000755128
   robustness/adaptive/walk_slope_5_down:
     fell: true
-    fall_time_s: 6.372
-    worst_max_abs_error_rad: 0.0796326
-    worst_mean_abs_error_rad: 0.00621813
-    zmp_y_range_m.0: -0.304552
-    zmp_y_range_m.1: 0.213372
+    fall_time_s: 6.371
+    worst_max_abs_error_rad: 0.0796148
+    worst_mean_abs_error_rad: 0.00621977
+    zmp_y_range_m.0: -0.298944
+    zmp_y_range_m.1: 0.213583
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 4
     walking.bounces: 7
-    walking.distance_m: 1.47253
-    walking.zmp_inside_share: 0.885206
-    walking.min_zmp_margin_m: -0.0404463
-    walking.max_foot_slip_m: 0.0211113
-    walking.peak_foot_fz_N: 2719.63
-    walking.stance_max_abs_error_rad: 0.0433564
-    walking.stance_worst_mean_abs_error_rad: 0.00470496
-    walking.swing_max_abs_error_rad: 0.0796326
-    estimator.position_rms_m: 0.0234754
-    estimator.velocity_rms_mps: 0.0502971
-    estimator.tilt_rms_rad: 0.00249666
+    walking.distance_m: 1.4715
+    walking.zmp_inside_share: 0.895311
+    walking.min_zmp_margin_m: -0.0141791
+    walking.max_foot_slip_m: 0.021142
+    walking.peak_foot_fz_N: 2726.21
+    walking.stance_max_abs_error_rad: 0.0434767
+    walking.stance_worst_mean_abs_error_rad: 0.0047057
+    walking.swing_max_abs_error_rad: 0.0796148
+    estimator.position_rms_m: 0.0236209
+    estimator.velocity_rms_mps: 0.0504367
+    estimator.tilt_rms_rad: 0.00242116
   robustness/adaptive/walk_slope_5_up:
     fell: true
-    fall_time_s: 7.691
-    worst_max_abs_error_rad: 0.195479
-    worst_mean_abs_error_rad: 0.00423121
-    zmp_y_range_m.0: -0.300824
-    zmp_y_range_m.1: 0.293522
+    fall_time_s: 7.656
+    worst_max_abs_error_rad: 0.124302
+    worst_mean_abs_error_rad: 0.00405258
+    zmp_y_range_m.0: -0.303158
+    zmp_y_range_m.1: 0.293244
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 5
-    walking.bounces: 22
-    walking.distance_m: 0.848056
-    walking.zmp_inside_share: 0.921818
-    walking.min_zmp_margin_m: -0.0397775
-    walking.max_foot_slip_m: 0.030274
-    walking.peak_foot_fz_N: 1900.11
-    walking.stance_max_abs_error_rad: 0.0359166
-    walking.stance_worst_mean_abs_error_rad: 0.00498285
-    walking.swing_max_abs_error_rad: 0.0633939
-    estimator.position_rms_m: 0.0139086
-    estimator.velocity_rms_mps: 0.0340912
-    estimator.tilt_rms_rad: 0.00190294
+    walking.bounces: 20
+    walking.distance_m: 0.840495
+    walking.zmp_inside_share: 0.877366
+    walking.min_zmp_margin_m: -0.00885324
+    walking.max_foot_slip_m: 0.0299215
+    walking.peak_foot_fz_N: 2468.06
+    walking.stance_max_abs_error_rad: 0.0409826
+    walking.stance_worst_mean_abs_error_rad: 0.00539926
+    walking.swing_max_abs_error_rad: 0.0449724
+    estimator.position_rms_m: 0.0139943
+    estimator.velocity_rms_mps: 0.0338946
+    estimator.tilt_rms_rad: 0.0019007
   robustness/adaptive/walk_step_down:
     fell: true
-    fall_time_s: 11.098
-    worst_max_abs_error_rad: 0.105732
-    worst_mean_abs_error_rad: 0.00299718
-    zmp_y_range_m.0: -0.309142
-    zmp_y_range_m.1: 0.31745
-    blend_crossings.left: 9
-    blend_crossings.right: 9
+    fall_time_s: 10.793
+    worst_max_abs_error_rad: 0.268516
+    worst_mean_abs_error_rad: 0.00274158
+    zmp_y_range_m.0: -0.309483
+    zmp_y_range_m.1: 0.28927
+    blend_crossings.left: 8
+    blend_crossings.right: 8
     walking.touchdowns: 8
-    walking.bounces: 9
-    walking.distance_m: 2.11994
-    walking.zmp_inside_share: 0.894069
-    walking.min_zmp_margin_m: -0.0118863
-    walking.max_foot_slip_m: 0.0238046
-    walking.peak_foot_fz_N: 1674.93
-    walking.stance_max_abs_error_rad: 0.0522355
-    walking.stance_worst_mean_abs_error_rad: 0.0040201
-    walking.swing_max_abs_error_rad: 0.101242
-    estimator.position_rms_m: 0.0133316
-    estimator.velocity_rms_mps: 0.0468277
-    estimator.tilt_rms_rad: 0.00208006
+    walking.bounces: 12
+    walking.distance_m: 1.91688
+    walking.zmp_inside_share: 0.971273
+    walking.min_zmp_margin_m: -0.00937055
+    walking.max_foot_slip_m: 0.00986616
+    walking.peak_foot_fz_N: 1822.76
+    walking.stance_max_abs_error_rad: 0.054612
+    walking.stance_worst_mean_abs_error_rad: 0.00422808
+    walking.swing_max_abs_error_rad: 0.0920292
+    estimator.position_rms_m: 0.00579458
+    estimator.velocity_rms_mps: 0.0159018
+    estimator.tilt_rms_rad: 0.00135065
   robustness/adaptive/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.618
-    worst_max_abs_error_rad: 0.0611119
-    worst_mean_abs_error_rad: 0.00309985
-    zmp_y_range_m.0: -0.299063
-    zmp_y_range_m.1: 0.260488
+    worst_max_abs_error_rad: 0.0595303
+    worst_mean_abs_error_rad: 0.00308823
+    zmp_y_range_m.0: -0.296773
+    zmp_y_range_m.1: 0.251748
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 7
-    walking.bounces: 3
-    walking.distance_m: 1.70029
-    walking.zmp_inside_share: 0.926555
-    walking.min_zmp_margin_m: -0.0217153
-    walking.max_foot_slip_m: 0.043533
-    walking.peak_foot_fz_N: 1674.93
-    walking.stance_max_abs_error_rad: 0.0336029
-    walking.stance_worst_mean_abs_error_rad: 0.00323565
-    walking.swing_max_abs_error_rad: 0.057828
-    estimator.position_rms_m: 0.00963268
-    estimator.velocity_rms_mps: 0.0382856
-    estimator.tilt_rms_rad: 0.00116654
+    walking.bounces: 4
+    walking.distance_m: 1.70163
+    walking.zmp_inside_share: 0.976453
+    walking.min_zmp_margin_m: -0.00700236
+    walking.max_foot_slip_m: 0.033263
+    walking.peak_foot_fz_N: 1457.14
+    walking.stance_max_abs_error_rad: 0.033443
+    walking.stance_worst_mean_abs_error_rad: 0.00327119
+    walking.swing_max_abs_error_rad: 0.0578461
+    estimator.position_rms_m: 0.0097722
+    estimator.velocity_rms_mps: 0.0390245
+    estimator.tilt_rms_rad: 0.00117423
   robustness/adaptive/walk_step_up:
     fell: false
-    worst_max_abs_error_rad: 0.0570727
-    worst_mean_abs_error_rad: 0.0028264
-    zmp_y_range_m.0: -0.33458
-    zmp_y_range_m.1: 0.300024
+    worst_max_abs_error_rad: 0.0557009
+    worst_mean_abs_error_rad: 0.00283377
+    zmp_y_range_m.0: -0.339344
+    zmp_y_range_m.1: 0.298023
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 18
-    walking.distance_m: 2.05213
-    walking.zmp_inside_share: 0.841072
-    walking.min_zmp_margin_m: -0.00312905
-    walking.max_foot_slip_m: 0.010101
-    walking.peak_foot_fz_N: 1747.98
-    walking.stance_max_abs_error_rad: 0.0154444
-    walking.stance_worst_mean_abs_error_rad: 0.00337494
-    walking.swing_max_abs_error_rad: 0.0302918
-    estimator.position_rms_m: 0.00985626
-    estimator.velocity_rms_mps: 0.0079249
-    estimator.tilt_rms_rad: 0.002044
+    walking.distance_m: 2.05701
+    walking.zmp_inside_share: 0.996289
+    walking.min_zmp_margin_m: -0.000203045
+    walking.max_foot_slip_m: 0.0105457
+    walking.peak_foot_fz_N: 1658.45
+    walking.stance_max_abs_error_rad: 0.0153467
+    walking.stance_worst_mean_abs_error_rad: 0.00338036
+    walking.swing_max_abs_error_rad: 0.0293683
+    estimator.position_rms_m: 0.00951651
+    estimator.velocity_rms_mps: 0.0082267
+    estimator.tilt_rms_rad: 0.00204476
   robustness/adaptive/walk_step_up_3cm:
     fell: true
-    fall_time_s: 9.402
-    worst_max_abs_error_rad: 0.0594009
-    worst_mean_abs_error_rad: 0.00368571
-    zmp_y_range_m.0: -0.251346
-    zmp_y_range_m.1: 0.250457
+    fall_time_s: 9.389
+    worst_max_abs_error_rad: 0.0592259
+    worst_mean_abs_error_rad: 0.00370052
+    zmp_y_range_m.0: -0.251361
+    zmp_y_range_m.1: 0.250485
     blend_crossings.left: 8
     blend_crossings.right: 8
     walking.touchdowns: 6
     walking.bounces: 9
-    walking.distance_m: 0.657323
-    walking.zmp_inside_share: 0.962365
-    walking.min_zmp_margin_m: -0.0225771
-    walking.max_foot_slip_m: 0.0719089
-    walking.peak_foot_fz_N: 1971.02
-    walking.stance_max_abs_error_rad: 0.0543897
-    walking.stance_worst_mean_abs_error_rad: 0.00597019
-    walking.swing_max_abs_error_rad: 0.0594009
-    estimator.position_rms_m: 0.0145042
-    estimator.velocity_rms_mps: 0.0469389
-    estimator.tilt_rms_rad: 0.00217164
+    walking.distance_m: 0.652128
+    walking.zmp_inside_share: 0.934563
+    walking.min_zmp_margin_m: -0.0238822
+    walking.max_foot_slip_m: 0.0688345
+    walking.peak_foot_fz_N: 1983.45
+    walking.stance_max_abs_error_rad: 0.0577191
+    walking.stance_worst_mean_abs_error_rad: 0.00599699
+    walking.swing_max_abs_error_rad: 0.0592259
+    estimator.position_rms_m: 0.0141362
+    estimator.velocity_rms_mps: 0.0460688
+    estimator.tilt_rms_rad: 0.00219196
   robustness/adaptive/walk_uneven:
     fell: true
-    fall_time_s: 7.755
-    worst_max_abs_error_rad: 0.0596727
-    worst_mean_abs_error_rad: 0.00373637
-    zmp_y_range_m.0: -0.278879
-    zmp_y_range_m.1: 0.232047
+    fall_time_s: 7.828
+    worst_max_abs_error_rad: 0.0686411
+    worst_mean_abs_error_rad: 0.00396001
+    zmp_y_range_m.0: -0.278983
+    zmp_y_range_m.1: 0.240258
     blend_crossings.left: 7
     blend_crossings.right: 7
-    walking.touchdowns: 6
-    walking.bounces: 10
-    walking.distance_m: 1.36547
-    walking.zmp_inside_share: 0.766467
-    walking.min_zmp_margin_m: -0.00320912
-    walking.max_foot_slip_m: 0.0239773
-    walking.peak_foot_fz_N: 1582.94
-    walking.stance_max_abs_error_rad: 0.0552716
-    walking.stance_worst_mean_abs_error_rad: 0.00541643
-    walking.swing_max_abs_error_rad: 0.0569543
-    estimator.position_rms_m: 0.0121417
-    estimator.velocity_rms_mps: 0.0378302
-    estimator.tilt_rms_rad: 0.00176256
+    walking.touchdowns: 5
+    walking.bounces: 16
+    walking.distance_m: 1.38449
+    walking.zmp_inside_share: 0.959257
+    walking.min_zmp_margin_m: -0.00967995
+    walking.max_foot_slip_m: 0.0288073
+    walking.peak_foot_fz_N: 2154.72
+    walking.stance_max_abs_error_rad: 0.0204756
+    walking.stance_worst_mean_abs_error_rad: 0.00432987
+    walking.swing_max_abs_error_rad: 0.0346332
+    estimator.position_rms_m: 0.0112197
+    estimator.velocity_rms_mps: 0.0437603
+    estimator.tilt_rms_rad: 0.0014909
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242
@@ -1130,25 +1130,25 @@ trials:
     estimator.tilt_rms_rad: 0.000343377
   realistic/walking_adaptive:
     fell: false
-    worst_max_abs_error_rad: 0.00560077
-    worst_mean_abs_error_rad: 0.0009418
-    zmp_y_range_m.0: -0.254277
-    zmp_y_range_m.1: 0.259804
+    worst_max_abs_error_rad: 0.00560109
+    worst_mean_abs_error_rad: 0.000933458
+    zmp_y_range_m.0: -0.253727
+    zmp_y_range_m.1: 0.259647
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 6
-    walking.distance_m: 2.10636
+    walking.bounces: 7
+    walking.distance_m: 2.10585
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0108134
-    walking.max_foot_slip_m: 0.000732712
-    walking.peak_foot_fz_N: 884.343
-    walking.stance_max_abs_error_rad: 0.00560077
-    walking.stance_worst_mean_abs_error_rad: 0.00218312
-    walking.swing_max_abs_error_rad: 0.00435046
-    estimator.position_rms_m: 0.00404549
-    estimator.velocity_rms_mps: 0.00332091
-    estimator.tilt_rms_rad: 0.000866404
+    walking.min_zmp_margin_m: 0.010027
+    walking.max_foot_slip_m: 0.000718046
+    walking.peak_foot_fz_N: 887.33
+    walking.stance_max_abs_error_rad: 0.00560109
+    walking.stance_worst_mean_abs_error_rad: 0.00218353
+    walking.swing_max_abs_error_rad: 0.00432806
+    estimator.position_rms_m: 0.00416728
+    estimator.velocity_rms_mps: 0.00328795
+    estimator.tilt_rms_rad: 0.000920015
   realistic/walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.00592705
@@ -1719,10 +1719,10 @@ studies:
       cells.21.worst_max_abs_error_rad: 0.00397911
       cells.21.worst_mean_abs_error_rad: 0.00210451
       cells.22.fell: true
-      cells.22.fall_time_s: 5.34
+      cells.22.fall_time_s: 3.925
       cells.23.fell: false
-      cells.23.worst_max_abs_error_rad: 0.00560077
-      cells.23.worst_mean_abs_error_rad: 0.0009418
+      cells.23.worst_max_abs_error_rad: 0.00560109
+      cells.23.worst_mean_abs_error_rad: 0.000933458
       cells.24.fell: true
       cells.24.fall_time_s: 5.047
       cells.25.fell: false

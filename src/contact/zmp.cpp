@@ -1,5 +1,6 @@
 #include "hydroleg/contact/zmp.h"
 
+#include <algorithm>
 #include <limits>
 
 #include <stdexcept>
@@ -39,11 +40,16 @@ ZmpFrame makeZmpFrame(const Eigen::Vector3d& left_ankle, const Eigen::Vector3d& 
     return f;
 }
 
+double loadWeightedFloor(const FootWrench& left, const FootWrench& right, double left_floor_z, double right_floor_z) {
+    const double l = std::max(left.force.z(), 0.0), r = std::max(right.force.z(), 0.0);
+    return l + r > 0 ? (l * left_floor_z + r * right_floor_z) / (l + r) : 0.0;
+}
+
 FramedZmp framedZmp(const FootWrench& left, const FootWrench& right, const Eigen::Vector3d& left_ankle,
-                    const Eigen::Vector3d& right_ankle, double min_load_N) {
+                    const Eigen::Vector3d& right_ankle, double min_load_N, double ground_z) {
     FramedZmp out;
     out.x = out.y = std::numeric_limits<double>::quiet_NaN();
-    const auto zmp = zmpFromWrenches(left, right, 0.0, min_load_N);
+    const auto zmp = zmpFromWrenches(left, right, ground_z, min_load_N);
     if (!zmp) return out;
     const ZmpFrame frame = makeZmpFrame(left_ankle, right_ankle);
     const Eigen::Vector2d p = frame.toFrame(*zmp);

@@ -177,13 +177,17 @@ void JointControllerHandler::sense(const State& s, TickSample& sample) const {
     sample.r_foot_fz = wr.force.z();
     sample.contact = {contact_state_[0].update(wl.force.z()), contact_state_[1].update(wr.force.z())};
     const Vec3 sole = toVec3(robot_.model().soleCentre());
+    std::array<double, 2> floor{};  // the terrain under each sole's centre
     for (int f = 0; f < 2; ++f) {
         const Vec3 c = robot_.foot(f == 0).findStationLocationInGround(s, sole);
         sample.sole_centre[f] = ::Eigen::Vector2d(c[0], c[1]);
+        floor[f] = contact->terrain().height(c[0], c[1]);
     }
     const Vec3 com = robot_.matter().calcSystemMassCenterLocationInGround(s);
     sample.com = ::Eigen::Vector3d(com[0], com[1], com[2]);
-    const FramedZmp zmp = framedZmp(wl, wr, toEigen(la), toEigen(ra), robot_.model().min_zmp_load_N);
+    // the true ZMP on the floor the soles stand on (on flat ground z = 0)
+    const FramedZmp zmp = framedZmp(wl, wr, toEigen(la), toEigen(ra), robot_.model().min_zmp_load_N,
+                                    loadWeightedFloor(wl, wr, floor[0], floor[1]));
     if (!zmp.valid) return;
     sample.zmp_valid = true;
     sample.zmp_x = zmp.x;

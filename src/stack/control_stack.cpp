@@ -57,6 +57,7 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
     // From here on the motion and the controller see the robot as it believes it is (in the air
     // only the plan's feed-forward reads it).
     if (ground_ || controller_->wantsPlan()) believed_.update(estimator_ ? &estimator_->estimate() : nullptr, read);
+    if (ground_ && motion_.zmpOnFoundFloor()) findFloors(record.contact);
     if (ground_) record.zmp = sensedZmp(read);
     const double motion_t = t - settle_s_;
     MotionFeedback feedback;
@@ -104,10 +105,20 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
     record.r_blend = c.r_blend;
 }
 
+void ControlStack::findFloors(const std::array<bool, 2>& on) {
+    for (int f = 0; f < 2; ++f) {
+        if (!floors_found_ || (on[f] && !was_on_[f]))
+            floor_z_[f] = (believed_.footOrigin(f) + believed_.footRotation(f) * nominal_.soleCentre()).z();
+        was_on_[f] = on[f];
+    }
+    floors_found_ = true;
+}
+
 FramedZmp ControlStack::sensedZmp(const SensorReadings& read) const {
     const FootWrench l = believed_.soleWrench(0, read.sole_force[0], read.sole_torque[0]);
     const FootWrench r = believed_.soleWrench(1, read.sole_force[1], read.sole_torque[1]);
-    return framedZmp(l, r, believed_.footOrigin(0), believed_.footOrigin(1), nominal_.min_zmp_load_N);
+    const double floor = floors_found_ ? loadWeightedFloor(l, r, floor_z_[0], floor_z_[1]) : 0.0;
+    return framedZmp(l, r, believed_.footOrigin(0), believed_.footOrigin(1), nominal_.min_zmp_load_N, floor);
 }
 
 bool ControlStack::feedforward(double motion_t, const JointTargets& target, PlannedFeedforward& ff) const {

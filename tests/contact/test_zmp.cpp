@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 using namespace hydroleg;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
@@ -50,6 +52,37 @@ TEST_CASE("sensor above the sole: horizontal forces shift the ZMP by height × f
     FootWrench wrong = l;
     wrong.origin.z() = 0;
     CHECK((*zmpFromWrenches(wrong, FootWrench{}) - c.head<2>()).norm() > 0.005);
+}
+
+TEST_CASE("soles on floors of their own (a step): the ZMP on the load-weighted floor is each sole's centre of pressure") {
+    // The left sole stands 3 cm up, on a step, pressed at c with a horizontal component; the right
+    // is on the floor below. Alone, the left's ZMP on its own floor is c; on z = 0 it is off by
+    // h·f_h/f_z (3 mm along x here).
+    FootWrench l;
+    l.origin = Vector3d(0.05, 0.09, 0.06);
+    l.force = Vector3d(80, -40, 800);
+    const Vector3d c(0.07, 0.10, 0.03);
+    l.moment = (c - l.origin).cross(l.force);
+    const FootWrench none;
+    CHECK(loadWeightedFloor(l, none, 0.03, 0.0) == 0.03);
+    const FramedZmp on_step = framedZmp(l, none, Vector3d(0, 0.09, 0.13), Vector3d(0, -0.09, 0.1), 20, 0.03);
+    REQUIRE(on_step.valid);
+    CHECK((on_step.world - c.head<2>()).norm() < 1e-12);
+    const FramedZmp on_start = framedZmp(l, none, Vector3d(0, 0.09, 0.13), Vector3d(0, -0.09, 0.1), 20);
+    CHECK(std::abs(on_start.world.x() - (c.x() - 0.03 * 80 / 800)) < 1e-12);  // the line of action, 3 cm lower
+    // both loaded, each straight down at its own point: the loads weight the floors, and a
+    // vertical load's centre of pressure does not depend on the plane, so the ZMP is their mean
+    const FootWrench a = pressedAt(Vector3d(0, 0.089, 0.06), Vector2d(0.01, 0.10), 300, 0.03);
+    const FootWrench b = pressedAt(Vector3d(0, -0.089, 0.03), Vector2d(-0.02, -0.08), 500, 0.0);
+    CHECK(loadWeightedFloor(a, b, 0.03, 0.0) == doctest::Approx(300 * 0.03 / 800));
+    const FramedZmp both = framedZmp(a, b, Vector3d(0, 0.089, 0.13), Vector3d(0, -0.089, 0.1), 20,
+                                     loadWeightedFloor(a, b, 0.03, 0.0));
+    CHECK(both.world.x() == doctest::Approx((300 * 0.01 + 500 * -0.02) / 800));
+    // a sole pulled up (a negative reading) counts as unloaded; no load at all gives z = 0
+    FootWrench pulled = b;
+    pulled.force.z() = -50;
+    CHECK(loadWeightedFloor(a, pulled, 0.03, -0.02) == 0.03);
+    CHECK(loadWeightedFloor(none, none, 0.03, -0.02) == 0.0);
 }
 
 TEST_CASE("no load, no ZMP") {

@@ -163,6 +163,45 @@ TEST_CASE("standing straight-legged, the sensed ZMP sits at the load-weighted an
     CHECK_FALSE(rec.contact[1]);
 }
 
+namespace {
+/// Holds the start posture, and asks for the ZMP on the floor its soles were found on.
+class FloorMotion final : public Motion {
+public:
+    JointTargets targets(double) const override { return JointTargets(); }
+    bool zmpOnFoundFloor() const override { return true; }
+};
+}  // namespace
+
+TEST_CASE("a motion that asks gets the ZMP on the floor its soles were found on; the others on z = 0") {
+    // All the load on the left sole, first straight down (the ZMP under the sensor), then with a
+    // tenth of it forward: on the sole's own floor the ZMP moves back by the sensor's height over
+    // the sole times f_x / f_z (the model's feet block); on z = 0, by the sensor's height above 0.
+    const ShareDynamics dynamics;
+    const FloorMotion floor_motion;
+    const ClockMotion clock;
+    ControlStack found(model(), true, dynamics, floor_motion, std::make_unique<EchoController>(false), 0.001, 0);
+    ControlStack start(model(), true, dynamics, clock, std::make_unique<EchoController>(false), 0.001, 0);
+    ValveCommands out;
+    StackRecord a, b;
+    SensorReadings r = standing(785, 1.0);
+    found.alignBase(upright(0.9));
+    start.alignBase(upright(0.9));
+    found.step(r, 0, out, a);
+    start.step(r, 0, out, b);
+    REQUIRE(a.zmp.valid);
+    const double under_sensor = a.zmp.world.x();
+    CHECK_ABS(b.zmp.world.x(), under_sensor, 1e-12);  // a vertical load: any plane
+    r.sole_force[0].x() = 78.5;
+    found.step(r, 0.001, out, a);
+    start.step(r, 0.001, out, b);
+    const double h = model().feet.sensor_height_m;
+    CHECK_ABS(a.zmp.world.x(), under_sensor - h * 0.1, 1e-6);
+    // the legs straight under a pelvis at 0.9 m: the sole's underside at 0.9 + hip z − thigh − shank − ankle
+    const LegGeometry g = model().legGeometry(true);
+    const double sole_z = 0.9 + g.hip_in_pelvis.z() - g.thigh_m - g.shank_m - model().feet.ankle_height_m;
+    CHECK_ABS(b.zmp.world.x(), under_sensor - (sole_z + h) * 0.1, 1e-6);
+}
+
 TEST_CASE("standing still, a controller that wants support gets the dynamics' torques at the statics' share") {
     // legs straight and the model left-right symmetric: the believed mass centre is midway
     // between the feet, so each carries half

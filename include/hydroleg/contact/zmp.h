@@ -39,13 +39,19 @@ struct ZmpFrame {
 /// The frame from the two ankle joint positions (world); throws if they coincide in plan.
 ZmpFrame makeZmpFrame(const Eigen::Vector3d& left_ankle, const Eigen::Vector3d& right_ankle);
 
-/// The ZMP of two sole wrenches on z = 0, in the world and in the frame of the feet's origins.
+/// The plane two soles' ZMP is taken in, when each stands on its own floor (a step, a slope):
+/// the floors' heights under the soles weighted by the soles' vertical loads (a negative load
+/// counts as none). One loaded sole gives its own floor, so the ZMP is that sole's centre of
+/// pressure; with no load, 0.
+double loadWeightedFloor(const FootWrench& left, const FootWrench& right, double left_floor_z, double right_floor_z);
+
+/// The ZMP of two sole wrenches on z = ground_z, in the world and in the frame of the feet's origins.
 struct FramedZmp {
     bool valid = false;  ///< false with less than the minimum load
     double x = 0, y = 0, D = 0;  ///< in the ZMP frame, and the frame's D [m] (x, y NaN if not valid)
     Eigen::Vector2d world = Eigen::Vector2d::Zero();  ///< world x, y [m]
 };
 FramedZmp framedZmp(const FootWrench& left, const FootWrench& right, const Eigen::Vector3d& left_ankle,
-                    const Eigen::Vector3d& right_ankle, double min_load_N);
+                    const Eigen::Vector3d& right_ankle, double min_load_N, double ground_z = 0.0);
 
 }  // namespace hydroleg

@@ -47,6 +47,7 @@ public:
     void observe(double t, const MotionFeedback& in, MotionAnnotation& out) const override;
     bool openLoop() const override { return false; }
     bool readsMassCentre() const override { return true; }
+    bool zmpOnFoundFloor() const override { return true; }
     std::optional<PlannedMotion> planned(double t, const JointTargets& now) const override;
     std::optional<FootstepStats> footstepStats() const override { return stats_; }
     std::optional<WalkEnd> commandedEnd() const override { return planEnd(initial_); }  ///< before any adaptation

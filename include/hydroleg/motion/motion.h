@@ -139,6 +139,9 @@ public:
     /// Whether observe() reads MotionFeedback::com_world (evaluating it costs a realization of
     /// the controller's model a tick, so only a motion that reads it gets it).
     virtual bool readsMassCentre() const { return false; }
+    /// Whether the ZMP it is fed is taken on the floor each sole was found on at its touchdown
+    /// (a walk that meets steps and slopes), else on the start's floor, z = 0.
+    virtual bool zmpOnFoundFloor() const { return false; }
     /// The plan's rates, accelerations and support at motion time t, for motions that plan them
     /// (walking); `now` is what targets(t) returned this tick.
     virtual std::optional<PlannedMotion> planned(double /*t*/, const JointTargets& /*now*/) const {

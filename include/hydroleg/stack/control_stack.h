@@ -77,8 +77,11 @@ public:
     const Controller& controller() const { return *controller_; }
 
 private:
-    /// The sole readings' ZMP at the believed feet.
+    /// The sole readings' ZMP at the believed feet (on the floors found, for a motion that asks).
     FramedZmp sensedZmp(const SensorReadings& read) const;
+    /// Each sole's floor, where the believed sole centre was at its latest touchdown (at the
+    /// first tick for the soles the robot is set down on).
+    void findFloors(const std::array<bool, 2>& on);
     /// The feed-forward the controller asks for: the plan's, or the support of standing still.
     bool feedforward(double motion_t, const JointTargets& target, PlannedFeedforward& ff) const;
 
@@ -91,6 +94,9 @@ private:
     std::optional<BaseEstimate> start_;
     std::optional<BaseEstimator> estimator_;  ///< on the ground, from the first tick
     BelievedState believed_;
+    std::array<double, 2> floor_z_{};  ///< each sole's floor as found (findFloors) [m]
+    std::array<bool, 2> was_on_{};
+    bool floors_found_ = false;
 };
 
 }  // namespace hydroleg

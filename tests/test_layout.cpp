@@ -161,3 +161,21 @@ TEST_CASE("the setup scripts name no package host: Simbody's source comes throug
     CHECK(hydroleg::test::slurp(std::filesystem::path(HYDROLEG_SOURCE_DIR) / "scripts/build-simbody.sh")
               .find("apt-get \"${opts[@]}\" -qq source --download-only") != std::string::npos);
 }
+
+TEST_CASE("no test case's name holds a semicolon: CTest would cut the name there and run no case") {
+    // doctest_discover_tests hands each name to CTest as a list element; a ';' splits it, the
+    // first piece matches no test case, and doctest then passes having run nothing (38 cases
+    // were silently skipped so until 2026-12-24).
+    // a name may be string literals side by side, over lines
+    const std::regex test_case_re(R"re(TEST_CASE\(((\s*"(?:[^"\\]|\\.)*")+)\s*\))re");
+    int names = 0;
+    for (const auto& [path, folder] : filesUnder(kRoot / "tests")) {
+        const std::string text = hydroleg::test::slurp(path);
+        for (std::sregex_iterator m(text.begin(), text.end(), test_case_re), end; m != end; ++m) {
+            INFO(path.string() << ": " << (*m)[1]);
+            CHECK(std::string((*m)[1]).find(';') == std::string::npos);
+            ++names;
+        }
+    }
+    CHECK(names > 390);  // every case but those made at run time (test_trials.cpp, test_studies.cpp)
+}

@@ -103,7 +103,7 @@ TEST_CASE("percentiles interpolate between order statistics, as numpy's default"
     CHECK(std::isnan(percentile({}, 50)));
 }
 
-TEST_CASE("a Monte Carlo sweep: the same seed gives the same sweep.json in process and by plan; a cell reruns alone") {
+TEST_CASE("a Monte Carlo sweep: the same seed gives the same sweep.json in process and by plan, a cell reruns alone") {
     const std::filesystem::path d = test::scratchDir("monte_carlo");
     const std::string exe = HYDROLEG_BINARY, src = HYDROLEG_SOURCE_DIR;
     const std::string args = " " + src + "/scenarios/side_to_side_switching.yaml --samples 3 --seed 5 --duration 2.5 "

@@ -28,7 +28,7 @@ TEST_CASE("bisection brackets a threshold to 2 % of its upper end") {
     }
 }
 
-TEST_CASE("bisection: nothing falls up to the maximum; every probe is recorded with its outcome") {
+TEST_CASE("bisection: nothing falls up to the maximum, every probe is recorded with its outcome") {
     const Bisection b = bisectSurvival([](double) { return true; }, 20, 400, 0.02);
     CHECK_FALSE(b.bracketed);
     CHECK(b.survived == 400);
@@ -52,7 +52,7 @@ TEST_CASE("bisection stops when asked, keeping its bracket") {
     CHECK(b.fell == 160);
 }
 
-TEST_CASE("push-recovery --plan writes one probe per heading, time and impulse; --collect reads the threshold back") {
+TEST_CASE("push-recovery --plan writes one probe per heading, time and impulse, --collect reads the threshold back") {
     namespace fs = std::filesystem;
     const fs::path d = fs::temp_directory_path() / ("hydroleg_pr_plan_" + std::to_string(::getpid()));
     fs::remove_all(d);

@@ -59,7 +59,7 @@ TEST_CASE("a 2 degree slope from x = 0.4 m: height, normal and depth by hand") {
     CHECK_REL(cross.height(-2.0, 0.2), 0.2 * std::tan(3 * kDeg), 1e-15);
 }
 
-TEST_CASE("contact on the slope pushes along its normal; the stick spring lies in its plane") {
+TEST_CASE("contact on the slope pushes along its normal, the stick spring lies in its plane") {
     Terrain t;
     t.slopes.push_back({2 * kDeg, 0, 0.0});
     const ContactParams c = springContact(1.0);
@@ -101,7 +101,7 @@ TEST_CASE("a slipping point on the slope: the new anchor sits at the cone's edge
     CHECK_REL(foot_x - next.x(), 0.01 * std::cos(2 * kDeg), 1e-9);
 }
 
-TEST_CASE("a soft patch is found under a point; features out of range are refused") {
+TEST_CASE("a soft patch is found under a point, features out of range are refused") {
     Terrain t;
     t.patches.push_back({0.5, 1.0, -0.2, 0.2, 0.3});
     CHECK(t.planeAt(0.7, 0).patch == 0);

@@ -19,6 +19,14 @@ FootWrench pressedAt(const Vector3d& origin, const Vector2d& c, double W, double
     w.moment = r.cross(w.force);
     return w;
 }
+// A foot loaded by force f acting at the point c, seen by a sensor at `origin`.
+FootWrench loadedAt(const Vector3d& origin, const Vector3d& c, const Vector3d& f) {
+    FootWrench w;
+    w.origin = origin;
+    w.force = f;
+    w.moment = (c - origin).cross(f);
+    return w;
+}
 }  // namespace
 
 TEST_CASE("single foot: the ZMP is where its load acts") {
@@ -40,11 +48,8 @@ TEST_CASE("both feet: the ZMP is the load-weighted mean of the two centres of pr
 
 TEST_CASE("sensor above the sole: horizontal forces shift the ZMP by height × f_h / f_z") {
     // The load acts at ground point c with a horizontal component; the sensor sits 0.1 m up.
-    FootWrench l;
-    l.origin = Vector3d(0, 0.09, 0.1);
-    l.force = Vector3d(80, -40, 800);
     const Vector3d c(0.03, 0.10, 0.0);
-    l.moment = (c - l.origin).cross(l.force);
+    const FootWrench l = loadedAt(Vector3d(0, 0.09, 0.1), c, Vector3d(80, -40, 800));
     const auto p = zmpFromWrenches(l, FootWrench{});
     REQUIRE(p);
     CHECK((*p - c.head<2>()).norm() < 1e-12);
@@ -58,11 +63,8 @@ TEST_CASE("soles on floors of their own (a step): the ZMP on the load-weighted f
     // The left sole stands 3 cm up, on a step, pressed at c with a horizontal component; the right
     // is on the floor below. Alone, the left's ZMP on its own floor is c; on z = 0 it is off by
     // h·f_h/f_z (3 mm along x here).
-    FootWrench l;
-    l.origin = Vector3d(0.05, 0.09, 0.06);
-    l.force = Vector3d(80, -40, 800);
     const Vector3d c(0.07, 0.10, 0.03);
-    l.moment = (c - l.origin).cross(l.force);
+    const FootWrench l = loadedAt(Vector3d(0.05, 0.09, 0.06), c, Vector3d(80, -40, 800));
     const FootWrench none;
     CHECK(loadWeightedFloor(l, none, 0.03, 0.0) == 0.03);
     const FramedZmp on_step = framedZmp(l, none, Vector3d(0, 0.09, 0.13), Vector3d(0, -0.09, 0.1), 20, 0.03);

@@ -10,7 +10,7 @@
 
 using namespace hydroleg;
 
-TEST_CASE("boundaries: ZMP at the origin → both middle; at ±0.8 D → high under, low opposite") {
+TEST_CASE("boundaries: ZMP at the origin → both middle, at ±0.8 D → high under, low opposite") {
     const double D = 0.0889;
     CHECK(scheduleGains(0.0, D).left == 0.0);
     CHECK(scheduleGains(0.0, D).right == 0.0);
@@ -64,7 +64,7 @@ TEST_CASE("blend crossings: one per switch between the low and high sides, the b
     CHECK(ringing.count() == 4);
 }
 
-TEST_CASE("BlendSchedule: the fixed mode without switching; with it, the ZMP's exact first-order step, held without a ZMP") {
+TEST_CASE("BlendSchedule: the fixed mode without switching, with it, the ZMP's exact first-order step, held without a ZMP") {
     BlendSchedule fixed({GainMode::High, false, 0.8, 0.0}, 1e-3);
     CHECK(fixed.update(true, 0.05, 0.1).left == 1.0);
     CHECK(fixed.update(true, 0.05, 0.1).right == 1.0);

@@ -51,7 +51,7 @@ TEST_CASE("walking stabilizer: without the mass-centre gain its error is not rea
     CHECK_FALSE(WalkingStabilizer().active());
 }
 
-TEST_CASE("walking stabilizer: no time step, no change; a filter time must be positive") {
+TEST_CASE("walking stabilizer: no time step, no change, a filter time must be positive") {
     StabilizerGains g;
     g.zmp_gain = 1.0;
     WalkingStabilizer s(g);

@@ -21,7 +21,7 @@ using hydroleg::test::control;
 using hydroleg::test::model;
 }  // namespace
 
-TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR; with it, gains nearly diagonal") {
+TEST_CASE("MIMO design: without the coupling it is each joint's own discrete LQR, with it, gains nearly diagonal") {
     Humanoid robot(model(), Support::FixedPelvis, 1.0);
     robot.system().realizeTopology();
     std::array<double, kNumJoints> q{};
@@ -142,7 +142,7 @@ TEST_CASE("An anchored leg: its rate map keeps the foot still, its inertia is th
           1e-9 * a[0].mass_matrix.norm());
 }
 
-TEST_CASE("MIMO designs in three modes, anchored: half the share half the plant; on the pads they ring at the tick rate") {
+TEST_CASE("MIMO designs in three modes, anchored: half the share half the plant, on the pads they ring at the tick rate") {
     const ModeDesigns d = modeDesigns(model(), control().lqr, 1e-3, MimoDesignKind::Anchored);
     for (int leg = 0; leg < 2; ++leg) {
         CAPTURE(leg);

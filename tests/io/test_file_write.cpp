@@ -134,7 +134,7 @@ TEST_CASE("CsvWriter past a 64 KiB file-size limit (EFBIG) keeps only whole rows
     fs::remove_all(d);
 }
 
-TEST_CASE("hydroleg run: a trajectory.csv that cannot grow past 1 MiB (EFBIG) is exit 1 naming it; its rows stay whole, summary.json says so") {
+TEST_CASE("hydroleg run: a trajectory.csv that cannot grow past 1 MiB (EFBIG) is exit 1 naming it, its rows stay whole, summary.json says so") {
     const fs::path out = test::scratchDir("run_fsize");
     const ToolResult r = runTool(test::withFileSizeLimit(1024, {HYDROLEG_BINARY, "run", kSource + "/scenarios/side_to_side_switching.yaml",
                                                          "--no-render", "--quiet", "--out", out.string()}));

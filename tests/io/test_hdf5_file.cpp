@@ -116,7 +116,7 @@ TEST_CASE("Hdf5File: a writer killed between flushes leaves a file that opens, w
     fs::remove_all(d);
 }
 
-TEST_CASE("Hdf5File: no tables or texts once rows are written; a bad width is refused") {
+TEST_CASE("Hdf5File: no tables or texts once rows are written, a bad width is refused") {
     const fs::path d = test::scratchDir("h5_order");
     Hdf5File f((d / "t.h5").string());
     std::unique_ptr<RowSink> t = f.table("trajectory", kColumns, 2);

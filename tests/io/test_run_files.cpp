@@ -104,7 +104,7 @@ std::size_t wholeRows(const fs::path& h5, const std::string& group, std::size_t 
 
 }  // namespace
 
-TEST_CASE("output.format: hdf5 holds the CSV's columns and values (the CSV's digits; the run's own numbers exactly), "
+TEST_CASE("output.format: hdf5 holds the CSV's columns and values (the CSV's digits, the run's own numbers exactly), "
           "its poses too, in at most half the CSV's bytes") {
     for (const char* scenario : {"in_air_walking.yaml", "walking_ground.yaml"}) {
         CAPTURE(scenario);
@@ -162,7 +162,7 @@ TEST_CASE("hydroleg run --set output.format=hdf5: summary.json is stored in the 
     fs::remove_all(d);
 }
 
-TEST_CASE("hydroleg run, hdf5: a trajectory.h5 that cannot grow past 4 MiB (EFBIG) is exit 1 naming it; the file opens with the whole chunks written") {
+TEST_CASE("hydroleg run, hdf5: a trajectory.h5 that cannot grow past 4 MiB (EFBIG) is exit 1 naming it, the file opens with the whole chunks written") {
     const fs::path d = test::scratchDir("h5_fsize");
     const ToolResult r = runTool(test::withFileSizeLimit(4096, argvRun("side_to_side_switching.yaml", d)));
     INFO(r.output);

@@ -31,7 +31,7 @@ TEST_CASE("mass scaling: every link's mass and inertia, one link on top") {
     CHECK((m.tree.link("l_shank").com - shipped().tree.link("l_shank").com).norm() == 0);  // shapes unchanged
 }
 
-TEST_CASE("actuator and pad scaling; 1 leaves the model as it is") {
+TEST_CASE("actuator and pad scaling, 1 leaves the model as it is") {
     PlantScaling k;
     k.actuator_a = 0.8;
     k.actuator_b = 1.2;

@@ -167,7 +167,7 @@ std::vector<double> walkWithPush(double push_mps, bool adapt, int steps, double 
 }
 }  // namespace
 
-TEST_CASE("a point-foot pendulum pushed 0.5 m/s sideways: with fixed steps its error grows by e^(ωT) a step; adapted, it is caught") {
+TEST_CASE("a point-foot pendulum pushed 0.5 m/s sideways: with fixed steps its error grows by e^(ωT) a step, adapted, it is caught") {
     // fixed steps: the linear pendulum carries the push's offset, grown over the rest of the
     // first step, and multiplies it by e^(ωT) at every step after
     const std::vector<double> fixed = walkWithPush(0.5, false, 4);

@@ -113,7 +113,7 @@ TEST_CASE("the support shares: all on the stance foot in single support, the ZMP
     CHECK(worst_jump > 0.009);
 }
 
-TEST_CASE("walking commands: forward ones are the step list's walk; sideways ones lead with that side's foot") {
+TEST_CASE("walking commands: forward ones are the step list's walk, sideways ones lead with that side's foot") {
     const Vector2d l0(0, 0.089), r0(0, -0.089);
     GroundWalkingParams list;  // 10 steps of 0.25 m: the shipped walk
     GroundWalkingParams commanded;

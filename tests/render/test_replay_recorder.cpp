@@ -33,7 +33,7 @@ long rowAt(const CsvTable& t, double time) {
 }
 }  // namespace
 
-TEST_CASE("replay record: poses at replay_hz, where trajectory.csv has the pelvis and soles; the CSV unchanged") {
+TEST_CASE("replay record: poses at replay_hz, where trajectory.csv has the pelvis and soles, the CSV unchanged") {
     Scenario sc = loadScenario(kSource + "/scenarios/side_to_side_switching.yaml");
     const ModelFile model = loadModelFile(sc.model_file);
     RunOptions o;

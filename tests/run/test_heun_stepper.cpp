@@ -181,7 +181,7 @@ TEST_CASE("HeunIntegration calls periodic handlers at count times interval, in t
     CHECK(integ.steps() == 20);
 }
 
-TEST_CASE("Heun with error_states multibody: an auxiliary state's error does not set the step; with all it does") {
+TEST_CASE("Heun with error_states multibody: an auxiliary state's error does not set the step, with all it does") {
     // the oscillator plus a z that integrates a 330 Hz sinusoid and drives nothing: with all
     // states measured it halves the steps; measuring the q's and u's only, the steps and the
     // oscillator's path are bit for bit those of the oscillator without the z

@@ -42,7 +42,7 @@ struct Standing {
 
 }  // namespace
 
-TEST_CASE("a plant 10 % heavier stands on soles carrying 1.1 m·g; summary.json lists the scaling") {
+TEST_CASE("a plant 10 % heavier stands on soles carrying 1.1 m·g, summary.json lists the scaling") {
     Standing st;
     st.sc.plant.mass = 1.1;
     const fs::path d = test::scratchDir("rb_heavy");
@@ -55,7 +55,7 @@ TEST_CASE("a plant 10 % heavier stands on soles carrying 1.1 m·g; summary.json 
     fs::remove_all(d);
 }
 
-TEST_CASE("a stuck valve holds the command it had over its window; the controller's next commands differ") {
+TEST_CASE("a stuck valve holds the command it had over its window, the controller's next commands differ") {
     Standing st;
     ValveFault f;
     f.joint = 3;  // l_knee_pitch
@@ -96,7 +96,7 @@ TEST_CASE("a lateral push on the standing robot: listed with its impulse, the pe
     fs::remove_all(d);
 }
 
-TEST_CASE("a raised floor lifts the standing start by its height; a soft patch sinks the robot by W / (N·k_held)") {
+TEST_CASE("a raised floor lifts the standing start by its height, a soft patch sinks the robot by W / (N·k_held)") {
     Standing st;
     const fs::path d0 = test::scratchDir("rb_flat");
     const double z_flat = st.run(d0).second.at("pelvis_z").back();
@@ -121,7 +121,7 @@ TEST_CASE("a raised floor lifts the standing start by its height; a soft patch s
     for (const auto& d : {d0, d1, d2}) fs::remove_all(d);
 }
 
-TEST_CASE("a dead left sole sensor: the scheduler reads the right foot's centre of pressure and blends left low, right high; the truth is unchanged") {
+TEST_CASE("a dead left sole sensor: the scheduler reads the right foot's centre of pressure and blends left low, right high, the truth is unchanged") {
     Scenario sc = loadScenario(kSource + "/scenarios/robustness/standing_switching.yaml");
     sc.output.render.enabled = false;
     const ModelFile model = loadModelFile(sc.model_file);

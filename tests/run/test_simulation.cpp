@@ -254,7 +254,7 @@ TEST_CASE("the k4 fit cancels the steady error it was fitted to, and only in the
     }
 }
 
-TEST_CASE("tune --groups refines only the groups named; an unknown group is an input error") {
+TEST_CASE("tune --groups refines only the groups named, an unknown group is an input error") {
     Loaded l = inAir();
     TuneOptions o;
     o.progress = false;
@@ -713,10 +713,11 @@ TEST_CASE("the ground CSV's full base state: a unit quaternion, and velocities t
     fs::remove_all(d);
 }
 
-TEST_CASE("sensed_zmp_*: the ZMP the stack read, beside the true one; ideal sensors read it to 0.5 mm, realistic ones do not") {
+TEST_CASE("sensed_zmp_*: the ZMP the stack read, beside the true one, ideal sensors read it to 0.5 mm, realistic ones do not") {
     // side to side for 3 s (the sway under way): ideal sensors and the believed feet give the true
     // ZMP to 26 µm at most (observed; the belief's feet against the plant's); the realistic preset's
-    // 200 Hz force sensors, a tick late and noisy, read it 0.088 m off at the worst (observed)
+    // force sensors (1 kHz since issue 35; 200 Hz before, 0.088 m off), a tick late and noisy, read
+    // it 6.8 mm off at the worst (observed 2026-12-24)
     double worst[2] = {0, 0};
     int k = 0;
     for (const char* file : {"side_to_side_switching.yaml", "realistic/side_to_side_switching.yaml"}) {
@@ -737,5 +738,5 @@ TEST_CASE("sensed_zmp_*: the ZMP the stack read, beside the true one; ideal sens
     MESSAGE("largest |sensed − true| ZMP y, ideal " << worst[0] << " m, realistic " << worst[1] << " m");
     CHECK(worst[0] > 0);       // two computations, not one column twice
     CHECK(worst[0] < 5e-4);
-    CHECK(worst[1] > 0.01);
+    CHECK(worst[1] > 3e-3);
 }

@@ -62,7 +62,7 @@ TEST_CASE("soleMargin: inside, on the edge, past an edge, past a corner, and in 
     CHECK_REL(soleMargin(c + Eigen::Vector2d(0.0, 0.09), c, M_PI / 2, 0.1, 0.05), 0.01, 1e-9);
 }
 
-TEST_CASE("a step lands once; an 8 ms bounce after the landing is a bounce, not a second touchdown") {
+TEST_CASE("a step lands once, an 8 ms bounce after the landing is a bounce, not a second touchdown") {
     std::vector<WalkingTick> ticks = leftStep(0.6);
     WalkingStats w = run(ticks);
     CHECK(w.touchdowns == 1);
@@ -144,7 +144,7 @@ TEST_CASE("a yawed stance foot: the margin in the sole's own frame") {
     CHECK_REL(w.min_zmp_margin_m, 0.02, 1e-9);  // 0.05 − 0.03 across, not 0.07
 }
 
-TEST_CASE("distance and peak force; a foot that starts in the air lands once") {
+TEST_CASE("distance and peak force, a foot that starts in the air lands once") {
     std::vector<WalkingTick> ticks;
     for (long k = 0; k < 500; ++k) {
         WalkingTick t = standing(k);

@@ -32,7 +32,7 @@ Moments moments(const std::vector<double>& x) {
 
 }  // namespace
 
-TEST_CASE("SensorNoise: a seed and stream give the same numbers; normals with mean 0 and variance 1") {
+TEST_CASE("SensorNoise: a seed and stream give the same numbers, normals with mean 0 and variance 1") {
     SensorNoise a(42, 3), b(42, 3), c(42, 4), d(43, 3);
     bool differ_stream = false, differ_seed = false;
     for (int i = 0; i < 1000; ++i) {
@@ -55,7 +55,7 @@ TEST_CASE("SensorNoise: a seed and stream give the same numbers; normals with me
     }
 }
 
-TEST_CASE("lag: a step reaches 1 − e^(−1) one time constant later, exactly; no cutoff, no lag") {
+TEST_CASE("lag: a step reaches 1 − e^(−1) one time constant later, exactly, no cutoff, no lag") {
     const double tau = 32 * kDt, f = 1 / (2 * M_PI * tau);  // τ = 32 ticks exactly (f ≈ 4.97 Hz)
     CHECK_REL(lagStep(f, kDt), 1 - std::exp(-2 * M_PI * f * kDt), 1e-14);
     CHECK(lagStep(0, kDt) == 1.0);
@@ -72,7 +72,7 @@ TEST_CASE("lag: a step reaches 1 − e^(−1) one time constant later, exactly; 
     CHECK_REL(y, 1 - std::exp(-1.0), 1e-12);  // 0.632: without the lag it would read 1
 }
 
-TEST_CASE("ScalarSensor: bias and noise as set; through the lag the noise's variance is σ²·α/(2 − α)") {
+TEST_CASE("ScalarSensor: bias and noise as set, through the lag the noise's variance is σ²·α/(2 − α)") {
     ScalarSensorParams p;
     p.noise_sd = 0.3;
     p.bias = 1.5;
@@ -152,7 +152,7 @@ TEST_CASE("WrenchSensor: six independent channels, bias per axis, the same seed 
     CHECK_ABS(cov / (fx.size() - 1) / 4.0, 0.0, 6 / std::sqrt(1e5));
 }
 
-TEST_CASE("Imu: gyro noise and bias as set; the bias walks with variance σ_b²·t") {
+TEST_CASE("Imu: gyro noise and bias as set, the bias walks with variance σ_b²·t") {
     ImuParams p;
     p.gyro_noise_sd_radps = 0.01;
     p.gyro_bias_radps = 0.002;

@@ -65,7 +65,7 @@ TEST_CASE("SensorSuite: the potentiometer's counts, their backward difference as
     CHECK(out[0].angle == out[2].angle);  // the line fills with the first reading
 }
 
-TEST_CASE("SensorSuite: one seed, the same noisy readings; another seed, others") {
+TEST_CASE("SensorSuite: one seed, the same noisy readings, another seed, others") {
     SensorConfig c;
     c.ideal = false;
     c.potentiometer.noise_sd = 1e-4;

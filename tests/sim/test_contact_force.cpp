@@ -90,7 +90,7 @@ TEST_CASE("a box resting on the compliant ground carries its weight at the predi
     CHECK(std::abs(w.moment.y()) < 1e-3);
 }
 
-TEST_CASE("a push below mu*m*g holds the box still; above it the box slides") {
+TEST_CASE("a push below mu*m*g holds the box still, above it the box slides") {
     Box held(0.4 * 0.5 * kBlockMass * kGravity);  // 40% of the friction limit
     // The landing lets it skid about 2 mm (the cone is small while the load builds); after that
     // it must not creep: the same run stopped at 0.5 s and at 1.0 s ends at the same place.

@@ -69,7 +69,7 @@ TEST_CASE("a push through the mass centre gives the body F·duration of momentum
     CHECK(b.push->totalForce(0.3).norm() == 0);
 }
 
-TEST_CASE("repeated pushes add their impulses; an off-centre push spins the body by r × F·T") {
+TEST_CASE("repeated pushes add their impulses, an off-centre push spins the body by r × F·T") {
     Push p;
     p.force_N = Eigen::Vector3d(0, 200, 0);
     p.point = Eigen::Vector3d(0.1, 0, 0);

@@ -154,7 +154,7 @@ TEST_CASE("unknown choice") {
           p + ":5:10: support: unknown value 'floating' (expected one of: fixed_pelvis, ground)");
 }
 
-TEST_CASE("integrator.error_states: multibody for heun; refused, with file, line and key, for Simbody's integrators") {
+TEST_CASE("integrator.error_states: multibody for heun, refused, with file, line and key, for Simbody's integrators") {
     Scratch sc;
     const std::string heun = validScenarioText() + "integrator: {type: heun, accuracy: 1.0e-2, error_states: multibody}\n";
     CHECK(loadScenario(sc.write("heun.yaml", heun)).integrator.error_multibody_only);
@@ -303,7 +303,7 @@ TEST_CASE("controller.type: mimo_lqr loads in the air and on the ground, with ga
         CHECK(loadScenario(kSource + "/scenarios/mimo/" + t + ".yaml").controller.type == "mimo_lqr");
 }
 
-TEST_CASE("controller.type: eq5 (the default) loads; anything else is refused with file, line and key") {
+TEST_CASE("controller.type: eq5 (the default) loads, anything else is refused with file, line and key") {
     Scratch sc;
     CHECK(loadScenario(sc.write("t0.yaml", validScenarioText())).controller.type == "eq5");
     const std::string ok = sc.write("t1.yaml", replaceLine(validScenarioText(), "controller: {rate_hz: 1000,",
@@ -318,7 +318,7 @@ TEST_CASE("controller.type: eq5 (the default) loads; anything else is refused wi
     CHECK(e.find("eq5, mimo_lqr") != std::string::npos);
 }
 
-TEST_CASE("sensors: ideal without a block; a preset from models/sensor_presets.yaml; a figure on top of ideal; bad keys named") {
+TEST_CASE("sensors: ideal without a block, a preset from models/sensor_presets.yaml, a figure on top of ideal, bad keys named") {
     Scratch sc;
     const Scenario plain = loadScenario(sc.write("s0.yaml", validScenarioText()));
     CHECK(plain.sensors.ideal);

@@ -172,7 +172,7 @@ public:
 };
 }  // namespace
 
-TEST_CASE("a motion that asks gets the ZMP on the floor its soles were found on; the others on z = 0") {
+TEST_CASE("a motion that asks gets the ZMP on the floor its soles were found on, the others on z = 0") {
     // All the load on the left sole, first straight down (the ZMP under the sensor), then with a
     // tenth of it forward: on the sole's own floor the ZMP moves back by the sensor's height over
     // the sole times f_x / f_z (the model's feet block); on z = 0, by the sensor's height above 0.

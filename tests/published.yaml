@@ -744,112 +744,110 @@ trials:
     estimator.velocity_rms_mps: 0.101367
     estimator.tilt_rms_rad: 0.00157788
   robustness/adaptive/walk_push_backward:
-    fell: true
-    fall_time_s: 8.579
-    worst_max_abs_error_rad: 0.302414
-    worst_mean_abs_error_rad: 0.00240574
-    zmp_y_range_m.0: -0.294931
-    zmp_y_range_m.1: 0.24911
-    blend_crossings.left: 5
-    blend_crossings.right: 5
-    walking.touchdowns: 6
-    walking.bounces: 4
-    walking.distance_m: 1.22027
-    walking.zmp_inside_share: 0.990896
-    walking.min_zmp_margin_m: -0.00124294
-    walking.max_foot_slip_m: 0.00988162
-    walking.peak_foot_fz_N: 1789.35
-    walking.stance_max_abs_error_rad: 0.0303639
-    walking.stance_worst_mean_abs_error_rad: 0.00478028
-    walking.swing_max_abs_error_rad: 0.0237205
-    estimator.position_rms_m: 0.00469912
-    estimator.velocity_rms_mps: 0.0125603
-    estimator.tilt_rms_rad: 0.000969807
-  robustness/adaptive/walk_push_forward:
     fell: false
-    worst_max_abs_error_rad: 0.0667159
-    worst_mean_abs_error_rad: 0.00185506
-    zmp_y_range_m.0: -0.27386
-    zmp_y_range_m.1: 0.326807
+    worst_max_abs_error_rad: 0.0437169
+    worst_mean_abs_error_rad: 0.00208869
+    zmp_y_range_m.0: -0.301283
+    zmp_y_range_m.1: 0.272853
     blend_crossings.left: 11
     blend_crossings.right: 11
     walking.touchdowns: 10
-    walking.bounces: 26
-    walking.distance_m: 2.13868
-    walking.zmp_inside_share: 0.999868
+    walking.bounces: 10
+    walking.distance_m: 1.93496
+    walking.zmp_inside_share: 0.975479
+    walking.min_zmp_margin_m: -0.00159052
+    walking.max_foot_slip_m: 0.013518
+    walking.peak_foot_fz_N: 3150.37
+    walking.stance_max_abs_error_rad: 0.0322369
+    walking.stance_worst_mean_abs_error_rad: 0.00436456
+    walking.swing_max_abs_error_rad: 0.0387947
+    estimator.position_rms_m: 0.0135829
+    estimator.velocity_rms_mps: 0.0133459
+    estimator.tilt_rms_rad: 0.00138759
+  robustness/adaptive/walk_push_forward:
+    fell: false
+    worst_max_abs_error_rad: 0.0367242
+    worst_mean_abs_error_rad: 0.00148601
+    zmp_y_range_m.0: -0.270968
+    zmp_y_range_m.1: 0.26362
+    blend_crossings.left: 11
+    blend_crossings.right: 11
+    walking.touchdowns: 10
+    walking.bounces: 10
+    walking.distance_m: 2.15621
+    walking.zmp_inside_share: 0.999873
     walking.min_zmp_margin_m: -0.00402835
     walking.max_foot_slip_m: 0.00536663
     walking.peak_foot_fz_N: 3109.34
     walking.stance_max_abs_error_rad: 0.0194954
-    walking.stance_worst_mean_abs_error_rad: 0.00264304
+    walking.stance_worst_mean_abs_error_rad: 0.0026654
     walking.swing_max_abs_error_rad: 0.0126588
-    estimator.position_rms_m: 0.010534
-    estimator.velocity_rms_mps: 0.00741427
-    estimator.tilt_rms_rad: 0.00365412
+    estimator.position_rms_m: 0.00824757
+    estimator.velocity_rms_mps: 0.00566729
+    estimator.tilt_rms_rad: 0.00128825
   robustness/adaptive/walk_push_lateral:
     fell: false
-    worst_max_abs_error_rad: 0.0712645
-    worst_mean_abs_error_rad: 0.00201568
-    zmp_y_range_m.0: -0.289053
-    zmp_y_range_m.1: 0.291965
+    worst_max_abs_error_rad: 0.0495544
+    worst_mean_abs_error_rad: 0.00135517
+    zmp_y_range_m.0: -0.257807
+    zmp_y_range_m.1: 0.25149
     blend_crossings.left: 9
     blend_crossings.right: 9
-    walking.touchdowns: 11
-    walking.bounces: 21
-    walking.distance_m: 2.01615
-    walking.zmp_inside_share: 0.977982
-    walking.min_zmp_margin_m: -0.000292273
+    walking.touchdowns: 10
+    walking.bounces: 10
+    walking.distance_m: 2.09545
+    walking.zmp_inside_share: 0.995106
+    walking.min_zmp_margin_m: -6.87389e-05
     walking.max_foot_slip_m: 0.0121671
-    walking.peak_foot_fz_N: 2028.67
-    walking.stance_max_abs_error_rad: 0.0200161
-    walking.stance_worst_mean_abs_error_rad: 0.00238021
-    walking.swing_max_abs_error_rad: 0.0238851
-    estimator.position_rms_m: 0.00451159
-    estimator.velocity_rms_mps: 0.0115964
-    estimator.tilt_rms_rad: 0.00186115
+    walking.peak_foot_fz_N: 1686.46
+    walking.stance_max_abs_error_rad: 0.0108181
+    walking.stance_worst_mean_abs_error_rad: 0.00283241
+    walking.swing_max_abs_error_rad: 0.0102629
+    estimator.position_rms_m: 0.00630945
+    estimator.velocity_rms_mps: 0.00564982
+    estimator.tilt_rms_rad: 0.00146673
   robustness/adaptive/walk_push_stance:
-    fell: true
-    fall_time_s: 9.545
-    worst_max_abs_error_rad: 0.303632
-    worst_mean_abs_error_rad: 0.00249072
+    fell: false
+    worst_max_abs_error_rad: 0.0392078
+    worst_mean_abs_error_rad: 0.00159649
     zmp_y_range_m.0: -0.263334
-    zmp_y_range_m.1: 0.346389
-    blend_crossings.left: 7
-    blend_crossings.right: 7
-    walking.touchdowns: 7
-    walking.bounces: 12
-    walking.distance_m: 1.46622
-    walking.zmp_inside_share: 0.954151
+    zmp_y_range_m.1: 0.298352
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 8
+    walking.distance_m: 2.0249
+    walking.zmp_inside_share: 0.972105
     walking.min_zmp_margin_m: -0.00160497
     walking.max_foot_slip_m: 0.00977982
-    walking.peak_foot_fz_N: 2038.08
+    walking.peak_foot_fz_N: 1912.62
     walking.stance_max_abs_error_rad: 0.0342593
-    walking.stance_worst_mean_abs_error_rad: 0.00330014
+    walking.stance_worst_mean_abs_error_rad: 0.00285672
     walking.swing_max_abs_error_rad: 0.0344769
-    estimator.position_rms_m: 0.00871185
-    estimator.velocity_rms_mps: 0.0147112
-    estimator.tilt_rms_rad: 0.00268609
+    estimator.position_rms_m: 0.011685
+    estimator.velocity_rms_mps: 0.0105043
+    estimator.tilt_rms_rad: 0.002474
   robustness/adaptive/walk_slope:
     fell: false
-    worst_max_abs_error_rad: 0.0253729
-    worst_mean_abs_error_rad: 0.00119668
-    zmp_y_range_m.0: -0.263359
+    worst_max_abs_error_rad: 0.00990875
+    worst_mean_abs_error_rad: 0.00129941
+    zmp_y_range_m.0: -0.260964
     zmp_y_range_m.1: 0.290213
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 2
-    walking.distance_m: 2.06102
+    walking.bounces: 1
+    walking.distance_m: 2.05159
     walking.zmp_inside_share: 1.0
     walking.min_zmp_margin_m: 0.011891
-    walking.max_foot_slip_m: 0.00250509
-    walking.peak_foot_fz_N: 1551.37
+    walking.max_foot_slip_m: 0.00120098
+    walking.peak_foot_fz_N: 967.616
     walking.stance_max_abs_error_rad: 0.00520971
-    walking.stance_worst_mean_abs_error_rad: 0.00198156
-    walking.swing_max_abs_error_rad: 0.00659204
-    estimator.position_rms_m: 0.00727379
-    estimator.velocity_rms_mps: 0.00368994
-    estimator.tilt_rms_rad: 0.000755128
+    walking.stance_worst_mean_abs_error_rad: 0.00196186
+    walking.swing_max_abs_error_rad: 0.00736136
+    estimator.position_rms_m: 0.00597162
+    estimator.velocity_rms_mps: 0.00255809
+    estimator.tilt_rms_rad: 0.000596841
   robustness/adaptive/walk_slope_5_down:
     fell: true
     fall_time_s: 6.371
@@ -874,48 +872,48 @@ trials:
     estimator.tilt_rms_rad: 0.00242116
   robustness/adaptive/walk_slope_5_up:
     fell: true
-    fall_time_s: 7.656
-    worst_max_abs_error_rad: 0.124302
-    worst_mean_abs_error_rad: 0.00405258
+    fall_time_s: 7.594
+    worst_max_abs_error_rad: 0.0768547
+    worst_mean_abs_error_rad: 0.00340386
     zmp_y_range_m.0: -0.303158
     zmp_y_range_m.1: 0.293244
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 5
-    walking.bounces: 20
-    walking.distance_m: 0.840495
-    walking.zmp_inside_share: 0.877366
-    walking.min_zmp_margin_m: -0.00885324
-    walking.max_foot_slip_m: 0.0299215
-    walking.peak_foot_fz_N: 2468.06
-    walking.stance_max_abs_error_rad: 0.0409826
-    walking.stance_worst_mean_abs_error_rad: 0.00539926
-    walking.swing_max_abs_error_rad: 0.0449724
-    estimator.position_rms_m: 0.0139943
-    estimator.velocity_rms_mps: 0.0338946
-    estimator.tilt_rms_rad: 0.0019007
+    walking.bounces: 15
+    walking.distance_m: 0.768449
+    walking.zmp_inside_share: 0.871766
+    walking.min_zmp_margin_m: -0.00531132
+    walking.max_foot_slip_m: 0.0327489
+    walking.peak_foot_fz_N: 1900.45
+    walking.stance_max_abs_error_rad: 0.0444711
+    walking.stance_worst_mean_abs_error_rad: 0.00632033
+    walking.swing_max_abs_error_rad: 0.0455246
+    estimator.position_rms_m: 0.0144462
+    estimator.velocity_rms_mps: 0.0341579
+    estimator.tilt_rms_rad: 0.00227043
   robustness/adaptive/walk_step_down:
     fell: true
-    fall_time_s: 10.793
-    worst_max_abs_error_rad: 0.268516
-    worst_mean_abs_error_rad: 0.00274158
+    fall_time_s: 10.826
+    worst_max_abs_error_rad: 0.0959892
+    worst_mean_abs_error_rad: 0.00289343
     zmp_y_range_m.0: -0.309483
     zmp_y_range_m.1: 0.28927
     blend_crossings.left: 8
     blend_crossings.right: 8
     walking.touchdowns: 8
-    walking.bounces: 12
-    walking.distance_m: 1.91688
-    walking.zmp_inside_share: 0.971273
+    walking.bounces: 7
+    walking.distance_m: 1.94028
+    walking.zmp_inside_share: 0.969391
     walking.min_zmp_margin_m: -0.00937055
-    walking.max_foot_slip_m: 0.00986616
-    walking.peak_foot_fz_N: 1822.76
-    walking.stance_max_abs_error_rad: 0.054612
-    walking.stance_worst_mean_abs_error_rad: 0.00422808
-    walking.swing_max_abs_error_rad: 0.0920292
-    estimator.position_rms_m: 0.00579458
-    estimator.velocity_rms_mps: 0.0159018
-    estimator.tilt_rms_rad: 0.00135065
+    walking.max_foot_slip_m: 0.0249915
+    walking.peak_foot_fz_N: 1497.23
+    walking.stance_max_abs_error_rad: 0.0358259
+    walking.stance_worst_mean_abs_error_rad: 0.00472892
+    walking.swing_max_abs_error_rad: 0.0959892
+    estimator.position_rms_m: 0.00638104
+    estimator.velocity_rms_mps: 0.0213742
+    estimator.tilt_rms_rad: 0.00139392
   robustness/adaptive/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.618
@@ -940,25 +938,25 @@ trials:
     estimator.tilt_rms_rad: 0.00117423
   robustness/adaptive/walk_step_up:
     fell: false
-    worst_max_abs_error_rad: 0.0557009
-    worst_mean_abs_error_rad: 0.00283377
-    zmp_y_range_m.0: -0.339344
-    zmp_y_range_m.1: 0.298023
+    worst_max_abs_error_rad: 0.0307966
+    worst_mean_abs_error_rad: 0.00205394
+    zmp_y_range_m.0: -0.309162
+    zmp_y_range_m.1: 0.299714
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 18
-    walking.distance_m: 2.05701
-    walking.zmp_inside_share: 0.996289
-    walking.min_zmp_margin_m: -0.000203045
+    walking.bounces: 13
+    walking.distance_m: 2.02957
+    walking.zmp_inside_share: 0.999347
+    walking.min_zmp_margin_m: -0.000190631
     walking.max_foot_slip_m: 0.0105457
-    walking.peak_foot_fz_N: 1658.45
-    walking.stance_max_abs_error_rad: 0.0153467
-    walking.stance_worst_mean_abs_error_rad: 0.00338036
-    walking.swing_max_abs_error_rad: 0.0293683
-    estimator.position_rms_m: 0.00951651
-    estimator.velocity_rms_mps: 0.0082267
-    estimator.tilt_rms_rad: 0.00204476
+    walking.peak_foot_fz_N: 1395.1
+    walking.stance_max_abs_error_rad: 0.0134821
+    walking.stance_worst_mean_abs_error_rad: 0.00327872
+    walking.swing_max_abs_error_rad: 0.0121027
+    estimator.position_rms_m: 0.0115659
+    estimator.velocity_rms_mps: 0.00707936
+    estimator.tilt_rms_rad: 0.00194131
   robustness/adaptive/walk_step_up_3cm:
     fell: true
     fall_time_s: 9.389
@@ -983,26 +981,26 @@ trials:
     estimator.tilt_rms_rad: 0.00219196
   robustness/adaptive/walk_uneven:
     fell: true
-    fall_time_s: 7.828
-    worst_max_abs_error_rad: 0.0686411
-    worst_mean_abs_error_rad: 0.00396001
+    fall_time_s: 7.684
+    worst_max_abs_error_rad: 0.0637053
+    worst_mean_abs_error_rad: 0.00392274
     zmp_y_range_m.0: -0.278983
-    zmp_y_range_m.1: 0.240258
+    zmp_y_range_m.1: 0.226179
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 5
-    walking.bounces: 16
-    walking.distance_m: 1.38449
-    walking.zmp_inside_share: 0.959257
-    walking.min_zmp_margin_m: -0.00967995
-    walking.max_foot_slip_m: 0.0288073
-    walking.peak_foot_fz_N: 2154.72
-    walking.stance_max_abs_error_rad: 0.0204756
-    walking.stance_worst_mean_abs_error_rad: 0.00432987
-    walking.swing_max_abs_error_rad: 0.0346332
-    estimator.position_rms_m: 0.0112197
-    estimator.velocity_rms_mps: 0.0437603
-    estimator.tilt_rms_rad: 0.0014909
+    walking.bounces: 10
+    walking.distance_m: 1.45061
+    walking.zmp_inside_share: 0.967542
+    walking.min_zmp_margin_m: -0.0109849
+    walking.max_foot_slip_m: 0.0322622
+    walking.peak_foot_fz_N: 2073.65
+    walking.stance_max_abs_error_rad: 0.0386462
+    walking.stance_worst_mean_abs_error_rad: 0.00458624
+    walking.swing_max_abs_error_rad: 0.0306128
+    estimator.position_rms_m: 0.0137896
+    estimator.velocity_rms_mps: 0.0377449
+    estimator.tilt_rms_rad: 0.00190073
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242
@@ -1493,13 +1491,13 @@ studies:
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.94
-      points.0.largest_survived_Ns: 58.125
+      points.0.largest_survived_Ns: 56.875
       points.1.heading_deg: 90.0
       points.1.at_s: 5.94
       points.1.largest_survived_Ns: 38.75
       points.2.heading_deg: 180.0
       points.2.at_s: 5.94
-      points.2.largest_survived_Ns: 34.375
+      points.2.largest_survived_Ns: 50.625
       points.3.heading_deg: 270.0
       points.3.at_s: 5.94
       points.3.largest_survived_Ns: 20.3125

@@ -452,11 +452,15 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
 }
 
 void AdaptiveWalkingMotion::moveLater(int i, const Eigen::Vector2d& delta, double dt) const {
+    // Every later landing moves by delta, and so does every later step's start but the other
+    // foot's first: that foot lifts from where it stands, and lands where it is planned to.
     const bool left = plan_.steps[i].left;
+    bool other_lifted = false;  // the other foot's first later step is behind
     for (std::size_t j = i + 1; j < plan_.steps.size(); ++j) {
         Footstep& s = plan_.steps[j];
         s.to += delta;
-        if (s.left == left) s.from += delta;
+        if (s.left == left || other_lifted) s.from += delta;
+        if (s.left != left) other_lifted = true;
         s.lift_s += dt;
         s.touchdown_s += dt;
         track(int(j));

@@ -9,6 +9,7 @@
 #include "approx.h"
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -112,6 +113,50 @@ TEST_CASE("a sensed DCM error moves the landing toward it, within the step box")
         }
         // every later footstep moved with it
         CHECK_ABS(m.plan().steps[2].to.y() - m.initialPlan().steps[2].to.y(), moved, 1e-9);
+    }
+}
+
+TEST_CASE("an adapted plan stays whole: each step lifts where its foot landed, and the targets never jump") {
+    // Six steps; the believed mass centre is thrown 9 cm sideways over the left swing of step 1
+    // (2.2-2.5 s) and stays there, so the plan is moved several times. Every later step must start
+    // where its foot's step before it lands (or where the foot stands, for its first): the other
+    // foot's second step and on included, whose start a move once left behind (the swing foot then
+    // jumped by the move at lift-off: 13 cm, 0.27 rad of hip pitch in a tick, in the 20 N·s
+    // stance-side trial).
+    GroundWalkingParams p = params(FootstepMode::Adaptive);
+    p.steps = 6;
+    for (double dir : {1.0, -1.0}) {
+        CAPTURE(dir);
+        const AdaptiveWalkingMotion m = adaptive(p);
+        double worst_step = 0;  // the largest change of any joint target in a tick [rad]
+        JointTargets before = m.targets(0.0);
+        const double end = m.plan().end_s;
+        walk(m, end, [&](double t, MotionFeedback& in) {
+            in.com_world.y() += dir * 0.3 * (std::clamp(t, 2.2, 2.5) - 2.2);
+            if (t <= 0) return;
+            // the targets of the tick before, against this tick's (the motion has seen the tick before)
+            const JointTargets now = m.targets(t - kTick);
+            for (int j = 0; j < kNumJoints; ++j) worst_step = std::max(worst_step, std::abs(now.q[j] - before.q[j]));
+            before = now;
+        });
+        const FootstepStats s = *m.footstepStats();
+        REQUIRE(s.adjustments >= 2);
+        const FootstepPlan& plan = m.plan();
+        REQUIRE(plan.steps.size() >= 5);
+        int checked = 0;
+        for (std::size_t j = 0; j < plan.steps.size(); ++j) {
+            const Footstep& step = plan.steps[j];
+            Vector2d start = step.left ? plan.left_start : plan.right_start;
+            for (std::size_t k = 0; k < j; ++k)
+                if (plan.steps[k].left == step.left) start = plan.steps[k].to;
+            CAPTURE(j);
+            CHECK_ABS((step.from - start).norm(), 0.0, 1e-12);  // m; exactly the same sums
+            ++checked;
+        }
+        CHECK(checked == int(plan.steps.size()));
+        // measured: at most 4.3 mrad a tick (2.4 mrad thrown inward); a lift-off from a stale
+        // start moved them by 0.054 and 0.56 rad in one
+        CHECK(worst_step < 0.01);
     }
 }
 

@@ -745,25 +745,25 @@ trials:
     estimator.tilt_rms_rad: 0.00157788
   robustness/adaptive/walk_push_backward:
     fell: false
-    worst_max_abs_error_rad: 0.0437169
-    worst_mean_abs_error_rad: 0.00208869
-    zmp_y_range_m.0: -0.301283
-    zmp_y_range_m.1: 0.272853
-    blend_crossings.left: 11
-    blend_crossings.right: 11
+    worst_max_abs_error_rad: 0.0279224
+    worst_mean_abs_error_rad: 0.00179168
+    zmp_y_range_m.0: -0.286976
+    zmp_y_range_m.1: 0.281268
+    blend_crossings.left: 9
+    blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 10
-    walking.distance_m: 1.93496
-    walking.zmp_inside_share: 0.975479
-    walking.min_zmp_margin_m: -0.00159052
-    walking.max_foot_slip_m: 0.013518
-    walking.peak_foot_fz_N: 3150.37
-    walking.stance_max_abs_error_rad: 0.0322369
-    walking.stance_worst_mean_abs_error_rad: 0.00436456
-    walking.swing_max_abs_error_rad: 0.0387947
-    estimator.position_rms_m: 0.0135829
-    estimator.velocity_rms_mps: 0.0133459
-    estimator.tilt_rms_rad: 0.00138759
+    walking.bounces: 6
+    walking.distance_m: 1.97861
+    walking.zmp_inside_share: 0.999249
+    walking.min_zmp_margin_m: -0.000156272
+    walking.max_foot_slip_m: 0.00469267
+    walking.peak_foot_fz_N: 1227.71
+    walking.stance_max_abs_error_rad: 0.0181934
+    walking.stance_worst_mean_abs_error_rad: 0.00368756
+    walking.swing_max_abs_error_rad: 0.0155952
+    estimator.position_rms_m: 0.0074695
+    estimator.velocity_rms_mps: 0.00664423
+    estimator.tilt_rms_rad: 0.00147495
   robustness/adaptive/walk_push_forward:
     fell: false
     worst_max_abs_error_rad: 0.0367242
@@ -808,25 +808,25 @@ trials:
     estimator.tilt_rms_rad: 0.00146673
   robustness/adaptive/walk_push_stance:
     fell: false
-    worst_max_abs_error_rad: 0.0392078
-    worst_mean_abs_error_rad: 0.00159649
-    zmp_y_range_m.0: -0.263334
-    zmp_y_range_m.1: 0.298352
-    blend_crossings.left: 9
-    blend_crossings.right: 9
+    worst_max_abs_error_rad: 0.0384955
+    worst_mean_abs_error_rad: 0.00167187
+    zmp_y_range_m.0: -0.279086
+    zmp_y_range_m.1: 0.30254
+    blend_crossings.left: 11
+    blend_crossings.right: 11
     walking.touchdowns: 10
     walking.bounces: 8
-    walking.distance_m: 2.0249
-    walking.zmp_inside_share: 0.972105
-    walking.min_zmp_margin_m: -0.00160497
-    walking.max_foot_slip_m: 0.00977982
-    walking.peak_foot_fz_N: 1912.62
-    walking.stance_max_abs_error_rad: 0.0342593
-    walking.stance_worst_mean_abs_error_rad: 0.00285672
-    walking.swing_max_abs_error_rad: 0.0344769
-    estimator.position_rms_m: 0.011685
-    estimator.velocity_rms_mps: 0.0105043
-    estimator.tilt_rms_rad: 0.002474
+    walking.distance_m: 2.05351
+    walking.zmp_inside_share: 0.966244
+    walking.min_zmp_margin_m: -0.00438589
+    walking.max_foot_slip_m: 0.00785267
+    walking.peak_foot_fz_N: 1679.66
+    walking.stance_max_abs_error_rad: 0.0176983
+    walking.stance_worst_mean_abs_error_rad: 0.00290092
+    walking.swing_max_abs_error_rad: 0.0168541
+    estimator.position_rms_m: 0.00775429
+    estimator.velocity_rms_mps: 0.00822677
+    estimator.tilt_rms_rad: 0.00110017
   robustness/adaptive/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.00990875
@@ -872,48 +872,48 @@ trials:
     estimator.tilt_rms_rad: 0.00242116
   robustness/adaptive/walk_slope_5_up:
     fell: true
-    fall_time_s: 7.594
-    worst_max_abs_error_rad: 0.0768547
-    worst_mean_abs_error_rad: 0.00340386
+    fall_time_s: 7.687
+    worst_max_abs_error_rad: 0.138477
+    worst_mean_abs_error_rad: 0.00351409
     zmp_y_range_m.0: -0.303158
     zmp_y_range_m.1: 0.293244
     blend_crossings.left: 7
     blend_crossings.right: 7
     walking.touchdowns: 5
-    walking.bounces: 15
-    walking.distance_m: 0.768449
-    walking.zmp_inside_share: 0.871766
-    walking.min_zmp_margin_m: -0.00531132
-    walking.max_foot_slip_m: 0.0327489
+    walking.bounces: 12
+    walking.distance_m: 0.775643
+    walking.zmp_inside_share: 0.875945
+    walking.min_zmp_margin_m: -0.00519356
+    walking.max_foot_slip_m: 0.0377609
     walking.peak_foot_fz_N: 1900.45
-    walking.stance_max_abs_error_rad: 0.0444711
-    walking.stance_worst_mean_abs_error_rad: 0.00632033
-    walking.swing_max_abs_error_rad: 0.0455246
-    estimator.position_rms_m: 0.0144462
-    estimator.velocity_rms_mps: 0.0341579
-    estimator.tilt_rms_rad: 0.00227043
+    walking.stance_max_abs_error_rad: 0.0372894
+    walking.stance_worst_mean_abs_error_rad: 0.0052544
+    walking.swing_max_abs_error_rad: 0.138477
+    estimator.position_rms_m: 0.0167748
+    estimator.velocity_rms_mps: 0.0382405
+    estimator.tilt_rms_rad: 0.00318076
   robustness/adaptive/walk_step_down:
     fell: true
-    fall_time_s: 10.826
-    worst_max_abs_error_rad: 0.0959892
-    worst_mean_abs_error_rad: 0.00289343
+    fall_time_s: 10.824
+    worst_max_abs_error_rad: 0.070168
+    worst_mean_abs_error_rad: 0.00284202
     zmp_y_range_m.0: -0.309483
     zmp_y_range_m.1: 0.28927
     blend_crossings.left: 8
     blend_crossings.right: 8
     walking.touchdowns: 8
     walking.bounces: 7
-    walking.distance_m: 1.94028
-    walking.zmp_inside_share: 0.969391
+    walking.distance_m: 1.93268
+    walking.zmp_inside_share: 0.97203
     walking.min_zmp_margin_m: -0.00937055
-    walking.max_foot_slip_m: 0.0249915
+    walking.max_foot_slip_m: 0.0338018
     walking.peak_foot_fz_N: 1497.23
-    walking.stance_max_abs_error_rad: 0.0358259
-    walking.stance_worst_mean_abs_error_rad: 0.00472892
-    walking.swing_max_abs_error_rad: 0.0959892
-    estimator.position_rms_m: 0.00638104
-    estimator.velocity_rms_mps: 0.0213742
-    estimator.tilt_rms_rad: 0.00139392
+    walking.stance_max_abs_error_rad: 0.0324909
+    walking.stance_worst_mean_abs_error_rad: 0.00475875
+    walking.swing_max_abs_error_rad: 0.070168
+    estimator.position_rms_m: 0.00657437
+    estimator.velocity_rms_mps: 0.0223256
+    estimator.tilt_rms_rad: 0.00136903
   robustness/adaptive/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.618
@@ -939,68 +939,68 @@ trials:
   robustness/adaptive/walk_step_up:
     fell: false
     worst_max_abs_error_rad: 0.0307966
-    worst_mean_abs_error_rad: 0.00205394
-    zmp_y_range_m.0: -0.309162
-    zmp_y_range_m.1: 0.299714
+    worst_mean_abs_error_rad: 0.00151881
+    zmp_y_range_m.0: -0.286957
+    zmp_y_range_m.1: 0.278196
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 13
-    walking.distance_m: 2.02957
-    walking.zmp_inside_share: 0.999347
-    walking.min_zmp_margin_m: -0.000190631
+    walking.bounces: 10
+    walking.distance_m: 2.05749
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 1.32782e-05
     walking.max_foot_slip_m: 0.0105457
     walking.peak_foot_fz_N: 1395.1
-    walking.stance_max_abs_error_rad: 0.0134821
-    walking.stance_worst_mean_abs_error_rad: 0.00327872
-    walking.swing_max_abs_error_rad: 0.0121027
-    estimator.position_rms_m: 0.0115659
-    estimator.velocity_rms_mps: 0.00707936
-    estimator.tilt_rms_rad: 0.00194131
+    walking.stance_max_abs_error_rad: 0.0131133
+    walking.stance_worst_mean_abs_error_rad: 0.00297461
+    walking.swing_max_abs_error_rad: 0.0266083
+    estimator.position_rms_m: 0.00914114
+    estimator.velocity_rms_mps: 0.0050938
+    estimator.tilt_rms_rad: 0.0014171
   robustness/adaptive/walk_step_up_3cm:
     fell: true
-    fall_time_s: 9.389
-    worst_max_abs_error_rad: 0.0592259
-    worst_mean_abs_error_rad: 0.00370052
+    fall_time_s: 9.392
+    worst_max_abs_error_rad: 0.073541
+    worst_mean_abs_error_rad: 0.00377687
     zmp_y_range_m.0: -0.251361
     zmp_y_range_m.1: 0.250485
     blend_crossings.left: 8
     blend_crossings.right: 8
     walking.touchdowns: 6
-    walking.bounces: 9
-    walking.distance_m: 0.652128
-    walking.zmp_inside_share: 0.934563
-    walking.min_zmp_margin_m: -0.0238822
-    walking.max_foot_slip_m: 0.0688345
+    walking.bounces: 10
+    walking.distance_m: 0.652578
+    walking.zmp_inside_share: 0.947145
+    walking.min_zmp_margin_m: -0.0232444
+    walking.max_foot_slip_m: 0.0354711
     walking.peak_foot_fz_N: 1983.45
-    walking.stance_max_abs_error_rad: 0.0577191
-    walking.stance_worst_mean_abs_error_rad: 0.00599699
-    walking.swing_max_abs_error_rad: 0.0592259
-    estimator.position_rms_m: 0.0141362
-    estimator.velocity_rms_mps: 0.0460688
-    estimator.tilt_rms_rad: 0.00219196
+    walking.stance_max_abs_error_rad: 0.0552191
+    walking.stance_worst_mean_abs_error_rad: 0.00566719
+    walking.swing_max_abs_error_rad: 0.0467487
+    estimator.position_rms_m: 0.0135162
+    estimator.velocity_rms_mps: 0.0419287
+    estimator.tilt_rms_rad: 0.00222821
   robustness/adaptive/walk_uneven:
     fell: true
-    fall_time_s: 7.684
-    worst_max_abs_error_rad: 0.0637053
-    worst_mean_abs_error_rad: 0.00392274
-    zmp_y_range_m.0: -0.278983
-    zmp_y_range_m.1: 0.226179
-    blend_crossings.left: 7
-    blend_crossings.right: 7
+    fall_time_s: 7.855
+    worst_max_abs_error_rad: 0.127197
+    worst_mean_abs_error_rad: 0.00489454
+    zmp_y_range_m.0: -0.285242
+    zmp_y_range_m.1: 0.259035
+    blend_crossings.left: 8
+    blend_crossings.right: 8
     walking.touchdowns: 5
-    walking.bounces: 10
-    walking.distance_m: 1.45061
-    walking.zmp_inside_share: 0.967542
-    walking.min_zmp_margin_m: -0.0109849
-    walking.max_foot_slip_m: 0.0322622
-    walking.peak_foot_fz_N: 2073.65
-    walking.stance_max_abs_error_rad: 0.0386462
-    walking.stance_worst_mean_abs_error_rad: 0.00458624
-    walking.swing_max_abs_error_rad: 0.0306128
-    estimator.position_rms_m: 0.0137896
-    estimator.velocity_rms_mps: 0.0377449
-    estimator.tilt_rms_rad: 0.00190073
+    walking.bounces: 11
+    walking.distance_m: 1.41779
+    walking.zmp_inside_share: 0.970432
+    walking.min_zmp_margin_m: -0.0144758
+    walking.max_foot_slip_m: 0.0906536
+    walking.peak_foot_fz_N: 1428.62
+    walking.stance_max_abs_error_rad: 0.0133622
+    walking.stance_worst_mean_abs_error_rad: 0.00424868
+    walking.swing_max_abs_error_rad: 0.0417665
+    estimator.position_rms_m: 0.0198558
+    estimator.velocity_rms_mps: 0.0696196
+    estimator.tilt_rms_rad: 0.00189597
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242
@@ -1500,7 +1500,7 @@ studies:
       points.2.largest_survived_Ns: 50.625
       points.3.heading_deg: 270.0
       points.3.at_s: 5.94
-      points.3.largest_survived_Ns: 20.3125
+      points.3.largest_survived_Ns: 20.625
   sensing_map:
     command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2
     file: sweep.json

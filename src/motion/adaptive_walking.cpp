@@ -428,9 +428,11 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
     st.settle_s = std::max(p_.adaptive.settle_s, std::abs(st.ground - st.land_z) / p_.adaptive.settle_mps);
     const double early = s.touchdown_s - t;  // > 0 early; late only past late_after_s
     const Eigen::Vector2d moved = st.land_xy - s.to;
+    // on time, where planned, on the floor it left: the plan stands. Not for a late foot: the
+    // plan's pelvis was computed for it lowered on further, and is computed again from here
     if (early <= kTouchdownMarginS && moved.norm() < p_.adaptive.step_threshold_m &&
-        st.ground == st.ground_from)
-        return;  // on time, where planned, on the floor it left: the plan stands
+        st.ground == st.ground_from && !st.reaching)
+        return;
     // early: the double support starts now and lasts until the next lift-off as planned (a
     // late foot's plan has waited for it already); the later footsteps move with this one
     if (early > kTouchdownMarginS) {

@@ -220,5 +220,14 @@ TEST_CASE("touchdown from the sole sensors: early, a bounce, and late") {
         // the next lift-off waited as long as the foot was late, to a control cycle
         const double waited = m.plan().steps[2].lift_s - (planned.touchdown_s + 0.2);
         CHECK_ABS(waited, touch - (2.8 + a.late_after_s), a.cycle_s + kTick);
+        // once it has landed the pelvis is planned for it standing, not for it still lowered on:
+        // past the blend onto the replanned path the pelvis puts the mass centre on the plan (a
+        // landing that left the plan's samples as they were left it 5.0 mm off)
+        double worst = 0;
+        for (double t = touch + a.blend_s + 0.02; t < touch + a.blend_s + 0.15; t += kTick) {
+            const Vector3d c = massCentre(m.targets(t), m.pelvisPlan(t), 0.0);
+            worst = std::max(worst, (c.head<2>() - m.comPlan(t)).norm());
+        }
+        CHECK_ABS(worst, 0.0, 1e-6);  // m; measured 1.1e-7 (three fixed-point steps per sample)
     }
 }

@@ -117,7 +117,7 @@ add_library(hydroleg_core STATIC
   src/sim/actuator_force.cpp src/sim/contact_force.cpp src/sim/controller_handler.cpp src/sim/humanoid.cpp src/sim/linearize.cpp src/sim/motion_factory.cpp src/sim/push_force.cpp src/sim/scenario.cpp src/sim/simbody_dynamics.cpp
   src/design/controller_factory.cpp src/design/mimo_design.cpp
   src/render/frame_recorder.cpp src/render/replay_recorder.cpp src/render/image.cpp src/render/offscreen_renderer.cpp src/render/robot_scene.cpp src/render/scene.cpp
-  src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp
+  src/run/heun_stepper.cpp src/run/run_observers.cpp src/run/simulation.cpp src/run/smoothness.cpp src/run/summary.cpp src/run/trajectory_columns.cpp src/run/walking_metrics.cpp
   src/analysis/bode.cpp src/analysis/frequency_response.cpp src/analysis/joint_report.cpp src/analysis/monte_carlo.cpp src/analysis/push_recovery.cpp src/analysis/ringdown.cpp src/analysis/servo_analysis.cpp src/analysis/sweep.cpp src/analysis/sweep_plan.cpp src/analysis/tune.cpp src/analysis/zmp_identify.cpp
   src/plot/gnuplot.cpp src/plot/plot.cpp src/plot/sweep_plot.cpp
   src/view/replay_page.cpp src/view/sweep_index.cpp

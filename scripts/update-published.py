@@ -47,6 +47,9 @@ def figures(j, name=""):
                   "peak_foot_fz_N", "stance_max_abs_error_rad", "stance_worst_mean_abs_error_rad",
                   "swing_max_abs_error_rad"]:
             put("walking." + k, j["walking"][k])
+    if "walking" in j and not j["fell"] and "smoothness" in j:  # targets that do not jump, valves (walking.md)
+        for k in ["max_target_step_rad", "valve_second_difference_rms"]:
+            put("smoothness." + k, j["smoothness"][k])
     if "estimator" in j:  # the base estimate's error against the truth (sensors.md); below 1e-7 it is rounding
         for k in ["position_rms_m", "velocity_rms_mps", "tilt_rms_rad"]:
             if abs(j["estimator"][k]) >= 1e-7:

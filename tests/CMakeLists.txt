@@ -15,7 +15,7 @@ add_executable(hydroleg_tests
   sim/test_actuator_force.cpp sim/test_believed_state.cpp sim/test_contact_force.cpp sim/test_linearize.cpp sim/test_humanoid.cpp sim/test_push_force.cpp sim/test_scenario.cpp
   design/test_mimo_design.cpp
   render/test_render.cpp render/test_replay_recorder.cpp
-  run/test_heun_stepper.cpp run/test_robustness_runs.cpp run/test_run_observers.cpp run/test_simulation.cpp run/test_trajectory_columns.cpp run/test_walking_metrics.cpp
+  run/test_heun_stepper.cpp run/test_robustness_runs.cpp run/test_run_observers.cpp run/test_simulation.cpp run/test_smoothness.cpp run/test_trajectory_columns.cpp run/test_walking_metrics.cpp
   analysis/test_bode.cpp analysis/test_monte_carlo.cpp analysis/test_push_recovery.cpp analysis/test_ringdown.cpp analysis/test_servo_analysis.cpp analysis/test_sweep.cpp analysis/test_zmp_control.cpp
   plot/test_plot.cpp plot/test_sweep_plot.cpp
   view/test_replay_page.cpp

@@ -131,6 +131,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00496135
     walking.stance_worst_mean_abs_error_rad: 0.00235503
     walking.swing_max_abs_error_rad: 0.00352288
+    smoothness.max_target_step_rad: 0.00231632
+    smoothness.valve_second_difference_rms: 195.47
     estimator.position_rms_m: 0.00211395
     estimator.velocity_rms_mps: 0.0021465
     estimator.tilt_rms_rad: 0.000591866
@@ -152,6 +154,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00496166
     walking.stance_worst_mean_abs_error_rad: 0.00235459
     walking.swing_max_abs_error_rad: 0.00352033
+    smoothness.max_target_step_rad: 0.0023163
+    smoothness.valve_second_difference_rms: 258.466
     estimator.position_rms_m: 0.00211427
     estimator.velocity_rms_mps: 0.00214611
     estimator.tilt_rms_rad: 0.000591841
@@ -173,6 +177,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.012565
     walking.stance_worst_mean_abs_error_rad: 0.00634918
     walking.swing_max_abs_error_rad: 0.0159586
+    smoothness.max_target_step_rad: 0.0021713
+    smoothness.valve_second_difference_rms: 7.4192
     estimator.position_rms_m: 0.00758082
     estimator.velocity_rms_mps: 0.00298745
     estimator.tilt_rms_rad: 0.000608693
@@ -194,6 +200,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0234874
     walking.stance_worst_mean_abs_error_rad: 0.0141603
     walking.swing_max_abs_error_rad: 0.026653
+    smoothness.max_target_step_rad: 0.00208749
+    smoothness.valve_second_difference_rms: 26.0208
     estimator.position_rms_m: 0.00292567
     estimator.velocity_rms_mps: 0.00327413
     estimator.tilt_rms_rad: 0.000822143
@@ -215,6 +223,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00623127
     walking.stance_worst_mean_abs_error_rad: 0.00281759
     walking.swing_max_abs_error_rad: 0.0034783
+    smoothness.max_target_step_rad: 0.00232149
+    smoothness.valve_second_difference_rms: 211.091
     estimator.position_rms_m: 0.00374249
     estimator.velocity_rms_mps: 0.00196735
     estimator.tilt_rms_rad: 0.000628975
@@ -236,6 +246,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00155603
     walking.stance_worst_mean_abs_error_rad: 0.000886102
     walking.swing_max_abs_error_rad: 0.00229273
+    smoothness.max_target_step_rad: 0.00106993
+    smoothness.valve_second_difference_rms: 201.217
     estimator.position_rms_m: 0.00172832
     estimator.velocity_rms_mps: 0.00108043
     estimator.tilt_rms_rad: 0.000277541
@@ -260,6 +272,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00162074
     walking.stance_worst_mean_abs_error_rad: 0.000747219
     walking.swing_max_abs_error_rad: 0.00131574
+    smoothness.max_target_step_rad: 0.0010496
+    smoothness.valve_second_difference_rms: 203.323
     estimator.position_rms_m: 0.00136983
     estimator.velocity_rms_mps: 0.00105781
     estimator.tilt_rms_rad: 0.00026415
@@ -284,6 +298,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00323529
     walking.stance_worst_mean_abs_error_rad: 0.00152327
     walking.swing_max_abs_error_rad: 0.00244148
+    smoothness.max_target_step_rad: 0.00143725
+    smoothness.valve_second_difference_rms: 222.479
     estimator.position_rms_m: 0.00326136
     estimator.velocity_rms_mps: 0.00175058
     estimator.tilt_rms_rad: 0.000360997
@@ -401,6 +417,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0225523
     walking.stance_worst_mean_abs_error_rad: 0.0060787
     walking.swing_max_abs_error_rad: 0.0441608
+    smoothness.max_target_step_rad: 0.00273987
+    smoothness.valve_second_difference_rms: 195.102
     estimator.position_rms_m: 0.0199786
     estimator.velocity_rms_mps: 0.00721557
     estimator.tilt_rms_rad: 0.00047817
@@ -521,6 +539,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0225004
     walking.stance_worst_mean_abs_error_rad: 0.00251306
     walking.swing_max_abs_error_rad: 0.0276306
+    smoothness.max_target_step_rad: 0.00250645
+    smoothness.valve_second_difference_rms: 256.877
     estimator.position_rms_m: 0.0215585
     estimator.velocity_rms_mps: 0.0121071
     estimator.tilt_rms_rad: 0.00108361
@@ -586,6 +606,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00520992
     walking.stance_worst_mean_abs_error_rad: 0.00197451
     walking.swing_max_abs_error_rad: 0.00719566
+    smoothness.max_target_step_rad: 0.00235363
+    smoothness.valve_second_difference_rms: 259.867
     estimator.position_rms_m: 0.00596239
     estimator.velocity_rms_mps: 0.00254759
     estimator.tilt_rms_rad: 0.00059258
@@ -761,6 +783,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0181934
     walking.stance_worst_mean_abs_error_rad: 0.00368756
     walking.swing_max_abs_error_rad: 0.0155952
+    smoothness.max_target_step_rad: 0.00231632
+    smoothness.valve_second_difference_rms: 1999.62
     estimator.position_rms_m: 0.0074695
     estimator.velocity_rms_mps: 0.00664423
     estimator.tilt_rms_rad: 0.00147495
@@ -782,6 +806,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0194954
     walking.stance_worst_mean_abs_error_rad: 0.0026654
     walking.swing_max_abs_error_rad: 0.0126588
+    smoothness.max_target_step_rad: 0.00259931
+    smoothness.valve_second_difference_rms: 904.698
     estimator.position_rms_m: 0.00824757
     estimator.velocity_rms_mps: 0.00566729
     estimator.tilt_rms_rad: 0.00128825
@@ -803,6 +829,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0108181
     walking.stance_worst_mean_abs_error_rad: 0.00283241
     walking.swing_max_abs_error_rad: 0.0102629
+    smoothness.max_target_step_rad: 0.00232231
+    smoothness.valve_second_difference_rms: 1040.63
     estimator.position_rms_m: 0.00630945
     estimator.velocity_rms_mps: 0.00564982
     estimator.tilt_rms_rad: 0.00146673
@@ -824,6 +852,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0176983
     walking.stance_worst_mean_abs_error_rad: 0.00290092
     walking.swing_max_abs_error_rad: 0.0168541
+    smoothness.max_target_step_rad: 0.00243568
+    smoothness.valve_second_difference_rms: 1563.59
     estimator.position_rms_m: 0.00775429
     estimator.velocity_rms_mps: 0.00822677
     estimator.tilt_rms_rad: 0.00110017
@@ -845,6 +875,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00520971
     walking.stance_worst_mean_abs_error_rad: 0.00196186
     walking.swing_max_abs_error_rad: 0.00736136
+    smoothness.max_target_step_rad: 0.00240135
+    smoothness.valve_second_difference_rms: 402.089
     estimator.position_rms_m: 0.00597162
     estimator.velocity_rms_mps: 0.00255809
     estimator.tilt_rms_rad: 0.000596841
@@ -954,6 +986,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0131133
     walking.stance_worst_mean_abs_error_rad: 0.00297461
     walking.swing_max_abs_error_rad: 0.0266083
+    smoothness.max_target_step_rad: 0.00231632
+    smoothness.valve_second_difference_rms: 2037.04
     estimator.position_rms_m: 0.00914114
     estimator.velocity_rms_mps: 0.0050938
     estimator.tilt_rms_rad: 0.0014171
@@ -1144,6 +1178,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00560109
     walking.stance_worst_mean_abs_error_rad: 0.00218353
     walking.swing_max_abs_error_rad: 0.00432806
+    smoothness.max_target_step_rad: 0.00231362
+    smoothness.valve_second_difference_rms: 1726.11
     estimator.position_rms_m: 0.00416728
     estimator.velocity_rms_mps: 0.00328795
     estimator.tilt_rms_rad: 0.000920015
@@ -1165,6 +1201,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.00543477
     walking.stance_worst_mean_abs_error_rad: 0.00218341
     walking.swing_max_abs_error_rad: 0.00433693
+    smoothness.max_target_step_rad: 0.0023135
+    smoothness.valve_second_difference_rms: 1741.49
     estimator.position_rms_m: 0.00398621
     estimator.velocity_rms_mps: 0.00329256
     estimator.tilt_rms_rad: 0.00084096
@@ -1186,6 +1224,8 @@ trials:
     walking.stance_max_abs_error_rad: 0.0129275
     walking.stance_worst_mean_abs_error_rad: 0.00654311
     walking.swing_max_abs_error_rad: 0.0145255
+    smoothness.max_target_step_rad: 0.00218524
+    smoothness.valve_second_difference_rms: 1727.17
     estimator.position_rms_m: 0.00735245
     estimator.velocity_rms_mps: 0.00404334
     estimator.tilt_rms_rad: 0.000796279

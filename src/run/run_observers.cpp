@@ -103,6 +103,7 @@ TrackingStats::TrackingStats(double settle_s, double boundary_fraction, RunSumma
 
 void TrackingStats::onTick(const TickSample& s) {
     if (!inMotion(s, settle_s_)) return;
+    summary_.smoothness.add(s.time, s.des, s.u);
     if (s.zmp_valid) {
         // D of the stance the motion starts from (a fall moves the feet and D with them)
         if (!summary_.zmp_seen) summary_.zmp_boundary_m = boundary_fraction_ * s.zmp_D;

@@ -162,6 +162,13 @@ nlohmann::json summaryJson(const RunSummary& s, const std::optional<PaperTable>&
                            {"z", {s.pelvis_min[2], s.pelvis_max[2]}}};
     if (s.zmp_seen) j["foot_slip_m"] = {s.foot_slip_m[0], s.foot_slip_m[1]};
     if (s.footsteps) j["footsteps"] = footstepsJson(*s.footsteps);
+    if (s.smoothness.ticks() >= 3) {
+        const Smoothness& m = s.smoothness;
+        j["smoothness"] = {{"max_target_step_rad", m.maxTargetStep()},
+                           {"max_target_step_joint", jointNames()[m.maxTargetStepJoint()]},
+                           {"max_target_step_at_s", m.maxTargetStepTime()},
+                           {"valve_second_difference_rms", m.valveSecondDifferenceRms()}};
+    }
     if (s.walking) j["walking"] = walkingJson(*s.walking, s.commanded_end);
     if (s.estimator)
         j["estimator"] = {{"position_rms_m", s.estimator->positionRms()},
@@ -294,6 +301,13 @@ void printTrackingTable(std::ostream& out, const RunSummary& s,
                           e.heading_deg);
             out << line;
         }
+    }
+    if (s.smoothness.ticks() >= 3) {
+        const Smoothness& m = s.smoothness;
+        std::snprintf(line, sizeof line, "  targets moved ≤ %.4f rad a tick (%s at %.3f s); the valves' second difference %.0f RMS a tick\n",
+                      m.maxTargetStep(), jointNames()[m.maxTargetStepJoint()].c_str(), m.maxTargetStepTime(),
+                      m.valveSecondDifferenceRms());
+        out << line;
     }
     if (s.footsteps) {
         const FootstepStats& f = *s.footsteps;

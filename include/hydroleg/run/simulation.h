@@ -8,6 +8,7 @@
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/motion/zmp_motion.h"
+#include "hydroleg/run/smoothness.h"
 #include "hydroleg/run/trajectory_columns.h"
 #include "hydroleg/run/walking_metrics.h"
 
@@ -123,6 +124,7 @@ struct RunSummary {
     std::optional<FootstepStats> footsteps;          ///< ground_walking with footsteps: adaptive
     std::optional<WalkEnd> commanded_end;            ///< ground_walking: where its footsteps end
     std::optional<EstimatorStats> estimator;         ///< ground runs: the estimate against the truth
+    Smoothness smoothness;  ///< the targets' steps and the valves' roughness over the motion phase
     std::array<Eigen::Vector2d, 2> foot_start{};
     /// What the scenario did to the robot that its controller does not know (summary.json's
     /// disturbances, terrain and plant blocks).

@@ -324,17 +324,41 @@ JointTargets AdaptiveWalkingMotion::anglesAt(double t, const Eigen::Vector2d& sh
     return anglesFor(P, t);
 }
 
-JointTargets AdaptiveWalkingMotion::targets(double t) const { return anglesAt(std::max(t, 0.0), stabilizer_.shift()); }
+JointTargets AdaptiveWalkingMotion::targets(double t) const {
+    JointTargets q = anglesAt(std::max(t, 0.0), stabilizer_.shift());
+    if (p_.adaptive.swing_tilt_share > 0) undoTilt(std::max(t, 0.0), q);
+    return q;
+}
+
+void AdaptiveWalkingMotion::undoTilt(double t, JointTargets& q) const {
+    Eigen::Vector3d P = pelvisPlan(t);
+    P.head<2>() += stabilizer_.shift();
+    const WalkHeadings h = headingsAt(t);
+    for (const bool left : {true, false}) {
+        const int i = swingIndex(left, t);
+        if (i < 0 || steps_[i].landed || t < steps_[i].path.lift() || t >= steps_[i].path.touchdown()) continue;
+        // all of the share at mid-swing, none at lift-off and touchdown: the targets stay continuous
+        const Eigen::Matrix3d tilt = tiltOf(tilt_, p_.adaptive.swing_tilt_share * std::sin(M_PI * steps_[i].path.phase(t)));
+        const LegIkResult ik = walkingLegAngle(left ? left_ : right_, p_.leg_height_m, P, footAt(left, t),
+                                               P.z() - pelvis_start_.z(), h.pelvis, left ? h.left : h.right, &tilt);
+        if (!ik.reachable) continue;  // the level pelvis's angles stand
+        for (int j = 0; j < kJointsPerLeg; ++j) q.q[(left ? 0 : kJointsPerLeg) + j] = ik.q[j];
+    }
+}
 
 std::optional<PlannedMotion> AdaptiveWalkingMotion::planned(double t, const JointTargets& now) const {
     const Eigen::Vector2d shift = stabilizer_.shift();
-    return plannedByDifferences(t, now, supportShares(plan_, std::max(t, 0.0)),
+    // the feed-forward is the plan's: its differences are taken about the plan's own angles, not
+    // the tilt-corrected targets (a tick's correction over ±1 ms would read as an acceleration)
+    const JointTargets own = p_.adaptive.swing_tilt_share > 0 ? anglesAt(std::max(t, 0.0), shift) : now;
+    return plannedByDifferences(t, own, supportShares(plan_, std::max(t, 0.0)),
                                 [&](double u) { return anglesAt(u, shift); }, [&](double u) { return pelvisPlan(u); });
 }
 
 // ---- what the robot senses ---------------------------------------------------------------------
 
 void AdaptiveWalkingMotion::observe(double t, const MotionFeedback& in, MotionAnnotation& out) const {
+    tilt_ = in.pelvis_orientation;
     const Eigen::Vector2d ref = zmpReference(plan_, std::max(t, 0.0));
     out.zmp_ref_x = ref.x();
     out.zmp_ref_y = ref.y();

@@ -1,5 +1,6 @@
 #include "hydroleg/motion/walk_plan.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hydroleg {
@@ -8,27 +9,38 @@ WalkHeadings plannedHeadings(const FootstepPlan& plan, double t) {
     return feetHeadings(footYawAt(plan, true, t), footYawAt(plan, false, t));
 }
 
+LegIkResult walkingLegAngle(const LegGeometry& g, double leg_height_m, const Eigen::Vector3d& pelvis,
+                            const Eigen::Vector3d& foot, double pelvis_rise_m, double pelvis_yaw, double foot_yaw,
+                            const Eigen::Matrix3d* tilt) {
+    const double c = std::cos(pelvis_yaw), s = std::sin(pelvis_yaw);
+    const double dx = foot.x() - pelvis.x(), dy = foot.y() - pelvis.y();
+    FootPose f;
+    f.ankle = Eigen::Vector3d(c * dx + s * dy, -s * dx + c * dy,  // in the pelvis's heading
+                              g.hip_in_pelvis.z() - leg_height_m + foot.z() - pelvis_rise_m);
+    f.R = rotZ(foot_yaw - pelvis_yaw);
+    if (tilt) {  // the same ankle and foot, seen from the tilted pelvis
+        f.ankle = tilt->transpose() * f.ankle;
+        f.R = tilt->transpose() * f.R;
+    }
+    return legInverseKinematics(g, f);
+}
+
 JointTargets walkingLegAngles(const LegGeometry& left, const LegGeometry& right, double leg_height_m,
                               const Eigen::Vector3d& pelvis, const Eigen::Vector3d& left_foot,
                               const Eigen::Vector3d& right_foot, double pelvis_rise_m, const WalkHeadings& yaw) {
     JointTargets out;
-    int base = 0;
-    const double c = std::cos(yaw.pelvis), s = std::sin(yaw.pelvis);
-    for (const LegGeometry* g : {&left, &right}) {
-        const bool is_left = g == &left;
-        const Eigen::Vector3d& foot = is_left ? left_foot : right_foot;
-        const double dx = foot.x() - pelvis.x(), dy = foot.y() - pelvis.y();
-        FootPose f;
-        f.ankle = Eigen::Vector3d(c * dx + s * dy, -s * dx + c * dy,  // in the pelvis's heading
-                                  g->hip_in_pelvis.z() - leg_height_m + foot.z() - pelvis_rise_m);
-        const double relative = (is_left ? yaw.left : yaw.right) - yaw.pelvis;
-        f.R = rotZ(relative);
-        const LegIkResult ik = legInverseKinematics(*g, f);
-        for (int i = 0; i < kJointsPerLeg; ++i) out.q[base + i] = ik.q[i];
+    for (const bool is_left : {true, false}) {
+        const LegIkResult ik = walkingLegAngle(is_left ? left : right, leg_height_m, pelvis, is_left ? left_foot : right_foot,
+                                               pelvis_rise_m, yaw.pelvis, is_left ? yaw.left : yaw.right);
+        for (int i = 0; i < kJointsPerLeg; ++i) out.q[(is_left ? 0 : kJointsPerLeg) + i] = ik.q[i];
         (is_left ? out.left_reachable : out.right_reachable) = ik.reachable;
-        base += kJointsPerLeg;
     }
     return out;
+}
+
+Eigen::Matrix3d tiltOf(const Eigen::Matrix3d& R, double share) {
+    const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+    return rotY(share * pitch) * rotX(share * roll);
 }
 
 Eigen::Vector2d hermiteThroughSamples(const std::vector<Eigen::Vector2d>& samples, double T, double t) {

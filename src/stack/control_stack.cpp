@@ -69,6 +69,7 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
         feedback.contact = record.contact;
         feedback.sole_load_N = {read.sole_force[0].z(), read.sole_force[1].z()};
         feedback.ankle_z = {believed_.footOrigin(0).z(), believed_.footOrigin(1).z()};
+        feedback.pelvis_orientation = record.estimate.orientation.toRotationMatrix();
     }
     motion_.observe(motion_t, feedback, record.annotation);  // feedback motions update here
     const JointTargets target = motion_.targets(motion_t);

@@ -5,6 +5,8 @@
 #include "hydroleg/motion/adaptive_walking.h"
 
 #include "hydroleg/motion/ground_walking.h"
+#include "hydroleg/motion/leg_ik.h"
+#include "hydroleg/motion/walk_plan.h"
 
 #include "approx.h"
 #include <doctest/doctest.h>
@@ -230,4 +232,52 @@ TEST_CASE("touchdown from the sole sensors: early, a bounce, and late") {
         }
         CHECK_ABS(worst, 0.0, 1e-6);  // m; measured 1.1e-7 (three fixed-point steps per sample)
     }
+}
+
+TEST_CASE("swing_tilt_share: a swinging leg undoes the believed pelvis's tilt, the stance leg and the feed-forward do not") {
+    GroundWalkingParams p = params(FootstepMode::Adaptive);
+    const AdaptiveWalkingMotion level = adaptive(p);
+    p.adaptive.swing_tilt_share = 1.0;
+    const AdaptiveWalkingMotion undo = adaptive(p);
+    const Eigen::Matrix3d rolled = rotZ(0.02) * rotY(0.03) * rotX(-0.05);  // the estimate: rolled right, pitched forward
+    const Footstep step = level.plan().steps[1];  // a swing of the left foot, the right foot standing
+    REQUIRE(step.left);
+    double worst_stance = 0, worst_ends = 0, worst_step = 0, worst_fk = 0, worst_ff = 0, mid_change = 0;
+    JointTargets last = undo.targets(0);
+    for (double t = -0.05; t <= step.touchdown_s + 0.2; t += kTick) {
+        MotionFeedback in;
+        in.com_world = level.comPlan(std::max(t, 0.0));
+        for (int f = 0; f < 2; ++f) {
+            in.contact[f] = plannedContact(level.plan(), f == 0, std::max(t, 0.0));
+            in.sole_load_N[f] = in.contact[f] ? 400 : 0;
+        }
+        in.pelvis_orientation = rolled;
+        MotionAnnotation out;
+        level.observe(t, in, out);
+        undo.observe(t, in, out);
+        const JointTargets a = level.targets(t), b = undo.targets(t);
+        const double phase = (t - step.lift_s) / (step.touchdown_s - step.lift_s);
+        if (phase >= 0 && phase <= 1)  // the right foot stands through this swing
+            for (int i = kJointsPerLeg; i < kNumJoints; ++i) worst_stance = std::max(worst_stance, std::abs(a.q[i] - b.q[i]));
+        if (t > 0) for (int i = 0; i < kNumJoints; ++i) worst_step = std::max(worst_step, std::abs(b.q[i] - last.q[i]));
+        last = b;
+        if (phase < 0.002 || phase > 0.998)
+            for (int i = 0; i < kJointsPerLeg; ++i) worst_ends = std::max(worst_ends, std::abs(a.q[i] - b.q[i]));
+        if (std::abs(phase - 0.5) < 0.01) {  // mid-swing, all of the share: the foot where the level leg puts it
+            LegAngles qa{}, qb{};
+            for (int i = 0; i < kJointsPerLeg; ++i) qa[i] = a.q[i], qb[i] = b.q[i];
+            const Eigen::Matrix3d tilt = tiltOf(rolled, std::sin(M_PI * phase));
+            const FootPose fa = legForwardKinematics(adaptiveLeg(0.0889), qa), fb = legForwardKinematics(adaptiveLeg(0.0889), qb);
+            worst_fk = std::max(worst_fk, (tilt * fb.ankle - fa.ankle).norm());
+            mid_change = std::max(mid_change, std::abs(b.q[1] - a.q[1]));
+            const PlannedMotion pa = *level.planned(t, a), pb = *undo.planned(t, b);
+            for (int i = 0; i < kNumJoints; ++i) worst_ff = std::max(worst_ff, std::abs(pa.accel[i] - pb.accel[i]));
+        }
+    }
+    CHECK(worst_stance == 0.0);             // the standing leg is the level pelvis's, bit for bit (the other feet's swings undo it too)
+    CHECK_ABS(worst_ends, 0.0, 1e-3);       // rad: at lift-off and touchdown the share is sin(π·phase) ≈ 0
+    CHECK_ABS(worst_fk, 0.0, 1e-9);         // m: the swing foot where the plan has it in the world
+    CHECK(mid_change > 0.03);               // rad: the hip roll takes the 0.05 rad roll (not a rounding)
+    CHECK(worst_ff == 0.0);                 // the feed-forward is the plan's own
+    CHECK(worst_step < 5e-3);               // rad a tick: the targets never jump
 }

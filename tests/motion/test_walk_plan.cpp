@@ -54,3 +54,33 @@ TEST_CASE("walkingLegAngles: a turned pelvis and turned feet, by the forward kin
     CHECK_ABS(straight.q[0], 0.0, 1e-12);
     CHECK_ABS(straight.q[kJointsPerLeg], 0.0, 1e-12);
 }
+
+TEST_CASE("walkingLegAngle under a tilted pelvis: the foot where the plan has it in the world, by the forward kinematics") {
+    const LegGeometry left = planLeg(0.0889);
+    const Vector3d pelvis(0.3, 0.2, 0.8), foot(0.42, 0.33, 0.02);
+    const double leg_height = 0.70, rise = 0.01, pelvis_yaw = 0.3, foot_yaw = 0.45;
+    const double roll = -0.06, pitch = 0.04;  // the pelvis rolled toward the right, pitched forward
+    const Eigen::Matrix3d tilt = rotY(pitch) * rotX(roll);
+    const LegIkResult tilted = walkingLegAngle(left, leg_height, pelvis, foot, rise, pelvis_yaw, foot_yaw, &tilt);
+    const LegIkResult level = walkingLegAngle(left, leg_height, pelvis, foot, rise, pelvis_yaw, foot_yaw);
+    REQUIRE(tilted.reachable);
+    // the ankle and the foot's orientation, seen from the level heading frame, are the plan's
+    const FootPose fk = legForwardKinematics(left, tilted.q);
+    const FootPose flat = legForwardKinematics(left, level.q);
+    CHECK_ABS((tilt * fk.ankle - flat.ankle).norm(), 0.0, 1e-10);
+    CHECK_ABS((tilt * fk.R - rotZ(foot_yaw - pelvis_yaw)).norm(), 0.0, 1e-10);
+    // (a level leg's ankle, seen so, would be over 4 cm off: the tilt is not a rounding)
+    CHECK((tilt * flat.ankle - flat.ankle).norm() > 0.04);
+    // without a tilt the leg is walkingLegAngles's, bit for bit
+    const JointTargets both = walkingLegAngles(left, planLeg(-0.0889), leg_height, pelvis, foot, foot, rise,
+                                               WalkHeadings{pelvis_yaw, foot_yaw, foot_yaw});
+    for (int i = 0; i < kJointsPerLeg; ++i) CHECK(level.q[i] == both.q[i]);
+}
+
+TEST_CASE("tiltOf: the roll and pitch of an orientation, without its heading, and scaled") {
+    const double yaw = 1.1, pitch = -0.07, roll = 0.05;
+    const Eigen::Matrix3d R = rotZ(yaw) * rotY(pitch) * rotX(roll);
+    CHECK_ABS((tiltOf(R) - rotY(pitch) * rotX(roll)).norm(), 0.0, 1e-14);
+    CHECK_ABS((tiltOf(R, 0.5) - rotY(0.5 * pitch) * rotX(0.5 * roll)).norm(), 0.0, 1e-14);
+    CHECK_ABS((tiltOf(R, 0.0) - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);
+}

@@ -93,6 +93,8 @@ private:
     JointTargets anglesAt(double t, const Eigen::Vector2d& shift) const;
     int swingIndex(bool left, double t) const;  ///< the foot's latest step lifted by t, or −1
     double pelvisHeight(double t) const;
+    /// The swinging legs' angles re-aimed under the believed tilt (swing_tilt_share)
+    void undoTilt(double t, JointTargets& q) const;
     double standingGround(bool left, double t) const;
     double footYaw(bool left, double t) const;  ///< the foot's heading: turned along its path's phase [rad]
     WalkHeadings headingsAt(double t) const;     ///< the feet's, and the pelvis's (their mean)  ///< the floor under a standing foot [m]
@@ -138,6 +140,7 @@ private:
     mutable WalkingStabilizer stabilizer_;
     mutable double last_t_ = -1e9, last_qp_t_ = -1e9;
     mutable bool have_com_ = false;
+    mutable Eigen::Matrix3d tilt_ = Eigen::Matrix3d::Identity();  ///< the believed pelvis's roll and pitch, shared (swing_tilt_share)
     mutable Eigen::Vector2d com_ = Eigen::Vector2d::Zero(), com_rate_ = Eigen::Vector2d::Zero();
     /// The believed mass centre's position and rate less the plan's (the stabilizer's shift
     /// counted in), and their slow parts (a low-pass over bias_s): the rest is the disturbance.

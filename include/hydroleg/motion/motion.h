@@ -83,6 +83,8 @@ struct MotionFeedback {
     std::array<bool, 2> contact{false, false};
     std::array<double, 2> sole_load_N{0, 0};  ///< each sole sensor's normal load [N]
     std::array<double, 2> ankle_z{0, 0};
+    /// The estimated pelvis orientation (pelvis → world; level without an estimate)
+    Eigen::Matrix3d pelvis_orientation = Eigen::Matrix3d::Identity();
 };
 
 /// What the adaptation did over a walk (summary.json's "footsteps").

@@ -3,6 +3,7 @@
 // samples, and the plan's rates and accelerations by central differences for the feed-forward.
 #pragma once
 
+#include "hydroleg/motion/leg_ik.h"
 #include "hydroleg/motion/motion.h"
 #include "hydroleg/motion/walking_pattern.h"
 
@@ -34,6 +35,18 @@ JointTargets walkingLegAngles(const LegGeometry& left, const LegGeometry& right,
                               const Eigen::Vector3d& pelvis, const Eigen::Vector3d& left_foot,
                               const Eigen::Vector3d& right_foot, double pelvis_rise_m = 0.0,
                               const WalkHeadings& yaw = {});
+
+/// One leg of walkingLegAngles, its foot turned to foot_yaw under a pelvis turned to pelvis_yaw.
+/// With `tilt` (the pelvis's roll and pitch: its frame → the level frame of its heading) the leg
+/// puts the ankle where the plan has it in the world under a pelvis so tilted, not where it would
+/// be under a level one; without it the pelvis is level.
+LegIkResult walkingLegAngle(const LegGeometry& g, double leg_height_m, const Eigen::Vector3d& pelvis,
+                            const Eigen::Vector3d& foot, double pelvis_rise_m, double pelvis_yaw, double foot_yaw,
+                            const Eigen::Matrix3d* tilt = nullptr);
+
+/// The roll and pitch of an orientation (body → world) as a rotation in its heading's level
+/// frame: R = Rz(yaw)·Ry(pitch)·Rx(roll) gives Ry(pitch)·Rx(roll), scaled to share·roll, share·pitch.
+Eigen::Matrix3d tiltOf(const Eigen::Matrix3d& R, double share = 1.0);
 
 /// The cubic Hermite through samples taken every `sample_s` from t = 0, slopes by central
 /// differences (C¹ between samples), at t clamped to the samples' span.

@@ -66,6 +66,12 @@ struct AdaptiveStepSettings {
     bool follow_floor = false;
     double floor_band_m = 0.005;       ///< [m]
     double early_confirm_s = 0.005;    ///< an early contact counts once it has lasted this long (a bounce does not) [s]
+    /// The share of the believed pelvis's roll and pitch a swinging leg undoes, so that its foot
+    /// follows the plan in the world and not in the tilted pelvis, weighted by sin(π·phase) so
+    /// that it starts and ends with the swing (0: off; 1: 59.4 / 45.6 / 55.6 / 18.8 N·s forward
+    /// / swing side / back / stance side against the shipped 56.9 / 38.8 / 50.6 / 20.6, and the
+    /// 20 N·s stance-side trial falls, docs/robustness.md) [-]
+    double swing_tilt_share = 0.0;
     StepAdjustmentWeights weights;
 };
 

@@ -74,7 +74,9 @@ STUDIES = [
     ("side_to_side_fixed", PUSH, "push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0 --no-plot"),
     ("mimo_side_to_side_switching", PUSH, "push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0 --no-plot"),
     ("walking_ground", PUSH, "push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5 --no-plot"),
-    ("walking_adaptive", PUSH, "push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5 --no-plot"),
+    # the adaptive walk, and it with the swing leg undoing the pelvis's tilt, at mid single support and 0.1 s either side of it
+    ("walking_adaptive", PUSH, "push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.84 5.94 6.04 --first 5 --no-plot"),
+    ("walking_adaptive_tilt", PUSH, "push-recovery scenarios/walking_adaptive_tilt.yaml --directions 4 --at 5.84 5.94 6.04 --first 5 --no-plot"),
     ("sensing_map", SWEEP, "sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml "
                            "scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 "
                            "--set sensors.delay_ticks=0,1,2"),

@@ -136,6 +136,29 @@ trials:
     estimator.position_rms_m: 0.00211395
     estimator.velocity_rms_mps: 0.0021465
     estimator.tilt_rms_rad: 0.000591866
+  walking_adaptive_tilt:
+    fell: false
+    worst_max_abs_error_rad: 0.00497952
+    worst_mean_abs_error_rad: 0.00119413
+    zmp_y_range_m.0: -0.251205
+    zmp_y_range_m.1: 0.249742
+    blend_crossings.left: 9
+    blend_crossings.right: 9
+    walking.touchdowns: 10
+    walking.bounces: 6
+    walking.distance_m: 2.12141
+    walking.zmp_inside_share: 1.0
+    walking.min_zmp_margin_m: 0.0278599
+    walking.max_foot_slip_m: 0.000274493
+    walking.peak_foot_fz_N: 818.201
+    walking.stance_max_abs_error_rad: 0.00497952
+    walking.stance_worst_mean_abs_error_rad: 0.00233055
+    walking.swing_max_abs_error_rad: 0.00348923
+    smoothness.max_target_step_rad: 0.00230985
+    smoothness.valve_second_difference_rms: 195.731
+    estimator.position_rms_m: 0.00232587
+    estimator.velocity_rms_mps: 0.00210076
+    estimator.tilt_rms_rad: 0.000627378
   walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.00496166
@@ -1526,21 +1549,85 @@ studies:
       points.3.at_s: 5.94
       points.3.largest_survived_Ns: 16.5625
   walking_adaptive:
-    command: push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.94 --first 5 --no-plot
+    command: push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.84 5.94 6.04 --first 5 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
-      points.0.at_s: 5.94
-      points.0.largest_survived_Ns: 56.875
-      points.1.heading_deg: 90.0
+      points.0.at_s: 5.84
+      points.0.largest_survived_Ns: 46.875
+      points.1.heading_deg: 0.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 38.75
-      points.2.heading_deg: 180.0
-      points.2.at_s: 5.94
-      points.2.largest_survived_Ns: 50.625
-      points.3.heading_deg: 270.0
-      points.3.at_s: 5.94
-      points.3.largest_survived_Ns: 20.625
+      points.1.largest_survived_Ns: 56.875
+      points.2.heading_deg: 0.0
+      points.2.at_s: 6.04
+      points.2.largest_survived_Ns: 71.25
+      points.3.heading_deg: 90.0
+      points.3.at_s: 5.84
+      points.3.largest_survived_Ns: 40.0
+      points.4.heading_deg: 90.0
+      points.4.at_s: 5.94
+      points.4.largest_survived_Ns: 38.75
+      points.5.heading_deg: 90.0
+      points.5.at_s: 6.04
+      points.5.largest_survived_Ns: 31.875
+      points.6.heading_deg: 180.0
+      points.6.at_s: 5.84
+      points.6.largest_survived_Ns: 51.875
+      points.7.heading_deg: 180.0
+      points.7.at_s: 5.94
+      points.7.largest_survived_Ns: 50.625
+      points.8.heading_deg: 180.0
+      points.8.at_s: 6.04
+      points.8.largest_survived_Ns: 32.5
+      points.9.heading_deg: 270.0
+      points.9.at_s: 5.84
+      points.9.largest_survived_Ns: 17.5
+      points.10.heading_deg: 270.0
+      points.10.at_s: 5.94
+      points.10.largest_survived_Ns: 20.625
+      points.11.heading_deg: 270.0
+      points.11.at_s: 6.04
+      points.11.largest_survived_Ns: 24.6875
+  walking_adaptive_tilt:
+    command: push-recovery scenarios/walking_adaptive_tilt.yaml --directions 4 --at 5.84 5.94 6.04 --first 5 --no-plot
+    file: push_recovery.json
+    figures:
+      points.0.heading_deg: 0.0
+      points.0.at_s: 5.84
+      points.0.largest_survived_Ns: 51.25
+      points.1.heading_deg: 0.0
+      points.1.at_s: 5.94
+      points.1.largest_survived_Ns: 54.375
+      points.2.heading_deg: 0.0
+      points.2.at_s: 6.04
+      points.2.largest_survived_Ns: 55.0
+      points.3.heading_deg: 90.0
+      points.3.at_s: 5.84
+      points.3.largest_survived_Ns: 50.0
+      points.4.heading_deg: 90.0
+      points.4.at_s: 5.94
+      points.4.largest_survived_Ns: 51.25
+      points.5.heading_deg: 90.0
+      points.5.at_s: 6.04
+      points.5.largest_survived_Ns: 37.5
+      points.6.heading_deg: 180.0
+      points.6.at_s: 5.84
+      points.6.largest_survived_Ns: 55.0
+      points.7.heading_deg: 180.0
+      points.7.at_s: 5.94
+      points.7.largest_survived_Ns: 57.5
+      points.8.heading_deg: 180.0
+      points.8.at_s: 6.04
+      points.8.largest_survived_Ns: 33.125
+      points.9.heading_deg: 270.0
+      points.9.at_s: 5.84
+      points.9.largest_survived_Ns: 16.5625
+      points.10.heading_deg: 270.0
+      points.10.at_s: 5.94
+      points.10.largest_survived_Ns: 20.0
+      points.11.heading_deg: 270.0
+      points.11.at_s: 6.04
+      points.11.largest_survived_Ns: 21.5625
   sensing_map:
     command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2
     file: sweep.json

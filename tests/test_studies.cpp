@@ -53,6 +53,7 @@ HYDROLEG_STUDY("side_to_side_fixed")
 HYDROLEG_STUDY("mimo_side_to_side_switching")
 HYDROLEG_STUDY("walking_ground")
 HYDROLEG_STUDY("walking_adaptive")
+HYDROLEG_STUDY("walking_adaptive_tilt")
 HYDROLEG_STUDY("sensing_map")
 HYDROLEG_STUDY("realistic_force_bandwidth")
 HYDROLEG_STUDY("local_loop_map")
@@ -67,6 +68,6 @@ HYDROLEG_LONG_STUDY("monte_carlo_realistic")
 HYDROLEG_LONG_STUDY("monte_carlo_local_loops")
 
 TEST_CASE("every study in tests/published.yaml is a test here") {
-    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 13);  // the HYDROLEG_STUDY list above
+    CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 14);  // the HYDROLEG_STUDY list above
     CHECK(YAML::LoadFile(kSource + "/tests/published_long.yaml")["studies"].size() == 2);  // HYDROLEG_LONG_STUDY's
 }

@@ -102,6 +102,9 @@ HYDROLEG_TRIAL("walking_adaptive")
 HYDROLEG_TRIAL("walking_sidestep")
 HYDROLEG_TRIAL("walking_turn")
 HYDROLEG_TRIAL("walking_turn_arc")
+// the adaptive walk with its swing leg undoing the pelvis's tilt (docs/robustness.md): its figures
+// only (the integrator's accuracy is held on walking_adaptive, the same walk but for two keys)
+TEST_CASE("shipped trial walking_adaptive_tilt: its published figures") { checkPublished("walking_adaptive_tilt"); }
 
 // the MIMO trials (issue 24): their published figures (docs/trials.md), not the integrator claim
 #define HYDROLEG_MIMO_TRIAL(name) \
@@ -227,13 +230,13 @@ int publishedIn(const YAML::Node& trials, const std::string& folder, const std::
 
 TEST_CASE("every scenario in scenarios/, scenarios/mimo/, scenarios/robustness/ (adaptive/ too), scenarios/pid/ and scenarios/realistic/ is a shipped trial here and in tests/published.yaml") {
     const YAML::Node trials = YAML::LoadFile(kSource + "/tests/published.yaml")["trials"];
-    CHECK(publishedIn(trials, "", "") == 24);  // the HYDROLEG_TRIAL list above; a new scenario adds a line there
+    CHECK(publishedIn(trials, "", "") == 25);  // the HYDROLEG_TRIAL list above and walking_adaptive_tilt; a new scenario adds a line there
     CHECK(publishedIn(trials, "/mimo", "mimo/") == 5);  // the HYDROLEG_MIMO_TRIAL list
     CHECK(publishedIn(trials, "/robustness", "robustness/") == 18);  // the HYDROLEG_ROBUSTNESS_TRIAL list
     CHECK(publishedIn(trials, "/robustness/adaptive", "robustness/adaptive/") == 12);  // HYDROLEG_ADAPTIVE_TRIAL
     CHECK(publishedIn(trials, "/pid", "pid/") == 2);  // the HYDROLEG_PID_TRIAL list
     CHECK(publishedIn(trials, "/realistic", "realistic/") == 21);  // the HYDROLEG_REALISTIC_TRIAL list
-    CHECK(trials.size() == 82);
+    CHECK(trials.size() == 83);
 }
 
 TEST_CASE("in the air against Table III joint by joint (README): every row met but the knees' mean, missed by 36-43 %") {

@@ -325,14 +325,16 @@ JointTargets AdaptiveWalkingMotion::anglesAt(double t, const Eigen::Vector2d& sh
 }
 
 JointTargets AdaptiveWalkingMotion::targets(double t) const {
-    JointTargets q = anglesAt(std::max(t, 0.0), stabilizer_.shift());
-    if (p_.adaptive.swing_tilt_share > 0) undoTilt(std::max(t, 0.0), q);
+    if (!(p_.adaptive.swing_tilt_share > 0)) return anglesAt(std::max(t, 0.0), stabilizer_.shift());
+    t = std::max(t, 0.0);
+    Eigen::Vector3d P = pelvisPlan(t);  // anglesAt's pelvis, kept for the swing legs' second look
+    P.head<2>() += stabilizer_.shift();
+    JointTargets q = anglesFor(P, t);
+    undoTilt(t, P, q);
     return q;
 }
 
-void AdaptiveWalkingMotion::undoTilt(double t, JointTargets& q) const {
-    Eigen::Vector3d P = pelvisPlan(t);
-    P.head<2>() += stabilizer_.shift();
+void AdaptiveWalkingMotion::undoTilt(double t, const Eigen::Vector3d& P, JointTargets& q) const {
     const WalkHeadings h = headingsAt(t);
     for (const bool left : {true, false}) {
         const int i = swingIndex(left, t);

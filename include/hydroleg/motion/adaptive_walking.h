@@ -93,8 +93,8 @@ private:
     JointTargets anglesAt(double t, const Eigen::Vector2d& shift) const;
     int swingIndex(bool left, double t) const;  ///< the foot's latest step lifted by t, or −1
     double pelvisHeight(double t) const;
-    /// The swinging legs' angles re-aimed under the believed tilt (swing_tilt_share)
-    void undoTilt(double t, JointTargets& q) const;
+    /// The swinging legs' angles re-aimed under the believed tilt (swing_tilt_share), the pelvis at P
+    void undoTilt(double t, const Eigen::Vector3d& P, JointTargets& q) const;
     double standingGround(bool left, double t) const;
     double footYaw(bool left, double t) const;  ///< the foot's heading: turned along its path's phase [rad]
     WalkHeadings headingsAt(double t) const;     ///< the feet's, and the pelvis's (their mean)  ///< the floor under a standing foot [m]

@@ -109,6 +109,12 @@ LONG_STUDIES = [
                                        "--samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 "
                                        "--vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 "
                                        "--vary plant.actuator_c_scale=uniform:0.8:1.2 --set controller.local_rate_hz=5000"),
+    # docs/robustness.md: the same plants under the walks with their readings as read, a tick late
+    # (controller.predict_delay_ticks 0, as before 2026-12-25; 400 runs, 3 min)
+    ("monte_carlo_delay_as_read", SWEEP, "sweep scenarios/realistic/walking_ground.yaml scenarios/realistic/walking_adaptive.yaml "
+                                         "--samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 "
+                                         "--vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 "
+                                         "--vary plant.actuator_c_scale=uniform:0.8:1.2 --set controller.predict_delay_ticks=0"),
 ]
 
 def monte_carlo_figures(mc):

@@ -1185,50 +1185,50 @@ trials:
     estimator.tilt_rms_rad: 0.000343377
   realistic/walking_adaptive:
     fell: false
-    worst_max_abs_error_rad: 0.00560109
-    worst_mean_abs_error_rad: 0.000933458
-    zmp_y_range_m.0: -0.253727
-    zmp_y_range_m.1: 0.259647
+    worst_max_abs_error_rad: 0.00508313
+    worst_mean_abs_error_rad: 0.00111068
+    zmp_y_range_m.0: -0.250681
+    zmp_y_range_m.1: 0.251778
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 7
-    walking.distance_m: 2.10585
+    walking.bounces: 8
+    walking.distance_m: 2.11401
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.010027
-    walking.max_foot_slip_m: 0.000718046
-    walking.peak_foot_fz_N: 887.33
-    walking.stance_max_abs_error_rad: 0.00560109
-    walking.stance_worst_mean_abs_error_rad: 0.00218353
-    walking.swing_max_abs_error_rad: 0.00432806
-    smoothness.max_target_step_rad: 0.00231362
-    smoothness.valve_second_difference_rms: 1726.11
-    estimator.position_rms_m: 0.00416728
-    estimator.velocity_rms_mps: 0.00328795
-    estimator.tilt_rms_rad: 0.000920015
+    walking.min_zmp_margin_m: 0.0276388
+    walking.max_foot_slip_m: 0.00031391
+    walking.peak_foot_fz_N: 854.087
+    walking.stance_max_abs_error_rad: 0.00508313
+    walking.stance_worst_mean_abs_error_rad: 0.00233147
+    walking.swing_max_abs_error_rad: 0.00368996
+    smoothness.max_target_step_rad: 0.00231105
+    smoothness.valve_second_difference_rms: 2647.27
+    estimator.position_rms_m: 0.00358209
+    estimator.velocity_rms_mps: 0.00315777
+    estimator.tilt_rms_rad: 0.000939954
   realistic/walking_ground:
     fell: false
-    worst_max_abs_error_rad: 0.00592705
-    worst_mean_abs_error_rad: 0.000958587
-    zmp_y_range_m.0: -0.253722
-    zmp_y_range_m.1: 0.258519
+    worst_max_abs_error_rad: 0.00508604
+    worst_mean_abs_error_rad: 0.00110934
+    zmp_y_range_m.0: -0.251168
+    zmp_y_range_m.1: 0.251713
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 7
-    walking.distance_m: 2.10552
+    walking.bounces: 9
+    walking.distance_m: 2.11414
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0115657
-    walking.max_foot_slip_m: 0.000642869
-    walking.peak_foot_fz_N: 890.075
-    walking.stance_max_abs_error_rad: 0.00543477
-    walking.stance_worst_mean_abs_error_rad: 0.00218341
-    walking.swing_max_abs_error_rad: 0.00433693
-    smoothness.max_target_step_rad: 0.0023135
-    smoothness.valve_second_difference_rms: 1741.49
-    estimator.position_rms_m: 0.00398621
-    estimator.velocity_rms_mps: 0.00329256
-    estimator.tilt_rms_rad: 0.00084096
+    walking.min_zmp_margin_m: 0.0275924
+    walking.max_foot_slip_m: 0.000321967
+    walking.peak_foot_fz_N: 853.931
+    walking.stance_max_abs_error_rad: 0.00508604
+    walking.stance_worst_mean_abs_error_rad: 0.00233215
+    walking.swing_max_abs_error_rad: 0.0036734
+    smoothness.max_target_step_rad: 0.0023111
+    smoothness.valve_second_difference_rms: 2652.94
+    estimator.position_rms_m: 0.00338564
+    estimator.velocity_rms_mps: 0.00314713
+    estimator.tilt_rms_rad: 0.00093649
   realistic/walking_ground_eq5:
     fell: false
     worst_max_abs_error_rad: 0.0145255
@@ -1843,16 +1843,18 @@ studies:
       cells.21.fell: false
       cells.21.worst_max_abs_error_rad: 0.00397911
       cells.21.worst_mean_abs_error_rad: 0.00210451
-      cells.22.fell: true
-      cells.22.fall_time_s: 3.925
+      cells.22.fell: false
+      cells.22.worst_max_abs_error_rad: 0.00508436
+      cells.22.worst_mean_abs_error_rad: 0.00111113
       cells.23.fell: false
-      cells.23.worst_max_abs_error_rad: 0.00560109
-      cells.23.worst_mean_abs_error_rad: 0.000933458
-      cells.24.fell: true
-      cells.24.fall_time_s: 5.047
+      cells.23.worst_max_abs_error_rad: 0.00508313
+      cells.23.worst_mean_abs_error_rad: 0.00111068
+      cells.24.fell: false
+      cells.24.worst_max_abs_error_rad: 0.00511801
+      cells.24.worst_mean_abs_error_rad: 0.00110481
       cells.25.fell: false
-      cells.25.worst_max_abs_error_rad: 0.00592705
-      cells.25.worst_mean_abs_error_rad: 0.000958587
+      cells.25.worst_max_abs_error_rad: 0.00508604
+      cells.25.worst_mean_abs_error_rad: 0.00110934
       cells.26.fell: true
       cells.26.fall_time_s: 4.888
       cells.27.fell: false

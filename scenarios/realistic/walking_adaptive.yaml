@@ -25,6 +25,7 @@ controller:
   fixed_mode: middle
   feedforward: true            # eq. (5) plus the plan's inverse dynamics and rates, in place of k4 (docs/walking.md)
   scheduler_filter_s: 0.02     # without it the final double support rings at ~25 Hz, ±18 mm (docs/walking.md)
+  predict_delay_ticks: 1       # the readings carried over the preset's tick of delay (control/delay_predictor.h): 200 plausible plants fall 1.5 %, not 33 % (docs/robustness.md)
 integrator:
   type: heun                   # two evaluations a 1 ms step, hydroleg's stepper (docs/performance.md: within 0.6 % of RK-Merson 1e-6)
   accuracy: 1.0e-2

@@ -26,6 +26,7 @@ ControllerConfig readControllerSettings(YamlMap& top, bool on_ground, bool groun
             f->fail("a key of the sub-controllers: it needs controller.local_rate_hz above rate_hz");
         cfg.local_feedback = f->asChoice({"state", "torque"}) == "torque" ? LocalFeedback::Torque : LocalFeedback::State;
     }
+    if (auto f = c.optional("predict_delay_ticks")) cfg.predict_delay_ticks = static_cast<int>(f->asInt(0, 100));
     const YamlField sw = c.required("gain_switching");
     cfg.schedule.switching = sw.asBool();
     if (cfg.schedule.switching && !on_ground)

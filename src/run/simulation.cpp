@@ -222,6 +222,7 @@ void attachTick(const Scenario& sc, const ModelFile& file, const RunOptions& opt
                                            sc.controller.local_rate_hz, sc.controller.local_feedback);
     p.handler->setValveFaults(sc.disturbances.valve_faults);
     p.handler->setSensorFaults(sc.disturbances.sensor_faults);
+    p.handler->compensateDelay(sc.controller.predict_delay_ticks);
     p.robot->addPeriodicHandler(p.handler);  // the system owns the handler
     if (SimTK::PeriodicEventHandler* local = p.handler->makeLocalLoopHandler()) p.robot->addPeriodicHandler(local);
     p.robot->system().realizeTopology();

@@ -8,6 +8,14 @@
 
 namespace hydroleg {
 
+namespace {
+std::array<ActuatorParams, kNumJoints> nominalActuators(const RobotModel& nominal) {
+    std::array<ActuatorParams, kNumJoints> a;
+    for (int i = 0; i < kNumJoints; ++i) a[i] = nominal.actuator(jointNames()[i]);
+    return a;
+}
+}  // namespace
+
 BaseEstimatorParams estimatorParams(const RobotModel& nominal) {
     BaseEstimatorParams p;
     p.gravity_mps2 = nominal.gravity_mps2;
@@ -29,6 +37,7 @@ ControlStack::ControlStack(const RobotModel& nominal, bool ground, const Nominal
       ground_(ground),
       motion_(motion),
       controller_(std::move(controller)),
+      predictor_(nominalActuators(nominal), tick_s, 0),
       tick_s_(tick_s),
       settle_s_(settle_s),
       contact_{ContactHysteresis(nominal.contact_on_N, nominal.contact_off_N, true),
@@ -36,6 +45,8 @@ ControlStack::ControlStack(const RobotModel& nominal, bool ground, const Nominal
       believed_(nominal, dynamics, ground) {
     if (!controller_) throw std::invalid_argument("ControlStack: no controller");
 }
+
+void ControlStack::compensateDelay(int ticks) { predictor_ = DelayPredictor(nominalActuators(nominal_), tick_s_, ticks); }
 
 void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out, StackRecord& record) {
     record = StackRecord();
@@ -83,6 +94,7 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
     in.angle = read.angle;
     in.rate = read.rate;
     in.torque = read.torque;
+    predictor_.predict(in.angle, in.rate, in.torque);
     in.zmp_valid = record.zmp.valid;
     in.zmp_y = record.zmp.y;
     in.zmp_D = record.zmp.D;
@@ -91,6 +103,7 @@ void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out
     if (feedforward(motion_t, target, ff)) in.plan = &ff;
     ControlOutput c;
     controller_->step(in, c);
+    predictor_.sent(c.valve);
     out.valve = c.valve;
     out.local.valve = c.valve;
     out.local.k1 = c.k1;

@@ -25,6 +25,9 @@ struct ControllerConfig {
     double local_rate_hz = 0;
     /// what they close (controller.local_feedback): eq. (5)'s whole state feedback, or its torque term
     LocalFeedback local_feedback = LocalFeedback::State;
+    /// The joint readings carried this many ticks forward through the nominal actuators and the
+    /// commands sent, before the controller reads them (control/delay_predictor.h); 0: as read
+    int predict_delay_ticks = 0;
     /// gain_switching, fixed_mode and scheduler_filter_s (the boundaries stay at 0.8·D)
     ScheduleSettings schedule;
     bool paper_knee_gains = false;  ///< run Table II verbatim on both knees

@@ -116,6 +116,8 @@ public:
     void setValveFaults(std::vector<ValveFault> faults) { faults_ = ValveFaults(std::move(faults)); }
     /// Sensor faults (disturbance/sensor_fault.h) between the sensor models and the control stack.
     void setSensorFaults(std::vector<SensorFault> faults) { sensor_faults_ = SensorFaults(std::move(faults)); }
+    /// controller.predict_delay_ticks (ControlStack::compensateDelay); before the first tick.
+    void compensateDelay(int ticks) { stack_.compensateDelay(ticks); }
 
     /// One control tick at the state's time: sample, compute, hold. Returns false to stop.
     bool update(SimTK::State& s) const;

@@ -6,12 +6,14 @@
 // multibody engine (tests/test_layout.cpp, the hydroleg_control target); sim/controller_handler.h
 // is the simulator's plumbing around it.
 //
-//   readings → contacts → estimator → belief → motion (observe, targets, plan) → controller → valves
+//   readings → contacts → estimator → belief → motion (observe, targets, plan)
+//            → the joint readings carried over the delay (optional) → controller → valves
 #pragma once
 
 #include "hydroleg/contact/touchdown.h"
 #include "hydroleg/contact/zmp.h"
 #include "hydroleg/control/controller.h"
+#include "hydroleg/control/delay_predictor.h"
 #include "hydroleg/control/local_joint_loop.h"
 #include "hydroleg/estimation/base_estimator.h"
 #include "hydroleg/model/robot_model.h"
@@ -69,6 +71,11 @@ public:
     /// as a robot is started at a known pose). Called before the first step.
     void alignBase(const BaseEstimate& start) { start_ = start; }
 
+    /// controller.predict_delay_ticks: the controller's joint readings carried `ticks` ticks
+    /// forward through the nominal actuators and the commands sent (control/delay_predictor.h);
+    /// 0, the default, passes them as read. Called before the first step.
+    void compensateDelay(int ticks);
+
     /// One tick at time `t`: the commands for these readings, and what was seen and chosen.
     /// Called once a tick, in time order. Throws std::runtime_error if a feedback motion asks for
     /// a pose out of reach.
@@ -89,6 +96,7 @@ private:
     bool ground_;
     const Motion& motion_;
     std::unique_ptr<Controller> controller_;  ///< its state is its own; step() is its only change
+    DelayPredictor predictor_;                ///< the controller's readings over the delay
     double tick_s_, settle_s_;
     std::array<ContactHysteresis, 2> contact_;  ///< each sole by its sensor's load
     std::optional<BaseEstimate> start_;

@@ -1594,19 +1594,19 @@ studies:
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.84
-      points.0.largest_survived_Ns: 51.25
+      points.0.largest_survived_Ns: 58.75
       points.1.heading_deg: 0.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 54.375
+      points.1.largest_survived_Ns: 62.5
       points.2.heading_deg: 0.0
       points.2.at_s: 6.04
-      points.2.largest_survived_Ns: 55.0
+      points.2.largest_survived_Ns: 59.375
       points.3.heading_deg: 90.0
       points.3.at_s: 5.84
       points.3.largest_survived_Ns: 50.0
       points.4.heading_deg: 90.0
       points.4.at_s: 5.94
-      points.4.largest_survived_Ns: 51.25
+      points.4.largest_survived_Ns: 49.375
       points.5.heading_deg: 90.0
       points.5.at_s: 6.04
       points.5.largest_survived_Ns: 37.5
@@ -1621,10 +1621,10 @@ studies:
       points.8.largest_survived_Ns: 33.125
       points.9.heading_deg: 270.0
       points.9.at_s: 5.84
-      points.9.largest_survived_Ns: 16.5625
+      points.9.largest_survived_Ns: 17.5
       points.10.heading_deg: 270.0
       points.10.at_s: 5.94
-      points.10.largest_survived_Ns: 20.0
+      points.10.largest_survived_Ns: 20.3125
       points.11.heading_deg: 270.0
       points.11.at_s: 6.04
       points.11.largest_survived_Ns: 21.5625

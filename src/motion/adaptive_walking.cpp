@@ -334,13 +334,24 @@ JointTargets AdaptiveWalkingMotion::targets(double t) const {
     return q;
 }
 
+double AdaptiveWalkingMotion::tiltWeight(const StepState& st, double t) const {
+    if (st.landed) {  // what it had at an early landing, let go of smoothly
+        const double f = (t - st.land_t) / p_.adaptive.swing_tilt_fade_s;
+        return f >= 1 ? 0.0 : st.tilt_weight_at_land * (1 - smoothstep5(std::max(f, 0.0)));
+    }
+    // all of the share at mid-swing, none at lift-off and touchdown: the targets stay continuous
+    if (t < st.path.lift() || t >= st.path.touchdown()) return 0.0;
+    return std::sin(M_PI * st.path.phase(t));
+}
+
 void AdaptiveWalkingMotion::undoTilt(double t, const Eigen::Vector3d& P, JointTargets& q) const {
     const WalkHeadings h = headingsAt(t);
     for (const bool left : {true, false}) {
         const int i = swingIndex(left, t);
-        if (i < 0 || steps_[i].landed || t < steps_[i].path.lift() || t >= steps_[i].path.touchdown()) continue;
-        // all of the share at mid-swing, none at lift-off and touchdown: the targets stay continuous
-        const Eigen::Matrix3d tilt = tiltOf(tilt_, p_.adaptive.swing_tilt_share * std::sin(M_PI * steps_[i].path.phase(t)));
+        if (i < 0) continue;
+        const double weight = tiltWeight(steps_[i], t);
+        if (!(weight > 0)) continue;
+        const Eigen::Matrix3d tilt = tiltOf(tilt_, p_.adaptive.swing_tilt_share * weight);
         const LegIkResult ik = walkingLegAngle(left ? left_ : right_, p_.leg_height_m, P, footAt(left, t),
                                                P.z() - pelvis_start_.z(), h.pelvis, left ? h.left : h.right, &tilt);
         if (!ik.reachable) continue;  // the level pelvis's angles stand
@@ -439,6 +450,7 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
     const Footstep& s = plan_.steps[i];
     const int foot = s.left ? 0 : 1;
     const Eigen::Vector3d where = footAt(s.left, t);
+    st.tilt_weight_at_land = tiltWeight(st, t);  // before it counts as landed
     st.landed = true;
     st.land_t = t;
     st.land_xy = where.head<2>();

@@ -77,6 +77,7 @@ void readAdaptiveSteps(const YamlField& f, AdaptiveStepSettings& a) {
     read("floor_band_m", a.floor_band_m, 0, 0.2);
     read("early_confirm_s", a.early_confirm_s, 0, 0.2);
     read("swing_tilt_share", a.swing_tilt_share, 0, 1);
+    read("swing_tilt_fade_s", a.swing_tilt_fade_s, 1e-3, 2);
     if (auto x = m.optional("follow_floor")) a.follow_floor = x->asBool();
     read("reach_down_mps", a.reach_down_mps, 0.01, 2);
     read("reach_down_m", a.reach_down_m, 0, 0.15);

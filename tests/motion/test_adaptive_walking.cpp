@@ -281,3 +281,41 @@ TEST_CASE("swing_tilt_share: a swinging leg undoes the believed pelvis's tilt, t
     CHECK(worst_ff == 0.0);                 // the feed-forward is the plan's own
     CHECK(worst_step < 5e-3);               // rad a tick: the targets never jump
 }
+
+TEST_CASE("swing_tilt_share after an early touchdown: the share the swing had is let go over swing_tilt_fade_s, not dropped") {
+    GroundWalkingParams p = params(FootstepMode::Adaptive);
+    const AdaptiveWalkingMotion level = adaptive(p);
+    p.adaptive.swing_tilt_share = 1.0;
+    const AdaptiveWalkingMotion undo = adaptive(p);
+    const Eigen::Matrix3d rolled = rotY(0.06) * rotX(-0.08);  // pitched forward, rolled right
+    const double contact = 2.6;  // the left swing [2.0, 2.8] meets the floor at phase 0.75
+    const double fade = p.adaptive.swing_tilt_fade_s;
+    double worst_step = 0, held = 0, after_fade = 0, landed_at = -1;
+    JointTargets last = undo.targets(0);
+    for (double t = -0.05; t <= 3.1; t += kTick) {
+        MotionFeedback in;
+        in.com_world = level.comPlan(std::max(t, 0.0));
+        for (int f = 0; f < 2; ++f) {
+            in.contact[f] = plannedContact(level.plan(), f == 0, std::max(t, 0.0));
+            in.sole_load_N[f] = in.contact[f] ? 400 : 0;
+        }
+        if (t >= contact) in.contact[0] = true, in.sole_load_N[0] = 300;
+        in.pelvis_orientation = rolled;
+        MotionAnnotation out;
+        level.observe(t, in, out);
+        undo.observe(t, in, out);
+        if (landed_at < 0 && undo.footstepStats()->early_touchdowns == 1) landed_at = t;
+        const JointTargets a = level.targets(t), b = undo.targets(t);
+        if (t > 0) for (int i = 0; i < kNumJoints; ++i) worst_step = std::max(worst_step, std::abs(b.q[i] - last.q[i]));
+        last = b;
+        double d = 0;
+        for (int i = 0; i < kJointsPerLeg; ++i) d = std::max(d, std::abs(a.q[i] - b.q[i]));
+        if (landed_at > 0 && t < landed_at + 2 * kTick) held = std::max(held, d);
+        if (landed_at > 0 && t > landed_at + fade + kTick && t < 3.0) after_fade = std::max(after_fade, d);
+    }
+    REQUIRE(landed_at > 0);
+    REQUIRE(undo.plan().steps[1].touchdown_s < 2.7);  // the swing did end early
+    CHECK(held > 0.03);              // rad: at the landing the leg still undoes most of the tilt (sin(0.75π)·0.08 ≈ 0.057 in roll)
+    CHECK(after_fade == 0.0);        // once let go, the landed leg is the level walk's, bit for bit
+    CHECK(worst_step < 5e-3);        // rad a tick: dropped at once, the old code stepped 0.05 rad here
+}

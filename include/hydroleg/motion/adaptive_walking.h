@@ -71,6 +71,7 @@ private:
         bool reaching = false, reach_limit = false;  ///< lowered on since reach_t; all the way
         double reach_t = 0, waited_t = 0;
         double contact_since = -1;  ///< an early contact's start, while it lasts
+        double tilt_weight_at_land = 0;  ///< the swing's tilt weight sin(π·phase) when it landed
     };
     struct Blend {  ///< the pelvis's way onto a replanned path
         double t0 = -1e9;
@@ -93,6 +94,9 @@ private:
     JointTargets anglesAt(double t, const Eigen::Vector2d& shift) const;
     int swingIndex(bool left, double t) const;  ///< the foot's latest step lifted by t, or −1
     double pelvisHeight(double t) const;
+    /// How much of swing_tilt_share a step's leg takes at t: sin(π·phase) in its swing, and after
+    /// an early landing what it had then, let go over swing_tilt_fade_s.
+    double tiltWeight(const StepState& st, double t) const;
     /// The swinging legs' angles re-aimed under the believed tilt (swing_tilt_share), the pelvis at P
     void undoTilt(double t, const Eigen::Vector3d& P, JointTargets& q) const;
     double standingGround(bool left, double t) const;

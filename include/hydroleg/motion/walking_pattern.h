@@ -70,8 +70,12 @@ struct AdaptiveStepSettings {
     /// follows the plan in the world and not in the tilted pelvis, weighted by sin(π·phase) so
     /// that it starts and ends with the swing (0: off; 1: 59.4 / 45.6 / 55.6 / 18.8 N·s forward
     /// / swing side / back / stance side against the shipped 56.9 / 38.8 / 50.6 / 20.6, and the
-    /// 20 N·s stance-side trial falls, docs/robustness.md) [-]
+    /// 20 N·s stance-side trial falls, docs/robustness.md; measured before swing_tilt_fade_s) [-]
     double swing_tilt_share = 0.0;
+    /// A swing that lands before its planned touchdown keeps the share it had there and lets it
+    /// go over this time (a quintic smoothstep): dropped at once, the leg's targets jumped by up to
+    /// 0.17 rad in a tick (the 3 cm step down, docs/robustness.md) [s]
+    double swing_tilt_fade_s = 0.2;
     StepAdjustmentWeights weights;
 };
 

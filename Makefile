@@ -42,7 +42,7 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -E '^long study '
 
 # The studies of minutes that make test leaves out (tests/published_long.yaml; the Monte Carlos of
-# docs/robustness.md and the README: 1200 runs, about 10 min on 2 cores). Not run by CI.
+# docs/robustness.md and the README: 1600 runs, about 13 min on 2 cores). Not run by CI.
 test-long: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -R '^long study '
 

@@ -66,8 +66,9 @@ HYDROLEG_STUDY("local_feedback")
     TEST_CASE("long study " name ": its figures") { checkStudy(name, "published_long.yaml"); }
 HYDROLEG_LONG_STUDY("monte_carlo_realistic")
 HYDROLEG_LONG_STUDY("monte_carlo_local_loops")
+HYDROLEG_LONG_STUDY("monte_carlo_delay_as_read")
 
 TEST_CASE("every study in tests/published.yaml is a test here") {
     CHECK(YAML::LoadFile(kSource + "/tests/published.yaml")["studies"].size() == 14);  // the HYDROLEG_STUDY list above
-    CHECK(YAML::LoadFile(kSource + "/tests/published_long.yaml")["studies"].size() == 2);  // HYDROLEG_LONG_STUDY's
+    CHECK(YAML::LoadFile(kSource + "/tests/published_long.yaml")["studies"].size() == 3);  // HYDROLEG_LONG_STUDY's
 }

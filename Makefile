@@ -22,7 +22,7 @@ deps:
 	bash scripts/install-deps.sh
 
 # Simbody built from Debian's source with NDEBUG, static and position-independent, into a cache
-# linked from .deps/simbody (once per machine; 4.5 min on 2 cores with Ninja)
+# linked from .deps/simbody (once per machine, profile-guided; 14 min on 2 cores with Ninja)
 simbody: deps
 	bash scripts/build-simbody.sh
 

@@ -8,12 +8,18 @@
 # side-to-side trajectory.csv is byte-identical with either library.
 #
 # Idempotent: a stamp file records the tarball's checksum, the flags and the compiler; when it
-# matches, the script only refreshes the link. One build takes about 4.5 minutes on two cores
-# with Ninja, 8 with make (docs/testing.md).
+# matches, the script only refreshes the link. One build takes about 14 minutes on two cores with
+# Ninja (Simbody twice and a hydroleg to train it, below; docs/performance.md).
 # Usage: build-simbody.sh [PREFIX]   (default: the cache above, linked from <checkout>/.deps/simbody;
 #                                      HYDROLEG_CACHE_DIR overrides the cache's folder)
 # Position-independent (-fPIC -fno-semantic-interposition): one Simbody for the CLI, the tests and
 # the Python module, which is a shared object (docs/performance.md measures the CLI no slower).
+# Profile-guided (GCC's -fprofile-use): Simbody is built once instrumented, a hydroleg of this
+# checkout is built against it and runs a few shipped trials (PGO_TRAINING below), and Simbody is
+# built again from those counts. The same IEEE operations in the same order (no -march, no
+# fast-math), only the code's layout, inlining and branches change: every trial byte-identical,
+# side to side 0.92 of the time, in the air 0.87, the walk 0.93 (docs/performance.md). About 9
+# more minutes, once per cache.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -31,6 +37,11 @@ JOBS="${JOBS:-$(nproc)}"
 # No interposition: calls inside the library stay direct and inlinable, as in an executable.
 FLAGS="-O3 -DNDEBUG -fPIC -fno-semantic-interposition"
 LINK_NAME=simbody
+PGO_GENERATE="-fprofile-generate -fprofile-update=prefer-atomic"
+PGO_USE="-fprofile-use -fprofile-partial-training -Wno-missing-profile"
+# the trials the instrumented build runs: the three that `make bench` times, the adaptive walk,
+# up and down, and one with the realistic sensors (about 25 s instrumented)
+PGO_TRAINING="side_to_side_switching in_air_walking walking_ground walking_adaptive up_down realistic/side_to_side_switching"
 # SimTK::lapackInverse() (the floating base's 6x6 articulated inertia, twice a step) goes through
 # hydroleg's copy of reference LAPACK's unblocked DGETRF + DGETRI (the same operations in the same
 # order, so the same bits, without the library's calls: include/hydroleg/util/small_lu_inverse.h,
@@ -40,7 +51,7 @@ CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$FLAGS" "-DCMAKE_C_FLAGS=
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF
             -DBUILD_VISUALIZER=OFF -DINSTALL_DOCS=OFF -DBUILD_STATIC_LIBRARIES=ON
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DCMAKE_INSTALL_LIBDIR=lib)
-STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]} $(c++ --version | head -1) $(cc --version | head -1) lu:$(sha256sum < "$LU_HEADER" | cut -c1-16)"
+STAMP_TEXT="$SHA256 ${CMAKE_ARGS[*]} $(c++ --version | head -1) $(cc --version | head -1) lu:$(sha256sum < "$LU_HEADER" | cut -c1-16) pgo:$PGO_USE:$PGO_TRAINING"
 KEY="$(printf '%s' "$STAMP_TEXT" | sha256sum | cut -c1-16)"
 LINK="$ROOT/.deps/$LINK_NAME"
 if [ $# -ge 1 ]; then
@@ -87,7 +98,7 @@ fetch_source() {
 
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
-echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 4.5 minutes on 2 cores with Ninja)" >&2
+echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 12 minutes on 2 cores with Ninja: twice, and a hydroleg to train it)" >&2
 start=$(date +%s)
 fetch_source
 echo "$SHA256  $WORK/$TARBALL" | sha256sum -c --quiet -
@@ -105,12 +116,34 @@ sed -i -e '2a #include "SimTKcommon/internal/hydroleg_small_lu_inverse.h"' \
        -e 's|^    int ipiv\[M\], info;$|&\n    if (hydroleg_small_lu::tryInvertLikeLapack<M>(rawData)) return inv;|' "$internal/SmallMatrixMixed.h"
 [ "$(grep -c hydroleg_small_lu "$internal/SmallMatrixMixed.h")" -eq 2 ] \
   || { echo "build-simbody: SmallMatrixMixed.h is not as expected; the lapackInverse hook did not apply" >&2; exit 1; }
+GENERATOR=()
+command -v ninja > /dev/null && GENERATOR=(-G Ninja)
+# build_simbody EXTRA_FLAGS INSTALL_PREFIX: Simbody in $WORK/build (the same folder both times, so
+# the second build finds the first's counts beside its objects)
+build_simbody() {
+  local args=("${CMAKE_ARGS[@]}")
+  args[1]="-DCMAKE_CXX_FLAGS=$FLAGS $1"
+  args[2]="-DCMAKE_C_FLAGS=$FLAGS $1"
+  cmake -S "$SRC" -B "$WORK/build" "${GENERATOR[@]}" -DCMAKE_INSTALL_PREFIX="$2" "${args[@]}" > "$WORK/cmake.log" 2>&1 \
+    || { cat "$WORK/cmake.log" >&2; exit 1; }
+  cmake --build "$WORK/build" -j "$JOBS" > "$WORK/build.log" 2>&1 || { tail -50 "$WORK/build.log" >&2; exit 1; }
+  cmake --install "$WORK/build" > /dev/null
+}
+echo "build-simbody: 1/3 Simbody instrumented" >&2
+build_simbody "$PGO_GENERATE" "$WORK/instrumented"
+echo "build-simbody: 2/3 a hydroleg against it, running $PGO_TRAINING" >&2
+cmake -S "$ROOT" -B "$WORK/trainer" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SIMBODY_PREFIX="$WORK/instrumented" \
+  "-DCMAKE_EXE_LINKER_FLAGS=-fprofile-generate" > "$WORK/trainer.log" 2>&1 || { cat "$WORK/trainer.log" >&2; exit 1; }
+cmake --build "$WORK/trainer" -j "$JOBS" --target hydroleg >> "$WORK/trainer.log" 2>&1 || { tail -50 "$WORK/trainer.log" >&2; exit 1; }
+for trial in $PGO_TRAINING; do
+  (cd "$ROOT" && "$WORK/trainer/hydroleg" run "scenarios/$trial.yaml" --no-render --quiet --out "$WORK/train/$trial" > /dev/null) \
+    || { echo "build-simbody: the training run of scenarios/$trial.yaml failed" >&2; exit 1; }
+done
+[ -n "$(find "$WORK/build" -name '*.gcda' -print -quit)" ] || { echo "build-simbody: the training left no profile" >&2; exit 1; }
+echo "build-simbody: 3/3 Simbody from the training's profile" >&2
 rm -rf "$PREFIX"
 mkdir -p "$(dirname "$PREFIX")"
-cmake -S "$SRC" -B "$WORK/build" -DCMAKE_INSTALL_PREFIX="$PREFIX" "${CMAKE_ARGS[@]}" > "$WORK/cmake.log" 2>&1 \
-  || { cat "$WORK/cmake.log" >&2; exit 1; }
-cmake --build "$WORK/build" -j "$JOBS" > "$WORK/build.log" 2>&1 || { tail -50 "$WORK/build.log" >&2; exit 1; }
-cmake --install "$WORK/build" > /dev/null
+build_simbody "$PGO_USE" "$PREFIX"
 echo "$STAMP_TEXT" > "$PREFIX/.stamp"
 link_checkout
 echo "build-simbody: done in $(( $(date +%s) - start )) s" >&2

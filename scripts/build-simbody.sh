@@ -98,7 +98,7 @@ fetch_source() {
 
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
-echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 12 minutes on 2 cores with Ninja: twice, and a hydroleg to train it)" >&2
+echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 14 minutes on 2 cores with Ninja: twice, and a hydroleg to train it)" >&2
 start=$(date +%s)
 fetch_source
 echo "$SHA256  $WORK/$TARBALL" | sha256sum -c --quiet -

@@ -32,7 +32,7 @@ ControllerEntry eq5ControllerEntry() {
     e.make = [](const ControlPlan& plan) -> std::unique_ptr<Controller> {
         Eq5Config c;
         c.gains = plan.gains;
-        for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = plan.nominal->actuator(jointNames()[i]);
+        c.actuators = plan.nominal->jointActuators();
         c.schedule = plan.schedule;
         c.feedforward = plan.feedforward;
         c.tick_s = plan.tick_s;

@@ -82,7 +82,7 @@ ControllerEntry mimoLqrControllerEntry() {
         c.acceleration_reference = plan.open_loop_motion;
         c.tree = std::make_shared<TreeKinematics>(plan.nominal->tree, jointNames());
         c.gravity = Eigen::Vector3d(0, 0, -plan.nominal->gravity_mps2);
-        for (int i = 0; i < kNumJoints; ++i) c.actuators[i] = plan.nominal->actuator(jointNames()[i]);
+        c.actuators = plan.nominal->jointActuators();
         c.feedforward = plan.feedforward;
         c.tick_s = plan.tick_s;
         return std::make_unique<MimoLqrController>(c);

@@ -141,6 +141,12 @@ const ActuatorParams& RobotModel::actuator(const std::string& joint_name) const 
     return actuator_classes.at(group(joint_name).actuator_class);
 }
 
+std::array<ActuatorParams, kNumJoints> RobotModel::jointActuators() const {
+    std::array<ActuatorParams, kNumJoints> a;
+    for (int i = 0; i < kNumJoints; ++i) a[i] = actuator(jointNames()[i]);
+    return a;
+}
+
 double RobotModel::standardAngle(const std::string& joint_name) const {
     const auto it = standard_posture.find(joint_name);
     return it == standard_posture.end() ? 0.0 : it->second;

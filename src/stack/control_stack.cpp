@@ -8,14 +8,6 @@
 
 namespace hydroleg {
 
-namespace {
-std::array<ActuatorParams, kNumJoints> nominalActuators(const RobotModel& nominal) {
-    std::array<ActuatorParams, kNumJoints> a;
-    for (int i = 0; i < kNumJoints; ++i) a[i] = nominal.actuator(jointNames()[i]);
-    return a;
-}
-}  // namespace
-
 BaseEstimatorParams estimatorParams(const RobotModel& nominal) {
     BaseEstimatorParams p;
     p.gravity_mps2 = nominal.gravity_mps2;
@@ -37,7 +29,7 @@ ControlStack::ControlStack(const RobotModel& nominal, bool ground, const Nominal
       ground_(ground),
       motion_(motion),
       controller_(std::move(controller)),
-      predictor_(nominalActuators(nominal), tick_s, 0),
+      predictor_(nominal.jointActuators(), tick_s, 0),
       tick_s_(tick_s),
       settle_s_(settle_s),
       contact_{ContactHysteresis(nominal.contact_on_N, nominal.contact_off_N, true),
@@ -46,7 +38,7 @@ ControlStack::ControlStack(const RobotModel& nominal, bool ground, const Nominal
     if (!controller_) throw std::invalid_argument("ControlStack: no controller");
 }
 
-void ControlStack::compensateDelay(int ticks) { predictor_ = DelayPredictor(nominalActuators(nominal_), tick_s_, ticks); }
+void ControlStack::compensateDelay(int ticks) { predictor_ = DelayPredictor(nominal_.jointActuators(), tick_s_, ticks); }
 
 void ControlStack::step(const SensorReadings& read, double t, ValveCommands& out, StackRecord& record) {
     record = StackRecord();

@@ -108,6 +108,8 @@ struct RobotModel {
 
     const JointGroupConfig& group(const std::string& joint_name) const;
     const ActuatorParams& actuator(const std::string& joint_name) const;
+    /// Every joint's actuator, in jointNames()'s order.
+    std::array<ActuatorParams, kNumJoints> jointActuators() const;
     LegGeometry legGeometry(bool left) const;
     double standardAngle(const std::string& joint_name) const;
     /// Contact points of one sole in the foot (ankle) frame: a grid over the sole's corners.

@@ -9,7 +9,7 @@ add_executable(hydroleg_tests
   contact/test_ground_contact.cpp contact/test_hunt_crossley.cpp contact/test_sole_pad.cpp contact/test_terrain.cpp contact/test_touchdown.cpp
   disturbance/test_disturbance_settings.cpp disturbance/test_push.cpp disturbance/test_sensor_fault.cpp disturbance/test_valve_fault.cpp
   model/test_control_config.cpp model/test_plant_scaling.cpp contact/test_zmp.cpp
-  motion/test_adaptive_walking.cpp motion/test_motion_registry.cpp motion/test_leg_ik.cpp motion/test_step_adjustment.cpp motion/test_swing_path.cpp motion/test_motion.cpp motion/test_walking_pattern.cpp motion/test_walk_plan.cpp
+  motion/test_adaptive_walking.cpp motion/test_motion_registry.cpp motion/test_leg_ik.cpp motion/test_step_adjustment.cpp motion/test_lateral_push_bound.cpp motion/test_swing_path.cpp motion/test_motion.cpp motion/test_walking_pattern.cpp motion/test_walk_plan.cpp
   estimation/test_base_estimator.cpp
   stack/test_control_stack.cpp
   sim/test_actuator_force.cpp sim/test_believed_state.cpp sim/test_contact_force.cpp sim/test_linearize.cpp sim/test_humanoid.cpp sim/test_push_force.cpp sim/test_scenario.cpp
@@ -25,7 +25,7 @@ add_executable(hydroleg_tests
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_precompile_headers(hydroleg_tests PRIVATE ${HYDROLEG_PCH} <Simbody.h> <doctest/doctest.h>)
 set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)  # doctest's main: its config first
-set_source_files_properties(control/test_zmp_pendulum.cpp control/test_lqr.cpp control/test_delay_predictor.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # Eigen's code: alone
+set_source_files_properties(control/test_zmp_pendulum.cpp control/test_lqr.cpp control/test_delay_predictor.cpp motion/test_lateral_push_bound.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # Eigen's code: alone
 target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(hydroleg_tests PRIVATE
   HYDROLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

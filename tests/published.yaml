@@ -1370,7 +1370,7 @@ studies:
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 4.0
-      points.0.largest_survived_Ns: 49.375
+      points.0.largest_survived_Ns: 48.75
       points.1.heading_deg: 45.0
       points.1.at_s: 4.0
       points.1.largest_survived_Ns: 62.5
@@ -1398,7 +1398,7 @@ studies:
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 4.0
-      points.0.largest_survived_Ns: 49.375
+      points.0.largest_survived_Ns: 48.75
       points.1.heading_deg: 45.0
       points.1.at_s: 4.0
       points.1.largest_survived_Ns: 57.5
@@ -1454,84 +1454,84 @@ studies:
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.5
-      points.0.largest_survived_Ns: 38.125
+      points.0.largest_survived_Ns: 28.75
       points.1.heading_deg: 0.0
       points.1.at_s: 6.0
-      points.1.largest_survived_Ns: 29.6875
+      points.1.largest_survived_Ns: 29.375
       points.2.heading_deg: 90.0
       points.2.at_s: 5.5
-      points.2.largest_survived_Ns: 24.0625
+      points.2.largest_survived_Ns: 23.75
       points.3.heading_deg: 90.0
       points.3.at_s: 6.0
       points.3.largest_survived_Ns: 11.875
       points.4.heading_deg: 180.0
       points.4.at_s: 5.5
-      points.4.largest_survived_Ns: 29.375
+      points.4.largest_survived_Ns: 26.875
       points.5.heading_deg: 180.0
       points.5.at_s: 6.0
-      points.5.largest_survived_Ns: 26.25
+      points.5.largest_survived_Ns: 25.3125
       points.6.heading_deg: 270.0
       points.6.at_s: 5.5
-      points.6.largest_survived_Ns: 11.875
+      points.6.largest_survived_Ns: 11.25
       points.7.heading_deg: 270.0
       points.7.at_s: 6.0
-      points.7.largest_survived_Ns: 18.125
+      points.7.largest_survived_Ns: 17.8125
   side_to_side_fixed:
     command: push-recovery scenarios/side_to_side_fixed.yaml --directions 4 --at 5.5 6.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.5
-      points.0.largest_survived_Ns: 25.9375
+      points.0.largest_survived_Ns: 23.4375
       points.1.heading_deg: 0.0
       points.1.at_s: 6.0
-      points.1.largest_survived_Ns: 17.5
+      points.1.largest_survived_Ns: 16.875
       points.2.heading_deg: 90.0
       points.2.at_s: 5.5
-      points.2.largest_survived_Ns: 20.0
+      points.2.largest_survived_Ns: 15.9375
       points.3.heading_deg: 90.0
       points.3.at_s: 6.0
-      points.3.largest_survived_Ns: 4.375
+      points.3.largest_survived_Ns: 4.0625
       points.4.heading_deg: 180.0
       points.4.at_s: 5.5
-      points.4.largest_survived_Ns: 24.0625
+      points.4.largest_survived_Ns: 22.5
       points.5.heading_deg: 180.0
       points.5.at_s: 6.0
-      points.5.largest_survived_Ns: 20.3125
+      points.5.largest_survived_Ns: 20.0
       points.6.heading_deg: 270.0
       points.6.at_s: 5.5
       points.6.largest_survived_Ns: 10.0
       points.7.heading_deg: 270.0
       points.7.at_s: 6.0
-      points.7.largest_survived_Ns: 25.3125
+      points.7.largest_survived_Ns: 20.3125
   mimo_side_to_side_switching:
     command: push-recovery scenarios/mimo/side_to_side_switching.yaml --directions 4 --at 5.5 6.0 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.5
-      points.0.largest_survived_Ns: 34.375
+      points.0.largest_survived_Ns: 28.4375
       points.1.heading_deg: 0.0
       points.1.at_s: 6.0
-      points.1.largest_survived_Ns: 45.625
+      points.1.largest_survived_Ns: 41.875
       points.2.heading_deg: 90.0
       points.2.at_s: 5.5
       points.2.largest_survived_Ns: 20.0
       points.3.heading_deg: 90.0
       points.3.at_s: 6.0
-      points.3.largest_survived_Ns: 10.625
+      points.3.largest_survived_Ns: 10.0
       points.4.heading_deg: 180.0
       points.4.at_s: 5.5
-      points.4.largest_survived_Ns: 41.25
+      points.4.largest_survived_Ns: 24.6875
       points.5.heading_deg: 180.0
       points.5.at_s: 6.0
-      points.5.largest_survived_Ns: 36.875
+      points.5.largest_survived_Ns: 26.5625
       points.6.heading_deg: 270.0
       points.6.at_s: 5.5
-      points.6.largest_survived_Ns: 19.6875
+      points.6.largest_survived_Ns: 12.1875
       points.7.heading_deg: 270.0
       points.7.at_s: 6.0
-      points.7.largest_survived_Ns: 45.0
+      points.7.largest_survived_Ns: 23.4375
   walking_ground:
     command: push-recovery scenarios/walking_ground.yaml --directions 4 --at 5.94 --first 5 --no-plot
     file: push_recovery.json
@@ -1541,41 +1541,41 @@ studies:
       points.0.largest_survived_Ns: 50.0
       points.1.heading_deg: 90.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 27.1875
+      points.1.largest_survived_Ns: 26.5625
       points.2.heading_deg: 180.0
       points.2.at_s: 5.94
-      points.2.largest_survived_Ns: 29.6875
+      points.2.largest_survived_Ns: 28.4375
       points.3.heading_deg: 270.0
       points.3.at_s: 5.94
-      points.3.largest_survived_Ns: 16.5625
+      points.3.largest_survived_Ns: 15.9375
   walking_adaptive:
     command: push-recovery scenarios/walking_adaptive.yaml --directions 4 --at 5.84 5.94 6.04 --first 5 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.84
-      points.0.largest_survived_Ns: 46.875
+      points.0.largest_survived_Ns: 41.875
       points.1.heading_deg: 0.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 56.875
+      points.1.largest_survived_Ns: 55.0
       points.2.heading_deg: 0.0
       points.2.at_s: 6.04
       points.2.largest_survived_Ns: 71.25
       points.3.heading_deg: 90.0
       points.3.at_s: 5.84
-      points.3.largest_survived_Ns: 40.0
+      points.3.largest_survived_Ns: 36.875
       points.4.heading_deg: 90.0
       points.4.at_s: 5.94
-      points.4.largest_survived_Ns: 38.75
+      points.4.largest_survived_Ns: 38.125
       points.5.heading_deg: 90.0
       points.5.at_s: 6.04
-      points.5.largest_survived_Ns: 31.875
+      points.5.largest_survived_Ns: 31.25
       points.6.heading_deg: 180.0
       points.6.at_s: 5.84
-      points.6.largest_survived_Ns: 51.875
+      points.6.largest_survived_Ns: 39.375
       points.7.heading_deg: 180.0
       points.7.at_s: 5.94
-      points.7.largest_survived_Ns: 50.625
+      points.7.largest_survived_Ns: 44.375
       points.8.heading_deg: 180.0
       points.8.at_s: 6.04
       points.8.largest_survived_Ns: 32.5
@@ -1587,47 +1587,47 @@ studies:
       points.10.largest_survived_Ns: 20.625
       points.11.heading_deg: 270.0
       points.11.at_s: 6.04
-      points.11.largest_survived_Ns: 24.6875
+      points.11.largest_survived_Ns: 17.5
   walking_adaptive_tilt:
     command: push-recovery scenarios/walking_adaptive_tilt.yaml --directions 4 --at 5.84 5.94 6.04 --first 5 --no-plot
     file: push_recovery.json
     figures:
       points.0.heading_deg: 0.0
       points.0.at_s: 5.84
-      points.0.largest_survived_Ns: 58.75
+      points.0.largest_survived_Ns: 54.375
       points.1.heading_deg: 0.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 62.5
+      points.1.largest_survived_Ns: 55.0
       points.2.heading_deg: 0.0
       points.2.at_s: 6.04
-      points.2.largest_survived_Ns: 59.375
+      points.2.largest_survived_Ns: 51.875
       points.3.heading_deg: 90.0
       points.3.at_s: 5.84
-      points.3.largest_survived_Ns: 50.0
+      points.3.largest_survived_Ns: 48.125
       points.4.heading_deg: 90.0
       points.4.at_s: 5.94
-      points.4.largest_survived_Ns: 49.375
+      points.4.largest_survived_Ns: 40.0
       points.5.heading_deg: 90.0
       points.5.at_s: 6.04
-      points.5.largest_survived_Ns: 37.5
+      points.5.largest_survived_Ns: 35.625
       points.6.heading_deg: 180.0
       points.6.at_s: 5.84
-      points.6.largest_survived_Ns: 55.0
+      points.6.largest_survived_Ns: 38.125
       points.7.heading_deg: 180.0
       points.7.at_s: 5.94
       points.7.largest_survived_Ns: 57.5
       points.8.heading_deg: 180.0
       points.8.at_s: 6.04
-      points.8.largest_survived_Ns: 33.125
+      points.8.largest_survived_Ns: 29.0625
       points.9.heading_deg: 270.0
       points.9.at_s: 5.84
-      points.9.largest_survived_Ns: 17.5
+      points.9.largest_survived_Ns: 14.5312
       points.10.heading_deg: 270.0
       points.10.at_s: 5.94
-      points.10.largest_survived_Ns: 20.3125
+      points.10.largest_survived_Ns: 17.1875
       points.11.heading_deg: 270.0
       points.11.at_s: 6.04
-      points.11.largest_survived_Ns: 21.5625
+      points.11.largest_survived_Ns: 16.25
   sensing_map:
     command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2
     file: sweep.json

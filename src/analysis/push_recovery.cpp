@@ -60,6 +60,10 @@ bool stands(const Scenario& base, const ModelFile& model, const std::optional<Pu
 
 }  // namespace
 
+double probeEnd(double scenario_duration_s, double at_s, const PushRecoveryOptions& o) {
+    return o.horizon_s > 0 ? std::min(scenario_duration_s, at_s + o.duration_s + o.horizon_s) : scenario_duration_s;
+}
+
 std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const ModelFile& model, const PushRecoveryOptions& o) {
     if (sc.support != Support::Ground) throw InputError(sc.file, "push-recovery needs support: ground");
     std::vector<double> at = o.at_s;
@@ -69,7 +73,7 @@ std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const ModelFile&
             throw InputError("push-recovery: --at " + std::to_string(t) + " s is outside the scenario's " +
                              std::to_string(sc.duration_s) + " s");
     double last_end = 0;
-    for (double t : at) last_end = std::max(last_end, std::min(sc.duration_s, t + o.duration_s + o.horizon_s));
+    for (double t : at) last_end = std::max(last_end, probeEnd(sc.duration_s, t, o));
     if (!stands(sc, model, std::nullopt, last_end))
         throw InputError(sc.file, "falls (or diverges) without a push by t = " + std::to_string(last_end) + " s");
 
@@ -78,7 +82,7 @@ std::vector<PushRecoveryPoint> pushRecovery(const Scenario& sc, const ModelFile&
         for (double t : at) points.push_back({360.0 * d / o.directions, t, {}});
     auto job = [&](std::size_t i) {
         PushRecoveryPoint& p = points[i];
-        const double end = std::min(sc.duration_s, p.at_s + o.duration_s + o.horizon_s);
+        const double end = probeEnd(sc.duration_s, p.at_s, o);
         const double heading = p.heading_deg * M_PI / 180;
         p.result = bisectSurvival(
             [&](double J) { return stands(sc, model, horizontalPush(J, heading, p.at_s, o.duration_s), end); },
@@ -120,7 +124,7 @@ std::vector<SweepPlanCell> planPushRecovery(const std::string& path, const Scena
                 push["start_s"] = p.start_s;
                 push["duration_s"] = p.duration_s;
                 root["disturbances"].push_back(push);
-                root["duration_s"] = std::min(sc.duration_s, t + o.duration_s + o.horizon_s);
+                root["duration_s"] = probeEnd(sc.duration_s, t, o);
                 SweepPlanCell cell;
                 cell.index = cells.size();
                 cell.source = path;

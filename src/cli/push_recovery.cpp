@@ -129,8 +129,8 @@ Command addPushRecoveryCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--tolerance", a->opts.tolerance, "the bracket's final width, relative")
         ->check(finiteNumber(1e-4, 0.5))->capture_default_str();
-    cmd->add_option("--horizon", a->opts.horizon_s, "how long each probe runs after its push [s]")
-        ->check(finiteNumber(0.1, 600))->capture_default_str();
+    cmd->add_option("--horizon", a->opts.horizon_s, "how long each probe runs after its push [s] (default: to the scenario's end)")
+        ->check(finiteNumber(0.1, 600));
     cmd->add_option("--threads", a->opts.threads, "parallel probes")->check(CLI::Range(1, 64))->capture_default_str();
     cmd->add_option("--out", a->out, "folder for push_recovery.json and the figure (default renders/push_recovery_<name>/)");
     cmd->add_flag("--no-plot", a->no_plot, "skip the polar figure (no gnuplot needed)");

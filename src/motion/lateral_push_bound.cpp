@@ -42,6 +42,13 @@ double stanceSidePushBound(const LateralPushCase& c, const CrossStep& s) {
     return std::max(ankleImpulseBound(c), crossStepImpulseBound(c, s));
 }
 
+double steppingImpulseBound(const LateralPushCase& c, double landing_after_push_s, double reach_m) {
+    check(c);
+    if (!(landing_after_push_s >= 0 && reach_m > 0))
+        throw std::invalid_argument("stepping bound: the landing time must be >= 0 and the reach > 0");
+    return ankleImpulseBound(c) + impulsePerMetre(c) * reach_m * std::exp(-c.omega * landing_after_push_s);
+}
+
 double crossStepSwingLimit(double omega, double min_width_m, double max_width_m) {
     if (!(omega > 0 && min_width_m > 0 && max_width_m > 0))
         throw std::invalid_argument("cross step swing limit: omega and widths must be > 0");

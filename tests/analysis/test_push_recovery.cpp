@@ -1,7 +1,9 @@
 // Bisection of a survive/fall outcome on synthetic thresholds: bracketed to the tolerance, the
-// threshold inside the bracket; no fall up to the maximum; a first probe already past it.
+// threshold inside the bracket; no fall up to the maximum; a first probe already past it; where a
+// probe ends.
 #include "hydroleg/analysis/push_recovery.h"
 
+#include "approx.h"
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -79,4 +81,13 @@ TEST_CASE("push-recovery --plan writes one probe per heading, time and impulse, 
         CHECK(p.at("largest_survived_Ns").get<double>() < p.at("smallest_fell_Ns").get<double>());
     }
     fs::remove_all(d);
+}
+
+TEST_CASE("push-recovery's probes run to the scenario's end unless --horizon cuts them") {
+    PushRecoveryOptions o;  // the default: to the end (a walk can fall seconds after it caught a push)
+    CHECK(probeEnd(15.5, 5.94, o) == 15.5);
+    o.horizon_s = 3;  // the push's 0.1 s, then 3 s
+    CHECK_REL(probeEnd(15.5, 5.94, o), 9.04, 1e-12);
+    o.horizon_s = 20;  // never past the scenario's end
+    CHECK(probeEnd(15.5, 5.94, o) == 15.5);
 }

@@ -76,6 +76,13 @@ bool crossStepCatches(const LateralPushCase& k, const CrossStep& s, double J) {
     return st.c + st.v / k.omega <= landed_edge;
 }
 
+/// A step toward the push: p at the stance sole's edge until the landing; caught if the DCM is
+/// then inside the landed sole's far edge.
+bool stepCatches(const LateralPushCase& k, double landing_after_push_s, double reach_m, double J) {
+    const State st = integrate(k, pushed(k, J), landing_after_push_s, k.half_width_m, 0);
+    return st.c + st.v / k.omega <= reach_m + k.half_width_m;
+}
+
 double bisect(const std::function<bool(double)>& survives) {
     double lo = -200, hi = 200;  // [N·s]
     REQUIRE(survives(lo));
@@ -143,4 +150,39 @@ TEST_CASE("lateral push bound: the figures docs/robustness.md quotes for the shi
     CHECK_REL(bisect([&](double J) { return crossStepCatches(k, fast, J); }), 34.97, 2e-3);
     CHECK_REL(bisect([&](double J) { return crossStepCatches(k, shippedCrossStep(0.265), J); }), 32.0, 3e-3);
     CHECK_REL(bisect([&](double J) { return crossStepCatches(k, shippedCrossStep(0.45), J); }), 18.92, 2e-3);
+}
+
+TEST_CASE("lateral push bound: a step toward the push, its closed form against the integrated pendulum") {
+    for (const double L : {0.0, 0.12, 0.3}) {
+        for (const double reach : {0.25, 0.45}) {
+            LateralPushCase k = shippedWalk();
+            k.dcm_at_push_m = 0.0286;  // toward the swing foot, the DCM is 0.0286 m on the push's side
+            CAPTURE(L);
+            CAPTURE(reach);
+            CHECK_REL(steppingImpulseBound(k, L, reach), bisect([&](double J) { return stepCatches(k, L, reach, J); }), 1e-8);
+        }
+    }
+    CHECK_THROWS_AS(steppingImpulseBound(shippedWalk(), -0.1, 0.4), std::invalid_argument);
+}
+
+TEST_CASE("lateral push bound: the stepping figures docs/robustness.md quotes for the shipped walk") {
+    // toward the swing foot (max_width_m 0.45 from the stance sole), landing at the earliest
+    // (0.12 s) or at the plan's touchdown (6.34 s, 0.30 s after the push); forward and back with
+    // the sole's half length 0.15 m, the DCM 3.7 mm ahead of the stance sole's centre at 5.94 s
+    // (trajectory.csv's com_x and its rate), max_forward_m 0.40 and max_backward_m 0.25
+    LateralPushCase side = shippedWalk();
+    side.dcm_at_push_m = 0.0286;
+    LateralPushCase fwd = shippedWalk(), back = shippedWalk();
+    fwd.half_width_m = back.half_width_m = 0.15;
+    fwd.dcm_at_push_m = 0.0037;
+    back.dcm_at_push_m = -0.0037;
+    const auto numeric = [](const LateralPushCase& k, double L, double reach) {
+        return bisect([&](double J) { return stepCatches(k, L, reach, J); });
+    };
+    CHECK_REL(numeric(side, 0.12, 0.45), 76.5, 2e-3);
+    CHECK_REL(numeric(side, 0.30, 0.45), 43.9, 2e-3);
+    CHECK_REL(numeric(fwd, 0.12, 0.40), 110.5, 2e-3);
+    CHECK_REL(numeric(fwd, 0.30, 0.40), 81.6, 2e-3);
+    CHECK_REL(numeric(back, 0.12, 0.25), 89.9, 2e-3);
+    CHECK_REL(numeric(back, 0.30, 0.25), 71.8, 2e-3);
 }

@@ -1,5 +1,6 @@
-// The largest sideways push toward the stance side that a walker without crossing steps can
-// survive, by the linear inverted pendulum (issue 33's stance-side goal, docs/robustness.md).
+// The largest push a walker that balances on its ankles and steps can survive, by the linear
+// inverted pendulum: toward the stance side without crossing steps (issue 33's stance-side goal),
+// and toward a step (docs/robustness.md).
 //
 // Along the push, u from the stance sole's centre (u > 0 toward the push), the DCM ξ = c + ċ/ω
 // obeys ξ̇ = ω(ξ − p) + a, with p the centre of pressure and a = F / (M·ω) while a force F pushes.
@@ -15,6 +16,12 @@
 //     J ≤ J_ankle + M·ω²·d / (e − 1) · (w_max·e^(−ωS) − w_min)·e^(−ωL).
 //   The step adds to the ankle's push only if S < ln(w_max / w_min) / ω: a slower swing loses
 //   more to the divergence from the inner edge than the wider step gains.
+// - A step toward the push (the swing foot lands L after the push ends, at most w from the stance
+//   sole's centre along it, with p at the stance sole's edge toward the push meanwhile) catches
+//   the DCM if it is inside the landed sole's far edge, w + h:
+//     J ≤ M·ω²·d / (e − 1) · ((h − ξ0)·e + w·e^(−ωL)).
+//   The same along any axis: sideways toward the swing foot, or forward and back with h the
+//   sole's half length.
 // No rolling of the sole, no angular momentum about the mass centre: an upper bound for a walker
 // that steps and balances on its ankles.
 #pragma once
@@ -45,6 +52,11 @@ double crossStepImpulseBound(const LateralPushCase& c, const CrossStep& s);
 
 /// The largest push survived either way: max(J_ankle, the cross step's) [N·s].
 double stanceSidePushBound(const LateralPushCase& c, const CrossStep& s);
+
+/// The largest push a step toward it catches, the swing foot landing `landing_after_push_s` after
+/// the push ends at most `reach_m` from the stance sole's centre [N·s]; throws for the case's
+/// errors, a landing time < 0 or a reach ≤ 0.
+double steppingImpulseBound(const LateralPushCase& c, double landing_after_push_s, double reach_m);
 
 /// The longest swing for which the cross step adds to the ankle: ln(w_max / w_min) / ω [s].
 double crossStepSwingLimit(double omega, double min_width_m, double max_width_m);

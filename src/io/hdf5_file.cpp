@@ -34,7 +34,8 @@ namespace {
     X(H5Fflush) X(H5Fget_vfd_handle) X(H5Fopen) X(H5Fstart_swmr_write) \
     X(H5Gclose) X(H5Gcreate2) X(H5Gopen2) X(H5Lexists) \
     X(H5Pclose) X(H5Pcreate) X(H5Pset_chunk) X(H5Pset_deflate) \
-    X(H5Pset_fill_time) X(H5Pset_libver_bounds) X(H5Pset_link_creation_order) X(H5Pset_shuffle) \
+    X(H5Pset_fill_time) X(H5Pset_libver_bounds) X(H5Pset_link_creation_order) X(H5Pset_metadata_read_attempts) \
+    X(H5Pset_shuffle) \
     X(H5Sclose) X(H5Screate) X(H5Screate_simple) X(H5Sget_simple_extent_dims) \
     X(H5Tclose) X(H5Tcopy) X(H5Tset_cset) X(H5Tset_size) \
     X(H5dont_atexit) X(H5free_memory) X(H5open)
@@ -397,6 +398,8 @@ private:
     bool closed_ = false;
 };
 
+constexpr unsigned kSwmrReadAttempts = 24;
+
 /// `path` opened for reading: as a closed file, else as one a writer left in SWMR mode (a run
 /// killed mid-write); InputError when neither opens.
 Id openForReading(const std::string& path) {
@@ -405,7 +408,14 @@ Id openForReading(const std::string& path) {
     Id f(lib().H5Fopen(path.c_str(), kAccReadOnly, H5P_DEFAULT), lib().H5Fclose);
     if (!f.ok()) {
         lib().H5Eclear2(H5E_DEFAULT);
-        f = Id(lib().H5Fopen(path.c_str(), kAccReadOnly | kAccSwmrRead, H5P_DEFAULT), lib().H5Fclose);
+        // A SWMR reader retries a metadata read whose checksum fails, sleeping twice as long each
+        // time from 1 ns: HDF5's default of 100 tries never ends (a test hung 6 minutes on a file
+        // killed inside its flush, 2026-12-25). 24 tries sleep 17 ms in all (measured on that
+        // file: 26 took 0.07 s more): time for a live writer to finish an entry; a killed
+        // writer's torn entry never heals.
+        Id fapl(lib().H5Pcreate(lib().P_FILE_ACCESS), lib().H5Pclose);
+        lib().H5Pset_metadata_read_attempts(fapl, kSwmrReadAttempts);
+        f = Id(lib().H5Fopen(path.c_str(), kAccReadOnly | kAccSwmrRead, fapl), lib().H5Fclose);
     }
     if (!f.ok()) throw InputError(path, "not a readable HDF5 file (" + failureReason() + ")");
     return f;

@@ -1,8 +1,9 @@
 # walking_adaptive.yaml with its swinging legs undoing the estimator's pelvis roll and pitch
 # (swing_tilt_share: 1) and the step timing freer to move (timing_weight 0.1 against 10): pushed at
-# mid single support it survives 54.4 / 51.2 / 57.5 / 20.0 N·s forward / toward the swing side /
-# back / toward the stance side against walking_adaptive's 56.9 / 38.8 / 50.6 / 20.6, and its
-# 20 N·s stance-side twin falls (docs/robustness.md, tests/published.yaml's studies).
+# mid single support it survives 55.0 / 40.0 / 57.5 / 17.2 N·s forward / toward the swing side /
+# back / toward the stance side against walking_adaptive's 55.0 / 38.1 / 44.4 / 20.6 (each probe
+# run to the walk's end), and its 20 N·s stance-side twin falls (docs/robustness.md,
+# tests/published.yaml's studies).
 name: walking_adaptive_tilt
 model: ../models/hydroleg_humanoid.yaml
 duration_s: 15.5

@@ -1,7 +1,7 @@
 # The adaptive twin of scenarios/robustness/walk_push_backward.yaml: the same walk and disturbance with
 # motion.footsteps: adaptive (docs/walking.md, docs/robustness.md). Its header follows.
 # The shipped walk pushed backward at mid single support: 36 N·s (−x) on the pelvis origin over
-# 0.1 s at 5.94 s, the middle of the right leg's stance: past the fixed walk's 29.7 N·s (docs/robustness.md).
+# 0.1 s at 5.94 s, the middle of the right leg's stance: past the fixed walk's 28.4 N·s (docs/robustness.md).
 name: walk_push_backward_adaptive
 model: ../../../models/hydroleg_humanoid.yaml
 duration_s: 15.5

@@ -142,13 +142,16 @@ TEST_CASE("lateral push bound: the figures docs/robustness.md quotes for the shi
     // each against the integrated pendulum, not the closed form: 26.3 N·s for the ankle, the
     // swing limit 0.331 s (min_swing_s is 0.45, which catches 18.9 N·s), 35.0 N·s for a 0.30 s step out
     // at a 0.10 m least width, and the 32 N·s goal first reached by a 0.265 s step out at the
-    // walk's own widths
+    // walk's own widths (0.283 s if the swing foot is down 0.02 s after the push)
     const LateralPushCase k = shippedWalk();
     CHECK_REL(bisect([&](double J) { return ankleSurvives(k, J); }), 26.27, 2e-3);
     CHECK_REL(crossStepSwingLimit(k.omega, 0.14, 0.45), 0.3314, 2e-3);
     const CrossStep fast{0.12, 0.30, 0.10, 0.45};
     CHECK_REL(bisect([&](double J) { return crossStepCatches(k, fast, J); }), 34.97, 2e-3);
     CHECK_REL(bisect([&](double J) { return crossStepCatches(k, shippedCrossStep(0.265), J); }), 32.0, 3e-3);
+    // an answer during the push, the swing foot down 0.02 s after it: still a 0.283 s step out
+    const CrossStep soonest{0.02, 0.283, 0.14, 0.45};
+    CHECK_REL(bisect([&](double J) { return crossStepCatches(k, soonest, J); }), 32.0, 3e-3);
     CHECK_REL(bisect([&](double J) { return crossStepCatches(k, shippedCrossStep(0.45), J); }), 18.92, 2e-3);
 }
 

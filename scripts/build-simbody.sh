@@ -119,12 +119,11 @@ sed -i -e '2a #include "SimTKcommon/internal/hydroleg_small_lu_inverse.h"' \
 GENERATOR=()
 command -v ninja > /dev/null && GENERATOR=(-G Ninja)
 # build_simbody EXTRA_FLAGS INSTALL_PREFIX: Simbody in $WORK/build (the same folder both times, so
-# the second build finds the first's counts beside its objects)
+# the second build finds the first's counts beside its objects). The flags given last win over
+# CMAKE_ARGS's own.
 build_simbody() {
-  local args=("${CMAKE_ARGS[@]}")
-  args[1]="-DCMAKE_CXX_FLAGS=$FLAGS $1"
-  args[2]="-DCMAKE_C_FLAGS=$FLAGS $1"
-  cmake -S "$SRC" -B "$WORK/build" "${GENERATOR[@]}" -DCMAKE_INSTALL_PREFIX="$2" "${args[@]}" > "$WORK/cmake.log" 2>&1 \
+  cmake -S "$SRC" -B "$WORK/build" "${GENERATOR[@]}" -DCMAKE_INSTALL_PREFIX="$2" "${CMAKE_ARGS[@]}" \
+    "-DCMAKE_CXX_FLAGS=$FLAGS $1" "-DCMAKE_C_FLAGS=$FLAGS $1" > "$WORK/cmake.log" 2>&1 \
     || { cat "$WORK/cmake.log" >&2; exit 1; }
   cmake --build "$WORK/build" -j "$JOBS" > "$WORK/build.log" 2>&1 || { tail -50 "$WORK/build.log" >&2; exit 1; }
   cmake --install "$WORK/build" > /dev/null

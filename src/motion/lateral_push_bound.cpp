@@ -21,6 +21,11 @@ double impulsePerMetre(const LateralPushCase& c) {
     return c.mass_kg * c.omega * c.omega * c.push_s / (e - 1);
 }
 
+/// J_ankle plus what `metres` more of room, reached `after_s` after the push ends, catches
+double ankleAnd(const LateralPushCase& c, double metres, double after_s) {
+    return ankleImpulseBound(c) + impulsePerMetre(c) * metres * std::exp(-c.omega * after_s);
+}
+
 }  // namespace
 
 double ankleImpulseBound(const LateralPushCase& c) {
@@ -30,12 +35,10 @@ double ankleImpulseBound(const LateralPushCase& c) {
 }
 
 double crossStepImpulseBound(const LateralPushCase& c, const CrossStep& s) {
-    check(c);
     if (!(s.lift_after_push_s >= 0 && s.swing_s >= 0))
         throw std::invalid_argument("cross step: lift-off delay and swing must be >= 0");
     if (!(s.min_width_m > 0 && s.max_width_m > 0)) throw std::invalid_argument("cross step: widths must be > 0");
-    const double gain = s.max_width_m * std::exp(-c.omega * s.swing_s) - s.min_width_m;
-    return ankleImpulseBound(c) + impulsePerMetre(c) * gain * std::exp(-c.omega * s.lift_after_push_s);
+    return ankleAnd(c, s.max_width_m * std::exp(-c.omega * s.swing_s) - s.min_width_m, s.lift_after_push_s);
 }
 
 double stanceSidePushBound(const LateralPushCase& c, const CrossStep& s) {
@@ -43,10 +46,9 @@ double stanceSidePushBound(const LateralPushCase& c, const CrossStep& s) {
 }
 
 double steppingImpulseBound(const LateralPushCase& c, double landing_after_push_s, double reach_m) {
-    check(c);
     if (!(landing_after_push_s >= 0 && reach_m > 0))
         throw std::invalid_argument("stepping bound: the landing time must be >= 0 and the reach > 0");
-    return ankleImpulseBound(c) + impulsePerMetre(c) * reach_m * std::exp(-c.omega * landing_after_push_s);
+    return ankleAnd(c, reach_m, landing_after_push_s);
 }
 
 double crossStepSwingLimit(double omega, double min_width_m, double max_width_m) {

@@ -1,7 +1,7 @@
 // `hydroleg push-recovery`: the largest pelvis push a scenario survives, per direction and time.
 // Each probe is the scenario with one more push (disturbance/push.h) — horizontal, on the pelvis
-// origin, `duration_s` long — run as `hydroleg run` runs it, to the scenario's end (or `horizon_s` after the push); it
-// survives if it neither falls nor diverges. The impulse is found by bisection on that outcome,
+// origin, `duration_s` long — run as `hydroleg run` runs it, to the scenario's end (or
+// `horizon_s` after the push); it survives if it neither falls nor diverges. The impulse is found by bisection on that outcome,
 // taken to be monotone: doubling from `first_Ns` until a fall brackets it, then halving the
 // bracket to `tolerance` of its upper end. The (direction, time) points run in parallel on the
 // sweep's threads.
@@ -42,7 +42,7 @@ struct PushRecoveryOptions {
     double first_Ns = 20, max_Ns = 400;  ///< the first probe and the largest impulse tried [N·s]
     double tolerance = 0.02;       ///< the bracket's relative width at the end
     /// How long after the push a probe runs; 0: to the scenario's end. A walk can fall long after
-    /// it caught a push: 3 s took the shipped walks' falls 3.2 s after it for survivals [s]
+    /// it caught a push: with 3 s, the tilt walk's fall 3.16 s after one counted as survived [s]
     double horizon_s = 0;
     int threads = 2;
     bool progress = true;

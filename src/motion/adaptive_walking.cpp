@@ -464,6 +464,14 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
         st.ground = st.ground_from;  // the same floor
     // pressed onto the floor found (or kept) no faster than settle_mps, in settle_s at least
     st.settle_s = std::max(p_.adaptive.settle_s, std::abs(st.ground - st.land_z) / p_.adaptive.settle_mps);
+    // a new floor found (follow_floor) above where the sole was sent: the sole is up against it, and its
+    // target rises with the pelvis, over the pelvis's rise below. Raised in settle_s alone, the
+    // new stance leg was shortened by the floor's height in 50 ms, and on the 2° slope the robot
+    // rolled onto the stance sole's outer edge and fell (follow_floor, docs/robustness.md)
+    const double ds = p_.double_support_fraction * p_.step_period_s;
+    const double rise_s = ds + 0.5 * (p_.step_period_s - ds);
+    if (p_.adaptive.follow_floor && st.ground != st.ground_from && st.ground > st.land_z)
+        st.settle_s = std::max(st.settle_s, rise_s);
     const double early = s.touchdown_s - t;  // > 0 early; late only past late_after_s
     const Eigen::Vector2d moved = st.land_xy - s.to;
     // on time, where planned, on the floor it left: the plan stands. Not for a late foot: the
@@ -480,9 +488,8 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
     plan_.steps[i].to = st.land_xy;
     moveLater(i, moved, 0.0);
     // the next stance's pelvis height: the floor found, over the double support and half a swing
-    const double ds = p_.double_support_fraction * p_.step_period_s;
     const double now = pelvisHeight(t);
-    rise_ = Rise{t, now, st.ground, ds + 0.5 * (p_.step_period_s - ds)};
+    rise_ = Rise{t, now, st.ground, rise_s};
     for (std::size_t j = i + 1; j < steps_.size(); ++j)
         if (plan_.steps[j].left == s.left) {
             steps_[j].ground_from = st.ground;

@@ -319,3 +319,22 @@ TEST_CASE("swing_tilt_share after an early touchdown: the share the swing had is
     CHECK(after_fade == 0.0);        // once let go, the landed leg is the level walk's, bit for bit
     CHECK(worst_step < 5e-3);        // rad a tick: dropped at once, the old code stepped 0.05 rad here
 }
+
+TEST_CASE("follow_floor: a floor found above the sole on time rises with the pelvis, over the pelvis's rise, not in settle_s") {
+    GroundWalkingParams p = params(FootstepMode::Adaptive);
+    p.adaptive.follow_floor = true;
+    const AdaptiveWalkingMotion m = adaptive(p);
+    const double up = 0.02;  // the left ankle believed 2 cm higher than standing from its landing on (a 2 cm step)
+    walk(m, 3.6, [&](double t, MotionFeedback& in) {
+        if (t >= 2.8) in.ankle_z[0] = up;
+    });
+    const double ds = p.double_support_fraction * p.step_period_s, rise = ds + 0.5 * (p.step_period_s - ds);
+    // landed at the first tick from the planned touchdown (2.8 s) on: the tolerances are 1.5 ticks
+    // of the quintic smoothstep's steepest slope, 15/8 · 2 cm / rise
+    const double land = m.plan().steps[1].touchdown_s, tol = 1.5 * kTick * 15.0 / 8.0 * up / rise;
+    CHECK_ABS(m.footAt(true, land + 0.5 * rise).z(), 0.5 * up, tol);  // half way at half the rise
+    CHECK_ABS(m.pelvisPlan(land + 0.5 * rise).z() - m.pelvisPlan(0).z(), 0.5 * up, tol);  // with the pelvis
+    CHECK_ABS(m.footAt(true, land + rise + 2 * kTick).z(), up, 1e-12);
+    // raised in settle_s (50 ms) as before, the sole would be all the way up by 0.1 s
+    CHECK(m.footAt(true, land + 0.1).z() < 0.25 * up);
+}

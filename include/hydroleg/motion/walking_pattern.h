@@ -55,14 +55,16 @@ struct AdaptiveStepSettings {
     double late_after_s = 0.1;
     double reach_down_mps = 0.15, reach_down_m = 0.05;   ///< a late foot lowered, to this depth
     /// A landed foot is taken from where it touched to its floor (the one it left, or with
-    /// follow_floor the one found) in settle_s, or at settle_mps if that is slower. A pushed
+    /// follow_floor the one found) in settle_s, or at settle_mps if that is slower; onto a new
+    /// floor found above it, with the pelvis over the pelvis's rise (follow_floor). A pushed
     /// robot's swing foot touches up to centimetres above the plan's floor; taken down in 50 ms,
     /// the 3.3 cm after 20 N·s toward the stance side launched the robot off both feet. 0.2 m/s
     /// was the best of 0.15, 0.2, 0.25 and 0.3 against pushes at 5.94 s (docs/robustness.md) [s], [m/s]
     double settle_s = 0.05, settle_mps = 0.2;
     /// Whether a touchdown's floor sets the next stance's pelvis height and the foot's next lift
-    /// (off: measured to fell the 1 cm step up and the 2° slope that the walk survives without it,
-    /// docs/walking.md); a floor found within floor_band_m of the last is the same floor
+    /// (off: it fells the 1 cm step up that the walk survives without it, and takes 9 N·s off the
+    /// forward push threshold, docs/robustness.md); a floor found within floor_band_m of the last
+    /// is the same floor
     bool follow_floor = false;
     double floor_band_m = 0.005;       ///< [m]
     double early_confirm_s = 0.005;    ///< an early contact counts once it has lasted this long (a bounce does not) [s]

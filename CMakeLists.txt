@@ -38,6 +38,30 @@ set_source_files_properties(src/control/lqr.cpp src/control/output_feedback.cpp 
 # make test-sanitize: hydroleg_core, the CLI and the tests under AddressSanitizer and
 # UndefinedBehaviorSanitizer, in their own build folder (Simbody itself is not instrumented).
 option(HYDROLEG_SANITIZE "build with -fsanitize=address,undefined" OFF)
+
+# Link-time optimisation (GCC; `make build LTO=1`, docs/performance.md): hydroleg's objects,
+# like the Simbody that HYDROLEG_LTO=1 build-simbody.sh builds, carry GCC's intermediate code
+# beside their machine code, and the CLI and the Python module are linked through it, inlining
+# across hydroleg and Simbody: 10-11 % fewer instructions for the three benchmark trials, every
+# trial byte-identical (the same IEEE operations in the same order). The tests link the machine
+# code, so a change relinks them in seconds; the CLI's link takes about a minute. Off by default:
+# that Simbody takes 25 minutes to build instead of 14.
+option(HYDROLEG_LTO "link the CLI and the Python module with link-time optimisation" OFF)
+# GCC's linker plugin optimises fat objects at link time even without -flto, so the tests' and
+# the MuJoCo peer's links say -fno-lto and take their machine code: the tests relink in 7 s, not 50.
+set(HYDROLEG_LTO_LINK "")
+set(HYDROLEG_LTO_COMPILE "")
+set(HYDROLEG_NO_LTO_LINK "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(HYDROLEG_NO_LTO_LINK -fno-lto)
+  if(HYDROLEG_LTO AND NOT HYDROLEG_SANITIZE)
+    set(HYDROLEG_LTO_COMPILE -flto=auto -ffat-lto-objects)  # hydroleg_control, hydroleg_core, the CLI, the module
+    # -Wno-odr: the link sees Simbody's bundled IPOPT declare LAPACK's routines with other types
+    # than Simbody's own header, and two IPOPT classes of the same name; hydroleg never calls
+    # Simbody's optimizers
+    set(HYDROLEG_LTO_LINK -flto=auto -Wno-odr)
+  endif()
+endif()
 if(HYDROLEG_SANITIZE)
   # -O1, as AddressSanitizer's own docs advise (after the Release -O2, so it wins): the build took
   # 479 s instead of 652 s on 2 cores, its suite 263 s instead of about 250 (docs/testing.md)
@@ -103,7 +127,7 @@ add_library(hydroleg_control STATIC
 target_include_directories(hydroleg_control PUBLIC include)
 target_link_libraries(hydroleg_control PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM
   Threads::Threads)
-target_compile_options(hydroleg_control PRIVATE -Wall -Wextra)
+target_compile_options(hydroleg_control PRIVATE -Wall -Wextra ${HYDROLEG_LTO_COMPILE})
 # Precompiled headers: parsing Eigen, yaml-cpp, nlohmann/json and Simbody, done once per target
 # (summary.cpp alone 8.7 → 6.8 s; docs/testing.md, "How long CI takes"). Each file still
 # includes what it uses.
@@ -130,7 +154,7 @@ target_link_libraries(hydroleg_core PUBLIC hydroleg_control ${Simbody_LIBRARIES}
 target_include_directories(hydroleg_core PRIVATE ${OSMESA_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 set_source_files_properties(src/io/hdf5_file.cpp PROPERTIES
   COMPILE_DEFINITIONS "HYDROLEG_HDF5_LIBRARY=\"${HYDROLEG_HDF5_SO_REAL}\"")
-target_compile_options(hydroleg_core PRIVATE -Wall -Wextra)
+target_compile_options(hydroleg_core PRIVATE -Wall -Wextra ${HYDROLEG_LTO_COMPILE})
 target_precompile_headers(hydroleg_core PRIVATE ${HYDROLEG_PCH} <Simbody.h>)
 
 if(HYDROLEG_FUZZ)
@@ -150,6 +174,8 @@ add_executable(hydroleg
 target_link_libraries(hydroleg PRIVATE hydroleg_core)
 target_precompile_headers(hydroleg PRIVATE ${HYDROLEG_PCH} <Simbody.h> <CLI/CLI.hpp>)
 target_compile_definitions(hydroleg PRIVATE HYDROLEG_VERSION="${PROJECT_VERSION}")
+target_compile_options(hydroleg PRIVATE ${HYDROLEG_LTO_COMPILE})
+target_link_options(hydroleg PRIVATE ${HYDROLEG_LTO_LINK})
 
 # make bench's MuJoCo peer (bench/mujoco_peer.cpp): the same robot from our model files in
 # Debian's libmujoco-dev, built only where that is installed (install-deps.sh bench).
@@ -159,6 +185,7 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   add_executable(hydroleg_mujoco_peer bench/mujoco_peer.cpp)
   target_include_directories(hydroleg_mujoco_peer PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(hydroleg_mujoco_peer PRIVATE hydroleg_core ${MUJOCO_LIBRARY})
+  target_link_options(hydroleg_mujoco_peer PRIVATE ${HYDROLEG_NO_LTO_LINK})
 endif()
 
 enable_testing()
@@ -182,6 +209,8 @@ if(HYDROLEG_PYTHON)
                         LIBRARY_OUTPUT_DIRECTORY "${HYDROLEG_PYTHON_OUT}/hydroleg")
   target_link_libraries(hydroleg_python PRIVATE hydroleg_core)
   target_link_options(hydroleg_python PRIVATE -Wl,--exclude-libs,ALL)  # export only the module's init
+  target_compile_options(hydroleg_python PRIVATE ${HYDROLEG_LTO_COMPILE})
+  target_link_options(hydroleg_python PRIVATE ${HYDROLEG_LTO_LINK})
   set(HYDROLEG_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
   configure_file(python/hydroleg/_paths.py.in "${HYDROLEG_PYTHON_OUT}/hydroleg/_paths.py" @ONLY)
   foreach(f __init__.py __init__.pyi py.typed controllers.py env.py)

@@ -12,6 +12,10 @@ FUZZ_SECONDS ?= 600
 FUZZ_INPUTS ?= scenario model urdf
 
 BENCH_RUNS ?= 5
+# LTO=1: Simbody and hydroleg with link-time optimisation (its own Simbody cache, 25 min instead
+# of 14; the CLI and the module 10-11 % fewer instructions, every trial byte-identical;
+# docs/performance.md). Each `make build` sets it, so LTO=0 (the default) goes back.
+LTO ?= 0
 # Ninja where it is installed (install-deps.sh installs it): it compiles across targets at once,
 # where make builds one target at a time. Only a new build folder takes it; an old one keeps its own.
 export CMAKE_GENERATOR ?= $(if $(shell command -v ninja),Ninja,Unix Makefiles)
@@ -24,7 +28,7 @@ deps:
 # Simbody built from Debian's source with NDEBUG, static and position-independent, into a cache
 # linked from .deps/simbody (once per machine, profile-guided; 14 min on 2 cores with Ninja)
 simbody: deps
-	bash scripts/build-simbody.sh
+	HYDROLEG_LTO=$(LTO) bash scripts/build-simbody.sh
 
 # The replay page (hydroleg view): web/'s modules with three.js and uPlot from npm (pinned by
 # web/package-lock.json, installed by install-deps.sh's `npm ci`), bundled into $(BUILD_DIR)/web/.
@@ -32,7 +36,7 @@ web: deps
 	node web/build.mjs $(BUILD_DIR)/web
 
 build: simbody web
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_LTO=$(if $(filter 1,$(LTO)),ON,OFF)
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 demo: build

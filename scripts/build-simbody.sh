@@ -36,6 +36,13 @@ JOBS="${JOBS:-$(nproc)}"
 # the same IEEE operations in the same order; docs/performance.md).
 # No interposition: calls inside the library stay direct and inlinable, as in an executable.
 FLAGS="-O3 -DNDEBUG -fPIC -fno-semantic-interposition"
+# HYDROLEG_LTO=1 (`make build LTO=1`): link-time optimisation. Each object carries GCC's
+# intermediate code beside its machine code (fat), so the CLI and the Python module, linked with
+# -flto (CMakeLists.txt's HYDROLEG_LTO), inline across Simbody and hydroleg, and the tests link the
+# machine code. The same IEEE operations in the same order: every trial byte-identical; 10-11 %
+# fewer instructions (docs/performance.md). Its own cache (the flags are in the key); it takes
+# about 25 minutes instead of 14, which is why it is not the default (CI's 30 minutes).
+if [ "${HYDROLEG_LTO:-0}" = 1 ]; then FLAGS="$FLAGS -flto=auto -ffat-lto-objects"; fi
 LINK_NAME=simbody
 PGO_GENERATE="-fprofile-generate -fprofile-update=prefer-atomic"
 PGO_USE="-fprofile-use -fprofile-partial-training -Wno-missing-profile"
@@ -98,7 +105,7 @@ fetch_source() {
 
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
-echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 14 minutes on 2 cores with Ninja: twice, and a hydroleg to train it)" >&2
+echo "build-simbody: Simbody $VERSION (Debian's source package simbody $PACKAGE_VERSION, through apt) into $PREFIX (about 14 minutes on 2 cores with Ninja, 25 with HYDROLEG_LTO=1: twice, and a hydroleg to train it)" >&2
 start=$(date +%s)
 fetch_source
 echo "$SHA256  $WORK/$TARBALL" | sha256sum -c --quiet -
@@ -131,7 +138,7 @@ build_simbody() {
 echo "build-simbody: 1/3 Simbody instrumented" >&2
 build_simbody "$PGO_GENERATE" "$WORK/instrumented"
 echo "build-simbody: 2/3 a hydroleg against it, running $PGO_TRAINING" >&2
-cmake -S "$ROOT" -B "$WORK/trainer" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SIMBODY_PREFIX="$WORK/instrumented" \
+cmake -S "$ROOT" -B "$WORK/trainer" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release -DHYDROLEG_SIMBODY_PREFIX="$WORK/instrumented" -DHYDROLEG_LTO=OFF \
   "-DCMAKE_EXE_LINKER_FLAGS=-fprofile-generate" > "$WORK/trainer.log" 2>&1 || { cat "$WORK/trainer.log" >&2; exit 1; }
 cmake --build "$WORK/trainer" -j "$JOBS" --target hydroleg >> "$WORK/trainer.log" 2>&1 || { tail -50 "$WORK/trainer.log" >&2; exit 1; }
 for trial in $PGO_TRAINING; do

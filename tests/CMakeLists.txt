@@ -23,6 +23,8 @@ add_executable(hydroleg_tests
   test_fuzz_regressions.cpp ${PROJECT_SOURCE_DIR}/fuzz/loader_probe.cpp
 )
 target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
+# the machine code of the fat objects (CMakeLists.txt's HYDROLEG_LTO): a change relinks in seconds
+target_link_options(hydroleg_tests PRIVATE ${HYDROLEG_NO_LTO_LINK})
 target_precompile_headers(hydroleg_tests PRIVATE ${HYDROLEG_PCH} <Simbody.h> <doctest/doctest.h>)
 set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)  # doctest's main: its config first
 set_source_files_properties(control/test_zmp_pendulum.cpp control/test_lqr.cpp control/test_delay_predictor.cpp motion/test_lateral_push_bound.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # Eigen's code: alone

@@ -464,10 +464,10 @@ void AdaptiveWalkingMotion::land(int i, double t, const MotionFeedback& in) cons
         st.ground = st.ground_from;  // the same floor
     // pressed onto the floor found (or kept) no faster than settle_mps, in settle_s at least
     st.settle_s = std::max(p_.adaptive.settle_s, std::abs(st.ground - st.land_z) / p_.adaptive.settle_mps);
-    // a new floor found (follow_floor) above where the sole was sent: the sole is up against it, and its
-    // target rises with the pelvis, over the pelvis's rise below. Raised in settle_s alone, the
-    // new stance leg was shortened by the floor's height in 50 ms, and on the 2° slope the robot
-    // rolled onto the stance sole's outer edge and fell (follow_floor, docs/robustness.md)
+    // a new floor found (follow_floor) above where the sole was sent: the sole is up against it,
+    // and its target rises with the pelvis, over the pelvis's rise below. Raised in settle_s
+    // alone, the new stance leg was shortened by the floor's height in 50 ms, and on the 2° slope
+    // the robot rolled onto the stance sole's outer edge and fell (docs/robustness.md)
     const double ds = p_.double_support_fraction * p_.step_period_s;
     const double rise_s = ds + 0.5 * (p_.step_period_s - ds);
     if (p_.adaptive.follow_floor && st.ground != st.ground_from && st.ground > st.land_z)

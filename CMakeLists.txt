@@ -118,11 +118,11 @@ add_library(hydroleg_control STATIC
   src/sensors/sensor_models.cpp src/sensors/sensor_settings.cpp src/sensors/sensor_suite.cpp
   src/contact/contact_laws.cpp src/contact/hunt_crossley.cpp src/contact/kelvin_voigt.cpp src/contact/ground_contact.cpp src/contact/sole_pad.cpp src/contact/terrain.cpp src/contact/terrain_settings.cpp src/contact/zmp.cpp
   src/disturbance/disturbance_settings.cpp src/disturbance/push.cpp src/disturbance/sensor_fault.cpp src/disturbance/valve_fault.cpp
-  src/model/control_config.cpp src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp
+  src/model/control_config.cpp src/model/gain_table.cpp src/model/plant_scaling.cpp src/model/robot_model.cpp src/model/tree_kinematics.cpp src/model/tree_dynamics.cpp src/model/tree_joints.cpp
   src/control/controller_registry.cpp src/control/controller_settings.cpp src/control/eq5_controller.cpp src/control/mimo_lqr_controller.cpp src/control/gain_scheduler.cpp src/control/joint_controller.cpp src/control/local_joint_loop.cpp src/control/delay_predictor.cpp src/control/lqr.cpp src/control/output_feedback.cpp src/control/pid_controller.cpp src/control/preview_control.cpp src/control/qp_solver.cpp src/control/walking_stabilizer.cpp src/control/zmp_pendulum.cpp
   src/motion/adaptive_walking.cpp src/motion/ground_walking.cpp src/motion/leg_ik.cpp src/motion/swing_path.cpp src/motion/walk_plan.cpp src/motion/step_adjustment.cpp src/motion/lateral_push_bound.cpp src/motion/motion.cpp src/motion/motion_registry.cpp src/motion/motion_settings.cpp src/motion/walking_pattern.cpp src/motion/zmp_motion.cpp
   src/estimation/base_estimator.cpp
-  src/stack/believed_state.cpp src/stack/control_stack.cpp
+  src/stack/believed_state.cpp src/stack/control_stack.cpp src/stack/tree_nominal_dynamics.cpp
 )
 target_include_directories(hydroleg_control PUBLIC include)
 target_link_libraries(hydroleg_control PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::URDFDOM

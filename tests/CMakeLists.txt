@@ -8,7 +8,7 @@ add_executable(hydroleg_tests
   control/test_eq5_controller.cpp control/test_pid_controller.cpp control/test_qp_solver.cpp control/test_mimo_lqr_controller.cpp control/test_gain_scheduler.cpp control/test_joint_controller.cpp control/test_local_joint_loop.cpp control/test_delay_predictor.cpp control/test_lqr.cpp control/test_output_feedback.cpp control/test_preview_control.cpp control/test_walking_stabilizer.cpp control/test_zmp_pendulum.cpp
   contact/test_ground_contact.cpp contact/test_hunt_crossley.cpp contact/test_sole_pad.cpp contact/test_terrain.cpp contact/test_touchdown.cpp
   disturbance/test_disturbance_settings.cpp disturbance/test_push.cpp disturbance/test_sensor_fault.cpp disturbance/test_valve_fault.cpp
-  model/test_control_config.cpp model/test_plant_scaling.cpp contact/test_zmp.cpp
+  model/test_control_config.cpp model/test_plant_scaling.cpp model/test_tree_dynamics.cpp contact/test_zmp.cpp
   motion/test_adaptive_walking.cpp motion/test_motion_registry.cpp motion/test_leg_ik.cpp motion/test_step_adjustment.cpp motion/test_lateral_push_bound.cpp motion/test_swing_path.cpp motion/test_motion.cpp motion/test_walking_pattern.cpp motion/test_walk_plan.cpp
   estimation/test_base_estimator.cpp
   stack/test_control_stack.cpp
@@ -27,7 +27,7 @@ target_link_libraries(hydroleg_tests PRIVATE hydroleg_core)
 target_link_options(hydroleg_tests PRIVATE ${HYDROLEG_NO_LTO_LINK})
 target_precompile_headers(hydroleg_tests PRIVATE ${HYDROLEG_PCH} <Simbody.h> <doctest/doctest.h>)
 set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)  # doctest's main: its config first
-set_source_files_properties(control/test_zmp_pendulum.cpp control/test_lqr.cpp control/test_delay_predictor.cpp motion/test_lateral_push_bound.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # Eigen's code: alone
+set_source_files_properties(control/test_zmp_pendulum.cpp control/test_lqr.cpp control/test_delay_predictor.cpp motion/test_lateral_push_bound.cpp model/test_tree_dynamics.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # Eigen's code: alone
 target_include_directories(hydroleg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(hydroleg_tests PRIVATE
   HYDROLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -536,7 +536,7 @@ trials:
     walking.distance_m: 1.45351
     walking.zmp_inside_share: 0.990581
     walking.min_zmp_margin_m: -0.000191115
-    walking.max_foot_slip_m: 0.0950875
+    walking.max_foot_slip_m: 0.0950876
     walking.peak_foot_fz_N: 1883.68
     walking.stance_max_abs_error_rad: 0.0277845
     walking.stance_worst_mean_abs_error_rad: 0.00509727
@@ -592,8 +592,8 @@ trials:
   robustness/walk_push_stance:
     fell: true
     fall_time_s: 8.109
-    worst_max_abs_error_rad: 0.0547663
-    worst_mean_abs_error_rad: 0.00384723
+    worst_max_abs_error_rad: 0.0547672
+    worst_mean_abs_error_rad: 0.00384722
     zmp_y_range_m.0: -0.32767
     zmp_y_range_m.1: 0.28683
     blend_crossings.left: 5
@@ -602,15 +602,15 @@ trials:
     walking.bounces: 2
     walking.distance_m: 0.589615
     walking.zmp_inside_share: 0.944919
-    walking.min_zmp_margin_m: -0.0133349
-    walking.max_foot_slip_m: 0.0504231
-    walking.peak_foot_fz_N: 1308.65
-    walking.stance_max_abs_error_rad: 0.0547663
-    walking.stance_worst_mean_abs_error_rad: 0.00659507
-    walking.swing_max_abs_error_rad: 0.0495746
-    estimator.position_rms_m: 0.0223398
-    estimator.velocity_rms_mps: 0.0550796
-    estimator.tilt_rms_rad: 0.00169534
+    walking.min_zmp_margin_m: -0.0133394
+    walking.max_foot_slip_m: 0.0504209
+    walking.peak_foot_fz_N: 1308.64
+    walking.stance_max_abs_error_rad: 0.0547672
+    walking.stance_worst_mean_abs_error_rad: 0.00659514
+    walking.swing_max_abs_error_rad: 0.0495744
+    estimator.position_rms_m: 0.0223394
+    estimator.velocity_rms_mps: 0.0550788
+    estimator.tilt_rms_rad: 0.00169554
   robustness/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.00990156
@@ -637,113 +637,113 @@ trials:
   robustness/walk_slope_5_down:
     fell: true
     fall_time_s: 6.447
-    worst_max_abs_error_rad: 0.108321
+    worst_max_abs_error_rad: 0.108322
     worst_mean_abs_error_rad: 0.0103108
     zmp_y_range_m.0: -0.281178
-    zmp_y_range_m.1: 0.225785
+    zmp_y_range_m.1: 0.225787
     blend_crossings.left: 4
     blend_crossings.right: 4
     walking.touchdowns: 3
     walking.bounces: 3
-    walking.distance_m: 1.13333
+    walking.distance_m: 1.13335
     walking.zmp_inside_share: 0.880519
-    walking.min_zmp_margin_m: -0.0200066
-    walking.max_foot_slip_m: 0.146437
-    walking.peak_foot_fz_N: 1302.26
-    walking.stance_max_abs_error_rad: 0.053113
-    walking.stance_worst_mean_abs_error_rad: 0.00625282
-    walking.swing_max_abs_error_rad: 0.108321
-    estimator.position_rms_m: 0.0480022
-    estimator.velocity_rms_mps: 0.103418
-    estimator.tilt_rms_rad: 0.00192238
+    walking.min_zmp_margin_m: -0.0200065
+    walking.max_foot_slip_m: 0.146453
+    walking.peak_foot_fz_N: 1303.23
+    walking.stance_max_abs_error_rad: 0.0531131
+    walking.stance_worst_mean_abs_error_rad: 0.00625243
+    walking.swing_max_abs_error_rad: 0.108322
+    estimator.position_rms_m: 0.0480036
+    estimator.velocity_rms_mps: 0.103424
+    estimator.tilt_rms_rad: 0.0019226
   robustness/walk_slope_5_up:
     fell: true
     fall_time_s: 7.709
-    worst_max_abs_error_rad: 0.0893716
-    worst_mean_abs_error_rad: 0.00580985
-    zmp_y_range_m.0: -0.268849
+    worst_max_abs_error_rad: 0.0893259
+    worst_mean_abs_error_rad: 0.00580784
+    zmp_y_range_m.0: -0.268848
     zmp_y_range_m.1: 0.30611
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 4
     walking.bounces: 2
-    walking.distance_m: 0.17661
+    walking.distance_m: 0.176978
     walking.zmp_inside_share: 0.898358
-    walking.min_zmp_margin_m: -0.00266389
-    walking.max_foot_slip_m: 0.120487
-    walking.peak_foot_fz_N: 1752.07
-    walking.stance_max_abs_error_rad: 0.0262826
-    walking.stance_worst_mean_abs_error_rad: 0.00583731
-    walking.swing_max_abs_error_rad: 0.0893716
-    estimator.position_rms_m: 0.0305896
-    estimator.velocity_rms_mps: 0.0622314
-    estimator.tilt_rms_rad: 0.0014265
+    walking.min_zmp_margin_m: -0.00266393
+    walking.max_foot_slip_m: 0.120431
+    walking.peak_foot_fz_N: 1752.04
+    walking.stance_max_abs_error_rad: 0.0262699
+    walking.stance_worst_mean_abs_error_rad: 0.00583576
+    walking.swing_max_abs_error_rad: 0.0893259
+    estimator.position_rms_m: 0.0305793
+    estimator.velocity_rms_mps: 0.0622024
+    estimator.tilt_rms_rad: 0.00142581
   robustness/walk_step_down:
     fell: true
-    fall_time_s: 10.192
-    worst_max_abs_error_rad: 0.0518985
-    worst_mean_abs_error_rad: 0.00244956
+    fall_time_s: 10.195
+    worst_max_abs_error_rad: 0.0520981
+    worst_mean_abs_error_rad: 0.0024592
     zmp_y_range_m.0: -0.308579
-    zmp_y_range_m.1: 0.283426
+    zmp_y_range_m.1: 0.28341
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 7
     walking.bounces: 8
-    walking.distance_m: 1.31018
-    walking.zmp_inside_share: 0.934871
-    walking.min_zmp_margin_m: -0.00837704
-    walking.max_foot_slip_m: 0.0306686
-    walking.peak_foot_fz_N: 1784.68
-    walking.stance_max_abs_error_rad: 0.0518985
-    walking.stance_worst_mean_abs_error_rad: 0.00496803
-    walking.swing_max_abs_error_rad: 0.0254332
-    estimator.position_rms_m: 0.0179612
-    estimator.velocity_rms_mps: 0.0366634
-    estimator.tilt_rms_rad: 0.00103028
+    walking.distance_m: 1.31282
+    walking.zmp_inside_share: 0.935424
+    walking.min_zmp_margin_m: -0.0115227
+    walking.max_foot_slip_m: 0.0307246
+    walking.peak_foot_fz_N: 1773.8
+    walking.stance_max_abs_error_rad: 0.0520981
+    walking.stance_worst_mean_abs_error_rad: 0.00499792
+    walking.swing_max_abs_error_rad: 0.0251939
+    estimator.position_rms_m: 0.0178743
+    estimator.velocity_rms_mps: 0.0366399
+    estimator.tilt_rms_rad: 0.00101475
   robustness/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.591
-    worst_max_abs_error_rad: 0.0698232
-    worst_mean_abs_error_rad: 0.00435461
+    worst_max_abs_error_rad: 0.0698247
+    worst_mean_abs_error_rad: 0.00435454
     zmp_y_range_m.0: -0.295209
-    zmp_y_range_m.1: 0.310727
+    zmp_y_range_m.1: 0.310726
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 7
     walking.bounces: 3
-    walking.distance_m: 1.71108
+    walking.distance_m: 1.71109
     walking.zmp_inside_share: 0.981909
     walking.min_zmp_margin_m: -0.0055867
-    walking.max_foot_slip_m: 0.056769
+    walking.max_foot_slip_m: 0.056773
     walking.peak_foot_fz_N: 1674.93
-    walking.stance_max_abs_error_rad: 0.047273
-    walking.stance_worst_mean_abs_error_rad: 0.00362484
-    walking.swing_max_abs_error_rad: 0.0698232
-    estimator.position_rms_m: 0.0122512
-    estimator.velocity_rms_mps: 0.0451982
-    estimator.tilt_rms_rad: 0.000948733
+    walking.stance_max_abs_error_rad: 0.0472749
+    walking.stance_worst_mean_abs_error_rad: 0.0036248
+    walking.swing_max_abs_error_rad: 0.0698247
+    estimator.position_rms_m: 0.0122501
+    estimator.velocity_rms_mps: 0.0451992
+    estimator.tilt_rms_rad: 0.000949169
   robustness/walk_step_up:
     fell: true
     fall_time_s: 10.528
-    worst_max_abs_error_rad: 0.0771791
-    worst_mean_abs_error_rad: 0.0049858
-    zmp_y_range_m.0: -0.27518
+    worst_max_abs_error_rad: 0.0771731
+    worst_mean_abs_error_rad: 0.00498554
+    zmp_y_range_m.0: -0.275182
     zmp_y_range_m.1: 0.281251
     blend_crossings.left: 10
     blend_crossings.right: 10
     walking.touchdowns: 7
     walking.bounces: 5
-    walking.distance_m: 1.9946
+    walking.distance_m: 1.99455
     walking.zmp_inside_share: 0.995521
-    walking.min_zmp_margin_m: -0.00819679
-    walking.max_foot_slip_m: 0.0514013
-    walking.peak_foot_fz_N: 1427.76
-    walking.stance_max_abs_error_rad: 0.0466101
-    walking.stance_worst_mean_abs_error_rad: 0.00589971
-    walking.swing_max_abs_error_rad: 0.0771791
-    estimator.position_rms_m: 0.0193243
-    estimator.velocity_rms_mps: 0.0489848
-    estimator.tilt_rms_rad: 0.0014364
+    walking.min_zmp_margin_m: -0.00807939
+    walking.max_foot_slip_m: 0.0513839
+    walking.peak_foot_fz_N: 1427.79
+    walking.stance_max_abs_error_rad: 0.0466089
+    walking.stance_worst_mean_abs_error_rad: 0.00589946
+    walking.swing_max_abs_error_rad: 0.0771731
+    estimator.position_rms_m: 0.0193229
+    estimator.velocity_rms_mps: 0.0489817
+    estimator.tilt_rms_rad: 0.00143634
   robustness/walk_step_up_3cm:
     fell: true
     fall_time_s: 8.652
@@ -769,8 +769,8 @@ trials:
   robustness/walk_uneven:
     fell: true
     fall_time_s: 7.382
-    worst_max_abs_error_rad: 0.106969
-    worst_mean_abs_error_rad: 0.00899004
+    worst_max_abs_error_rad: 0.106971
+    worst_mean_abs_error_rad: 0.0089901
     zmp_y_range_m.0: -0.284932
     zmp_y_range_m.1: 0.245898
     blend_crossings.left: 5
@@ -779,43 +779,43 @@ trials:
     walking.bounces: 3
     walking.distance_m: 1.47173
     walking.zmp_inside_share: 0.972392
-    walking.min_zmp_margin_m: -0.011888
-    walking.max_foot_slip_m: 0.0810187
-    walking.peak_foot_fz_N: 1389.75
-    walking.stance_max_abs_error_rad: 0.028432
-    walking.stance_worst_mean_abs_error_rad: 0.00697551
-    walking.swing_max_abs_error_rad: 0.106969
-    estimator.position_rms_m: 0.0408807
-    estimator.velocity_rms_mps: 0.101367
-    estimator.tilt_rms_rad: 0.00157788
+    walking.min_zmp_margin_m: -0.0118662
+    walking.max_foot_slip_m: 0.0810116
+    walking.peak_foot_fz_N: 1389.74
+    walking.stance_max_abs_error_rad: 0.0284313
+    walking.stance_worst_mean_abs_error_rad: 0.00697559
+    walking.swing_max_abs_error_rad: 0.106971
+    estimator.position_rms_m: 0.040879
+    estimator.velocity_rms_mps: 0.101362
+    estimator.tilt_rms_rad: 0.0015778
   robustness/adaptive/walk_push_backward:
     fell: false
     worst_max_abs_error_rad: 0.0279224
-    worst_mean_abs_error_rad: 0.00179168
+    worst_mean_abs_error_rad: 0.00179169
     zmp_y_range_m.0: -0.286976
-    zmp_y_range_m.1: 0.281268
+    zmp_y_range_m.1: 0.281269
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 6
     walking.distance_m: 1.97861
     walking.zmp_inside_share: 0.999249
-    walking.min_zmp_margin_m: -0.000156272
-    walking.max_foot_slip_m: 0.00469267
+    walking.min_zmp_margin_m: -0.000156273
+    walking.max_foot_slip_m: 0.00469277
     walking.peak_foot_fz_N: 1227.71
     walking.stance_max_abs_error_rad: 0.0181934
-    walking.stance_worst_mean_abs_error_rad: 0.00368756
+    walking.stance_worst_mean_abs_error_rad: 0.00368758
     walking.swing_max_abs_error_rad: 0.0155952
     smoothness.max_target_step_rad: 0.00231632
     smoothness.valve_second_difference_rms: 1999.62
-    estimator.position_rms_m: 0.0074695
-    estimator.velocity_rms_mps: 0.00664423
-    estimator.tilt_rms_rad: 0.00147495
+    estimator.position_rms_m: 0.00746955
+    estimator.velocity_rms_mps: 0.00664427
+    estimator.tilt_rms_rad: 0.0014751
   robustness/adaptive/walk_push_forward:
     fell: false
     worst_max_abs_error_rad: 0.0367242
-    worst_mean_abs_error_rad: 0.00148601
-    zmp_y_range_m.0: -0.270968
+    worst_mean_abs_error_rad: 0.0014861
+    zmp_y_range_m.0: -0.270971
     zmp_y_range_m.1: 0.26362
     blend_crossings.left: 11
     blend_crossings.right: 11
@@ -827,13 +827,13 @@ trials:
     walking.max_foot_slip_m: 0.00536663
     walking.peak_foot_fz_N: 3109.34
     walking.stance_max_abs_error_rad: 0.0194954
-    walking.stance_worst_mean_abs_error_rad: 0.0026654
+    walking.stance_worst_mean_abs_error_rad: 0.00266541
     walking.swing_max_abs_error_rad: 0.0126588
-    smoothness.max_target_step_rad: 0.00259931
+    smoothness.max_target_step_rad: 0.0025993
     smoothness.valve_second_difference_rms: 904.698
-    estimator.position_rms_m: 0.00824757
-    estimator.velocity_rms_mps: 0.00566729
-    estimator.tilt_rms_rad: 0.00128825
+    estimator.position_rms_m: 0.00824802
+    estimator.velocity_rms_mps: 0.00566724
+    estimator.tilt_rms_rad: 0.00128818
   robustness/adaptive/walk_push_lateral:
     fell: false
     worst_max_abs_error_rad: 0.0495544
@@ -860,7 +860,7 @@ trials:
   robustness/adaptive/walk_push_stance:
     fell: false
     worst_max_abs_error_rad: 0.0384955
-    worst_mean_abs_error_rad: 0.00167187
+    worst_mean_abs_error_rad: 0.00167186
     zmp_y_range_m.0: -0.279086
     zmp_y_range_m.1: 0.30254
     blend_crossings.left: 11
@@ -869,17 +869,17 @@ trials:
     walking.bounces: 8
     walking.distance_m: 2.05351
     walking.zmp_inside_share: 0.966244
-    walking.min_zmp_margin_m: -0.00438589
+    walking.min_zmp_margin_m: -0.00439643
     walking.max_foot_slip_m: 0.00785267
     walking.peak_foot_fz_N: 1679.66
     walking.stance_max_abs_error_rad: 0.0176983
-    walking.stance_worst_mean_abs_error_rad: 0.00290092
+    walking.stance_worst_mean_abs_error_rad: 0.00290093
     walking.swing_max_abs_error_rad: 0.0168541
     smoothness.max_target_step_rad: 0.00243568
     smoothness.valve_second_difference_rms: 1563.59
-    estimator.position_rms_m: 0.00775429
-    estimator.velocity_rms_mps: 0.00822677
-    estimator.tilt_rms_rad: 0.00110017
+    estimator.position_rms_m: 0.00775441
+    estimator.velocity_rms_mps: 0.00822687
+    estimator.tilt_rms_rad: 0.00110019
   robustness/adaptive/walk_slope:
     fell: false
     worst_max_abs_error_rad: 0.00990875
@@ -906,9 +906,9 @@ trials:
   robustness/adaptive/walk_slope_5_down:
     fell: true
     fall_time_s: 6.371
-    worst_max_abs_error_rad: 0.0796148
-    worst_mean_abs_error_rad: 0.00621977
-    zmp_y_range_m.0: -0.298944
+    worst_max_abs_error_rad: 0.0796134
+    worst_mean_abs_error_rad: 0.00621959
+    zmp_y_range_m.0: -0.298941
     zmp_y_range_m.1: 0.213583
     blend_crossings.left: 6
     blend_crossings.right: 6
@@ -916,15 +916,15 @@ trials:
     walking.bounces: 7
     walking.distance_m: 1.4715
     walking.zmp_inside_share: 0.895311
-    walking.min_zmp_margin_m: -0.0141791
-    walking.max_foot_slip_m: 0.021142
-    walking.peak_foot_fz_N: 2726.21
-    walking.stance_max_abs_error_rad: 0.0434767
-    walking.stance_worst_mean_abs_error_rad: 0.0047057
-    walking.swing_max_abs_error_rad: 0.0796148
-    estimator.position_rms_m: 0.0236209
-    estimator.velocity_rms_mps: 0.0504367
-    estimator.tilt_rms_rad: 0.00242116
+    walking.min_zmp_margin_m: -0.0142824
+    walking.max_foot_slip_m: 0.0211406
+    walking.peak_foot_fz_N: 2726.19
+    walking.stance_max_abs_error_rad: 0.0434826
+    walking.stance_worst_mean_abs_error_rad: 0.00470573
+    walking.swing_max_abs_error_rad: 0.0796134
+    estimator.position_rms_m: 0.0236212
+    estimator.velocity_rms_mps: 0.0504395
+    estimator.tilt_rms_rad: 0.00242105
   robustness/adaptive/walk_slope_5_up:
     fell: true
     fall_time_s: 7.687
@@ -949,48 +949,48 @@ trials:
     estimator.tilt_rms_rad: 0.00318076
   robustness/adaptive/walk_step_down:
     fell: true
-    fall_time_s: 10.824
-    worst_max_abs_error_rad: 0.070168
-    worst_mean_abs_error_rad: 0.00284202
+    fall_time_s: 10.826
+    worst_max_abs_error_rad: 0.0699517
+    worst_mean_abs_error_rad: 0.0028315
     zmp_y_range_m.0: -0.309483
-    zmp_y_range_m.1: 0.28927
+    zmp_y_range_m.1: 0.289305
     blend_crossings.left: 8
     blend_crossings.right: 8
     walking.touchdowns: 8
     walking.bounces: 7
-    walking.distance_m: 1.93268
-    walking.zmp_inside_share: 0.97203
-    walking.min_zmp_margin_m: -0.00937055
-    walking.max_foot_slip_m: 0.0338018
-    walking.peak_foot_fz_N: 1497.23
-    walking.stance_max_abs_error_rad: 0.0324909
-    walking.stance_worst_mean_abs_error_rad: 0.00475875
-    walking.swing_max_abs_error_rad: 0.070168
-    estimator.position_rms_m: 0.00657437
-    estimator.velocity_rms_mps: 0.0223256
-    estimator.tilt_rms_rad: 0.00136903
+    walking.distance_m: 1.93441
+    walking.zmp_inside_share: 0.972057
+    walking.min_zmp_margin_m: -0.0097071
+    walking.max_foot_slip_m: 0.0352233
+    walking.peak_foot_fz_N: 1496.87
+    walking.stance_max_abs_error_rad: 0.0340744
+    walking.stance_worst_mean_abs_error_rad: 0.00480647
+    walking.swing_max_abs_error_rad: 0.0699517
+    estimator.position_rms_m: 0.0065458
+    estimator.velocity_rms_mps: 0.0219849
+    estimator.tilt_rms_rad: 0.00136665
   robustness/adaptive/walk_step_down_3cm:
     fell: true
     fall_time_s: 8.618
-    worst_max_abs_error_rad: 0.0595303
-    worst_mean_abs_error_rad: 0.00308823
+    worst_max_abs_error_rad: 0.0595318
+    worst_mean_abs_error_rad: 0.0030882
     zmp_y_range_m.0: -0.296773
-    zmp_y_range_m.1: 0.251748
+    zmp_y_range_m.1: 0.251751
     blend_crossings.left: 6
     blend_crossings.right: 6
     walking.touchdowns: 7
     walking.bounces: 4
-    walking.distance_m: 1.70163
+    walking.distance_m: 1.70162
     walking.zmp_inside_share: 0.976453
     walking.min_zmp_margin_m: -0.00700236
-    walking.max_foot_slip_m: 0.033263
-    walking.peak_foot_fz_N: 1457.14
-    walking.stance_max_abs_error_rad: 0.033443
-    walking.stance_worst_mean_abs_error_rad: 0.00327119
-    walking.swing_max_abs_error_rad: 0.0578461
-    estimator.position_rms_m: 0.0097722
-    estimator.velocity_rms_mps: 0.0390245
-    estimator.tilt_rms_rad: 0.00117423
+    walking.max_foot_slip_m: 0.0332654
+    walking.peak_foot_fz_N: 1457.16
+    walking.stance_max_abs_error_rad: 0.033444
+    walking.stance_worst_mean_abs_error_rad: 0.00327118
+    walking.swing_max_abs_error_rad: 0.0578459
+    estimator.position_rms_m: 0.00977202
+    estimator.velocity_rms_mps: 0.0390241
+    estimator.tilt_rms_rad: 0.0011744
   robustness/adaptive/walk_step_up:
     fell: false
     worst_max_abs_error_rad: 0.0307966
@@ -1011,7 +1011,7 @@ trials:
     walking.swing_max_abs_error_rad: 0.0266083
     smoothness.max_target_step_rad: 0.00231632
     smoothness.valve_second_difference_rms: 2037.04
-    estimator.position_rms_m: 0.00914114
+    estimator.position_rms_m: 0.00914115
     estimator.velocity_rms_mps: 0.0050938
     estimator.tilt_rms_rad: 0.0014171
   robustness/adaptive/walk_step_up_3cm:
@@ -1039,25 +1039,25 @@ trials:
   robustness/adaptive/walk_uneven:
     fell: true
     fall_time_s: 7.855
-    worst_max_abs_error_rad: 0.127197
-    worst_mean_abs_error_rad: 0.00489454
+    worst_max_abs_error_rad: 0.127255
+    worst_mean_abs_error_rad: 0.0048952
     zmp_y_range_m.0: -0.285242
     zmp_y_range_m.1: 0.259035
     blend_crossings.left: 8
     blend_crossings.right: 8
     walking.touchdowns: 5
     walking.bounces: 11
-    walking.distance_m: 1.41779
+    walking.distance_m: 1.41778
     walking.zmp_inside_share: 0.970432
-    walking.min_zmp_margin_m: -0.0144758
-    walking.max_foot_slip_m: 0.0906536
+    walking.min_zmp_margin_m: -0.0145531
+    walking.max_foot_slip_m: 0.0906661
     walking.peak_foot_fz_N: 1428.62
     walking.stance_max_abs_error_rad: 0.0133622
     walking.stance_worst_mean_abs_error_rad: 0.00424868
-    walking.swing_max_abs_error_rad: 0.0417665
-    estimator.position_rms_m: 0.0198558
-    estimator.velocity_rms_mps: 0.0696196
-    estimator.tilt_rms_rad: 0.00189597
+    walking.swing_max_abs_error_rad: 0.0417696
+    estimator.position_rms_m: 0.0198598
+    estimator.velocity_rms_mps: 0.0696301
+    estimator.tilt_rms_rad: 0.00189638
   pid/in_air_walking:
     fell: false
     worst_max_abs_error_rad: 0.270242
@@ -1185,50 +1185,50 @@ trials:
     estimator.tilt_rms_rad: 0.000343377
   realistic/walking_adaptive:
     fell: false
-    worst_max_abs_error_rad: 0.00508313
-    worst_mean_abs_error_rad: 0.00111068
-    zmp_y_range_m.0: -0.250681
+    worst_max_abs_error_rad: 0.00507649
+    worst_mean_abs_error_rad: 0.00110987
+    zmp_y_range_m.0: -0.250692
     zmp_y_range_m.1: 0.251778
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 8
-    walking.distance_m: 2.11401
+    walking.distance_m: 2.1145
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0276388
-    walking.max_foot_slip_m: 0.00031391
-    walking.peak_foot_fz_N: 854.087
-    walking.stance_max_abs_error_rad: 0.00508313
-    walking.stance_worst_mean_abs_error_rad: 0.00233147
-    walking.swing_max_abs_error_rad: 0.00368996
+    walking.min_zmp_margin_m: 0.0276719
+    walking.max_foot_slip_m: 0.000318237
+    walking.peak_foot_fz_N: 852.522
+    walking.stance_max_abs_error_rad: 0.00507649
+    walking.stance_worst_mean_abs_error_rad: 0.00233245
+    walking.swing_max_abs_error_rad: 0.00370778
     smoothness.max_target_step_rad: 0.00231105
-    smoothness.valve_second_difference_rms: 2647.27
-    estimator.position_rms_m: 0.00358209
-    estimator.velocity_rms_mps: 0.00315777
-    estimator.tilt_rms_rad: 0.000939954
+    smoothness.valve_second_difference_rms: 2651.88
+    estimator.position_rms_m: 0.00348539
+    estimator.velocity_rms_mps: 0.00319659
+    estimator.tilt_rms_rad: 0.000940854
   realistic/walking_ground:
     fell: false
-    worst_max_abs_error_rad: 0.00508604
-    worst_mean_abs_error_rad: 0.00110934
-    zmp_y_range_m.0: -0.251168
+    worst_max_abs_error_rad: 0.00507099
+    worst_mean_abs_error_rad: 0.00111181
+    zmp_y_range_m.0: -0.250865
     zmp_y_range_m.1: 0.251713
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
     walking.bounces: 9
-    walking.distance_m: 2.11414
+    walking.distance_m: 2.11438
     walking.zmp_inside_share: 1.0
     walking.min_zmp_margin_m: 0.0275924
-    walking.max_foot_slip_m: 0.000321967
-    walking.peak_foot_fz_N: 853.931
-    walking.stance_max_abs_error_rad: 0.00508604
-    walking.stance_worst_mean_abs_error_rad: 0.00233215
-    walking.swing_max_abs_error_rad: 0.0036734
+    walking.max_foot_slip_m: 0.000317378
+    walking.peak_foot_fz_N: 853.879
+    walking.stance_max_abs_error_rad: 0.00507099
+    walking.stance_worst_mean_abs_error_rad: 0.0023379
+    walking.swing_max_abs_error_rad: 0.00368585
     smoothness.max_target_step_rad: 0.0023111
-    smoothness.valve_second_difference_rms: 2652.94
-    estimator.position_rms_m: 0.00338564
-    estimator.velocity_rms_mps: 0.00314713
-    estimator.tilt_rms_rad: 0.00093649
+    smoothness.valve_second_difference_rms: 2656.37
+    estimator.position_rms_m: 0.00339542
+    estimator.velocity_rms_mps: 0.00321008
+    estimator.tilt_rms_rad: 0.000954815
   realistic/walking_ground_eq5:
     fell: false
     worst_max_abs_error_rad: 0.0145255
@@ -1844,17 +1844,17 @@ studies:
       cells.21.worst_max_abs_error_rad: 0.00397911
       cells.21.worst_mean_abs_error_rad: 0.00210451
       cells.22.fell: false
-      cells.22.worst_max_abs_error_rad: 0.00508436
-      cells.22.worst_mean_abs_error_rad: 0.00111113
+      cells.22.worst_max_abs_error_rad: 0.00509484
+      cells.22.worst_mean_abs_error_rad: 0.00110611
       cells.23.fell: false
-      cells.23.worst_max_abs_error_rad: 0.00508313
-      cells.23.worst_mean_abs_error_rad: 0.00111068
+      cells.23.worst_max_abs_error_rad: 0.00507649
+      cells.23.worst_mean_abs_error_rad: 0.00110987
       cells.24.fell: false
-      cells.24.worst_max_abs_error_rad: 0.00511801
-      cells.24.worst_mean_abs_error_rad: 0.00110481
+      cells.24.worst_max_abs_error_rad: 0.00508847
+      cells.24.worst_mean_abs_error_rad: 0.00110758
       cells.25.fell: false
-      cells.25.worst_max_abs_error_rad: 0.00508604
-      cells.25.worst_mean_abs_error_rad: 0.00110934
+      cells.25.worst_max_abs_error_rad: 0.00507099
+      cells.25.worst_mean_abs_error_rad: 0.00111181
       cells.26.fell: true
       cells.26.fall_time_s: 4.888
       cells.27.fell: false

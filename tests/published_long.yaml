@@ -25,49 +25,50 @@ studies:
       monte_carlo.scenarios.2.fall_rate: 0.015
       monte_carlo.scenarios.2.fall_rate_wilson95.0: 0.00511424
       monte_carlo.scenarios.2.fall_rate_wilson95.1: 0.0431657
-      monte_carlo.scenarios.2.worst_max_abs_error_rad.p5: 0.00472668
-      monte_carlo.scenarios.2.worst_max_abs_error_rad.p50: 0.00514045
-      monte_carlo.scenarios.2.worst_max_abs_error_rad.p95: 0.0200803
-      monte_carlo.scenarios.3.falls: 3
-      monte_carlo.scenarios.3.fall_rate: 0.015
-      monte_carlo.scenarios.3.fall_rate_wilson95.0: 0.00511424
-      monte_carlo.scenarios.3.fall_rate_wilson95.1: 0.0431657
-      monte_carlo.scenarios.3.worst_max_abs_error_rad.p5: 0.00471662
-      monte_carlo.scenarios.3.worst_max_abs_error_rad.p50: 0.00513714
-      monte_carlo.scenarios.3.worst_max_abs_error_rad.p95: 0.0193323
+      monte_carlo.scenarios.2.worst_max_abs_error_rad.p5: 0.00471892
+      monte_carlo.scenarios.2.worst_max_abs_error_rad.p50: 0.00514266
+      monte_carlo.scenarios.2.worst_max_abs_error_rad.p95: 0.0186042
+      monte_carlo.scenarios.3.falls: 4
+      monte_carlo.scenarios.3.fall_rate: 0.02
+      monte_carlo.scenarios.3.fall_rate_wilson95.0: 0.00780443
+      monte_carlo.scenarios.3.fall_rate_wilson95.1: 0.0502871
+      monte_carlo.scenarios.3.worst_max_abs_error_rad.p5: 0.00471638
+      monte_carlo.scenarios.3.worst_max_abs_error_rad.p50: 0.00513329
+      monte_carlo.scenarios.3.worst_max_abs_error_rad.p95: 0.0177684
+      monte_carlo.scenarios.3.falls_follow.3.correlation_with_falling: -0.202411
   monte_carlo_local_loops:
     command: sweep scenarios/realistic/walking_ground.yaml scenarios/realistic/walking_adaptive.yaml --samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 --vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 --vary plant.actuator_c_scale=uniform:0.8:1.2 --set controller.local_rate_hz=5000
     file: sweep.json
     figures:
       monte_carlo.scenarios.0.falls: 0
       monte_carlo.scenarios.0.fall_rate_wilson95.1: 0.0188453
-      monte_carlo.scenarios.0.worst_max_abs_error_rad.p5: 0.004562
-      monte_carlo.scenarios.0.worst_max_abs_error_rad.p50: 0.00499234
-      monte_carlo.scenarios.0.worst_max_abs_error_rad.p95: 0.00565803
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p5: 0.00456038
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p50: 0.00499515
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p95: 0.00565561
       monte_carlo.scenarios.1.falls: 0
       monte_carlo.scenarios.1.fall_rate_wilson95.1: 0.0188453
-      monte_carlo.scenarios.1.worst_max_abs_error_rad.p5: 0.00456109
-      monte_carlo.scenarios.1.worst_max_abs_error_rad.p50: 0.00499448
-      monte_carlo.scenarios.1.worst_max_abs_error_rad.p95: 0.00565634
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p5: 0.00456019
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p50: 0.00499514
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p95: 0.00565445
   monte_carlo_delay_as_read:
     command: sweep scenarios/realistic/walking_ground.yaml scenarios/realistic/walking_adaptive.yaml --samples 200 --seed 2025 --vary plant.mass_scale=normal:1:0.05 --vary plant.actuator_a_scale=uniform:0.8:1.2 --vary plant.actuator_b_scale=uniform:0.8:1.2 --vary plant.actuator_c_scale=uniform:0.8:1.2 --set controller.predict_delay_ticks=0
     file: sweep.json
     figures:
-      monte_carlo.scenarios.0.falls: 66
-      monte_carlo.scenarios.0.fall_rate: 0.33
-      monte_carlo.scenarios.0.fall_rate_wilson95.0: 0.268574
-      monte_carlo.scenarios.0.fall_rate_wilson95.1: 0.397833
-      monte_carlo.scenarios.0.worst_max_abs_error_rad.p5: 0.00492462
-      monte_carlo.scenarios.0.worst_max_abs_error_rad.p50: 0.00543911
-      monte_carlo.scenarios.0.worst_max_abs_error_rad.p95: 0.0114173
-      monte_carlo.scenarios.0.falls_follow.1.correlation_with_falling: -0.628484
-      monte_carlo.scenarios.0.falls_follow.3.correlation_with_falling: 0.539979
-      monte_carlo.scenarios.1.falls: 65
-      monte_carlo.scenarios.1.fall_rate: 0.325
-      monte_carlo.scenarios.1.fall_rate_wilson95.0: 0.263916
-      monte_carlo.scenarios.1.fall_rate_wilson95.1: 0.39268
-      monte_carlo.scenarios.1.worst_max_abs_error_rad.p5: 0.00490974
-      monte_carlo.scenarios.1.worst_max_abs_error_rad.p50: 0.0054099
-      monte_carlo.scenarios.1.worst_max_abs_error_rad.p95: 0.0116824
-      monte_carlo.scenarios.1.falls_follow.1.correlation_with_falling: -0.621473
-      monte_carlo.scenarios.1.falls_follow.3.correlation_with_falling: 0.542733
+      monte_carlo.scenarios.0.falls: 65
+      monte_carlo.scenarios.0.fall_rate: 0.325
+      monte_carlo.scenarios.0.fall_rate_wilson95.0: 0.263916
+      monte_carlo.scenarios.0.fall_rate_wilson95.1: 0.39268
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p5: 0.0049194
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p50: 0.00545738
+      monte_carlo.scenarios.0.worst_max_abs_error_rad.p95: 0.0115687
+      monte_carlo.scenarios.0.falls_follow.1.correlation_with_falling: -0.628391
+      monte_carlo.scenarios.0.falls_follow.3.correlation_with_falling: 0.534184
+      monte_carlo.scenarios.1.falls: 66
+      monte_carlo.scenarios.1.fall_rate: 0.33
+      monte_carlo.scenarios.1.fall_rate_wilson95.0: 0.268574
+      monte_carlo.scenarios.1.fall_rate_wilson95.1: 0.397833
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p5: 0.00490693
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p50: 0.00545492
+      monte_carlo.scenarios.1.worst_max_abs_error_rad.p95: 0.0120858
+      monte_carlo.scenarios.1.falls_follow.1.correlation_with_falling: -0.628484
+      monte_carlo.scenarios.1.falls_follow.3.correlation_with_falling: 0.539979

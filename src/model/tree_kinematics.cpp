@@ -4,33 +4,12 @@
 
 namespace hydroleg {
 
-TreeKinematics::TreeKinematics(const UrdfTree& tree, const std::array<std::string, kNumJoints>& actuated) {
-    if (tree.links.size() != tree.joints.size() + 1)
-        throw std::invalid_argument("TreeKinematics: a tree has one joint per link but the root");
-    auto linkIndex = [&](const std::string& name) {
-        for (std::size_t i = 0; i < tree.links.size(); ++i)
-            if (tree.links[i].name == name) return int(i);
-        throw std::invalid_argument("TreeKinematics: no link " + name);
-    };
+TreeKinematics::TreeKinematics(const UrdfTree& tree, const std::array<std::string, kNumJoints>& actuated)
+    : joints_(treeJoints(tree, actuated, "TreeKinematics")) {
     for (const UrdfLink& l : tree.links) {
         mass_.push_back(l.mass);
         com_.push_back(l.com);
         total_mass_ += l.mass;
-    }
-    for (std::size_t i = 0; i < tree.joints.size(); ++i) {
-        const UrdfJoint& j = tree.joints[i];
-        if (linkIndex(j.child) != int(i) + 1) throw std::invalid_argument("TreeKinematics: links out of joint order");
-        Joint k;
-        k.parent = linkIndex(j.parent);
-        if (k.parent > int(i)) throw std::invalid_argument("TreeKinematics: a parent after its child");
-        k.origin = Eigen::Isometry3d::Identity();
-        k.origin.linear() = j.origin_R;
-        k.origin.translation() = j.origin_xyz;
-        k.axis = j.axis.normalized();
-        if (j.revolute)
-            for (std::size_t a = 0; a < actuated.size(); ++a)
-                if (actuated[a] == j.name) k.angle = int(a);
-        joints_.push_back(k);
     }
     if (!(total_mass_ > 0)) throw std::invalid_argument("TreeKinematics: the tree has no mass");
 }
@@ -39,9 +18,12 @@ void TreeKinematics::linkPoses(const std::array<double, kNumJoints>& q, std::vec
     X.resize(joints_.size() + 1);
     X[0].setIdentity();
     for (std::size_t i = 0; i < joints_.size(); ++i) {
-        const Joint& j = joints_[i];
-        X[i + 1] = X[j.parent] * j.origin;
-        if (j.angle >= 0) X[i + 1].linear() *= Eigen::AngleAxisd(q[j.angle], j.axis).toRotationMatrix();
+        const TreeJoint& j = joints_[i];
+        const Eigen::Isometry3d& P = X[j.parent];
+        X[i + 1].translation() = P.translation() + P.linear() * j.origin_p;
+        const Eigen::Matrix3d R = j.turned ? Eigen::Matrix3d(P.linear() * j.origin_R) : P.linear();
+        X[i + 1].linear() = j.angle >= 0 ? j.axis.turned(R, q[j.angle]) : R;
+        X[i + 1].makeAffine();
     }
 }
 
@@ -69,9 +51,9 @@ std::array<double, kNumJoints> TreeKinematics::holdingTorques(const std::array<d
     }
     std::array<double, kNumJoints> tau{};
     for (std::size_t i = 0; i < joints_.size(); ++i) {
-        const Joint& j = joints_[i];
+        const TreeJoint& j = joints_[i];
         if (j.angle < 0) continue;
-        const Eigen::Vector3d p = X[i + 1].translation(), axis = X[i + 1].linear() * j.axis;
+        const Eigen::Vector3d p = X[i + 1].translation(), axis = X[i + 1].linear() * j.axis.axis;
         tau[j.angle] = -axis.dot((s[i + 1] - m[i + 1] * p).cross(g));  // gravity's moment, held
     }
     return tau;

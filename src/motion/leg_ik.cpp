@@ -5,16 +5,6 @@
 
 namespace hydroleg {
 
-Eigen::Matrix3d rotX(double a) {
-    return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
-}
-Eigen::Matrix3d rotY(double a) {
-    return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
-}
-Eigen::Matrix3d rotZ(double a) {
-    return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
 FootPose legForwardKinematics(const LegGeometry& g, const LegAngles& q) {
     const Eigen::Matrix3d R_hip = rotZ(q[0]) * rotX(q[1]) * rotY(q[2]);
     const Eigen::Vector3d knee = g.hip_in_pelvis + R_hip * Eigen::Vector3d(0, 0, -g.thigh_m);

@@ -20,7 +20,7 @@ JointControllerHandler::JointControllerHandler(const Humanoid& robot, const Nomi
                                                double local_rate_hz, LocalFeedback local_feedback)
     : PeriodicEventHandler(1.0 / rate_hz),
       robot_(robot),
-      dynamics_(nominal),
+      dynamics_(nominal.model(), nominal.support() == Support::Ground, weldedPelvisPose(nominal.humanoid())),
       tick_s_(1.0 / rate_hz),
       observer_(observer),
       contact_state_{ContactHysteresis(robot.model().contact_on_N, robot.model().contact_off_N, true),

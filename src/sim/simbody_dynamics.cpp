@@ -5,14 +5,21 @@ namespace hydroleg {
 
 using namespace SimTK;
 
-SimbodyNominalDynamics::SimbodyNominalDynamics(const NominalHumanoid& nominal) : nominal_(nominal.humanoid()) {
-    nominal_.system().realizeTopology();
-    s_ = nominal_.system().getDefaultState();
-    nominal_.system().realize(s_, Stage::Position);
-    const Transform& X = nominal_.pelvis().getBodyTransform(s_);
-    welded_.position = toEigen(X.p());
+PelvisPose weldedPelvisPose(const Humanoid& robot) {
+    robot.system().realizeTopology();
+    State s = robot.system().getDefaultState();
+    robot.system().realize(s, Stage::Position);
+    const Transform& X = robot.pelvis().getBodyTransform(s);
+    PelvisPose welded;
+    welded.position = toEigen(X.p());
     const Quaternion q = X.R().convertRotationToQuaternion();
-    welded_.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    welded.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    return welded;
+}
+
+SimbodyNominalDynamics::SimbodyNominalDynamics(const NominalHumanoid& nominal)
+    : nominal_(nominal.humanoid()), welded_(weldedPelvisPose(nominal.humanoid())) {
+    s_ = nominal_.system().getDefaultState();
 }
 
 const State& SimbodyNominalDynamics::state(const BelievedConfiguration& at, Stage stage) const {

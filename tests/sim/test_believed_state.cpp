@@ -5,6 +5,7 @@
 #include "shipped_model.h"
 #include "hydroleg/stack/believed_state.h"
 #include "hydroleg/sim/simbody_dynamics.h"
+#include "hydroleg/stack/tree_nominal_dynamics.h"
 #include "hydroleg/model/robot_model.h"
 #include "hydroleg/model/tree_kinematics.h"
 
@@ -63,7 +64,7 @@ TEST_CASE("the believed state of the exact readings and estimate is the plant's 
     Humanoid plant(model(), Support::Ground, 0);
     const NominalHumanoid nominal(model(), Support::Ground, 0);
     plant.system().realizeTopology();
-    const SimbodyNominalDynamics dynamics(nominal);
+    const TreeNominalDynamics dynamics(model(), true, weldedPelvisPose(nominal.humanoid()));  // as a run's
     BelievedState believed(model(), dynamics, true);
     std::mt19937_64 rng(7);
     for (int trial = 0; trial < 5; ++trial) {
@@ -91,20 +92,58 @@ TEST_CASE("the believed state of the exact readings and estimate is the plant's 
         const TreeKinematics tree(model().tree, jointNames());
         CHECK_ABS((tree.massCentre(c.read.angle) - plant.massCentre(scratch, c.read.angle, Eigen::Vector3d::Zero())).norm(),
                   0.0, 1e-12);
-        // the feed-forward: Simbody's inverse dynamics on the plant's own state (velocity terms
-        // included, so the base's angular velocity from the gyro counts)
+        // the feed-forward (the tree's Newton-Euler) against Simbody's inverse dynamics on the
+        // plant's own state (velocity terms included, so the base's angular velocity from the
+        // gyro counts)
         std::array<double, kNumJoints> accel{};
         for (int i = 0; i < kNumJoints; ++i) accel[i] = 2.0 * std::sin(1.0 + i);
         const Eigen::Vector3d pelvis_accel(0.3, -0.2, 0.5);
         const auto expected = plant.supportTorques(c.s, {0.7, 0.3}, pelvis_accel, accel);
         const auto got = believed.supportTorques({0.7, 0.3}, pelvis_accel, accel);
-        for (int i = 0; i < kNumJoints; ++i) CHECK_ABS(got[i], expected[i], 1e-9 * (1 + std::abs(expected[i])));
+        for (int i = 0; i < kNumJoints; ++i) CHECK_ABS(got[i], expected[i], 3e-13 * (1 + std::abs(expected[i])));  // observed 2.8e-14
+    }
+}
+
+TEST_CASE("the tree's feed-forward equals Simbody's on the nominal system: floating, on the ground unestimated, welded") {
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const Support support : {Support::Ground, Support::FixedPelvis}) {
+        const NominalHumanoid nominal(model(), support, 1.0);
+        const TreeNominalDynamics tree(model(), support == Support::Ground, weldedPelvisPose(nominal.humanoid()));
+        for (int trial = 0; trial < 6; ++trial) {
+            // a fresh one each time: Simbody's keeps the last pelvis it was given when the next
+            // configuration has none, the tree's takes the welded pose (both: at rest, upright)
+            const SimbodyNominalDynamics simbody(nominal);
+            CHECK_ABS((tree.weldedPelvis().position - simbody.weldedPelvis().position).norm(), 0.0, 0.0);
+            BelievedConfiguration at;
+            for (int i = 0; i < kNumJoints; ++i) at.angle[i] = 0.5 * u(rng), at.rate[i] = 2 * u(rng);
+            at.floating = support == Support::Ground && trial % 3 != 2;  // every third: no estimate
+            if (at.floating) {
+                at.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * u(rng), Eigen::Vector3d::UnitX()) *
+                                                    Eigen::AngleAxisd(0.3 * u(rng), Eigen::Vector3d::UnitY()) *
+                                                    Eigen::AngleAxisd(u(rng), Eigen::Vector3d::UnitZ()));
+                at.position = Eigen::Vector3d(u(rng), u(rng), 0.9);
+                at.velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+                at.angvel = Eigen::Vector3d(u(rng), u(rng), u(rng));
+            }
+            std::array<double, kNumJoints> accel{};
+            for (double& a : accel) a = 5 * u(rng);
+            const Eigen::Vector3d pelvis_accel(u(rng), u(rng), u(rng));
+            const double l = 0.5 + 0.5 * u(rng);
+            const auto expected = simbody.supportTorques(at, {l, 1 - l}, pelvis_accel, accel);
+            const auto got = tree.supportTorques(at, {l, 1 - l}, pelvis_accel, accel);
+            for (int i = 0; i < kNumJoints; ++i) {
+                CAPTURE(jointNames()[i]);
+                CAPTURE(trial);
+                CHECK_ABS(got[i], expected[i], 2e-13 * (1 + std::abs(expected[i])));  // observed 1.3e-14
+            }
+        }
     }
 }
 
 TEST_CASE("the believed feet follow the estimate: a base estimate 1 cm off moves them by 1 cm") {
     const NominalHumanoid nominal(model(), Support::Ground, 0);
-    const SimbodyNominalDynamics dynamics(nominal);
+    const TreeNominalDynamics dynamics(model(), true, weldedPelvisPose(nominal.humanoid()));
     BelievedState believed(model(), dynamics, true);
     SensorReadings read;
     BaseEstimate base;

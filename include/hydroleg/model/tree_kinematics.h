@@ -6,6 +6,7 @@
 #pragma once
 
 #include "hydroleg/model/robot_model.h"
+#include "hydroleg/model/tree_joints.h"
 #include "hydroleg/util/joints.h"
 
 #include <Eigen/Geometry>
@@ -32,13 +33,7 @@ public:
 private:
     /// Each link's pose in the root frame at q.
     void linkPoses(const std::array<double, kNumJoints>& q, std::vector<Eigen::Isometry3d>& X) const;
-    struct Joint {
-        int parent = 0;                          ///< link index of the parent
-        int angle = -1;                          ///< index into q (-1: held at 0)
-        Eigen::Isometry3d origin;                ///< the joint frame in the parent's
-        Eigen::Vector3d axis;                    ///< unit, joint frame
-    };
-    std::vector<Joint> joints_;                  ///< joints_[i] moves links[i + 1]
+    std::vector<TreeJoint> joints_;              ///< joints_[i] moves links[i + 1]
     std::vector<double> mass_;
     std::vector<Eigen::Vector3d> com_;           ///< in each link's frame
     double total_mass_ = 0;

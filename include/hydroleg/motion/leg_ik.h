@@ -17,6 +17,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <cmath>
 
 namespace hydroleg {
 
@@ -41,8 +42,19 @@ struct LegIkResult {
 LegIkResult legInverseKinematics(const LegGeometry& g, const FootPose& target,
                                  double ankle_yaw = 0.0);
 
-Eigen::Matrix3d rotX(double a);
-Eigen::Matrix3d rotY(double a);
-Eigen::Matrix3d rotZ(double a);
+/// Rotations about the frame's x, y and z axes, written out (Eigen's general axis-angle form
+/// puts (1 − cos a) + cos a on the axis's diagonal, not 1, and costs four times as much).
+inline Eigen::Matrix3d rotX(double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    return (Eigen::Matrix3d() << 1, 0, 0, 0, c, -s, 0, s, c).finished();
+}
+inline Eigen::Matrix3d rotY(double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    return (Eigen::Matrix3d() << c, 0, s, 0, 1, 0, -s, 0, c).finished();
+}
+inline Eigen::Matrix3d rotZ(double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    return (Eigen::Matrix3d() << c, -s, 0, s, c, 0, 0, 0, 1).finished();
+}
 
 }  // namespace hydroleg

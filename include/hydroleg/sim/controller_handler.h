@@ -9,6 +9,7 @@
 #include "hydroleg/stack/believed_state.h"
 #include "hydroleg/sim/humanoid.h"
 #include "hydroleg/sim/simbody_dynamics.h"
+#include "hydroleg/stack/tree_nominal_dynamics.h"
 #include "hydroleg/sim/scenario.h"
 #include "hydroleg/control/controller.h"
 #include "hydroleg/estimation/base_estimator.h"
@@ -145,7 +146,7 @@ private:
     void applyValves(SimTK::State& s, const std::array<double, kNumJoints>& valve) const;
 
     const Humanoid& robot_;
-    SimbodyNominalDynamics dynamics_;  ///< the nominal model's system, for the stack's belief
+    TreeNominalDynamics dynamics_;  ///< the nominal model's tree, for the stack's feed-forward
     double tick_s_;
     TickObserver* observer_;
     // The plant side's own memory (Simbody calls handlers through const methods):

@@ -1,7 +1,8 @@
 // The control stack's NominalDynamics (stack/nominal_dynamics.h) answered by the nominal model's
 // own Simbody system: the believed configuration written into a state of that system (never the
-// plant's) and Humanoid::supportTorques evaluated there. A realization costs about a third of the
-// rest of the controller's tick, so it happens only when the feed-forward asks.
+// plant's) and Humanoid::supportTorques evaluated there. Runs use the tree's own Newton-Euler
+// (stack/tree_nominal_dynamics.h), about a tenth of the instructions; this one is its reference,
+// the two held equal on random states by tests/sim/test_believed_state.cpp.
 #pragma once
 
 #include "hydroleg/sim/humanoid.h"
@@ -10,6 +11,9 @@
 #include <Simbody.h>
 
 namespace hydroleg {
+
+/// Where the model's system holds its pelvis when it is welded (its default state's pelvis).
+PelvisPose weldedPelvisPose(const Humanoid& robot);
 
 class SimbodyNominalDynamics final : public NominalDynamics {
 public:

@@ -34,9 +34,11 @@ long double scaled(double a, int shift) {
     return shift >= 0 ? static_cast<long double>(a) * kPow10[shift] : static_cast<long double>(a) / kPow10[-shift];
 }
 
+// n ≤ 9 digits of d (which has 9 readable past it), at out (which has 9 writable): copied as a
+// whole 9 and the end put after the n-th, cheaper than n byte copies.
 char* writeDigits(char* out, const char* d, int n) {
-    for (int i = 0; i < n; ++i) *out++ = d[i];
-    return out;
+    std::memcpy(out, d, kDigits);
+    return out + n;
 }
 
 }  // namespace
@@ -66,10 +68,17 @@ char* formatSignificant9(char* out, double v) {
     if (frac > 0.5L) ++digits;
     if (digits == 1000000000) digits = 100000000, ++e;  // 9.999999995e… rounds up a decade
 
-    char d[kDigits];  // the nine digits: the first, then four pairs from a table
-    d[0] = static_cast<char>('0' + digits / 100000000);
-    std::int64_t rest = digits % 100000000;
-    for (int pair = 3; pair >= 0; --pair, rest /= 100) std::memcpy(d + 1 + 2 * pair, kPairs + 2 * (rest % 100), 2);
+    // the nine digits: the first, then four pairs from a table, in 32-bit unsigned arithmetic
+    // (digits < 10^9), where a division by a constant is a multiply and a shift; zero-padded so
+    // that writeDigits may copy nine from any of the first ten
+    char d[2 * kDigits] = {};
+    const auto dig = static_cast<std::uint32_t>(digits);
+    d[0] = static_cast<char>('0' + dig / 100000000u);
+    const std::uint32_t rest = dig % 100000000u, hi = rest / 10000u, lo = rest % 10000u;
+    std::memcpy(d + 1, kPairs + 2 * (hi / 100u), 2);
+    std::memcpy(d + 3, kPairs + 2 * (hi % 100u), 2);
+    std::memcpy(d + 5, kPairs + 2 * (lo / 100u), 2);
+    std::memcpy(d + 7, kPairs + 2 * (lo % 100u), 2);
     int n = kDigits;  // significant digits left once trailing zeros go (as %g drops them)
     while (n > 1 && d[n - 1] == '0') --n;
 
@@ -90,9 +99,8 @@ char* formatSignificant9(char* out, double v) {
         if (n > e + 1) *out++ = '.', out = writeDigits(out, d + e + 1, n - e - 1);
         return out;
     }
-    *out++ = '0';  // 0.000ddd
-    *out++ = '.';
-    for (int i = 0; i < -e - 1; ++i) *out++ = '0';
+    std::memcpy(out, "0.000", 5);  // 0.000ddd: -e − 1 ≤ 3 zeros after the point
+    out += 2 + (-e - 1);
     return writeDigits(out, d, n);
 }
 

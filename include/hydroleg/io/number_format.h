@@ -1,5 +1,5 @@
 // The CSV's number format: nine significant digits exactly as printf's "%.9g" (and
-// std::to_chars(general, 9)) writes them, in a third of the time. The writer formats ~94
+// std::to_chars(general, 9)) writes them, in about a quarter of the time. The writer formats ~94
 // numbers per control tick, and std::to_chars with a precision was 13 % of an in-air run
 // (callgrind, docs/performance.md).
 #pragma once

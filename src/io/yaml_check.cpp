@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <algorithm>
 #include <vector>
@@ -109,6 +110,17 @@ std::vector<double> YamlField::asDoubles(std::size_t n) const {
 
 YamlMap::YamlMap(const YamlField& field) : field_(field) {
     if (!field_.node_.IsMap()) field_.fail("expected a mapping of keys");
+    // YAML forbids a key twice in one mapping; yaml-cpp keeps both and finds the first, so a
+    // scenario's second `timing_weight:` would be read as nothing at all
+    std::map<std::string, int> first_line;
+    for (const auto& kv : field_.node_) {
+        if (!kv.first.IsScalar()) continue;
+        const std::string key = kv.first.Scalar();
+        const auto [at, fresh] = first_line.emplace(key, kv.first.Mark().line + 1);
+        if (fresh) continue;
+        YamlField where(kv.first, field_.file_, field_.path_.empty() ? key : field_.path_ + "." + key);
+        where.fail("duplicate key '" + key + "' (first at line " + std::to_string(at->second) + ")");
+    }
 }
 
 namespace {

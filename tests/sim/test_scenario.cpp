@@ -111,6 +111,17 @@ TEST_CASE("unknown key: file, line, column and the key") {
     CHECK(errorOf(p) == p + ":9:1: colour: unknown key 'colour'");
 }
 
+TEST_CASE("a key given twice in one mapping: the second named, with the first's line") {
+    Scratch sc;
+    // at the top level, and nested (yaml-cpp keeps both and finds the first: the second was
+    // silently read as nothing)
+    const std::string top = sc.write("twice.yaml", validScenarioText() + "settle_s: 0.7\n");
+    CHECK(errorOf(top) == top + ":9:1: settle_s: duplicate key 'settle_s' (first at line 4)");
+    const std::string nested = sc.write(
+        "twice_nested.yaml", replaceLine(validScenarioText(), "fixed_mode: low", "fixed_mode: low, rate_hz: 500"));
+    CHECK(errorOf(nested) == nested + ":7:69: controller.rate_hz: duplicate key 'rate_hz' (first at line 7)");
+}
+
 TEST_CASE("misspelt nested key") {
     Scratch sc;
     const std::string p = sc.write(

@@ -1,9 +1,9 @@
 # walking_adaptive.yaml with its swinging legs undoing the estimator's pelvis roll and pitch
-# (swing_tilt_share: 1) and the step timing freer to move (timing_weight 0.1 against 10): pushed at
-# mid single support it survives 55.0 / 40.0 / 57.5 / 17.2 N·s forward / toward the swing side /
-# back / toward the stance side against walking_adaptive's 55.0 / 38.1 / 44.4 / 20.6 (each probe
-# run to the walk's end), and its 20 N·s stance-side twin falls (docs/robustness.md,
-# tests/published.yaml's studies).
+# (swing_tilt_share: 1), the step timing freer to move (timing_weight 0.3 against 10) and the
+# stabilizer's mass-centre term on (0.15 per metre, 2 s): pushed at mid single support it survives
+# 55.6 / 48.1 / 51.2 / 17.2 N·s forward / toward the swing side / back / toward the stance side
+# against walking_adaptive's 55.0 / 38.1 / 44.4 / 20.6 (each probe run to the walk's end), and its
+# 20 N·s stance-side twin falls (docs/robustness.md, tests/published.yaml's studies).
 name: walking_adaptive_tilt
 model: ../models/hydroleg_humanoid.yaml
 duration_s: 15.5
@@ -14,7 +14,7 @@ motion:
   footsteps: adaptive          # step position and timing from the believed DCM, sensed touchdowns (docs/walking.md)
   adaptive:
     swing_tilt_share: 1        # the swing leg undoes the believed pelvis tilt (docs/walking.md)
-    timing_weight: 0.1         # best of 0.03, 0.1, 0.3 and 10 with the share at 1 (docs/robustness.md)
+    timing_weight: 0.3         # with the mass-centre term below; 0.1 without it (docs/robustness.md)
   steps: 10
   step_length_m: 0.25
   step_period_s: 1.0
@@ -23,6 +23,8 @@ motion:
   leg_height_m: 0.70
   stabilizer_gain: -0.4        # pelvis shift per metre of ZMP error, low-passed (docs/walking.md)
   stabilizer_time_s: 0.5       # with the feed-forward; 0.2 s (walking_ground_eq5.yaml) leaves 0.0067 / 0.0029 rad in stance
+  stabilizer_com_gain: 0.15    # the believed mass centre pulled onto the preview plan: the swing side's
+  stabilizer_com_time_s: 2.0   #   caught push no longer sways back past the stance sole (docs/robustness.md)
 controller:
   rate_hz: 1000
   gain_switching: true

@@ -138,27 +138,27 @@ trials:
     estimator.tilt_rms_rad: 0.000591866
   walking_adaptive_tilt:
     fell: false
-    worst_max_abs_error_rad: 0.00497952
-    worst_mean_abs_error_rad: 0.00119413
-    zmp_y_range_m.0: -0.251205
-    zmp_y_range_m.1: 0.249742
+    worst_max_abs_error_rad: 0.00501757
+    worst_mean_abs_error_rad: 0.00119152
+    zmp_y_range_m.0: -0.251762
+    zmp_y_range_m.1: 0.250605
     blend_crossings.left: 9
     blend_crossings.right: 9
     walking.touchdowns: 10
-    walking.bounces: 6
-    walking.distance_m: 2.12141
+    walking.bounces: 7
+    walking.distance_m: 2.12405
     walking.zmp_inside_share: 1.0
-    walking.min_zmp_margin_m: 0.0278599
-    walking.max_foot_slip_m: 0.000274493
-    walking.peak_foot_fz_N: 818.201
-    walking.stance_max_abs_error_rad: 0.00497952
-    walking.stance_worst_mean_abs_error_rad: 0.00233055
-    walking.swing_max_abs_error_rad: 0.00348923
-    smoothness.max_target_step_rad: 0.00230985
-    smoothness.valve_second_difference_rms: 195.731
-    estimator.position_rms_m: 0.00232587
-    estimator.velocity_rms_mps: 0.00210076
-    estimator.tilt_rms_rad: 0.000627378
+    walking.min_zmp_margin_m: 0.0272591
+    walking.max_foot_slip_m: 0.000268617
+    walking.peak_foot_fz_N: 818.117
+    walking.stance_max_abs_error_rad: 0.00501757
+    walking.stance_worst_mean_abs_error_rad: 0.00234446
+    walking.swing_max_abs_error_rad: 0.00348277
+    smoothness.max_target_step_rad: 0.00231157
+    smoothness.valve_second_difference_rms: 195.718
+    estimator.position_rms_m: 0.00226874
+    estimator.velocity_rms_mps: 0.00212991
+    estimator.tilt_rms_rad: 0.000629179
   walking_ground:
     fell: false
     worst_max_abs_error_rad: 0.00496166
@@ -1597,37 +1597,37 @@ studies:
       points.0.largest_survived_Ns: 54.375
       points.1.heading_deg: 0.0
       points.1.at_s: 5.94
-      points.1.largest_survived_Ns: 55.0
+      points.1.largest_survived_Ns: 55.625
       points.2.heading_deg: 0.0
       points.2.at_s: 6.04
       points.2.largest_survived_Ns: 51.875
       points.3.heading_deg: 90.0
       points.3.at_s: 5.84
-      points.3.largest_survived_Ns: 48.125
+      points.3.largest_survived_Ns: 47.5
       points.4.heading_deg: 90.0
       points.4.at_s: 5.94
-      points.4.largest_survived_Ns: 40.0
+      points.4.largest_survived_Ns: 48.125
       points.5.heading_deg: 90.0
       points.5.at_s: 6.04
-      points.5.largest_survived_Ns: 35.625
+      points.5.largest_survived_Ns: 35.0
       points.6.heading_deg: 180.0
       points.6.at_s: 5.84
-      points.6.largest_survived_Ns: 38.125
+      points.6.largest_survived_Ns: 37.5
       points.7.heading_deg: 180.0
       points.7.at_s: 5.94
-      points.7.largest_survived_Ns: 57.5
+      points.7.largest_survived_Ns: 51.25
       points.8.heading_deg: 180.0
       points.8.at_s: 6.04
-      points.8.largest_survived_Ns: 29.0625
+      points.8.largest_survived_Ns: 28.4375
       points.9.heading_deg: 270.0
       points.9.at_s: 5.84
-      points.9.largest_survived_Ns: 14.5312
+      points.9.largest_survived_Ns: 14.6875
       points.10.heading_deg: 270.0
       points.10.at_s: 5.94
       points.10.largest_survived_Ns: 17.1875
       points.11.heading_deg: 270.0
       points.11.at_s: 6.04
-      points.11.largest_survived_Ns: 16.25
+      points.11.largest_survived_Ns: 16.5625
   sensing_map:
     command: sweep scenarios/in_air_walking.yaml scenarios/side_to_side_switching.yaml scenarios/side_to_side_fixed.yaml --set sensors.actuator_force.bandwidth_hz=100,200,500,1000,2000,5000 --set sensors.delay_ticks=0,1,2
     file: sweep.json

@@ -108,6 +108,10 @@ std::vector<double> YamlField::asDoubles(std::size_t n) const {
     return out;
 }
 
+std::string YamlMap::pathOf(const std::string& key) const {
+    return field_.path_.empty() ? key : field_.path_ + "." + key;
+}
+
 YamlMap::YamlMap(const YamlField& field) : field_(field) {
     if (!field_.node_.IsMap()) field_.fail("expected a mapping of keys");
     // YAML forbids a key twice in one mapping; yaml-cpp keeps both and finds the first, so a
@@ -118,7 +122,7 @@ YamlMap::YamlMap(const YamlField& field) : field_(field) {
         const std::string key = kv.first.Scalar();
         const auto [at, fresh] = first_line.emplace(key, kv.first.Mark().line + 1);
         if (fresh) continue;
-        YamlField where(kv.first, field_.file_, field_.path_.empty() ? key : field_.path_ + "." + key);
+        YamlField where(kv.first, field_.file_, pathOf(key));
         where.fail("duplicate key '" + key + "' (first at line " + std::to_string(at->second) + ")");
     }
 }
@@ -143,15 +147,14 @@ YamlField YamlMap::required(const std::string& key) {
         for (const auto& kv : field_.node_) {
             const std::string k = kv.first.Scalar();
             if (k != key && editDistance(k, key) <= 2) {
-                YamlField where(kv.first, field_.file_, field_.path_.empty() ? k : field_.path_ + "." + k);
+                YamlField where(kv.first, field_.file_, pathOf(k));
                 where.fail("unknown key '" + k + "' (did you mean '" + key + "'?)");
             }
         }
         field_.fail("missing required key '" + key + "'");
     }
     used_.insert(key);
-    return YamlField(field_.node_[key], field_.file_,
-                     field_.path_.empty() ? key : field_.path_ + "." + key);
+    return YamlField(field_.node_[key], field_.file_, pathOf(key));
 }
 
 bool YamlMap::has(const std::string& key) const {
@@ -176,8 +179,7 @@ void YamlMap::finish() const {
     for (const auto& kv : field_.node_) {
         const std::string key = kv.first.Scalar();
         if (used_.count(key)) continue;
-        YamlField where(kv.first, field_.file_,
-                        field_.path_.empty() ? key : field_.path_ + "." + key);
+        YamlField where(kv.first, field_.file_, pathOf(key));
         where.fail("unknown key '" + key + "'");
     }
 }

@@ -20,7 +20,7 @@ TreeDynamics::TreeDynamics(const UrdfTree& tree, const std::array<std::string, k
         if (!used[a]) throw std::invalid_argument("TreeDynamics: no revolute joint " + actuated[a]);
     const std::size_t n = tree.links.size();
     R_.resize(n);
-    for (auto* v : {&p_, &z_, &own_f_, &own_n_, &f_, &n_}) v->assign(n, Eigen::Vector3d::Zero());
+    for (auto* v : {&p_, &z_, &own_f_, &own_n_, &f_, &n_, &w_, &v_, &al_, &a_}) v->assign(n, Eigen::Vector3d::Zero());
 }
 
 int TreeDynamics::linkIndex(const std::string& name) const {
@@ -31,12 +31,11 @@ int TreeDynamics::linkIndex(const std::string& name) const {
 
 void TreeDynamics::compute(const RootMotion& root, const std::array<double, kNumJoints>& q,
                            const std::array<double, kNumJoints>& qd, const std::array<double, kNumJoints>& qdd) {
-    // the links' angular velocity and acceleration, and their origins' velocity and acceleration
-    // (world); at most a few dozen links, so on the stack
-    constexpr std::size_t kMaxLinks = 64;
     const std::size_t n = names_.size();
-    if (n > kMaxLinks) throw std::invalid_argument("TreeDynamics: more than 64 links");
-    Eigen::Vector3d w[kMaxLinks], v[kMaxLinks], al[kMaxLinks], a[kMaxLinks];
+    std::vector<Eigen::Vector3d>& w = w_;
+    std::vector<Eigen::Vector3d>& v = v_;
+    std::vector<Eigen::Vector3d>& al = al_;
+    std::vector<Eigen::Vector3d>& a = a_;
     R_[0] = root.R;
     p_[0] = root.position;
     w[0] = root.angvel;
@@ -46,7 +45,7 @@ void TreeDynamics::compute(const RootMotion& root, const std::array<double, kNum
     for (std::size_t i = 0; i < joints_.size(); ++i) {
         const TreeJoint& j = joints_[i];
         const std::size_t c = i + 1, P = std::size_t(j.parent);
-        const Eigen::Matrix3d R_joint = j.turned ? Eigen::Matrix3d(R_[P] * j.origin_R) : R_[P];
+        const Eigen::Matrix3d R_joint = j.frame(R_[P]);
         const Eigen::Vector3d r = R_[P] * j.origin_p;  // parent's origin → the joint (= the child's origin)
         p_[c] = p_[P] + r;
         const Eigen::Vector3d wxr = w[P].cross(r);

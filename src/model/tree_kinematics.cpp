@@ -21,7 +21,7 @@ void TreeKinematics::linkPoses(const std::array<double, kNumJoints>& q, std::vec
         const TreeJoint& j = joints_[i];
         const Eigen::Isometry3d& P = X[j.parent];
         X[i + 1].translation() = P.translation() + P.linear() * j.origin_p;
-        const Eigen::Matrix3d R = j.turned ? Eigen::Matrix3d(P.linear() * j.origin_R) : P.linear();
+        const Eigen::Matrix3d R = j.frame(P.linear());
         X[i + 1].linear() = j.angle >= 0 ? j.axis.turned(R, q[j.angle]) : R;
         X[i + 1].makeAffine();
     }

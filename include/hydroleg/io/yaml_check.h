@@ -104,6 +104,7 @@ public:
     const YamlField& field() const { return field_; }
 
 private:
+    std::string pathOf(const std::string& key) const;  ///< a key's path below this mapping's
     YamlField field_;
     std::set<std::string> used_;
 };

@@ -67,6 +67,9 @@ private:
     // origin (own_f_, own_n_) and the subtree's (f_, n_)
     std::vector<Eigen::Matrix3d> R_;
     std::vector<Eigen::Vector3d> p_, z_, own_f_, own_n_, f_, n_;
+    // scratch of compute(): the links' angular velocity and acceleration, their origins' velocity
+    // and acceleration (world)
+    std::vector<Eigen::Vector3d> w_, v_, al_, a_;
 };
 
 }  // namespace hydroleg

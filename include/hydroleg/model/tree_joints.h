@@ -21,6 +21,11 @@ struct TreeJoint {
     Eigen::Vector3d origin_p = Eigen::Vector3d::Zero();
     bool turned = false;  ///< origin_R is not the identity
     JointAxis axis;       ///< joint frame
+
+    /// The joint frame's rotation (→ world, or → root) given its parent link's.
+    Eigen::Matrix3d frame(const Eigen::Matrix3d& R_parent) const {
+        return turned ? Eigen::Matrix3d(R_parent * origin_R) : R_parent;
+    }
 };
 
 /// The tree's joints in link order; `actuated`: the actuated joints' names in angle order (a
